@@ -1,0 +1,232 @@
+//! Turns parsed arguments into validated parameters, calls the library, and hands results to the
+//! writers. No physics here.
+
+use crate::cli::{AbArgs, Cli, Command, CouplingArgs, Figure, PlotAbArgs, ReportArgs, SeriesArgs};
+use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
+use fvk_sce::coupling::{Friction, Material};
+use fvk_sce::output::table::{sig, Table};
+use fvk_sce::output::{plot, to_json, write_file};
+use fvk_sce::{report, Error, Result};
+use serde_json::json;
+
+/// Largest number of points a range may produce.
+const MAX_RANGE_POINTS: usize = 10_000_000;
+
+/// Run one command, printing its result on stdout.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Ab(a) => ab(a),
+        Command::Fold(a) => fold(a.json),
+        Command::Series(a) => series(a),
+        Command::G(a) => coupling(a),
+        Command::Plot(p) => match p.figure {
+            Figure::Ab(a) => plot_ab(a),
+        },
+        Command::Report(a) => run_report(a),
+    }
+}
+
+fn finite(name: &'static str, x: f64) -> Result<f64> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(Error::invalid(name, x, "must be a finite number"))
+    }
+}
+
+fn couplings(a: &AbArgs) -> Result<Vec<f64>> {
+    let Some(from) = a.from else {
+        return Ok(a.g.clone());
+    };
+    let from = finite("from", from)?;
+    let to = finite("to", a.to.unwrap_or(f64::NAN))?;
+    let step = finite("step", a.step.unwrap_or(f64::NAN))?;
+    if step <= 0.0 {
+        return Err(Error::invalid("step", step, "must be > 0"));
+    }
+    if to < from {
+        return Err(Error::invalid(
+            "to",
+            to,
+            format!("must be >= --from = {from} (the range would be empty)"),
+        ));
+    }
+    let n = (to - from) / step;
+    if n + 1.0 > MAX_RANGE_POINTS as f64 {
+        return Err(Error::invalid(
+            "step",
+            step,
+            format!(
+                "gives {:.0} points; at most {MAX_RANGE_POINTS} allowed",
+                n + 1.0
+            ),
+        ));
+    }
+    Ok(report::grid(from, to, step))
+}
+
+fn ab(a: AbArgs) -> Result<()> {
+    SeriesParams { order: a.order }.validate()?;
+    let gs = couplings(&a)?;
+    if gs.is_empty() {
+        return Err(Error::invalid("g", "(none)", "give at least one coupling"));
+    }
+    let branch = Branch::new()?;
+    let table = AbTable::compute(&branch, &gs, a.order)?;
+    if let Some(path) = &a.csv {
+        write_file(path, &report::ab_csv(&table))?;
+    }
+    if a.json {
+        println!("{}", to_json(&table));
+        return Ok(());
+    }
+    let series_head = format!("A_series[{}]", a.order);
+    let series_head_b = format!("B_series[{}]", a.order);
+    let mut t = Table::new([
+        "g",
+        "A",
+        "B",
+        series_head.as_str(),
+        series_head_b.as_str(),
+        "A_alone",
+    ]);
+    for r in &table.points {
+        t.push([
+            sig(r.g, 6),
+            sig(r.a, 14),
+            sig(r.b, 14),
+            sig(r.a_series, 10),
+            sig(r.b_series, 10),
+            sig(r.a_alone, 10),
+        ]);
+    }
+    print!("{}", t.render());
+    println!("(branch ends at the fold g = {:.16})", table.g_fold);
+    Ok(())
+}
+
+fn fold(as_json: bool) -> Result<()> {
+    let branch = Branch::new()?;
+    let (up, lo) = (branch.upper_fold(), branch.lower_fold());
+    if as_json {
+        let doc = json!({
+            "g_fold": up.g, "A": up.a, "B": up.b,
+            "g_end_negative": lo.g, "A_end_negative": lo.a, "B_end_negative": lo.b,
+        });
+        println!("{}", to_json(&doc));
+        return Ok(());
+    }
+    let mut t = Table::new(["end", "g", "A", "B", "residual"]);
+    for (name, f) in [("upper fold", up), ("lower fold", lo)] {
+        t.push([
+            name.to_string(),
+            format!("{:.16}", f.g),
+            format!("{:.16}", f.a),
+            format!("{:.16}", f.b),
+            format!("{:.1e}", f.residual),
+        ]);
+    }
+    print!("{}", t.render());
+    Ok(())
+}
+
+fn series(a: SeriesArgs) -> Result<()> {
+    let params = SeriesParams { order: a.order };
+    params.validate()?;
+    let branch = Branch::new()?;
+    let root0 = branch.solve(0.0)?;
+    let s = AbSeries::compute(params, root0.a, root0.b)?;
+    let trust = [1e-2, 1e-3, 1e-6, 1e-12]
+        .into_iter()
+        .map(|tol| SeriesTrust::measure(&branch, &s, a.order, tol))
+        .collect::<Result<Vec<_>>>()?;
+    if a.json {
+        let doc = json!({"A": s.a, "B": s.b, "radius": s.radius, "trusted": trust});
+        println!("{}", to_json(&doc));
+        return Ok(());
+    }
+    let mut t = Table::new(["n", "A_n", "B_n"]);
+    for (n, (x, y)) in s.a.iter().zip(&s.b).enumerate() {
+        t.push([n.to_string(), format!("{x:.16e}"), format!("{y:.16e}")]);
+    }
+    print!("{}", t.render());
+    match s.radius {
+        Some(r) => println!(
+            "radius of convergence (Domb-Sykes, order {}): {r:.6}",
+            a.order
+        ),
+        None => println!("radius of convergence: needs order >= 4"),
+    }
+    for tr in &trust {
+        println!(
+            "order {} within {:.0e} of the roots for {:.3} <= g <= {:.3}",
+            a.order, tr.tol, tr.g_min, tr.g_max
+        );
+    }
+    Ok(())
+}
+
+fn coupling(a: CouplingArgs) -> Result<()> {
+    let friction = match (a.friction, a.density, a.damping_rate) {
+        (Some(alpha), _, _) => Friction::Alpha(alpha),
+        (None, Some(density), Some(damping_rate)) => Friction::DensityDamping {
+            density,
+            damping_rate,
+        },
+        _ => {
+            return Err(Error::invalid(
+                "friction",
+                "(missing)",
+                "give --friction ALPHA, or --density RHO with --damping-rate GAMMA",
+            ))
+        }
+    };
+    let m = Material {
+        thickness: a.thickness,
+        young: a.young,
+        poisson: a.poisson,
+        friction,
+        noise: a.noise,
+    };
+    let c = m.coupling()?;
+    if a.json {
+        println!("{}", to_json(&c));
+    } else {
+        println!(
+            "g = {}  (alpha = {} kg m^-2 s^-1)",
+            sig(c.g, 10),
+            sig(c.friction, 10)
+        );
+    }
+    Ok(())
+}
+
+fn plot_ab(a: PlotAbArgs) -> Result<()> {
+    SeriesParams {
+        order: a.high_order,
+    }
+    .validate()?;
+    let branch = Branch::new()?;
+    let fig = AbFigure::compute(&branch, a.points, 4, a.high_order)?;
+    plot::ab_figure(&fig).write(&a.out)?;
+    if a.json {
+        println!("{}", to_json(&fig));
+    } else {
+        println!("wrote {}", a.out.display());
+    }
+    Ok(())
+}
+
+fn run_report(a: ReportArgs) -> Result<()> {
+    let summary = report::write_report(&a.out)?;
+    if a.json {
+        println!("{}", to_json(&summary));
+    } else {
+        for f in &summary.files {
+            println!("wrote {f}");
+        }
+        println!("upper fold g = {:.16}", summary.g_fold);
+        println!("lower fold g = {:.16}", summary.g_end_negative);
+    }
+    Ok(())
+}

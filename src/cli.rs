@@ -1,0 +1,165 @@
+//! Command-line arguments (clap derive): one struct per subcommand. Parsing only; validation of
+//! ranges happens in the library's parameter types so that the messages name the valid range.
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+/// fvk-sce: numerics for the self-consistent expansion of fluctuating thin sheets.
+#[derive(Debug, Parser)]
+#[command(name = "fvk-sce", version, about, long_about = None)]
+pub struct Cli {
+    /// What to compute.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// A(g), B(g) of the two-point approximation: roots on the physical branch, the Taylor
+    /// series, and "A alone" (eq:A,B 1, eq:A,B 2, eq:A alone).
+    Ab(AbArgs),
+    /// Both ends of the physical (A, B) branch: the fold at positive g and the one at negative g.
+    Fold(JsonArg),
+    /// Exact Taylor coefficients A_n, B_n at g = 0 and the radius of convergence.
+    #[command(long_about = SERIES_HELP)]
+    Series(SeriesArgs),
+    /// The coupling g = 2π/(12(1−ν²))·√(αh⁵E/D) from material constants in SI units.
+    G(CouplingArgs),
+    /// Figures as SVG.
+    Plot(PlotArgs),
+    /// Write every table and figure into a directory (the main job).
+    Report(ReportArgs),
+}
+
+const SERIES_HELP: &str = "\
+Exact Taylor coefficients A_n, B_n of A(g), B(g) at g = 0 (eq:A power series, eq:B power series),
+computed order by order with power-series arithmetic, and the radius of convergence estimated from
+them (Domb-Sykes). The nearest singularity is the fold at g = -0.5593, so the series converge only
+for |g| < 0.5593; beyond that, and near the fold at +0.912, use `fvk-sce ab`.
+
+Where the truncated series can be trusted (relative error of both A and B against the roots,
+measured by `fvk-sce series --order K`, which prints this interval for its own K):
+  order  4: within 1e-2 for -0.20 <= g <= 0.33, within 1e-3 for -0.10 <= g <= 0.18
+  order 10: within 1e-3 for -0.32 <= g <= 0.38, within 1e-6 for -0.17 <= g <= 0.19
+  order 20: within 1e-6 for -0.30 <= g <= 0.32
+  order 60: within 1e-6 for -0.47 <= g <= 0.47, within 1e-12 for -0.37 <= g <= 0.37";
+
+/// `--json` alone.
+#[derive(Debug, Args)]
+pub struct JsonArg {
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `ab`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("input").required(true).args(["g", "from"])))]
+pub struct AbArgs {
+    /// Couplings g (any number), e.g. `--g 0 0.1 0.5 0.9`.
+    #[arg(long, num_args = 1.., allow_negative_numbers = true, value_name = "G")]
+    pub g: Vec<f64>,
+    /// Range form: first g.
+    #[arg(long, allow_negative_numbers = true, requires_all = ["to", "step"], conflicts_with = "g")]
+    pub from: Option<f64>,
+    /// Range form: last g (included when on the grid).
+    #[arg(long, allow_negative_numbers = true, requires = "from")]
+    pub to: Option<f64>,
+    /// Range form: step (> 0).
+    #[arg(long, allow_negative_numbers = true, requires = "from")]
+    pub step: Option<f64>,
+    /// Order of the Taylor series columns (the paper's is 4).
+    #[arg(long, default_value_t = 4)]
+    pub order: usize,
+    /// Also write the table as CSV to this file.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `series`.
+#[derive(Debug, Args)]
+pub struct SeriesArgs {
+    /// Highest order K (1 ≤ K ≤ 1000).
+    #[arg(long, default_value_t = 4)]
+    pub order: usize,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `g`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("alpha").required(true).args(["friction", "density"])))]
+pub struct CouplingArgs {
+    /// Thickness h (m).
+    #[arg(long, allow_negative_numbers = true)]
+    pub thickness: f64,
+    /// Young's modulus E (Pa).
+    #[arg(long, allow_negative_numbers = true)]
+    pub young: f64,
+    /// Poisson ratio ν (the paper takes 1 − ν² ≈ 1, i.e. 0).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub poisson: f64,
+    /// Friction coefficient α (kg m⁻² s⁻¹).
+    #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["density", "damping_rate"])]
+    pub friction: Option<f64>,
+    /// Density ρ (kg/m³); with --damping-rate gives α = ρhγ.
+    #[arg(long, allow_negative_numbers = true, requires = "damping_rate")]
+    pub density: Option<f64>,
+    /// Damping rate γ (1/s).
+    #[arg(long, allow_negative_numbers = true, requires = "density")]
+    pub damping_rate: Option<f64>,
+    /// Noise strength D (N²/Hz).
+    #[arg(long, allow_negative_numbers = true)]
+    pub noise: f64,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `plot`.
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// Which figure.
+    #[command(subcommand)]
+    pub figure: Figure,
+}
+
+/// Figures `plot` can draw.
+#[derive(Debug, Subcommand)]
+pub enum Figure {
+    /// "A and B as functions of g": the branch up to the fold and the series.
+    Ab(PlotAbArgs),
+}
+
+/// Arguments of `plot ab`.
+#[derive(Debug, Args)]
+pub struct PlotAbArgs {
+    /// SVG file to write.
+    #[arg(long, default_value = "ab.svg")]
+    pub out: PathBuf,
+    /// Samples along the branch (≥ 2).
+    #[arg(long, default_value_t = 400)]
+    pub points: usize,
+    /// Order of the high-order series curve.
+    #[arg(long, default_value_t = 60)]
+    pub high_order: usize,
+    /// Print one JSON document (the curves) on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Output directory.
+    #[arg(long, default_value = "report")]
+    pub out: PathBuf,
+    /// Print the summary as one JSON document.
+    #[arg(long)]
+    pub json: bool,
+}

@@ -1,0 +1,124 @@
+//! The dimensionless coupling g of the nondimensional model (`eq:fvk fourier dmnless`) from a
+//! sheet's material constants in SI units: g = 2π/(12(1 − ν²)) · √(α h⁵ E / D).
+
+use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// How the friction coefficient α (kg m⁻² s⁻¹) is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Friction {
+    /// α directly.
+    Alpha(f64),
+    /// α = ρ h γ from the density ρ (kg/m³) and the damping rate γ (1/s).
+    DensityDamping {
+        /// Density ρ.
+        density: f64,
+        /// Damping rate γ.
+        damping_rate: f64,
+    },
+}
+
+/// A sheet's material constants (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    /// Thickness h (m).
+    pub thickness: f64,
+    /// Young's modulus E (Pa).
+    pub young: f64,
+    /// Poisson ratio ν.
+    pub poisson: f64,
+    /// Friction α, directly or as ρhγ.
+    pub friction: Friction,
+    /// Noise strength D (N²/Hz).
+    pub noise: f64,
+}
+
+/// The coupling and the α it used.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Coupling {
+    /// g = 2π/(12(1 − ν²)) · √(α h⁵ E / D).
+    pub g: f64,
+    /// α (kg m⁻² s⁻¹).
+    pub friction: f64,
+}
+
+fn positive(name: &'static str, x: f64, unit: &str) -> Result<()> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            name,
+            x,
+            format!("must be a finite positive number ({unit})"),
+        ))
+    }
+}
+
+impl Material {
+    /// The paper's steel sheet: h = 0.5 mm, E = 200 GPa, D = 5·10⁻³ N²/Hz, γ = 5 Hz,
+    /// ρ = 8·10³ kg/m³, 1 − ν² ≈ 1 (ν = 0). Its g is about 0.08 ("g ~ 0.1" in the paper).
+    pub fn paper_steel() -> Self {
+        Material {
+            thickness: 0.5e-3,
+            young: 200e9,
+            poisson: 0.0,
+            friction: Friction::DensityDamping {
+                density: 8e3,
+                damping_rate: 5.0,
+            },
+            noise: 5e-3,
+        }
+    }
+
+    /// Check every constant: h, E, D, α (or ρ, γ) finite and positive; −1 < ν ≤ 0.5.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the first argument out of range.
+    pub fn validate(&self) -> Result<()> {
+        positive("thickness", self.thickness, "metres")?;
+        positive("young", self.young, "pascals")?;
+        positive("noise", self.noise, "N^2/Hz")?;
+        if !(self.poisson.is_finite() && self.poisson > -1.0 && self.poisson <= 0.5) {
+            return Err(Error::invalid(
+                "poisson",
+                self.poisson,
+                "must satisfy -1 < poisson <= 0.5",
+            ));
+        }
+        match self.friction {
+            Friction::Alpha(a) => positive("friction", a, "kg m^-2 s^-1")?,
+            Friction::DensityDamping {
+                density,
+                damping_rate,
+            } => {
+                positive("density", density, "kg/m^3")?;
+                positive("damping-rate", damping_rate, "1/s")?;
+            }
+        }
+        Ok(())
+    }
+
+    /// α in kg m⁻² s⁻¹.
+    pub fn alpha(&self) -> f64 {
+        match self.friction {
+            Friction::Alpha(a) => a,
+            Friction::DensityDamping {
+                density,
+                damping_rate,
+            } => density * self.thickness * damping_rate,
+        }
+    }
+
+    /// The coupling g.
+    ///
+    /// # Errors
+    /// As [`Material::validate`].
+    pub fn coupling(&self) -> Result<Coupling> {
+        self.validate()?;
+        let alpha = self.alpha();
+        let h = self.thickness;
+        let g = 2.0 * std::f64::consts::PI / (12.0 * (1.0 - self.poisson * self.poisson))
+            * (alpha * h.powi(5) * self.young / self.noise).sqrt();
+        Ok(Coupling { g, friction: alpha })
+    }
+}

@@ -1,0 +1,281 @@
+//! SVG figures with plotters (SVG backend only, so no system fonts are needed). A [`LineChart`]
+//! describes a figure as data; [`LineChart::render`] draws it. Figure builders such as
+//! [`ab_figure`] turn result structs into charts.
+
+use crate::ab::AbFigure;
+use crate::error::{Error, Result};
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use std::path::Path;
+
+/// How a series is drawn. Styles differ in more than colour so that figures survive
+/// black-and-white printing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    /// Solid line.
+    Solid,
+    /// Dashed line.
+    Dashed,
+    /// Dotted line.
+    Dotted,
+    /// Circle markers, no line.
+    Circles,
+    /// Cross markers, no line.
+    Crosses,
+}
+
+/// One series of a chart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// (x, y) points; non-finite points are skipped.
+    pub points: Vec<(f64, f64)>,
+    /// Line or marker style.
+    pub style: Style,
+    /// Index into the palette.
+    pub color: usize,
+}
+
+/// A vertical marker line with a label (a fold, a radius of convergence).
+#[derive(Debug, Clone, PartialEq)]
+pub struct VLine {
+    /// x position.
+    pub x: f64,
+    /// Label drawn beside the line.
+    pub label: String,
+}
+
+/// A line chart on linear axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineChart {
+    /// Title above the plot.
+    pub title: String,
+    /// x axis label.
+    pub x_label: String,
+    /// y axis label.
+    pub y_label: String,
+    /// x range.
+    pub x_range: (f64, f64),
+    /// y range.
+    pub y_range: (f64, f64),
+    /// Series in drawing order.
+    pub series: Vec<Series>,
+    /// Vertical marker lines.
+    pub vlines: Vec<VLine>,
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(0, 0, 0),
+    RGBColor(0, 90, 181),
+    RGBColor(220, 50, 32),
+    RGBColor(0, 140, 70),
+    RGBColor(120, 60, 160),
+    RGBColor(200, 120, 0),
+];
+
+fn plot_err(path: &str, e: impl std::fmt::Display) -> Error {
+    Error::Plot {
+        path: path.to_string(),
+        message: e.to_string(),
+    }
+}
+
+impl LineChart {
+    /// Draw the chart as an SVG document (800×560 px).
+    ///
+    /// # Errors
+    /// [`Error::Plot`] if plotters fails.
+    pub fn render(&self) -> Result<String> {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (800, 560)).into_drawing_area();
+            self.draw(&root).map_err(|e| plot_err("<svg>", e))?;
+            root.present().map_err(|e| plot_err("<svg>", e))?;
+        }
+        Ok(svg)
+    }
+
+    /// Render and write to `path`.
+    ///
+    /// # Errors
+    /// [`Error::Plot`] or [`Error::Io`].
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let svg = self.render()?;
+        crate::output::write_file(path, &svg)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+    ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        root.fill(&WHITE)?;
+        let (x0, x1) = self.x_range;
+        let (y0, y1) = self.y_range;
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 22))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
+            .axis_desc_style(("sans-serif", 18))
+            .label_style(("sans-serif", 14))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()?;
+        let inside = |&(x, y): &(f64, f64)| {
+            x.is_finite() && y.is_finite() && x >= x0 && x <= x1 && y >= y0 && y <= y1
+        };
+        for s in &self.series {
+            let color = PALETTE[s.color % PALETTE.len()];
+            let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(inside).collect();
+            let stroke = color.stroke_width(2);
+            match s.style {
+                Style::Solid => {
+                    let anno = chart.draw_series(LineSeries::new(pts, stroke))?;
+                    if !s.label.is_empty() {
+                        anno.label(&s.label)
+                            .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], stroke));
+                    }
+                }
+                Style::Dashed | Style::Dotted => {
+                    let (size, gap) = if s.style == Style::Dashed {
+                        (8, 6)
+                    } else {
+                        (2, 5)
+                    };
+                    let anno = chart.draw_series(DashedLineSeries::new(pts, size, gap, stroke))?;
+                    if !s.label.is_empty() {
+                        anno.label(&s.label).legend(move |(x, y)| {
+                            DashedPathElement::new([(x, y), (x + 24, y)], size, gap, stroke)
+                        });
+                    }
+                }
+                Style::Circles => {
+                    let anno = chart
+                        .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))?;
+                    if !s.label.is_empty() {
+                        anno.label(&s.label)
+                            .legend(move |(x, y)| Circle::new((x + 12, y), 4, color.filled()));
+                    }
+                }
+                Style::Crosses => {
+                    let anno =
+                        chart.draw_series(pts.into_iter().map(|p| Cross::new(p, 5, stroke)))?;
+                    if !s.label.is_empty() {
+                        anno.label(&s.label)
+                            .legend(move |(x, y)| Cross::new((x + 12, y), 5, stroke));
+                    }
+                }
+            }
+        }
+        for v in &self.vlines {
+            let grey = RGBColor(110, 110, 110).stroke_width(1);
+            chart.draw_series(DashedLineSeries::new([(v.x, y0), (v.x, y1)], 4, 4, grey))?;
+            chart.draw_series(std::iter::once(Text::new(
+                v.label.clone(),
+                (v.x, y0 + 0.04 * (y1 - y0)),
+                ("sans-serif", 14).into_font().color(&RGBColor(80, 80, 80)),
+            )))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// The paper's figure "A and B as functions of g" (`fig:A B plot`): the branch (solid) up to the
+/// fold, the series at the paper's order (dashed) and at a high order (dotted, drawn only inside
+/// its radius of convergence, where it means something), the fold marked.
+pub fn ab_figure(fig: &AbFigure) -> LineChart {
+    let pick = |pts: &[crate::ab::AbPoint], f: fn(&crate::ab::AbPoint) -> f64| {
+        pts.iter().map(|p| (p.g, f(p))).collect::<Vec<_>>()
+    };
+    let radius = fig.radius.unwrap_or(f64::INFINITY);
+    let within = |pts: &[crate::ab::AbPoint]| {
+        pts.iter()
+            .copied()
+            .filter(|p| p.g <= radius)
+            .collect::<Vec<_>>()
+    };
+    let high = within(&fig.series_high);
+    let fold = fig.fold;
+    let mut series = vec![
+        Series {
+            label: "A(g), roots".into(),
+            points: pick(&fig.branch, |p| p.a),
+            style: Style::Solid,
+            color: 1,
+        },
+        Series {
+            label: "B(g), roots".into(),
+            points: pick(&fig.branch, |p| p.b),
+            style: Style::Solid,
+            color: 2,
+        },
+        Series {
+            label: format!("series, order {}", fig.low_order),
+            points: pick(&fig.series_low, |p| p.a),
+            style: Style::Dashed,
+            color: 0,
+        },
+        Series {
+            label: format!("series, order {} (g < radius)", fig.high_order),
+            points: pick(&high, |p| p.a),
+            style: Style::Dotted,
+            color: 3,
+        },
+        Series {
+            label: "fold".into(),
+            points: vec![(fold.g, fold.a), (fold.g, fold.b)],
+            style: Style::Circles,
+            color: 0,
+        },
+    ];
+    // The B halves of the series share the A halves' style and legend entry.
+    series.insert(
+        3,
+        Series {
+            label: String::new(),
+            points: pick(&fig.series_low, |p| p.b),
+            style: Style::Dashed,
+            color: 0,
+        },
+    );
+    series.insert(
+        5,
+        Series {
+            label: String::new(),
+            points: pick(&high, |p| p.b),
+            style: Style::Dotted,
+            color: 3,
+        },
+    );
+    let mut vlines = vec![VLine {
+        x: fold.g,
+        label: format!(" fold g = {:.4}", fold.g),
+    }];
+    if radius < fold.g {
+        vlines.push(VLine {
+            x: radius,
+            label: format!(" radius {:.3}", radius),
+        });
+    }
+    LineChart {
+        title: "A and B as functions of g".into(),
+        x_label: "g".into(),
+        y_label: "A(g), B(g)".into(),
+        x_range: (0.0, 1.0),
+        y_range: (-0.45, 1.05),
+        series,
+        vlines,
+    }
+}

@@ -38,12 +38,22 @@ computed order by order with power-series arithmetic, and the radius of converge
 them (Domb-Sykes). The nearest singularity is the fold at g = -0.5593, so the series converge only
 for |g| < 0.5593; beyond that, and near the fold at +0.912, use `fvk-sce ab`.
 
-Where the truncated series can be trusted (relative error of both A and B against the roots,
-measured by `fvk-sce series --order K`, which prints this interval for its own K):
-  order  4: within 1e-2 for -0.20 <= g <= 0.33, within 1e-3 for -0.10 <= g <= 0.18
-  order 10: within 1e-3 for -0.32 <= g <= 0.38, within 1e-6 for -0.17 <= g <= 0.19
-  order 20: within 1e-6 for -0.30 <= g <= 0.32
-  order 60: within 1e-6 for -0.47 <= g <= 0.47, within 1e-12 for -0.37 <= g <= 0.37";
+Where the truncated series can be trusted: the interval on which the relative error of both A
+and B against the roots stays below a tolerance, measured on a 0.001 grid (`fvk-sce series
+--order K` measures and prints it for its own K):
+  order    1e-2              1e-3              1e-6              1e-12
+      4    [-0.362, 0.373]   [-0.233, 0.235]   [-0.059, 0.059]   [-0.003, 0.003]
+     10    [-0.488, 0.523]   [-0.407, 0.423]   [-0.223, 0.225]   [-0.064, 0.064]
+     20    [-0.521, 0.567]   [-0.485, 0.508]   [-0.358, 0.365]   [-0.187, 0.188]
+     60    [-0.545, 0.577]   [-0.532, 0.556]   [-0.487, 0.496]   [-0.391, 0.395]
+The paper's order-4 series is \"faithful for g <~ 0.4\": within 1% up to g = 0.373.";
+
+/// A count (order, points): a non-negative integer. Its range is checked by the library, whose
+/// message names it; this only turns "-3" or "2.5" into a message that says what is expected.
+fn parse_count(s: &str) -> Result<usize, String> {
+    s.parse::<usize>()
+        .map_err(|_| format!("'{s}' is not a non-negative integer"))
+}
 
 /// `--json` alone.
 #[derive(Debug, Args)]
@@ -69,8 +79,8 @@ pub struct AbArgs {
     /// Range form: step (> 0).
     #[arg(long, allow_negative_numbers = true, requires = "from")]
     pub step: Option<f64>,
-    /// Order of the Taylor series columns (the paper's is 4).
-    #[arg(long, default_value_t = 4)]
+    /// Order of the Taylor series columns (the paper's is 4; 1 ≤ order ≤ 1000).
+    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub order: usize,
     /// Also write the table as CSV to this file.
     #[arg(long, value_name = "FILE")]
@@ -84,7 +94,7 @@ pub struct AbArgs {
 #[derive(Debug, Args)]
 pub struct SeriesArgs {
     /// Highest order K (1 ≤ K ≤ 1000).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub order: usize,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
@@ -143,10 +153,10 @@ pub struct PlotAbArgs {
     #[arg(long, default_value = "ab.svg")]
     pub out: PathBuf,
     /// Samples along the branch (≥ 2).
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = 400, value_parser = parse_count)]
     pub points: usize,
-    /// Order of the high-order series curve.
-    #[arg(long, default_value_t = 60)]
+    /// Order of the high-order series curve (1 ≤ order ≤ 1000).
+    #[arg(long, default_value_t = 60, value_parser = parse_count)]
     pub high_order: usize,
     /// Print one JSON document (the curves) on stdout.
     #[arg(long)]
@@ -162,4 +172,15 @@ pub struct ReportArgs {
     /// Print the summary as one JSON document.
     #[arg(long)]
     pub json: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::CommandFactory;
+
+    #[test]
+    fn cli_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
 }

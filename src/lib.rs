@@ -18,7 +18,8 @@
 //! ```
 //! let branch = fvk_sce::ab::Branch::new().unwrap();
 //! let p = branch.solve(0.1).unwrap();
-//! assert!((p.a - 0.1721).abs() < 1e-3 && (p.b + 0.2311).abs() < 1e-3);
+//! // The paper's series: A ≈ 0.137 + 0.336g + 0.243g², B ≈ −0.265 + 0.360g − 0.395g².
+//! assert!((p.a - 0.1736).abs() < 1e-3 && (p.b + 0.2329).abs() < 1e-3);
 //! assert!((branch.upper_fold().g - 0.912).abs() < 1e-3);
 //! ```
 #![warn(missing_docs)]

@@ -1,13 +1,52 @@
 //! The `fvk-sce` binary: parse, run, and map errors onto exit codes (2 bad input, 1 numerical
-//! failure).
+//! failure). Every error is one line on stderr.
 
 mod app;
 mod cli;
 
+use clap::error::ErrorKind;
 use clap::Parser;
 
+/// clap's lexer takes `-1e-3`, `-inf` for flags, not negative numbers. Rewrite such tokens into
+/// forms it accepts and that parse to the same f64: Rust's `Display` for f64 never uses an
+/// exponent and round-trips exactly; −∞ becomes `-1e999`, which parses back to −∞.
+fn normalise_negative_numbers(args: impl Iterator<Item = String>) -> Vec<String> {
+    args.map(|t| match t.parse::<f64>() {
+        Ok(x) if t.starts_with('-') && x.is_finite() => format!("{x}"),
+        Ok(x) if t.starts_with('-') && x == f64::NEG_INFINITY => "-1e999".to_string(),
+        _ => t,
+    })
+    .collect()
+}
+
+/// clap's error text, without the usage block, on one line.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let parts: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    format!("{} (see --help)", parts.join(" "))
+}
+
 fn main() {
-    let cli = cli::Cli::parse();
+    let args = normalise_negative_numbers(std::env::args());
+    let cli = match cli::Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => match e.kind() {
+            ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => e.exit(),
+            ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                eprintln!("error: give a command: ab, fold, series, g, plot, report (see --help)");
+                std::process::exit(2);
+            }
+            _ => {
+                eprintln!("{}", one_line(&e));
+                std::process::exit(2);
+            }
+        },
+    };
     if let Err(e) = app::run(cli) {
         eprintln!("error: {e}");
         std::process::exit(e.exit_code());

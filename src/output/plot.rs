@@ -74,6 +74,18 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(200, 120, 0),
 ];
 
+/// A tick label: up to 4 significant decimals, no "-0".
+fn tick(v: f64) -> String {
+    let v = if v.abs() < 1e-12 { 0.0 } else { v };
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s.is_empty() || s == "-" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
+
 fn plot_err(path: &str, e: impl std::fmt::Display) -> Error {
     Error::Plot {
         path: path.to_string(),
@@ -125,6 +137,9 @@ impl LineChart {
             .axis_desc_style(("sans-serif", 18))
             .label_style(("sans-serif", 14))
             .light_line_style(RGBColor(235, 235, 235))
+            // Avoid "-0.0" at zero and keep ticks short.
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .draw()?;
         let inside = |&(x, y): &(f64, f64)| {
             x.is_finite() && y.is_finite() && x >= x0 && x <= x1 && y >= y0 && y <= y1
@@ -175,9 +190,12 @@ impl LineChart {
         for v in &self.vlines {
             let grey = RGBColor(110, 110, 110).stroke_width(1);
             chart.draw_series(DashedLineSeries::new([(v.x, y0), (v.x, y1)], 4, 4, grey))?;
+            // Labels of lines in the right fifth go on their left so they are not clipped.
+            let right = v.x > x0 + 0.8 * (x1 - x0);
+            let lx = if right { v.x - 0.16 * (x1 - x0) } else { v.x };
             chart.draw_series(std::iter::once(Text::new(
                 v.label.clone(),
-                (v.x, y0 + 0.04 * (y1 - y0)),
+                (lx, y0 + 0.04 * (y1 - y0)),
                 ("sans-serif", 14).into_font().color(&RGBColor(80, 80, 80)),
             )))?;
         }
@@ -193,7 +211,7 @@ impl LineChart {
 }
 
 /// The paper's figure "A and B as functions of g" (`fig:A B plot`): the branch (solid) up to the
-/// fold, the series at the paper's order (dashed) and at a high order (dotted, drawn only inside
+/// fold, the series at the paper's order (dashed) and at a high order (crosses, drawn only inside
 /// its radius of convergence, where it means something), the fold marked.
 pub fn ab_figure(fig: &AbFigure) -> LineChart {
     let pick = |pts: &[crate::ab::AbPoint], f: fn(&crate::ab::AbPoint) -> f64| {
@@ -206,7 +224,9 @@ pub fn ab_figure(fig: &AbFigure) -> LineChart {
             .filter(|p| p.g <= radius)
             .collect::<Vec<_>>()
     };
-    let high = within(&fig.series_high);
+    // Every 12th sample as a marker: the high-order series lies on the roots inside its radius,
+    // so a line would hide under theirs.
+    let high: Vec<_> = within(&fig.series_high).into_iter().step_by(12).collect();
     let fold = fig.fold;
     let mut series = vec![
         Series {
@@ -230,7 +250,7 @@ pub fn ab_figure(fig: &AbFigure) -> LineChart {
         Series {
             label: format!("series, order {} (g < radius)", fig.high_order),
             points: pick(&high, |p| p.a),
-            style: Style::Dotted,
+            style: Style::Crosses,
             color: 3,
         },
         Series {
@@ -255,7 +275,7 @@ pub fn ab_figure(fig: &AbFigure) -> LineChart {
         Series {
             label: String::new(),
             points: pick(&high, |p| p.b),
-            style: Style::Dotted,
+            style: Style::Crosses,
             color: 3,
         },
     );

@@ -1,0 +1,280 @@
+//! The binary as a user drives it: JSON documents, tables, files, and one-line errors with exit
+//! code 2 for bad input.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn fvk() -> Command {
+    Command::cargo_bin("fvk-sce").unwrap()
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = fvk().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
+}
+
+/// Runs the command, expects exit code 2 and exactly one stderr line containing every needle.
+fn refuses(args: &[&str], needles: &[&str]) {
+    let out = fvk().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?} exit code");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: stderr is not one line: {err}"
+    );
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
+    }
+}
+
+#[test]
+fn ab_json_has_the_documented_shape() {
+    let v = json_of(&["ab", "--g", "0", "0.1", "0.5", "0.9", "--json"]);
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 4);
+    for key in ["g", "A", "B", "A_series", "B_series", "A_alone"] {
+        assert!(pts[0][key].is_f64(), "missing {key}");
+    }
+    assert_eq!(v["series_order"], 4);
+    let g_fold = v["g_fold"].as_f64().unwrap();
+    assert!((g_fold - 0.912).abs() < 5e-4);
+    // The roots satisfy both equations.
+    for p in pts {
+        let (a, b, g) = (
+            p["A"].as_f64().unwrap(),
+            p["B"].as_f64().unwrap(),
+            p["g"].as_f64().unwrap(),
+        );
+        let r = fvk_sce::ab::residual(a, b, g);
+        assert!(r[0].abs().max(r[1].abs()) < 1e-14);
+    }
+}
+
+#[test]
+fn ab_prints_a_table_and_writes_csv() {
+    let dir = std::env::temp_dir().join(format!("fvk-cli-{}", std::process::id()));
+    let csv = dir.join("t.csv");
+    let out = fvk()
+        .args([
+            "ab", "--from", "0", "--to", "0.1", "--step", "0.05", "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("A_alone") && text.contains("0.13741176714"));
+    let body = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = body.lines().collect();
+    assert_eq!(lines[0], "g,A,B,A_series,B_series,A_alone");
+    assert_eq!(lines.len(), 4, "0, 0.05, 0.1 and a header");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn ab_refuses_bad_couplings_and_ranges() {
+    refuses(&["ab", "--g", "0.95"], &["--g", "fold", "0.91196"]);
+    refuses(&["ab", "--g", "-0.6"], &["--g", "fold", "-0.5593"]);
+    refuses(&["ab", "--g", "NaN"], &["--g", "finite"]);
+    refuses(&["ab", "--g", "inf"], &["--g"]);
+    refuses(&["ab", "--g", "-inf"], &["--g"]);
+    refuses(
+        &["ab", "--from", "0.5", "--to", "0.1", "--step", "0.1"],
+        &["--to", "empty"],
+    );
+    refuses(
+        &["ab", "--from", "0", "--to", "0.5", "--step", "0"],
+        &["--step", "> 0"],
+    );
+    refuses(
+        &["ab", "--from", "0", "--to", "0.5", "--step", "-0.1"],
+        &["--step"],
+    );
+    refuses(
+        &["ab", "--from", "0", "--to", "0.5", "--step", "1e-12"],
+        &["--step", "points"],
+    );
+    refuses(
+        &["ab", "--from", "0", "--to", "1", "--step", "0.1"],
+        &["--g", "fold"],
+    );
+    refuses(
+        &["ab", "--g", "0.1", "--order", "0"],
+        &["--order", "1 <= order"],
+    );
+    refuses(&["ab"], &["--g"]);
+    refuses(&["ab", "--g", "abc"], &["abc"]);
+    refuses(&["ab", "--from", "0"], &["--to"]);
+}
+
+#[test]
+fn fold_json_gives_both_ends() {
+    let v = json_of(&["fold", "--json"]);
+    let g = v["g_fold"].as_f64().unwrap();
+    let (a, b) = (v["A"].as_f64().unwrap(), v["B"].as_f64().unwrap());
+    assert!((g - 0.912).abs() < 5e-4);
+    let r = fvk_sce::ab::residual(a, b, g);
+    assert!(r[0].abs().max(r[1].abs()) < 1e-14);
+    assert!(fvk_sce::ab::derivatives(a, b, g).det.abs() < 1e-12);
+    let gn = v["g_end_negative"].as_f64().unwrap();
+    assert!(gn < -0.5 && gn > -0.6);
+}
+
+#[test]
+fn series_json_has_k_plus_one_coefficients_and_a_radius() {
+    let v = json_of(&["series", "--order", "60", "--json"]);
+    assert_eq!(v["A"].as_array().unwrap().len(), 61);
+    assert_eq!(v["B"].as_array().unwrap().len(), 61);
+    let r = v["radius"].as_f64().unwrap();
+    assert!((r - 0.5593).abs() < 1e-3, "radius {r}");
+    let a1 = v["A"][1].as_f64().unwrap();
+    assert!((a1 - 0.336).abs() < 5e-4);
+}
+
+#[test]
+fn series_refuses_orders_outside_its_range() {
+    refuses(&["series", "--order", "0"], &["--order", "1000"]);
+    refuses(&["series", "--order", "1001"], &["--order", "1000"]);
+    refuses(&["series", "--order", "-3"], &["-3"]);
+}
+
+#[test]
+fn series_help_says_where_the_series_can_be_trusted() {
+    let out = fvk().args(["series", "--help"]).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("trusted") && text.contains("radius"));
+}
+
+#[test]
+fn coupling_of_the_papers_steel_sheet_is_about_a_tenth() {
+    let v = json_of(&[
+        "g",
+        "--thickness",
+        "0.5e-3",
+        "--young",
+        "200e9",
+        "--density",
+        "8e3",
+        "--damping-rate",
+        "5",
+        "--noise",
+        "5e-3",
+        "--json",
+    ]);
+    let g = v["g"].as_f64().unwrap();
+    // By hand: α = ρhγ = 20, g = (2π/12)·√(20 · (5e-4)⁵ · 2e11 / 5e-3) = (π/6)·√0.025.
+    let by_hand = std::f64::consts::PI / 6.0 * 0.025f64.sqrt();
+    assert!(((g - by_hand) / by_hand).abs() < 1e-14, "{g} vs {by_hand}");
+    assert!(g > 0.05 && g < 0.2, "the paper's g ~ 0.1");
+    let v2 = json_of(&[
+        "g",
+        "--thickness",
+        "0.5e-3",
+        "--young",
+        "200e9",
+        "--friction",
+        "20",
+        "--noise",
+        "5e-3",
+        "--json",
+    ]);
+    assert!((v2["g"].as_f64().unwrap() - g).abs() < 1e-15);
+}
+
+#[test]
+fn coupling_refuses_unphysical_constants() {
+    let base = [
+        "g",
+        "--young",
+        "2e11",
+        "--friction",
+        "20",
+        "--noise",
+        "5e-3",
+    ];
+    let with = |extra: &[&'static str]| {
+        let mut v: Vec<&str> = base.to_vec();
+        v.extend_from_slice(extra);
+        v
+    };
+    refuses(
+        &with(&["--thickness", "-1e-3"]),
+        &["--thickness", "positive"],
+    );
+    refuses(&with(&["--thickness", "nan"]), &["--thickness"]);
+    refuses(
+        &[
+            "g",
+            "--thickness",
+            "1e-3",
+            "--young",
+            "2e11",
+            "--friction",
+            "20",
+            "--noise",
+            "-5",
+        ],
+        &["--noise", "positive"],
+    );
+    refuses(
+        &with(&["--thickness", "1e-3", "--poisson", "0.7"]),
+        &["--poisson", "0.5"],
+    );
+    refuses(
+        &[
+            "g",
+            "--thickness",
+            "1e-3",
+            "--young",
+            "2e11",
+            "--noise",
+            "5e-3",
+        ],
+        &["friction"],
+    );
+}
+
+#[test]
+fn plot_ab_writes_an_svg_with_labelled_axes_and_legend() {
+    let dir = std::env::temp_dir().join(format!("fvk-plot-{}", std::process::id()));
+    let svg = dir.join("ab.svg");
+    fvk()
+        .args(["plot", "ab", "--points", "50", "--out"])
+        .arg(&svg)
+        .assert()
+        .success();
+    let body = std::fs::read_to_string(&svg).unwrap();
+    assert!(body.starts_with("<svg"));
+    for label in [
+        "A and B as functions of g",
+        "A(g), roots",
+        "B(g), roots",
+        "series, order 4",
+        "series, order 60",
+        "fold",
+    ] {
+        assert!(body.contains(label), "no {label:?} in the SVG");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn report_writes_the_ab_table_and_figure() {
+    let dir = std::env::temp_dir().join(format!("fvk-report-{}", std::process::id()));
+    let v = json_of(&["report", "--out", dir.to_str().unwrap(), "--json"]);
+    assert!(v["files"].as_array().unwrap().len() >= 2);
+    let csv = std::fs::read_to_string(dir.join("ab_table.csv")).unwrap();
+    assert_eq!(
+        csv.lines().count(),
+        93,
+        "g = 0, 0.01, ..., 0.91 and a header"
+    );
+    assert!(dir.join("ab.svg").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}

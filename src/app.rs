@@ -141,7 +141,10 @@ fn series(a: SeriesArgs) -> Result<()> {
         .map(|tol| SeriesTrust::measure(&branch, &s, a.order, tol))
         .collect::<Result<Vec<_>>>()?;
     if a.json {
-        let doc = json!({"A": s.a, "B": s.b, "radius": s.radius, "trusted": trust});
+        let doc = json!({
+            "A": s.a, "B": s.b, "radius": s.radius, "radius_from_order": s.radius_order,
+            "trusted": trust,
+        });
         println!("{}", to_json(&doc));
         return Ok(());
     }
@@ -152,10 +155,13 @@ fn series(a: SeriesArgs) -> Result<()> {
     print!("{}", t.render());
     match s.radius {
         Some(r) => println!(
-            "radius of convergence (Domb-Sykes, order {}): {r:.6}",
-            a.order
+            "radius of convergence (Domb-Sykes on orders up to {}): {r:.6}",
+            s.radius_order
         ),
-        None => println!("radius of convergence: needs order >= 4"),
+        None => println!(
+            "radius of convergence: not settled at order {}",
+            s.radius_order
+        ),
     }
     for tr in &trust {
         println!(

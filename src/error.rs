@@ -19,8 +19,8 @@ pub enum Error {
     },
     /// A coupling g outside the physical (A, B) branch, which exists only between its two folds.
     #[error(
-        "invalid --g = {g}: the physical (A, B) branch exists only for {g_min} <= g <= {g_max} \
-         ({end} at g = {g_end}); beyond it the two-point approximation has no root on this branch"
+        "invalid --g = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
+         valid range {g_min} <= g <= {g_max}"
     )]
     BeyondBranch {
         /// The requested coupling.

@@ -2,6 +2,9 @@
 //! the maximum of g(A), a complex Cauchy integral for the Taylor coefficients, the paper's
 //! published numbers, and the matching condition behind "A alone".
 
+// Reference values are quoted with all the digits mpmath gave.
+#![allow(clippy::excessive_precision)]
+
 use fvk_sce::ab::{
     a_alone, derivatives, explicit_branch_point, residual, AbSeries, AbTable, Branch, SeriesParams,
     C1,
@@ -139,11 +142,21 @@ fn roots_agree_with_the_explicit_parametrisation_along_the_whole_branch() {
         let t = i as f64 / n as f64;
         let a = (lo.a.ln() + t * (up.a.ln() - lo.a.ln())).exp();
         let p = explicit_branch_point(a).unwrap();
-        if (p.g - up.g).abs() < 1e-3 || (p.g - lo.g).abs() < 1e-3 {
-            continue; // dA/dg → ∞ at the folds: the test's own rounding in g would dominate.
+        // The reference g(A) carries rounding δg ≲ 1e-14 (its numerator cancels), which moves
+        // the root by (dA/dg)·δg: allow for it through the relative condition number
+        // |dA/dg|/A, which grows without bound at the folds. `mpmath_reference_points` checks
+        // the product near the lower fold to 1e-12 against 50-digit values instead.
+        let (p1, p2) = (
+            explicit_branch_point(a * (1.0 - 1e-6)).unwrap(),
+            explicit_branch_point(a * (1.0 + 1e-6)).unwrap(),
+        );
+        let cond = (2e-6 / (p2.g - p1.g)).abs();
+        if cond > 1e4 {
+            continue;
         }
         let q = branch.solve(p.g).unwrap();
-        worst = worst.max(rel(q.a, p.a)).max(rel(q.b, p.b));
+        let err = rel(q.a, p.a).max(rel(q.b, p.b));
+        worst = worst.max(err / (1e-12 + cond * 1e-14));
         let r = residual(q.a, q.b, q.g);
         assert!(
             r[0].abs().max(r[1].abs()) < 1e-14,
@@ -151,7 +164,62 @@ fn roots_agree_with_the_explicit_parametrisation_along_the_whole_branch() {
             p.g
         );
     }
-    assert!(worst < 1e-12, "worst relative difference {worst:e}");
+    assert!(
+        worst < 1.0,
+        "worst error / (1e-12 + cond·1e-14) = {worst:e}"
+    );
+}
+
+#[test]
+fn mpmath_reference_points() {
+    // 50-digit values from a one-off mpmath computation (docs/benchmarks.md, "Accuracy"): the
+    // roots of B = −2/(b + √(b² − 4c)), g(A) = ((8A − 1) + (10A − 1)B)/(c₁√A) by findroot, and the
+    // folds as the roots of dg/dA.
+    let branch = Branch::new().unwrap();
+    let cases = [
+        (0.0, 0.13741176714709582881, -0.26540883991488907129),
+        (
+            -0.5592504847288939,
+            0.0020497337583783589025,
+            -0.86946468947602501974,
+        ),
+        (
+            -0.5592058481553945,
+            0.0021274509438877949869,
+            -0.86699854875540539948,
+        ),
+    ];
+    for (g, a, b) in cases {
+        let p = branch.solve(g).unwrap();
+        assert!(rel(p.a, a) < 1e-12 && rel(p.b, b) < 1e-12, "g = {g}: {p:?}");
+    }
+    let up = branch.upper_fold();
+    assert!(rel(up.g, 0.91196937251680534494) < 1e-12);
+    assert!(rel(up.a, 0.90551284614515039141) < 1e-12);
+    assert!(rel(up.b, -0.21368435115629861780) < 1e-12);
+    let lo = branch.lower_fold();
+    assert!(rel(lo.g, -0.55930551401196522823) < 1e-12);
+    assert!(rel(lo.a, 0.0018332054997589058005) < 1e-12);
+    assert!(rel(lo.b, -0.87659713943969451948) < 1e-12);
+}
+
+#[test]
+fn double_double_residual_agrees_with_plain_f64() {
+    use fvk_sce::ab::residual_f64;
+    for &(a, b, g) in &[
+        (0.14, -0.26, 0.0),
+        (0.5, -0.15, 0.6),
+        (0.003, -0.85, -0.55),
+        (2.0, 1.0, 3.0),
+    ] {
+        let (x, y) = (residual(a, b, g), residual_f64(a, b, g));
+        for k in 0..2 {
+            assert!(
+                (x[k] - y[k]).abs() < 1e-14 * (1.0 + y[k].abs()),
+                "{x:?} vs {y:?}"
+            );
+        }
+    }
 }
 
 #[test]

@@ -73,6 +73,7 @@ pub struct Branch {
 /// it did not settle to rounding within the iteration cap.
 fn newton_fixed_g(g: f64, a0: f64, b0: f64, max_iter: usize) -> Option<(f64, f64, usize)> {
     let (mut a, mut b) = (a0, b0);
+    let mut last = f64::INFINITY;
     for it in 1..=max_iter {
         if a.is_nan() || a <= 0.0 || !b.is_finite() {
             return None;
@@ -85,16 +86,23 @@ fn newton_fixed_g(g: f64, a0: f64, b0: f64, max_iter: usize) -> Option<(f64, f64
         b -= step[1];
         // Componentwise, so that a small A (near the lower fold, A ≈ 0.002) is also resolved to
         // rounding and not only to rounding relative to |B|.
-        if step[0].abs() <= 4.0 * f64::EPSILON * a.abs()
-            && step[1].abs() <= 4.0 * f64::EPSILON * b.abs()
-        {
-            return Some((a, b, it));
+        let settled = step[0].abs() <= 4.0 * f64::EPSILON * a.abs()
+            && step[1].abs() <= 4.0 * f64::EPSILON * b.abs();
+        // Quadratic convergence stops at the rounding floor, which near a fold lies well above
+        // 4 ulps (J is nearly singular): once a step fails to halve while the residual is at
+        // rounding level, the iterate is as good as double precision allows.
+        let size = step[0].abs().max(step[1].abs());
+        let stalled = it > 1 && size >= 0.5 * last;
+        last = size;
+        if settled || stalled {
+            let f = residual(a, b, g);
+            let r = f[0].abs().max(f[1].abs());
+            if settled || r <= 1e-15 {
+                return (a > 0.0 && r <= 1e-13).then_some((a, b, it));
+            }
         }
     }
-    // Rounding can make the last step hover a few ulps above the threshold: accept if the
-    // residual is at rounding level.
-    let f = residual(a, b, g);
-    (a > 0.0 && f[0].abs().max(f[1].abs()) <= 1e-13).then_some((a, b, max_iter))
+    None
 }
 
 /// Unit tangent of the solution curve in (A, B, g): the cross product of the rows of the 2×3
@@ -356,9 +364,9 @@ impl Branch {
 
     fn beyond(&self, g: f64, upper: bool) -> Error {
         let (end, g_end) = if upper {
-            ("the fold at positive g", self.upper.g)
+            ("upper fold", self.upper.g)
         } else {
-            ("the fold at negative g", self.lower.g)
+            ("lower fold", self.lower.g)
         };
         Error::BeyondBranch {
             g,
@@ -417,6 +425,33 @@ impl Branch {
             }
         }
         self.substepped(g, lo, hi)
+    }
+
+    /// Exactly `iterations` Newton steps from the same predictor [`Branch::solve`] starts from,
+    /// with no convergence or branch test: the error after k steps, for work-precision studies.
+    /// Returns `None` outside the branch or if an iterate leaves A > 0.
+    pub fn newton_steps(&self, g: f64, iterations: usize) -> Option<AbPoint> {
+        if !(g.is_finite() && g > self.lower.g && g < self.upper.g) {
+            return None;
+        }
+        let i = self
+            .nodes
+            .partition_point(|n| n.g <= g)
+            .clamp(1, self.nodes.len() - 1);
+        let (mut a, mut b) = guess(self.nodes[i - 1], self.nodes[i], g);
+        for _ in 0..iterations {
+            if a.is_nan() || a <= 0.0 {
+                return None;
+            }
+            let f = residual(a, b, g);
+            let d = derivatives(a, b, g);
+            let step = Matrix2::new(d.f1[0], d.f1[1], d.f2[0], d.f2[1])
+                .lu()
+                .solve(&Vector2::new(f[0], f[1]))?;
+            a -= step[0];
+            b -= step[1];
+        }
+        Some(AbPoint { g, a, b })
     }
 
     fn fold_point(&self, upper: bool) -> AbPoint {

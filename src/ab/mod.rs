@@ -26,8 +26,113 @@ use serde::Serialize;
 /// c₁ = 16/√(3π), the coefficient of g√A in `eq:A,B 1`.
 pub const C1: f64 = 5.211_760_126_964_479;
 
-/// Residuals (F1, F2) of `eq:A,B 1` and `eq:A,B 2` at (A, B; g). Requires A ≥ 0.
+/// Low part of c₁ in double-double: c₁ = C1 + C1_LO to ~1e-32 (from mpmath at 50 digits).
+const C1_LO: f64 = 2.849_686_004_323_866e-16;
+
+/// Residuals (F1, F2) of `eq:A,B 1` and `eq:A,B 2` at (A, B; g), evaluated in double-double
+/// arithmetic and rounded once. The terms of F1 are O(1) and cancel to 0 at a root, so a plain
+/// f64 evaluation carries an absolute error ~1e-16; near the lower fold (where the relative
+/// condition number |dA/dg|/A reaches 1e3 and more) that alone would cost 1e-12 in A. With the
+/// residual exact to rounding, Newton converges to the root of the system for the given doubles.
+/// Requires A ≥ 0.
 pub fn residual(a: f64, b: f64, g: f64) -> [f64; 2] {
+    use dd::Dd;
+    let (a, bb, g) = (Dd::from(a), Dd::from(b), Dd::from(g));
+    let one = Dd::from(1.0);
+    let sqrt_a = Dd::sqrt_of(a.hi);
+    let c1 = Dd { hi: C1, lo: C1_LO };
+    let f1 = a * 8.0 - one + (a * 10.0 - one) * bb - c1 * g * sqrt_a;
+    let aa = a * a;
+    let f2 =
+        one + (Dd::from(2.0) + a * 20.0 - aa * 20.0) * bb + (one + a * 12.0 - aa * 20.0) * bb * bb;
+    [f1.to_f64(), f2.to_f64()]
+}
+
+/// Double-double arithmetic (an unevaluated sum hi + lo with |lo| ≤ ulp(hi)/2), just enough for
+/// [`residual`]: Knuth's two-sum and the FMA two-product.
+mod dd {
+    use std::ops::{Add, Mul, Sub};
+
+    #[derive(Debug, Clone, Copy)]
+    pub struct Dd {
+        pub hi: f64,
+        pub lo: f64,
+    }
+
+    fn two_sum(a: f64, b: f64) -> (f64, f64) {
+        let s = a + b;
+        let bb = s - a;
+        (s, (a - (s - bb)) + (b - bb))
+    }
+
+    fn quick(hi: f64, lo: f64) -> Dd {
+        let s = hi + lo;
+        Dd {
+            hi: s,
+            lo: lo - (s - hi),
+        }
+    }
+
+    impl From<f64> for Dd {
+        fn from(x: f64) -> Self {
+            Dd { hi: x, lo: 0.0 }
+        }
+    }
+
+    impl Dd {
+        /// √x for a double x ≥ 0: s + (x − s²)/(2s), with x − s² exact by FMA.
+        pub fn sqrt_of(x: f64) -> Dd {
+            let s = x.sqrt();
+            if s == 0.0 {
+                return Dd::from(0.0);
+            }
+            let r = -s.mul_add(s, -x);
+            quick(s, r / (2.0 * s))
+        }
+
+        pub fn to_f64(self) -> f64 {
+            self.hi + self.lo
+        }
+    }
+
+    impl Add for Dd {
+        type Output = Dd;
+        fn add(self, o: Dd) -> Dd {
+            let (s, e) = two_sum(self.hi, o.hi);
+            quick(s, e + self.lo + o.lo)
+        }
+    }
+
+    impl Sub for Dd {
+        type Output = Dd;
+        fn sub(self, o: Dd) -> Dd {
+            self + Dd {
+                hi: -o.hi,
+                lo: -o.lo,
+            }
+        }
+    }
+
+    impl Mul for Dd {
+        type Output = Dd;
+        fn mul(self, o: Dd) -> Dd {
+            let p = self.hi * o.hi;
+            let e = self.hi.mul_add(o.hi, -p);
+            quick(p, e + self.hi * o.lo + self.lo * o.hi)
+        }
+    }
+
+    impl Mul<f64> for Dd {
+        type Output = Dd;
+        fn mul(self, o: f64) -> Dd {
+            self * Dd::from(o)
+        }
+    }
+}
+
+/// Residuals (F1, F2) in plain f64 arithmetic (the reference form of the equations; tests
+/// compare it with [`residual`]). Requires A ≥ 0.
+pub fn residual_f64(a: f64, b: f64, g: f64) -> [f64; 2] {
     let f1 = (8.0 * a - 1.0) + (10.0 * a - 1.0) * b - C1 * g * a.sqrt();
     let f2 = 1.0 + (2.0 + 20.0 * a - 20.0 * a * a) * b + (1.0 + 12.0 * a - 20.0 * a * a) * b * b;
     [f1, f2]

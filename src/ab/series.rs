@@ -56,9 +56,18 @@ pub struct AbSeries {
     /// B₀ … B_K.
     #[serde(rename = "B")]
     pub b: Vec<f64>,
-    /// Radius of convergence estimated from the coefficients (Domb–Sykes), `None` below order 4.
+    /// Radius of convergence estimated from the coefficients (Domb–Sykes) up to order
+    /// `radius_order`; `None` if the estimate has not settled there.
     pub radius: Option<f64>,
+    /// Highest coefficient used for `radius`: max(order, [`RADIUS_ORDER`]). The ratios only
+    /// reach their asymptotic form past order ~30 (the estimate is 0.136 at order 20 and within
+    /// 2e-4 of the fold's |g| = 0.5593 at order 40), so the estimate does not depend on the
+    /// order asked for.
+    pub radius_order: usize,
 }
+
+/// Lowest order used for the radius estimate.
+pub const RADIUS_ORDER: usize = 100;
 
 impl AbSeries {
     /// Compute the series to `params.order`, starting from the physical root (a0, b0) at g = 0.
@@ -80,7 +89,7 @@ impl AbSeries {
                 advice: "start from the physical root at g = 0 (Branch::solve(0.0))".into(),
             });
         }
-        let k = params.order;
+        let k = params.order.max(RADIUS_ORDER);
         let mut s = Products::new(k, a0, b0);
         // J0 = ∂(F1, F2)/∂(A, B) at g = 0.
         let (j11, j12, j21, j22) = (d.f1[0], d.f1[1], d.f2[0], d.f2[1]);
@@ -93,10 +102,14 @@ impl AbSeries {
             s.set(n, an, bn);
         }
         let radius = domb_sykes(&s.a);
+        let m = params.order + 1;
+        s.a.truncate(m);
+        s.b.truncate(m);
         Ok(AbSeries {
             a: s.a,
             b: s.b,
             radius,
+            radius_order: k,
         })
     }
 
@@ -185,23 +198,30 @@ impl Products {
 /// Domb–Sykes estimate of the radius of convergence. For a dominant algebraic singularity at g_c,
 /// cₙ/cₙ₋₁ = (1/g_c)(1 − (1 + α)/n + O(1/n²)): a smooth function of 1/n. Extrapolating the last
 /// three ratios to 1/n = 0 by a quadratic in 1/n (Lagrange) gives 1/g_c; the radius is |g_c|.
+/// The estimate is kept only if the same extrapolation one and two orders lower agrees to 1e-3
+/// (otherwise the ratios are not yet asymptotic and the number would mean nothing).
 fn domb_sykes(c: &[f64]) -> Option<f64> {
+    let at = |k: usize| -> Option<f64> {
+        if k < 4 {
+            return None;
+        }
+        let pts: Vec<(f64, f64)> = (k - 2..=k)
+            .map(|n| (1.0 / n as f64, c[n] / c[n - 1]))
+            .collect();
+        // Lagrange interpolation at x = 0.
+        let inv: f64 = (0..3)
+            .map(|i| {
+                let w: f64 = (0..3)
+                    .filter(|&j| j != i)
+                    .map(|j| pts[j].0 / (pts[j].0 - pts[i].0))
+                    .product();
+                w * pts[i].1
+            })
+            .sum();
+        (inv.is_finite() && inv != 0.0).then(|| 1.0 / inv.abs())
+    };
     let k = c.len() - 1;
-    if k < 4 {
-        return None;
-    }
-    let pts: Vec<(f64, f64)> = (k - 2..=k)
-        .map(|n| (1.0 / n as f64, c[n] / c[n - 1]))
-        .collect();
-    // Lagrange interpolation at x = 0.
-    let inv: f64 = (0..3)
-        .map(|i| {
-            let w: f64 = (0..3)
-                .filter(|&j| j != i)
-                .map(|j| pts[j].0 / (pts[j].0 - pts[i].0))
-                .product();
-            w * pts[i].1
-        })
-        .sum();
-    (inv.is_finite() && inv != 0.0).then(|| 1.0 / inv.abs())
+    let r = at(k)?;
+    let settled = (1..=2).all(|d| k >= d && at(k - d).is_some_and(|x| (x / r - 1.0).abs() < 1e-3));
+    settled.then_some(r)
 }

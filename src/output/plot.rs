@@ -22,6 +22,8 @@ pub enum Style {
     Circles,
     /// Cross markers, no line.
     Crosses,
+    /// Solid line through circle markers (a work-precision curve).
+    LineCircles,
 }
 
 /// One series of a chart.
@@ -63,6 +65,12 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// Vertical marker lines.
     pub vlines: Vec<VLine>,
+    /// Legend in the upper right corner instead of the upper left.
+    pub legend_right: bool,
+    /// Logarithmic x axis (ranges and points are given in data units).
+    pub x_log: bool,
+    /// Logarithmic y axis.
+    pub y_log: bool,
 }
 
 const PALETTE: [RGBColor; 6] = [
@@ -73,6 +81,15 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(120, 60, 160),
     RGBColor(200, 120, 0),
 ];
+
+/// A tick label on a log axis drawn in log10 units: "1e-12" on whole decades.
+fn decade(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("1e{}", v.round() as i64)
+    } else {
+        String::new()
+    }
+}
 
 /// A tick label: up to 4 significant decimals, no "-0".
 fn tick(v: f64) -> String {
@@ -122,8 +139,13 @@ impl LineChart {
         root: &DrawingArea<DB, plotters::coord::Shift>,
     ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
         root.fill(&WHITE)?;
-        let (x0, x1) = self.x_range;
-        let (y0, y1) = self.y_range;
+        // Log axes are drawn as linear axes in log10 units with 10^k tick labels: one code path
+        // for both, and ticks land on whole decades.
+        let (lx, ly) = (self.x_log, self.y_log);
+        let tx = move |x: f64| if lx { x.log10() } else { x };
+        let ty = move |y: f64| if ly { y.log10() } else { y };
+        let (x0, x1) = (tx(self.x_range.0), tx(self.x_range.1));
+        let (y0, y1) = (ty(self.y_range.0), ty(self.y_range.1));
         let mut chart = ChartBuilder::on(root)
             .caption(&self.title, ("sans-serif", 22))
             .margin(16)
@@ -138,15 +160,20 @@ impl LineChart {
             .label_style(("sans-serif", 14))
             .light_line_style(RGBColor(235, 235, 235))
             // Avoid "-0.0" at zero and keep ticks short.
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
+            .x_label_formatter(&|v| if lx { decade(*v) } else { tick(*v) })
+            .y_label_formatter(&|v| if ly { decade(*v) } else { tick(*v) })
             .draw()?;
         let inside = |&(x, y): &(f64, f64)| {
             x.is_finite() && y.is_finite() && x >= x0 && x <= x1 && y >= y0 && y <= y1
         };
         for s in &self.series {
             let color = PALETTE[s.color % PALETTE.len()];
-            let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(inside).collect();
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .map(|&(x, y)| (tx(x), ty(y)))
+                .filter(inside)
+                .collect();
             let stroke = color.stroke_width(2);
             match s.style {
                 Style::Solid => {
@@ -169,6 +196,15 @@ impl LineChart {
                         });
                     }
                 }
+                Style::LineCircles => {
+                    chart.draw_series(LineSeries::new(pts.clone(), color.stroke_width(1)))?;
+                    let anno = chart
+                        .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))?;
+                    if !s.label.is_empty() {
+                        anno.label(&s.label)
+                            .legend(move |(x, y)| Circle::new((x + 12, y), 4, color.filled()));
+                    }
+                }
                 Style::Circles => {
                     let anno = chart
                         .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))?;
@@ -188,6 +224,10 @@ impl LineChart {
             }
         }
         for v in &self.vlines {
+            let v = VLine {
+                x: tx(v.x),
+                label: v.label.clone(),
+            };
             let grey = RGBColor(110, 110, 110).stroke_width(1);
             chart.draw_series(DashedLineSeries::new([(v.x, y0), (v.x, y1)], 4, 4, grey))?;
             // Labels of lines in the right fifth go on their left so they are not clipped.
@@ -201,7 +241,11 @@ impl LineChart {
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(if self.legend_right {
+                SeriesLabelPosition::UpperRight
+            } else {
+                SeriesLabelPosition::UpperLeft
+            })
             .background_style(WHITE.mix(0.9))
             .border_style(BLACK)
             .label_font(("sans-serif", 15))
@@ -297,5 +341,8 @@ pub fn ab_figure(fig: &AbFigure) -> LineChart {
         y_range: (-0.45, 1.05),
         series,
         vlines,
+        legend_right: false,
+        x_log: false,
+        y_log: false,
     }
 }

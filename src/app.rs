@@ -1,7 +1,10 @@
 //! Turns parsed arguments into validated parameters, calls the library, and hands results to the
 //! writers. No physics here.
 
-use crate::cli::{AbArgs, Cli, Command, CouplingArgs, Figure, PlotAbArgs, ReportArgs, SeriesArgs};
+use crate::cli::{
+    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, MethodArg, PlotAbArgs, ReportArgs,
+    SeriesArgs,
+};
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
 use fvk_sce::output::table::{sig, Table};
@@ -19,6 +22,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Fold(a) => fold(a.json),
         Command::Series(a) => series(a),
         Command::G(a) => coupling(a),
+        Command::Continuum(a) => continuum(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
         },
@@ -234,5 +238,84 @@ fn run_report(a: ReportArgs) -> Result<()> {
         println!("upper fold g = {:.16}", summary.g_fold);
         println!("lower fold g = {:.16}", summary.g_end_negative);
     }
+    Ok(())
+}
+
+fn continuum(a: ContinuumArgs) -> Result<()> {
+    use fvk_sce::continuum::{shooting::ShootingParams, Comparison, ContinuumParams, Methods};
+    let p = ContinuumParams::new(a.g, a.cutoff)?;
+    let shooting = ShootingParams {
+        tol: a.tol,
+        ..ShootingParams::default()
+    };
+    shooting.validate()?;
+    let methods = Methods {
+        shoot_q: matches!(a.method, MethodArg::ShootQ | MethodArg::All),
+        shoot_log: matches!(a.method, MethodArg::ShootLog | MethodArg::All),
+    };
+    let branch = Branch::new()?;
+    let c = Comparison::compute(
+        p,
+        a.q_min,
+        a.points,
+        methods,
+        shooting,
+        a.series_order,
+        &branch,
+    )?;
+    if let Some(path) = &a.csv {
+        write_file(path, &report::continuum_csv(&c))?;
+    }
+    if a.json {
+        println!("{}", to_json(&c));
+        return Ok(());
+    }
+    let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| sig(v, 10));
+    let mut t = Table::new([
+        "q",
+        "exact",
+        "shoot_q",
+        "shoot_log",
+        "two_point",
+        "two_point_series",
+        "small_q",
+    ]);
+    // At most ~25 rows for people; --json or --csv give every point.
+    let stride = c.points.len().div_ceil(25).max(1);
+    for (i, r) in c.points.iter().enumerate() {
+        if i % stride != 0 && i + 1 != c.points.len() {
+            continue;
+        }
+        t.push([
+            sig(r.q, 6),
+            sig(r.exact, 12),
+            opt(r.shoot_q),
+            opt(r.shoot_log),
+            opt(r.two_point),
+            sig(r.two_point_series, 10),
+            sig(r.small_q, 10),
+        ]);
+    }
+    println!(
+        "g = {}, cutoff = {}, exact Gamma(cutoff) = {:.16}",
+        c.g, c.cutoff, c.gamma_at_cutoff
+    );
+    print!("{}", t.render());
+    let e = c.max_rel_err;
+    let oe = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2e}"));
+    println!(
+        "max relative error: shoot_q {}  shoot_log {}  two_point {}  two_point_series[{}] {:.2e}  small_q {:.2e}",
+        oe(e.shoot_q),
+        oe(e.shoot_log),
+        oe(e.two_point),
+        c.series_order,
+        e.two_point_series,
+        e.small_q
+    );
+    println!(
+        "seconds: shoot_q {}  shoot_log {}",
+        oe(c.seconds.shoot_q),
+        oe(c.seconds.shoot_log)
+    );
     Ok(())
 }

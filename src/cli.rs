@@ -26,6 +26,9 @@ pub enum Command {
     Series(SeriesArgs),
     /// The coupling g = 2π/(12(1−ν²))·√(αh⁵E/D) from material constants in SI units.
     G(CouplingArgs),
+    /// Continuum Γ(q): the exact solution, the two shooting solvers, and the paper's
+    /// approximations with their errors (eq:cont integ equ, eq:ODE, eq:ODE sol).
+    Continuum(ContinuumArgs),
     /// Figures as SVG.
     Plot(PlotArgs),
     /// Write every table and figure into a directory (the main job).
@@ -126,6 +129,51 @@ pub struct CouplingArgs {
     /// Noise strength D (N²/Hz).
     #[arg(long, allow_negative_numbers = true)]
     pub noise: f64,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Which continuum solvers to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodArg {
+    /// The exact solution only (and the approximations).
+    Exact,
+    /// The paper's shooting from q = Λ downward.
+    ShootQ,
+    /// The stable shooting in ln q.
+    ShootLog,
+    /// Both shooting solvers.
+    All,
+}
+
+/// Arguments of `continuum`.
+#[derive(Debug, Args)]
+pub struct ContinuumArgs {
+    /// Coupling g (>= 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Cut-off Λ (> 0).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub cutoff: f64,
+    /// Grid points, log-spaced from --q-min to the cut-off (>= 2).
+    #[arg(long, default_value_t = 200, value_parser = parse_count, allow_negative_numbers = true)]
+    pub points: usize,
+    /// Smallest q of the grid (0 < q-min < cutoff).
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
+    pub q_min: f64,
+    /// Solvers to run beside the exact solution.
+    #[arg(long, value_enum, default_value_t = MethodArg::All)]
+    pub method: MethodArg,
+    /// Relative tolerance of the shooting solvers (1e-14 <= tol < 1).
+    #[arg(long, default_value_t = 1e-10, allow_negative_numbers = true)]
+    pub tol: f64,
+    /// Order of the (A, B) series used by the two-point-series column.
+    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
+    pub series_order: usize,
+    /// Also write the table as CSV to this file.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
     pub json: bool,

@@ -33,6 +33,34 @@ pub fn ab_csv(t: &AbTable) -> String {
     tab.csv()
 }
 
+/// The continuum comparison as CSV: q and Γ from every route (empty where a route does not
+/// apply), round-trip exact.
+pub fn continuum_csv(c: &crate::continuum::Comparison) -> String {
+    use crate::output::table::exact;
+    let o = |x: Option<f64>| x.map(exact).unwrap_or_default();
+    let mut tab = Table::new([
+        "q",
+        "exact",
+        "shoot_q",
+        "shoot_log",
+        "two_point",
+        "two_point_series",
+        "small_q",
+    ]);
+    for r in &c.points {
+        tab.push([
+            exact(r.q),
+            exact(r.exact),
+            o(r.shoot_q),
+            o(r.shoot_log),
+            o(r.two_point),
+            exact(r.two_point_series),
+            exact(r.small_q),
+        ]);
+    }
+    tab.csv()
+}
+
 /// The g grid from `from` to `to` in steps of `step`, each point computed as from + i·step (no
 /// accumulated rounding); `to` is included when it lies on the grid to within 1e-9 steps.
 pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {

@@ -278,3 +278,147 @@ fn report_writes_the_ab_table_and_figure() {
     assert!(dir.join("ab.svg").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn continuum_json_has_the_documented_shape() {
+    let v = json_of(&["continuum", "--g", "0.1", "--points", "20", "--json"]);
+    for key in [
+        "g",
+        "cutoff",
+        "gamma_at_cutoff",
+        "points",
+        "max_rel_err",
+        "seconds",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 20);
+    for key in [
+        "q",
+        "exact",
+        "shoot_q",
+        "shoot_log",
+        "two_point",
+        "two_point_series",
+        "small_q",
+    ] {
+        assert!(pts[19][key].is_f64(), "missing points[].{key}");
+    }
+    // Γ(Λ) at g = 0.1 from the closed form, (√3/4)/erfcx(4g/√(3π)), against the stable shot.
+    let exact = v["gamma_at_cutoff"].as_f64().unwrap();
+    let shot = pts[19]["shoot_log"].as_f64().unwrap();
+    assert!(((shot - exact) / exact).abs() < 1e-9);
+    assert!(v["max_rel_err"]["shoot_log"].as_f64().unwrap() < 1e-9);
+    assert!(v["seconds"]["shoot_q"].as_f64().unwrap() >= 0.0);
+}
+
+#[test]
+fn continuum_leaves_out_methods_not_asked_for() {
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "0.5",
+        "--points",
+        "5",
+        "--method",
+        "exact",
+        "--json",
+    ]);
+    assert!(v["seconds"].get("shoot_q").is_none() && v["seconds"].get("shoot_log").is_none());
+    assert!(v["points"][0].get("shoot_q").is_none());
+    assert!(v["max_rel_err"].get("shoot_log").is_none());
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "0.5",
+        "--points",
+        "5",
+        "--method",
+        "shoot-log",
+        "--json",
+    ]);
+    assert!(v["seconds"].get("shoot_q").is_none() && v["seconds"]["shoot_log"].is_f64());
+    // Beyond the fold the two-point form with roots does not exist.
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "2",
+        "--points",
+        "5",
+        "--method",
+        "exact",
+        "--json",
+    ]);
+    assert!(v["points"][0]["two_point"].is_null());
+}
+
+#[test]
+fn continuum_prints_a_table() {
+    let out = fvk()
+        .args(["continuum", "--g", "0.1", "--points", "10"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("max relative error") && text.contains("shoot_log"));
+}
+
+#[test]
+fn continuum_refuses_bad_input() {
+    refuses(&["continuum", "--g", "-0.1"], &["--g", ">= 0"]);
+    refuses(&["continuum", "--g", "nan"], &["--g"]);
+    refuses(&["continuum", "--g", "inf"], &["--g"]);
+    refuses(
+        &["continuum", "--g", "0.1", "--cutoff", "0"],
+        &["--cutoff", "> 0"],
+    );
+    refuses(
+        &["continuum", "--g", "0.1", "--cutoff", "-2"],
+        &["--cutoff"],
+    );
+    refuses(&["continuum", "--g", "0.1", "--q-min", "0"], &["--q-min"]);
+    refuses(
+        &["continuum", "--g", "0.1", "--q-min", "1"],
+        &["--q-min", "cutoff"],
+    );
+    refuses(
+        &["continuum", "--g", "0.1", "--q-min", "-1e-3"],
+        &["--q-min"],
+    );
+    refuses(
+        &["continuum", "--g", "0.1", "--points", "1"],
+        &["--points", "2"],
+    );
+    refuses(&["continuum", "--g", "0.1", "--tol", "0"], &["--tol"]);
+    refuses(&["continuum", "--g", "0.1", "--tol", "-1"], &["--tol"]);
+    refuses(
+        &["continuum", "--g", "0.1", "--method", "euler"],
+        &["euler"],
+    );
+}
+
+#[test]
+fn continuum_too_tight_a_tolerance_fails_with_exit_code_1() {
+    let out = fvk()
+        .args([
+            "continuum",
+            "--g",
+            "0.1",
+            "--points",
+            "5",
+            "--tol",
+            "1e-17",
+            "--method",
+            "shoot-log",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("below what double precision allows") && err.contains("--tol"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1);
+}

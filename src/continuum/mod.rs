@@ -1,0 +1,272 @@
+//! The continuum self-consistency equation (`eq:cont integ equ`, `eq:ODE`): its exact solution
+//! ([`exact`]), two shooting solvers ([`shooting`]), the integral-equation residual by quadrature
+//! ([`residual`]), and the paper's approximations measured against the exact answer.
+
+pub mod exact;
+
+pub use exact::ExactGamma;
+pub mod residual;
+pub mod shooting;
+
+use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// A validated continuum problem: coupling g ≥ 0 and cut-off Λ > 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContinuumParams {
+    /// Coupling g (0 ≤ g < ∞).
+    pub g: f64,
+    /// Cut-off Λ (> 0); the solution lives on 0 ≤ q ≤ Λ.
+    pub cutoff: f64,
+}
+
+impl ContinuumParams {
+    /// Validate g (finite, ≥ 0) and Λ (finite, > 0).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `g` or `cutoff`.
+    pub fn new(g: f64, cutoff: f64) -> Result<Self> {
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(Error::invalid("g", g, "must be a finite number >= 0"));
+        }
+        if !(cutoff.is_finite() && cutoff > 0.0) {
+            return Err(Error::invalid(
+                "cutoff",
+                cutoff,
+                "must be a finite number > 0",
+            ));
+        }
+        Ok(ContinuumParams { g, cutoff })
+    }
+}
+
+/// The two-point form `eq:ODE sol` divided by x⁴: √((3π/4)(A − ln x))·(1 + Bx), x = q/Λ.
+/// With B = 0 it is the small-q form `eq:Gamma small q expnsn` (used with `eq:A alone`).
+pub fn two_point_u(a: f64, b: f64, x: f64) -> f64 {
+    (0.75 * std::f64::consts::PI * (a - x.ln())).sqrt() * (1.0 + b * x)
+}
+
+/// Log-spaced grid of `n ≥ 2` points from `q_min` to `q_max` inclusive.
+pub fn log_grid(q_min: f64, q_max: f64, n: usize) -> Vec<f64> {
+    let (l0, l1) = (q_min.ln(), q_max.ln());
+    (0..n)
+        .map(|i| {
+            if i + 1 == n {
+                q_max
+            } else if i == 0 {
+                q_min
+            } else {
+                (l0 + (l1 - l0) * i as f64 / (n - 1) as f64).exp()
+            }
+        })
+        .collect()
+}
+
+/// Which numerical solvers to run beside the exact solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Methods {
+    /// The paper's downward shooting in q.
+    pub shoot_q: bool,
+    /// The stable shooting in ln q.
+    pub shoot_log: bool,
+}
+
+/// One grid point of a [`Comparison`]: Γ from every route. `None` where a route does not apply
+/// (a solver not asked for, shoot-q below its stop, the two-point form beyond the fold).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ComparisonPoint {
+    /// q.
+    pub q: f64,
+    /// The exact Γ(q) (underflows to 0 below q/Λ ≈ 1e-77; errors are computed on Γ/x⁴).
+    pub exact: f64,
+    /// Γ from the paper's shooting.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shoot_q: Option<f64>,
+    /// Γ from the stable shooting.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shoot_log: Option<f64>,
+    /// `eq:ODE sol` with (A, B) from the roots (absent beyond the fold).
+    pub two_point: Option<f64>,
+    /// `eq:ODE sol` with (A, B) from the Taylor series at `series_order`.
+    pub two_point_series: f64,
+    /// `eq:Gamma small q expnsn` with `eq:A alone`.
+    pub small_q: f64,
+}
+
+/// Largest relative error over the grid of each route (relative to the exact solution).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MaxRelErr {
+    /// shoot-q, over the points it reaches.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shoot_q: Option<f64>,
+    /// shoot-log.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shoot_log: Option<f64>,
+    /// Two-point form with the roots.
+    pub two_point: Option<f64>,
+    /// Two-point form with the series.
+    pub two_point_series: f64,
+    /// Small-q form with "A alone".
+    pub small_q: f64,
+}
+
+/// One number per shooting solver (a run time, a Γ(Λ)); absent for a solver not run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PerSolver {
+    /// shoot-q.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shoot_q: Option<f64>,
+    /// shoot-log.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shoot_log: Option<f64>,
+}
+
+/// Γ(q) on a grid from the exact solution, the shooting solvers and the paper's approximations,
+/// with the relative error of each.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Comparison {
+    /// Coupling.
+    pub g: f64,
+    /// Cut-off Λ.
+    pub cutoff: f64,
+    /// Exact Γ(Λ).
+    pub gamma_at_cutoff: f64,
+    /// (A, B) of the two-point form from the roots (absent beyond the fold).
+    #[serde(rename = "AB_roots")]
+    pub ab_roots: Option<(f64, f64)>,
+    /// (A, B) from the series.
+    #[serde(rename = "AB_series")]
+    pub ab_series: (f64, f64),
+    /// Order of the series.
+    pub series_order: usize,
+    /// "A alone".
+    #[serde(rename = "A_alone")]
+    pub a_alone: f64,
+    /// Every grid point.
+    pub points: Vec<ComparisonPoint>,
+    /// Relative errors, maximum over the grid.
+    pub max_rel_err: MaxRelErr,
+    /// Γ(Λ) from each shooting solver.
+    pub shooting_gamma_at_cutoff: PerSolver,
+    /// Solver run times, seconds.
+    pub seconds: PerSolver,
+}
+
+/// Relative error of `approx` against `exact` (both as Γ/x⁴), `None` if `approx` is not finite.
+fn rel(approx: f64, exact: f64) -> Option<f64> {
+    approx.is_finite().then(|| (approx / exact - 1.0).abs())
+}
+
+fn max_opt(v: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    v.flatten()
+        .fold(None, |m, x| Some(m.map_or(x, |m: f64| m.max(x))))
+}
+
+impl Comparison {
+    /// Compute every route on the log grid of `points` from `q_min` to Λ.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] for q_min outside (0, Λ) or fewer than 2 points or a bad
+    /// series order; solver errors from [`shooting`].
+    pub fn compute(
+        p: ContinuumParams,
+        q_min: f64,
+        points: usize,
+        methods: Methods,
+        shooting: shooting::ShootingParams,
+        series_order: usize,
+        branch: &crate::ab::Branch,
+    ) -> Result<Self> {
+        if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
+            return Err(Error::invalid(
+                "q-min",
+                q_min,
+                format!("must satisfy 0 < q-min < cutoff = {}", p.cutoff),
+            ));
+        }
+        if points < 2 {
+            return Err(Error::invalid("points", points, "must be at least 2"));
+        }
+        crate::ab::SeriesParams {
+            order: series_order,
+        }
+        .validate()?;
+        let qs = log_grid(q_min, p.cutoff, points);
+        let ex = ExactGamma::new(p.g, p.cutoff);
+        let ab_roots = branch.solve(p.g).ok().map(|r| (r.a, r.b));
+        let root0 = branch.solve(0.0)?;
+        let series = crate::ab::AbSeries::compute(
+            crate::ab::SeriesParams {
+                order: series_order,
+            },
+            root0.a,
+            root0.b,
+        )?;
+        let ab_series = series.eval(p.g);
+        let a_alone = crate::ab::a_alone(p.g);
+        let sq = if methods.shoot_q {
+            Some(shooting::shoot_q(p, &qs, shooting)?)
+        } else {
+            None
+        };
+        let sl = if methods.shoot_log {
+            Some(shooting::shoot_log(p, &qs, shooting)?)
+        } else {
+            None
+        };
+        let mut pts = Vec::with_capacity(points);
+        let mut errs: Vec<[Option<f64>; 5]> = Vec::with_capacity(points);
+        for (i, &q) in qs.iter().enumerate() {
+            let x = q / p.cutoff;
+            let x4 = x * x * x * x;
+            let ue = ex.u(q);
+            let u_sq = sq.as_ref().map(|s| s.u[i]);
+            let u_sl = sl.as_ref().map(|s| s.u[i]);
+            let u_tp = ab_roots.map(|(a, b)| two_point_u(a, b, x));
+            let u_ts = two_point_u(ab_series.0, ab_series.1, x);
+            let u_sm = two_point_u(a_alone, 0.0, x);
+            errs.push([
+                u_sq.and_then(|u| rel(u, ue)),
+                u_sl.and_then(|u| rel(u, ue)),
+                u_tp.and_then(|u| rel(u, ue)),
+                rel(u_ts, ue),
+                rel(u_sm, ue),
+            ]);
+            pts.push(ComparisonPoint {
+                q,
+                exact: ex.gamma(q),
+                shoot_q: u_sq.filter(|u| u.is_finite()).map(|u| x4 * u),
+                shoot_log: u_sl.map(|u| x4 * u),
+                two_point: u_tp.map(|u| x4 * u),
+                two_point_series: x4 * u_ts,
+                small_q: x4 * u_sm,
+            });
+        }
+        let col = |k: usize| max_opt(errs.iter().map(|e| e[k]));
+        Ok(Comparison {
+            g: p.g,
+            cutoff: p.cutoff,
+            gamma_at_cutoff: ex.gamma_at_cutoff(),
+            ab_roots,
+            ab_series,
+            series_order,
+            a_alone,
+            points: pts,
+            max_rel_err: MaxRelErr {
+                shoot_q: sq.as_ref().and(col(0)),
+                shoot_log: sl.as_ref().and(col(1)),
+                two_point: col(2),
+                two_point_series: col(3).unwrap_or(f64::NAN),
+                small_q: col(4).unwrap_or(f64::NAN),
+            },
+            shooting_gamma_at_cutoff: PerSolver {
+                shoot_q: sq.as_ref().map(|s| s.gamma_at_cutoff),
+                shoot_log: sl.as_ref().map(|s| s.gamma_at_cutoff),
+            },
+            seconds: PerSolver {
+                shoot_q: sq.as_ref().map(|s| s.seconds),
+                shoot_log: sl.as_ref().map(|s| s.seconds),
+            },
+        })
+    }
+}

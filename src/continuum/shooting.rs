@@ -1,0 +1,590 @@
+//! Two shooting solvers for `eq:ODE`, Γ″ = 3Γ′/q − (3π/2)Λ⁻⁸ q⁶/Γ, with Γ(0) = 0 and
+//! Γ′(Λ) = 4g/Λ, both with ode_solvers' Dop853 and roots' Brent:
+//!
+//! * [`shoot_q`], as in the paper: integrate from q = Λ downward with Γ′(Λ) = 4g/Λ and unknown
+//!   γ = Γ(Λ), and shoot on γ so that Γ(0) = 0. Every solution obeys the first integral
+//!   ½(Γ′/q³)² + (3π/2)Λ⁻⁸ ln Γ = K (THEORY.md §3), from which: too small a γ makes Γ hit 0 at
+//!   some q* > 0 with q*⁴/Λ⁴ = 1 − γ/γ* (a movable singularity), too large a γ leaves
+//!   Γ(0) > 0. The shooting function is −(q*/Λ)⁴ in the first case and Γ(q_stop) in the second:
+//!   monotone, continuous up to O((q_stop/Λ)⁴), and linear near γ* on the low side. Integrating
+//!   downward is the unstable direction (a mode growing like q⁻⁴), so its accuracy at small q is
+//!   limited.
+//! * [`shoot_log`], the stable reformulation: t = ln(q/Λ), Γ = (q/Λ)⁴u(t), where
+//!   u″ = −4u′ − (3π/2)/u (independent of Λ and g). Linearised, one mode decays like e^{−4t} in
+//!   the direction of integration (toward Λ) and the other is the slow drift along the family of
+//!   solutions with Γ(0) = 0. Start at t₀ = ln(q_min/Λ) − 12 on the leading small-q asymptotics
+//!   u = √((3π/4)(A − t)); the mismatch decays by e^{−48} before q_min, and the constant A is
+//!   shot so that 4u(0) + u′(0) = 4g (`eq:large q BC`). It integrates w = u², which is linear
+//!   in t on those asymptotics (see `LogOde`).
+//!
+//! Both integrate in a shifted variable s ≥ 0 increasing from 0, since ode_solvers 0.6 hangs on
+//! backward or negative-x runs (../shared/DEPENDENCIES.md), and use Sparse output.
+
+use super::ContinuumParams;
+use crate::error::{Error, Result};
+use ode_solvers::{Dop853, OutputType, SVector, System, Vector2, Vector3};
+use roots::Convergency;
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::time::Instant;
+
+/// Tolerances and limits of a shooting solve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShootingParams {
+    /// Relative tolerance: Dop853's rtol and the relative width at which the shooting bracket
+    /// is accepted. Below [`MIN_TOL`] the solve runs at [`MIN_TOL`] and then reports that the
+    /// tolerance was not reached.
+    pub tol: f64,
+    /// Lowest q/Λ the paper's downward shot integrates to (its stand-in for q = 0).
+    pub q_stop: f64,
+    /// Cap on shooting-function evaluations (each is one ODE integration).
+    pub max_evaluations: usize,
+}
+
+/// The smallest tolerance the shooting solvers can honour in double precision: Dop853's error
+/// control stops working near 1e-15, and the bracket on γ cannot shrink below a few ulps.
+pub const MIN_TOL: f64 = 1e-14;
+
+impl Default for ShootingParams {
+    /// tol = 1e-10 (shoot-log reaches it in ~1 ms), q_stop = 1e-6 (the error from stopping
+    /// there, ~(q_stop/Λ)⁴, is far below any tolerance), 200 evaluations.
+    fn default() -> Self {
+        ShootingParams {
+            tol: 1e-10,
+            q_stop: 1e-6,
+            max_evaluations: 200,
+        }
+    }
+}
+
+impl ShootingParams {
+    /// Check 0 < tol < 1 and 0 < q_stop < 1.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `tol`.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1.0) {
+            return Err(Error::invalid("tol", self.tol, "must satisfy 0 < tol < 1"));
+        }
+        if !(self.q_stop > 0.0 && self.q_stop < 1.0) {
+            return Err(Error::invalid(
+                "q-stop",
+                self.q_stop,
+                "must satisfy 0 < q-stop < 1",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A shooting solution on a grid of q.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShootingSolution {
+    /// "shoot-q" or "shoot-log".
+    pub method: &'static str,
+    /// Γ(Λ) found.
+    pub gamma_at_cutoff: f64,
+    /// The shot parameter: γ = Γ(Λ) for shoot-q, the constant A for shoot-log.
+    pub parameter: f64,
+    /// Final bracket on the parameter.
+    pub bracket: (f64, f64),
+    /// Grid points q (as given).
+    pub q: Vec<f64>,
+    /// u(q) = Γ(q)/(q/Λ)⁴ at the grid points; NaN where the method does not reach (shoot-q
+    /// below q_stop).
+    pub u: Vec<f64>,
+    /// Shooting-function evaluations (ODE integrations), the final pass included.
+    pub evaluations: usize,
+    /// Right-hand-side evaluations of the ODE, all integrations included.
+    pub rhs_evaluations: u64,
+    /// Wall-clock time of the solve.
+    pub seconds: f64,
+}
+
+impl ShootingSolution {
+    /// Γ at grid point i: (q/Λ)⁴ u.
+    pub fn gamma(&self, i: usize, cutoff: f64) -> f64 {
+        let x = self.q[i] / cutoff;
+        x * x * x * x * self.u[i]
+    }
+}
+
+/// Step cap of one integration (ode_solvers' default is 100,000).
+const MAX_STEPS: u32 = 1_000_000;
+
+/// Result of one integration: where it stopped, the state there, RHS evaluations.
+struct Run<const N: usize> {
+    s: f64,
+    y: SVector<f64, N>,
+    evals: u64,
+}
+
+/// Integrate `sys` from s0 to s1 (0 ≤ s0 < s1) and return the last state (Sparse output).
+///
+/// Systems must be autonomous: ode_solvers 0.6.2's Dop853 tableau has c₁₂ = 0 where it should be
+/// 1, so stage 12 sees x instead of x + h. For an autonomous system that is harmless; for a
+/// non-autonomous one the method degrades to first order (measured here: error ∝ rtol^½ and
+/// steps ∝ 1/rtol on `eq:ODE` in q). The independent variable is therefore carried as a state.
+fn run<const N: usize, S: System<f64, SVector<f64, N>>>(
+    sys: S,
+    s0: f64,
+    s1: f64,
+    y0: SVector<f64, N>,
+    rtol: f64,
+    method: &'static str,
+) -> Result<Run<N>> {
+    // Effectively pure relative control: Γ stays above ~1e-24 down to q_stop = 1e-6. (An atol
+    // near 1e-300 overflows the initial-step estimate and ode_solvers then takes h = 0.)
+    let atol = rtol * 1e-30;
+    // Dop853's defaults (safety 0.9, β = 0, step factors in [0.333, 6], h chosen by the
+    // solver), but with the stiffness test off: near q → 0 the term 3Γ′/q makes the downward
+    // shot look stiff although an explicit method integrates it fine at the requested accuracy.
+    let mut solver = Dop853::from_param(
+        sys,
+        s0,
+        s1,
+        s1 - s0,
+        y0,
+        rtol,
+        atol,
+        0.9,
+        0.0,
+        0.333,
+        6.0,
+        s1 - s0,
+        0.0,
+        MAX_STEPS,
+        u32::MAX,
+        OutputType::Sparse,
+    );
+    let stats = match solver.integrate() {
+        Ok(st) => st,
+        Err(ode_solvers::dop_shared::IntegrationError::StepSizeUnderflow { x }) => {
+            // Only the downward shot meets this, at a movable singularity; the caller sees a
+            // stop before s1 and reads it as one.
+            let (xs, ys) = (solver.x_out(), solver.y_out());
+            return Ok(Run {
+                s: xs.last().copied().unwrap_or(x),
+                y: ys.last().copied().unwrap_or(y0),
+                evals: 0,
+            });
+        }
+        Err(e) => {
+            return Err(Error::NoConvergence {
+                method,
+                reached: format!("Dop853 stopped: {e}"),
+                advice: "loosen --tol".into(),
+            })
+        }
+    };
+    let (xs, ys) = (solver.x_out(), solver.y_out());
+    Ok(Run {
+        s: *xs.last().unwrap_or(&s0),
+        y: *ys.last().unwrap_or(&y0),
+        evals: stats.num_eval as u64,
+    })
+}
+
+/// Brent's convergence on the bracket width only (roots' `SimpleConvergency` also tests |f|,
+/// which for a small-scaled f "converges" anywhere).
+struct Width {
+    tol: f64,
+    max_iter: usize,
+}
+
+impl Convergency<f64> for Width {
+    fn is_root_found(&mut self, y: f64) -> bool {
+        y == 0.0
+    }
+    fn is_converged(&mut self, x1: f64, x2: f64) -> bool {
+        (x1 - x2).abs() <= self.tol * x1.abs().max(x2.abs()).max(1.0)
+    }
+    fn is_iteration_limit_reached(&mut self, iter: usize) -> bool {
+        iter >= self.max_iter
+    }
+}
+
+/// A shooting function with a memo (roots' Brent re-evaluates the bracket ends every
+/// iteration) and a record of the tightest sign-change bracket seen.
+struct Shot<F: FnMut(f64) -> Result<f64>> {
+    f: F,
+    memo: Vec<(f64, f64)>,
+    neg: f64,
+    pos: f64,
+    error: Option<Error>,
+    evaluations: usize,
+}
+
+impl<F: FnMut(f64) -> Result<f64>> Shot<F> {
+    fn new(f: F) -> Self {
+        Shot {
+            f,
+            memo: Vec::new(),
+            neg: f64::NEG_INFINITY,
+            pos: f64::INFINITY,
+            error: None,
+            evaluations: 0,
+        }
+    }
+
+    fn eval(&mut self, x: f64) -> f64 {
+        if let Some(&(_, y)) = self.memo.iter().rev().find(|(m, _)| *m == x) {
+            return y;
+        }
+        if self.error.is_some() {
+            return f64::NAN;
+        }
+        self.evaluations += 1;
+        match (self.f)(x) {
+            Ok(y) => {
+                if y < 0.0 && x > self.neg {
+                    self.neg = x;
+                }
+                if y > 0.0 && x < self.pos {
+                    self.pos = x;
+                }
+                self.memo.push((x, y));
+                if self.memo.len() > 8 {
+                    self.memo.remove(0);
+                }
+                y
+            }
+            Err(e) => {
+                self.error = Some(e);
+                f64::NAN
+            }
+        }
+    }
+}
+
+/// Find a bracket [lo, hi] with f(lo) < 0 < f(hi) for an increasing f, growing geometrically
+/// from `x0` (×/÷ 2, at most 60 times each way; `floor` bounds lo from below).
+fn bracket<F: FnMut(f64) -> Result<f64>>(
+    shot: &mut Shot<F>,
+    x0: f64,
+    floor: f64,
+    method: &'static str,
+) -> Result<(f64, f64)> {
+    let mut tried = Vec::new();
+    let (mut lo, mut hi) = (x0, x0);
+    for _ in 0..60 {
+        let y = shot.eval(lo);
+        tried.push((lo, y));
+        if let Some(e) = shot.error.take() {
+            return Err(e);
+        }
+        if y <= 0.0 {
+            break;
+        }
+        hi = lo;
+        lo = floor + (lo - floor) * 0.5;
+    }
+    for _ in 0..60 {
+        let y = shot.eval(hi);
+        if let Some(e) = shot.error.take() {
+            return Err(e);
+        }
+        if !tried.iter().any(|&(x, _)| x == hi) {
+            tried.push((hi, y));
+        }
+        if y >= 0.0 {
+            break;
+        }
+        lo = hi;
+        hi = floor + (hi - floor) * 2.0;
+    }
+    let (ylo, yhi) = (shot.eval(lo), shot.eval(hi));
+    if ylo <= 0.0 && yhi >= 0.0 {
+        Ok((lo, hi))
+    } else {
+        let list: Vec<String> = tried
+            .iter()
+            .map(|(x, y)| format!("{x:.6e} -> {y:.3e}"))
+            .collect();
+        Err(Error::NoConvergence {
+            method,
+            reached: format!(
+                "no sign change of the shooting function; tried {}",
+                list.join(", ")
+            ),
+            advice: "check g and the cut-off".into(),
+        })
+    }
+}
+
+/// Brent on a bracketed increasing shooting function; the relative bracket width `tol`.
+fn solve_bracketed<F: FnMut(f64) -> Result<f64>>(
+    shot: &mut Shot<F>,
+    lo: f64,
+    hi: f64,
+    tol: f64,
+    max_evaluations: usize,
+    method: &'static str,
+) -> Result<f64> {
+    let mut conv = Width {
+        tol,
+        max_iter: max_evaluations,
+    };
+    let r = roots::find_root_brent(lo, hi, |x| shot.eval(x), &mut conv);
+    if let Some(e) = shot.error.take() {
+        return Err(e);
+    }
+    match r {
+        Ok(x) => Ok(x),
+        Err(_) => Err(Error::NoConvergence {
+            method,
+            reached: format!(
+                "bracket [{:.17e}, {:.17e}] (relative width {:.1e}) after {} evaluations",
+                shot.neg,
+                shot.pos,
+                (shot.pos - shot.neg).abs() / shot.pos.abs().max(1.0),
+                shot.evaluations
+            ),
+            advice: format!("a tolerance of {tol:e} is below what the shooting function resolves; use --tol >= {MIN_TOL:e}"),
+        }),
+    }
+}
+
+/// `eq:ODE` in s = Λ − q, autonomous: y = (Γ, Γ′, q), dΓ/ds = −Γ′,
+/// dΓ′/ds = −(3Γ′/q − c q⁶/Γ) with c = (3π/2)Λ⁻⁸, dq/ds = −1.
+struct DownwardOde {
+    c: f64,
+    /// Stop once the linear extrapolation puts Γ = 0 within 1% of the current q.
+    stop_near_zero: bool,
+}
+
+impl System<f64, Vector3<f64>> for DownwardOde {
+    fn system(&self, _s: f64, y: &Vector3<f64>, dy: &mut Vector3<f64>) {
+        let q = y[2];
+        let q2 = q * q;
+        dy[0] = -y[1];
+        dy[1] = -(3.0 * y[1] / q - self.c * q2 * q2 * q2 / y[0]);
+        dy[2] = -1.0;
+    }
+    fn solout(&mut self, _s: f64, y: &Vector3<f64>, _dy: &Vector3<f64>) -> bool {
+        !y[0].is_finite() || y[0] <= 0.0 || (self.stop_near_zero && y[0] < 0.01 * y[2] * y[1])
+    }
+}
+
+/// The paper's shooting: downward from q = Λ, shooting on γ = Γ(Λ) so that Γ(0) = 0. Returns u at
+/// the grid `qs` (ascending, within (0, Λ]); NaN below `params.q_stop`·Λ.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for bad tolerances; [`Error::NoConvergence`] when no bracket is
+/// found (with the values tried), when Dop853 fails, or when `params.tol` < [`MIN_TOL`] (with
+/// the bracket reached).
+pub fn shoot_q(p: ContinuumParams, qs: &[f64], params: ShootingParams) -> Result<ShootingSolution> {
+    params.validate()?;
+    let method = "shoot-q";
+    let start = Instant::now();
+    let lam = p.cutoff;
+    let rtol = params.tol.max(MIN_TOL);
+    let c = 1.5 * PI / lam.powi(8);
+    let s_end = lam * (1.0 - params.q_stop);
+    let mut rhs = 0u64;
+    let mut f = |gamma: f64| -> Result<f64> {
+        let sys = DownwardOde {
+            c,
+            stop_near_zero: true,
+        };
+        let y0 = Vector3::new(gamma, 4.0 * p.g / lam, lam);
+        let r = run(sys, 0.0, s_end, y0, rtol, method)?;
+        rhs += r.evals;
+        let q = lam - r.s;
+        if r.s < s_end * (1.0 - 1e-12) || r.y[0] <= 0.0 || !r.y[0].is_finite() {
+            // Hit Γ = 0 at q* ≈ q − Γ/Γ′ (or at q itself if Γ is already ≤ 0).
+            let qstar = if r.y[0] > 0.0 && r.y[1] > 0.0 {
+                (q - r.y[0] / r.y[1]).max(0.0)
+            } else {
+                q
+            };
+            let x = qstar / lam;
+            Ok(-(x * x * x * x).max(f64::MIN_POSITIVE))
+        } else {
+            Ok(r.y[0])
+        }
+    };
+    // Start from the small-q form with "A alone" at q = Λ: √((3π/4)A), exact as g → ∞.
+    let gamma0 = (0.75 * PI * crate::ab::a_alone(p.g)).sqrt();
+    let mut shot = Shot::new(&mut f);
+    let (lo, hi) = bracket(&mut shot, gamma0, 0.0, method)?;
+    let gamma = solve_bracketed(&mut shot, lo, hi, rtol, params.max_evaluations, method)?;
+    let bracket = (shot.neg, shot.pos);
+    let mut evaluations = shot.evaluations;
+    drop(shot);
+
+    // Final pass: integrate grid point to grid point downward.
+    let mut u = vec![f64::NAN; qs.len()];
+    let mut y = Vector3::new(gamma, 4.0 * p.g / lam, lam);
+    let mut s = 0.0;
+    for (i, &q) in qs.iter().enumerate().rev() {
+        if q < params.q_stop * lam {
+            break;
+        }
+        let si = lam - q;
+        if si > s {
+            let sys = DownwardOde {
+                c,
+                stop_near_zero: false,
+            };
+            let r = run(sys, s, si, y, rtol, method)?;
+            rhs += r.evals;
+            if r.s < si * (1.0 - 1e-12) {
+                break;
+            }
+            y = r.y;
+            s = si;
+        }
+        let x = q / lam;
+        u[i] = y[0] / (x * x * x * x);
+    }
+    evaluations += 1;
+    finish(
+        method,
+        gamma,
+        gamma,
+        bracket,
+        qs,
+        u,
+        evaluations,
+        rhs,
+        start,
+        params.tol,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    method: &'static str,
+    gamma_at_cutoff: f64,
+    parameter: f64,
+    bracket: (f64, f64),
+    qs: &[f64],
+    u: Vec<f64>,
+    evaluations: usize,
+    rhs_evaluations: u64,
+    start: Instant,
+    tol: f64,
+) -> Result<ShootingSolution> {
+    if tol < MIN_TOL {
+        return Err(Error::NoConvergence {
+            method,
+            reached: format!(
+                "Gamma(cutoff) = {gamma_at_cutoff:.17e} with the bracket [{:.17e}, {:.17e}] at \
+                 tolerance {MIN_TOL:e}",
+                bracket.0, bracket.1
+            ),
+            advice: format!(
+                "--tol {tol:e} is below what double precision allows; use --tol >= {MIN_TOL:e}"
+            ),
+        });
+    }
+    Ok(ShootingSolution {
+        method,
+        gamma_at_cutoff,
+        parameter,
+        bracket,
+        q: qs.to_vec(),
+        u,
+        evaluations,
+        rhs_evaluations,
+        seconds: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// The log-space ODE for w = u² (so Γ = x⁴√w): w″ = −4w′ − 3π + w′²/(2w), in s = t − t₀,
+/// y = (w, w′). On the small-q asymptotics w = (3π/4)(A − t) is linear in t, so Dop853's steps are
+/// limited only by the stability of the e^{−4t} mode (h ≈ 1) instead of resolving √(A − t): over
+/// t ∈ [−703, 0] (q_min = 1e-300) that is 10–50× fewer steps than integrating u itself.
+struct LogOde;
+
+impl System<f64, Vector2<f64>> for LogOde {
+    fn system(&self, _s: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
+        dy[0] = y[1];
+        dy[1] = -4.0 * y[1] - 3.0 * PI + y[1] * y[1] / (2.0 * y[0]);
+    }
+}
+
+/// Leading small-q asymptotics at t: w = (3π/4)(A − t), w′ = −3π/4.
+fn log_start(a: f64, t: f64) -> Vector2<f64> {
+    Vector2::new(0.75 * PI * (a - t), -0.75 * PI)
+}
+
+/// (u, u′) from (w, w′): u = √w, u′ = w′/(2√w).
+fn u_of(y: &Vector2<f64>) -> (f64, f64) {
+    let u = y[0].sqrt();
+    (u, y[1] / (2.0 * u))
+}
+
+/// Padding below ln(q_min/Λ) where shoot-log starts: the start's mismatch decays like e^{−4Δt}.
+const LOG_PAD: f64 = 12.0;
+
+/// The stable shooting in t = ln(q/Λ) from below q_min up to Λ, shooting on the constant A of the
+/// small-q asymptotics. Returns u at the grid `qs` (ascending, within (0, Λ]).
+///
+/// # Errors
+/// As [`shoot_q`].
+pub fn shoot_log(
+    p: ContinuumParams,
+    qs: &[f64],
+    params: ShootingParams,
+) -> Result<ShootingSolution> {
+    params.validate()?;
+    let method = "shoot-log";
+    let start = Instant::now();
+    let lam = p.cutoff;
+    let rtol = params.tol.max(MIN_TOL);
+    let q_min = qs.first().copied().unwrap_or(lam).min(params.q_stop * lam);
+    let t0 = (q_min / lam).ln() - LOG_PAD;
+    let mut rhs = 0u64;
+    let mut f = |a: f64| -> Result<f64> {
+        let r = run(LogOde, 0.0, -t0, log_start(a, t0), rtol, method)?;
+        rhs += r.evals;
+        // eq:large q BC: Γ′(Λ)Λ = 4u(0) + u′(0) = 4g.
+        let (u, du) = u_of(&r.y);
+        Ok(4.0 * u + du - 4.0 * p.g)
+    };
+    let a0 = crate::ab::a_alone(p.g);
+    let mut shot = Shot::new(&mut f);
+    // A − t₀ > 0 keeps the start real: A may go down toward t₀ but not past it.
+    let (lo, hi) = bracket(&mut shot, a0, t0 + 1e-3, method)?;
+    let a = solve_bracketed(&mut shot, lo, hi, rtol, params.max_evaluations, method)?;
+    let bracket = (shot.neg, shot.pos);
+    let mut evaluations = shot.evaluations;
+    drop(shot);
+
+    let mut u = vec![f64::NAN; qs.len()];
+    let mut y = log_start(a, t0);
+    let mut s = 0.0;
+    for (i, &q) in qs.iter().enumerate() {
+        let si = (q / lam).ln() - t0;
+        if si > s {
+            let r = run(LogOde, s, si, y, rtol, method)?;
+            rhs += r.evals;
+            y = r.y;
+            s = si;
+        }
+        u[i] = u_of(&y).0;
+    }
+    // Γ(Λ) = u(0): integrate the rest of the way if the grid stops short of Λ.
+    let gamma_at_cutoff = if s < -t0 {
+        let r = run(LogOde, s, -t0, y, rtol, method)?;
+        rhs += r.evals;
+        u_of(&r.y).0
+    } else {
+        u_of(&y).0
+    };
+    evaluations += 1;
+    finish(
+        method,
+        gamma_at_cutoff,
+        a,
+        bracket,
+        qs,
+        u,
+        evaluations,
+        rhs,
+        start,
+        params.tol,
+    )
+}

@@ -6,7 +6,7 @@
 //! Run: `cargo run --release --example ab_work_precision` → docs/ab_work_precision.{csv,svg}.
 
 use fvk_sce::ab::{AbSeries, Branch, SeriesParams};
-use fvk_sce::output::plot::{LineChart, Series, Style};
+use fvk_sce::output::plot::{LegendPos, LineChart, Series, Style};
 use fvk_sce::output::table::Table;
 use std::hint::black_box;
 use std::time::Instant;
@@ -148,7 +148,7 @@ fn main() {
         y_range: (1e-17, 1.0),
         series,
         vlines: vec![],
-        legend_right: true,
+        legend: LegendPos::UpperRight,
         x_log: true,
         y_log: true,
     };

@@ -2,8 +2,8 @@
 //! writers. No physics here.
 
 use crate::cli::{
-    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, MethodArg, PlotAbArgs, ReportArgs,
-    SeriesArgs,
+    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, MethodArg, PlotAbArgs, PlotErrArgs,
+    PlotOdeArgs, ReportArgs, SeriesArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -25,6 +25,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Continuum(a) => continuum(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
+            Figure::Ode(a) => plot_ode(a),
+            Figure::ContinuumError(a) => plot_err(a),
         },
         Command::Report(a) => run_report(a),
     }
@@ -317,5 +319,31 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         oe(c.seconds.shoot_q),
         oe(c.seconds.shoot_log)
     );
+    Ok(())
+}
+
+fn plot_ode(a: PlotOdeArgs) -> Result<()> {
+    for &g in &a.g {
+        fvk_sce::continuum::ContinuumParams::new(g, 1.0)?;
+    }
+    let fig = fvk_sce::continuum::OdeFigure::compute(&a.g, a.points, 4)?;
+    plot::ode_figure(&fig).write(&a.out)?;
+    if a.json {
+        println!("{}", to_json(&fig));
+    } else {
+        println!("wrote {}", a.out.display());
+    }
+    Ok(())
+}
+
+fn plot_err(a: PlotErrArgs) -> Result<()> {
+    let cs = report::continuum_errors(&a.g, a.q_min)?;
+    let svg = plot::LineChart::render_panels(&plot::continuum_error_panels(&cs), 2)?;
+    write_file(&a.out, &svg)?;
+    if a.json {
+        println!("{}", to_json(&cs));
+    } else {
+        println!("wrote {}", a.out.display());
+    }
     Ok(())
 }

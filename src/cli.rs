@@ -192,6 +192,44 @@ pub struct PlotArgs {
 pub enum Figure {
     /// "A and B as functions of g": the branch up to the fold and the series.
     Ab(PlotAbArgs),
+    /// "Comparison between numerical solutions of (ODE) and the theory", for several g.
+    Ode(PlotOdeArgs),
+    /// Relative error of each approximation against the exact Γ(q), one panel per g.
+    ContinuumError(PlotErrArgs),
+}
+
+/// Arguments of `plot ode`.
+#[derive(Debug, Args)]
+pub struct PlotOdeArgs {
+    /// SVG file to write.
+    #[arg(long, default_value = "ode.svg")]
+    pub out: PathBuf,
+    /// Couplings (each >= 0).
+    #[arg(long, num_args = 1.., default_values_t = [0.0, 0.1, 0.5, 1.0], allow_negative_numbers = true)]
+    pub g: Vec<f64>,
+    /// Points on q/Λ in (0, 1] (>= 2).
+    #[arg(long, default_value_t = 200, value_parser = parse_count, allow_negative_numbers = true)]
+    pub points: usize,
+    /// Print one JSON document (the curves) on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `plot continuum-error`.
+#[derive(Debug, Args)]
+pub struct PlotErrArgs {
+    /// SVG file to write.
+    #[arg(long, default_value = "continuum_error.svg")]
+    pub out: PathBuf,
+    /// Couplings, one panel each (each >= 0).
+    #[arg(long, num_args = 1.., default_values_t = [0.0, 0.1, 0.5, 0.9], allow_negative_numbers = true)]
+    pub g: Vec<f64>,
+    /// Smallest q/Λ (0 < q-min < 1).
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
+    pub q_min: f64,
+    /// Print one JSON document (the comparisons) on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `plot ab`.

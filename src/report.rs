@@ -1,5 +1,6 @@
 //! The report: every figure and table fvk-sce can make, written into one directory. For now it
-//! holds the (A, B) scene: the table `ab_table.csv` and the figure `ab.svg`.
+//! holds the (A, B) scene (`ab_table.csv`, `ab.svg`) and the continuum scenes (`ode.svg` with
+//! `ode.json`, `continuum_error.svg` with one `continuum_g*.csv` per panel).
 
 use crate::ab::{AbFigure, AbTable, Branch};
 use crate::error::Result;
@@ -61,6 +62,34 @@ pub fn continuum_csv(c: &crate::continuum::Comparison) -> String {
     tab.csv()
 }
 
+/// The comparisons behind the continuum error figure: exact, shoot-log and every approximation
+/// on a 200-point log grid from `q_min` to 1 (Λ = 1), for each g.
+///
+/// # Errors
+/// Invalid g or q_min; solver errors.
+pub fn continuum_errors(gs: &[f64], q_min: f64) -> Result<Vec<crate::continuum::Comparison>> {
+    use crate::continuum::{shooting::ShootingParams, Comparison, ContinuumParams, Methods};
+    let branch = Branch::new()?;
+    let methods = Methods {
+        shoot_q: false,
+        shoot_log: true,
+    };
+    gs.iter()
+        .map(|&g| {
+            let p = ContinuumParams::new(g, 1.0)?;
+            Comparison::compute(
+                p,
+                q_min,
+                200,
+                methods,
+                ShootingParams::default(),
+                4,
+                &branch,
+            )
+        })
+        .collect()
+}
+
 /// The g grid from `from` to `to` in steps of `step`, each point computed as from + i·step (no
 /// accumulated rounding); `to` is included when it lies on the grid to within 1e-9 steps.
 pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
@@ -76,9 +105,30 @@ pub fn write_report(out: &Path) -> Result<ReportSummary> {
     let branch = Branch::new()?;
     let table = AbTable::compute(&branch, &grid(0.0, 0.91, 0.01), 4)?;
     let fig = AbFigure::compute(&branch, 400, 4, 60)?;
-    let files: Vec<PathBuf> = vec![out.join("ab_table.csv"), out.join("ab.svg")];
+    let mut files: Vec<PathBuf> = vec![out.join("ab_table.csv"), out.join("ab.svg")];
     write_file(&files[0], &ab_csv(&table))?;
     plot::ab_figure(&fig).write(&files[1])?;
+
+    let ode = crate::continuum::OdeFigure::compute(&[0.0, 0.1, 0.5, 1.0], 200, 4)?;
+    let ode_svg = out.join("ode.svg");
+    plot::ode_figure(&ode).write(&ode_svg)?;
+    files.push(ode_svg);
+    let ode_json = out.join("ode.json");
+    write_file(&ode_json, &crate::output::to_json(&ode))?;
+    files.push(ode_json);
+
+    let cs = continuum_errors(&[0.0, 0.1, 0.5, 0.9], 1e-6)?;
+    let err_svg = out.join("continuum_error.svg");
+    write_file(
+        &err_svg,
+        &plot::LineChart::render_panels(&plot::continuum_error_panels(&cs), 2)?,
+    )?;
+    files.push(err_svg);
+    for c in &cs {
+        let f = out.join(format!("continuum_g{}.csv", c.g));
+        write_file(&f, &continuum_csv(c))?;
+        files.push(f);
+    }
     Ok(ReportSummary {
         out: out.display().to_string(),
         files: files.iter().map(|p| p.display().to_string()).collect(),

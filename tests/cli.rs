@@ -422,3 +422,45 @@ fn continuum_too_tight_a_tolerance_fails_with_exit_code_1() {
     );
     assert_eq!(err.trim_end().lines().count(), 1);
 }
+
+#[test]
+fn plot_ode_and_continuum_error_write_labelled_svgs() {
+    let dir = std::env::temp_dir().join(format!("fvk-plot2-{}", std::process::id()));
+    let ode = dir.join("ode.svg");
+    fvk()
+        .args(["plot", "ode", "--points", "40", "--out"])
+        .arg(&ode)
+        .assert()
+        .success();
+    let body = std::fs::read_to_string(&ode).unwrap();
+    for label in [
+        "Numerical solutions of eq. (ODE) and the theory",
+        "ODE (shooting), g = 0.1",
+        "ODE (shooting), g = 1",
+        "q / Λ",
+        "Γ(q)",
+    ] {
+        assert!(body.contains(label), "no {label:?} in ode.svg");
+    }
+    let err = dir.join("err.svg");
+    fvk()
+        .args(["plot", "continuum-error", "--g", "0", "0.5", "--out"])
+        .arg(&err)
+        .assert()
+        .success();
+    let body = std::fs::read_to_string(&err).unwrap();
+    assert_eq!(
+        body.matches("error against the exact Γ(q), g = ").count(),
+        2
+    );
+    for label in [
+        "two-point, (A, B) roots",
+        "small-q form, A alone",
+        "relative error",
+    ] {
+        assert!(body.contains(label), "no {label:?} in err.svg");
+    }
+    refuses(&["plot", "ode", "--g", "-1"], &["--g"]);
+    refuses(&["plot", "continuum-error", "--q-min", "2"], &["--q-min"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -270,3 +270,74 @@ impl Comparison {
         })
     }
 }
+
+/// One curve of [`OdeFigure`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OdeCurve {
+    /// Coupling.
+    pub g: f64,
+    /// q/Λ (linear grid).
+    pub q: Vec<f64>,
+    /// Γ from the paper's shooting (`shoot_q`).
+    pub numerical: Vec<f64>,
+    /// `eq:ODE sol` with (A, B) from the series.
+    pub theory: Vec<f64>,
+    /// The exact Γ.
+    pub exact: Vec<f64>,
+}
+
+/// The data of the paper's figure `fig:ODE Sol`: Γ(q) by the paper's shooting and by the
+/// two-point form with the order-4 series, on a linear grid, for several g (Λ = 1).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OdeFigure {
+    /// One curve per g.
+    pub curves: Vec<OdeCurve>,
+    /// Order of the (A, B) series.
+    pub series_order: usize,
+    /// Draw every k-th theory point as a marker.
+    pub marker_stride: usize,
+}
+
+impl OdeFigure {
+    /// Compute the curves on `n` points q = 1/n … 1.
+    ///
+    /// # Errors
+    /// Solver errors; `n < 2` is invalid.
+    pub fn compute(gs: &[f64], n: usize, series_order: usize) -> Result<Self> {
+        if n < 2 {
+            return Err(Error::invalid("points", n, "must be at least 2"));
+        }
+        let branch = crate::ab::Branch::new()?;
+        let root0 = branch.solve(0.0)?;
+        let series = crate::ab::AbSeries::compute(
+            crate::ab::SeriesParams {
+                order: series_order,
+            },
+            root0.a,
+            root0.b,
+        )?;
+        let qs: Vec<f64> = (1..=n).map(|i| i as f64 / n as f64).collect();
+        let mut curves = Vec::new();
+        for &g in gs {
+            let p = ContinuumParams::new(g, 1.0)?;
+            let s = shooting::shoot_q(p, &qs, shooting::ShootingParams::default())?;
+            let (a, b) = series.eval(g);
+            let ex = ExactGamma::new(g, 1.0);
+            curves.push(OdeCurve {
+                g,
+                q: qs.clone(),
+                numerical: (0..qs.len()).map(|i| s.gamma(i, 1.0)).collect(),
+                theory: qs
+                    .iter()
+                    .map(|&x| x.powi(4) * two_point_u(a, b, x))
+                    .collect(),
+                exact: qs.iter().map(|&x| ex.gamma(x)).collect(),
+            });
+        }
+        Ok(OdeFigure {
+            curves,
+            series_order,
+            marker_stride: (n / 20).max(1),
+        })
+    }
+}

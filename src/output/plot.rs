@@ -26,6 +26,19 @@ pub enum Style {
     LineCircles,
 }
 
+/// Legend placement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendPos {
+    /// Upper left corner.
+    UpperLeft,
+    /// Upper right corner.
+    UpperRight,
+    /// Right edge, vertically centred.
+    MiddleRight,
+    /// Lower right corner.
+    LowerRight,
+}
+
 /// One series of a chart.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
@@ -65,8 +78,8 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// Vertical marker lines.
     pub vlines: Vec<VLine>,
-    /// Legend in the upper right corner instead of the upper left.
-    pub legend_right: bool,
+    /// Where the legend goes.
+    pub legend: LegendPos,
     /// Logarithmic x axis (ranges and points are given in data units).
     pub x_log: bool,
     /// Logarithmic y axis.
@@ -132,6 +145,27 @@ impl LineChart {
     pub fn write(&self, path: &Path) -> Result<()> {
         let svg = self.render()?;
         crate::output::write_file(path, &svg)
+    }
+
+    /// Draw several charts as panels of one SVG, `cols` per row, each 560×420 px.
+    ///
+    /// # Errors
+    /// [`Error::Plot`] if plotters fails.
+    pub fn render_panels(panels: &[LineChart], cols: usize) -> Result<String> {
+        let cols = cols.max(1);
+        let rows = panels.len().div_ceil(cols).max(1);
+        let mut svg = String::new();
+        {
+            let size = (560 * cols as u32, 420 * rows as u32);
+            let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| plot_err("<svg>", e))?;
+            let areas = root.split_evenly((rows, cols));
+            for (chart, area) in panels.iter().zip(areas.iter()) {
+                chart.draw(area).map_err(|e| plot_err("<svg>", e))?;
+            }
+            root.present().map_err(|e| plot_err("<svg>", e))?;
+        }
+        Ok(svg)
     }
 
     fn draw<DB: DrawingBackend>(
@@ -241,10 +275,11 @@ impl LineChart {
         }
         chart
             .configure_series_labels()
-            .position(if self.legend_right {
-                SeriesLabelPosition::UpperRight
-            } else {
-                SeriesLabelPosition::UpperLeft
+            .position(match self.legend {
+                LegendPos::UpperLeft => SeriesLabelPosition::UpperLeft,
+                LegendPos::UpperRight => SeriesLabelPosition::UpperRight,
+                LegendPos::MiddleRight => SeriesLabelPosition::MiddleRight,
+                LegendPos::LowerRight => SeriesLabelPosition::LowerRight,
             })
             .background_style(WHITE.mix(0.9))
             .border_style(BLACK)
@@ -341,8 +376,141 @@ pub fn ab_figure(fig: &AbFigure) -> LineChart {
         y_range: (-0.45, 1.05),
         series,
         vlines,
-        legend_right: false,
+        legend: LegendPos::UpperLeft,
         x_log: false,
         y_log: false,
     }
+}
+
+/// The paper's figure "Comparison between numerical solutions of equation (ODE) and the theory"
+/// (`fig:ODE Sol`): Γ(q) from the paper's downward shooting (lines) and `eq:ODE sol` with (A, B)
+/// from the order-4 series (markers), for several g.
+pub fn ode_figure(fig: &crate::continuum::OdeFigure) -> LineChart {
+    let mut series = Vec::new();
+    let styles = [Style::Solid, Style::Dashed, Style::Solid, Style::Dashed];
+    for (k, c) in fig.curves.iter().enumerate() {
+        series.push(Series {
+            label: format!("ODE (shooting), g = {}", c.g),
+            points: c
+                .q
+                .iter()
+                .copied()
+                .zip(c.numerical.iter().copied())
+                .collect(),
+            style: styles[k % styles.len()],
+            color: 1 + k,
+        });
+        series.push(Series {
+            label: String::new(),
+            points: c
+                .q
+                .iter()
+                .copied()
+                .zip(c.theory.iter().copied())
+                .step_by(fig.marker_stride.max(1))
+                .collect(),
+            style: if k % 2 == 0 {
+                Style::Circles
+            } else {
+                Style::Crosses
+            },
+            color: 1 + k,
+        });
+    }
+    series.push(Series {
+        label: format!("eq:ODE sol, series order {} (markers)", fig.series_order),
+        points: vec![],
+        style: Style::Circles,
+        color: 0,
+    });
+    let y_max = fig
+        .curves
+        .iter()
+        .flat_map(|c| c.numerical.iter().chain(&c.theory))
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    LineChart {
+        title: "Numerical solutions of eq. (ODE) and the theory".into(),
+        x_label: "q / Λ".into(),
+        y_label: "Γ(q)".into(),
+        x_range: (0.0, 1.0),
+        y_range: (0.0, 1.05 * y_max),
+        series,
+        vlines: vec![],
+        legend: LegendPos::UpperLeft,
+        x_log: false,
+        y_log: false,
+    }
+}
+
+/// Relative error of the paper's approximations against the exact Γ(q), one log-log panel per
+/// g (from [`crate::continuum::Comparison`] results).
+pub fn continuum_error_panels(cs: &[crate::continuum::Comparison]) -> Vec<LineChart> {
+    cs.iter()
+        .map(|c| {
+            let pick = |f: &dyn Fn(&crate::continuum::ComparisonPoint) -> Option<f64>| {
+                c.points
+                    .iter()
+                    .filter_map(|p| {
+                        let e = f(p)?;
+                        Some((p.q, e.max(1e-17)))
+                    })
+                    .collect::<Vec<_>>()
+            };
+            let err = |v: f64,
+                       p: &crate::continuum::ComparisonPoint,
+                       ex: &crate::continuum::ExactGamma| {
+                let x = p.q / c.cutoff;
+                ((v / (x * x * x * x)) / ex.u(p.q) - 1.0).abs()
+            };
+            let ex = crate::continuum::ExactGamma::new(c.g, c.cutoff);
+            let mut series = vec![];
+            let tp = pick(&|p| p.two_point.map(|v| err(v, p, &ex)));
+            if !tp.is_empty() {
+                series.push(Series {
+                    label: "two-point, (A, B) roots".into(),
+                    points: tp,
+                    style: Style::Solid,
+                    color: 1,
+                });
+            }
+            series.push(Series {
+                label: format!("two-point, (A, B) series order {}", c.series_order),
+                points: pick(&|p| Some(err(p.two_point_series, p, &ex))),
+                style: Style::Dashed,
+                color: 2,
+            });
+            series.push(Series {
+                label: "small-q form, A alone".into(),
+                points: pick(&|p| Some(err(p.small_q, p, &ex))),
+                style: Style::Dotted,
+                color: 3,
+            });
+            if c.points.iter().any(|p| p.shoot_log.is_some()) {
+                series.push(Series {
+                    label: "shoot-log (numerical)".into(),
+                    points: pick(&|p| p.shoot_log.map(|v| err(v, p, &ex)))
+                        .into_iter()
+                        .step_by(8)
+                        .collect(),
+                    style: Style::Crosses,
+                    color: 0,
+                });
+            }
+            let q0 = c.points.first().map_or(1e-6, |p| p.q);
+            LineChart {
+                title: format!("error against the exact Γ(q), g = {}", c.g),
+                x_label: "q / Λ".into(),
+                y_label: "relative error".into(),
+                x_range: (q0, c.cutoff),
+                y_range: (1e-16, 1.0),
+                series,
+                vlines: vec![],
+                legend: LegendPos::MiddleRight,
+                x_log: true,
+                y_log: true,
+            }
+        })
+        .collect()
 }

@@ -2,8 +2,8 @@
 //! writers. No physics here.
 
 use crate::cli::{
-    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, MethodArg, PlotAbArgs, PlotErrArgs,
-    PlotOdeArgs, ReportArgs, SeriesArgs,
+    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IterationArg, LatticeArgs,
+    MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotOdeArgs, ReportArgs, SeriesArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -23,6 +23,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Series(a) => series(a),
         Command::G(a) => coupling(a),
         Command::Continuum(a) => continuum(a),
+        Command::Lattice(a) => lattice(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
             Figure::Ode(a) => plot_ode(a),
@@ -345,5 +346,64 @@ fn plot_err(a: PlotErrArgs) -> Result<()> {
     } else {
         println!("wrote {}", a.out.display());
     }
+    Ok(())
+}
+
+fn lattice(a: LatticeArgs) -> Result<()> {
+    use fvk_sce::lattice::solve::{Iteration, LatticeParams};
+    use fvk_sce::modes::ModeKind;
+    let kind = match a.modes {
+        ModesArg::Square => ModeKind::Square,
+        ModesArg::Disk => ModeKind::Disk,
+    };
+    let params = LatticeParams {
+        tol: a.tol,
+        iteration: match a.iteration {
+            IterationArg::Baseline => Iteration::Baseline,
+            IterationArg::Anderson => Iteration::Anderson,
+        },
+        ..LatticeParams::default()
+    };
+    let r = fvk_sce::lattice::run(a.g, kind, a.n, params)?;
+    if let Some(path) = &a.csv {
+        write_file(path, &report::lattice_csv(&r))?;
+    }
+    if a.json {
+        println!("{}", to_json(&r));
+        return Ok(());
+    }
+    println!(
+        "g = {}, N = {}, modes = {:?}, n_max = {:.6}: {} sweeps, residual {:.2e}, {:.3} s",
+        r.g, r.n, r.modes, r.n_max, r.sweeps, r.residual, r.seconds
+    );
+    let mut t = Table::new([
+        "angle",
+        "points",
+        "max |S/S_cont - 1|",
+        "A_fit",
+        "B_fit",
+        "f(theta)",
+        "rms ln S",
+    ]);
+    for ray in &r.angles {
+        let dev = ray.rel_dev.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        t.push([
+            format!("{}", ray.degrees),
+            ray.n.len().to_string(),
+            format!("{dev:.3e}"),
+            ray.fit.map_or("-".into(), |f| sig(f.a, 6)),
+            ray.fit.map_or("-".into(), |f| sig(f.b, 6)),
+            ray.f_theta.map_or("-".into(), |f| sig(f, 4)),
+            ray.fit.map_or("-".into(), |f| format!("{:.1e}", f.rms)),
+        ]);
+    }
+    print!("{}", t.render());
+    println!(
+        "max deviation from the continuum: {:.3e} on the rays, {:.3e} over all modes",
+        r.max_rel_dev, r.max_rel_dev_all_modes
+    );
+    println!(
+        "paper's simulation (footnote): f(0) = -0.40, f(15) = 1.35, f(30) = 2.75, f(45) = 3.40"
+    );
     Ok(())
 }

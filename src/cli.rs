@@ -29,6 +29,9 @@ pub enum Command {
     /// Continuum Γ(q): the exact solution, the two shooting solvers, and the paper's
     /// approximations with their errors (eq:cont integ equ, eq:ODE, eq:ODE sol).
     Continuum(ContinuumArgs),
+    /// The discrete SCE on the integer lattice (eq:disc integ equ), FFT-fast, and the continuum
+    /// validated against it along rays at 0, 15, 30, 45 degrees.
+    Lattice(LatticeArgs),
     /// Figures as SVG.
     Plot(PlotArgs),
     /// Write every table and figure into a directory (the main job).
@@ -172,6 +175,50 @@ pub struct ContinuumArgs {
     #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub series_order: usize,
     /// Also write the table as CSV to this file.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Mode set of the lattice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModesArg {
+    /// The square box [-N, N]^2 (n_max = N sqrt 2).
+    Square,
+    /// The disk |n| <= N (n_max = N).
+    Disk,
+}
+
+/// Iteration of the lattice solver.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum IterationArg {
+    /// Gamma <- sqrt(Gamma T(Gamma)).
+    Baseline,
+    /// Anderson acceleration of the same map in ln Gamma.
+    Anderson,
+}
+
+/// Arguments of `lattice`.
+#[derive(Debug, Args)]
+pub struct LatticeArgs {
+    /// Coupling g (>= 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Half-width N of the mode set (>= 1).
+    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
+    pub n: usize,
+    /// Mode set.
+    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
+    pub modes: ModesArg,
+    /// Stop when max |T(Gamma)/Gamma - 1| <= tol (0 < tol < 1).
+    #[arg(long, default_value_t = 1e-12, allow_negative_numbers = true)]
+    pub tol: f64,
+    /// Iteration.
+    #[arg(long, value_enum, default_value_t = IterationArg::Anderson)]
+    pub iteration: IterationArg,
+    /// Also write every mode (nx, ny, |n|, Gamma, continuum, S) as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Print one JSON document on stdout instead of a table.

@@ -28,6 +28,8 @@ pub mod ab;
 pub mod continuum;
 pub mod coupling;
 pub mod error;
+pub mod lattice;
+pub mod modes;
 pub mod output;
 pub mod report;
 

@@ -32,6 +32,12 @@ fn one_line(e: &clap::Error) -> String {
 }
 
 fn main() {
+    // Rust ignores SIGPIPE, so `fvk-sce … --json | head` would panic in println! once head
+    // exits. Restore the default: the process then ends quietly, as a Unix filter should.
+    // SAFETY: called first thing, before any thread exists; SIG_DFL is always a valid handler.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let args = normalise_negative_numbers(std::env::args());
     let cli = match cli::Cli::try_parse_from(args) {
         Ok(cli) => cli,

@@ -90,6 +90,33 @@ pub fn continuum_errors(gs: &[f64], q_min: f64) -> Result<Vec<crate::continuum::
         .collect()
 }
 
+/// Every mode of a lattice solution as CSV: nx, ny, |n|, Γ, the continuum's Γ, S.
+pub fn lattice_csv(r: &crate::lattice::LatticeReport) -> String {
+    use crate::output::table::exact;
+    let ex = crate::continuum::ExactGamma::new(r.g, 1.0);
+    let n = r.n as i64;
+    let mut tab = Table::new(["nx", "ny", "n", "gamma", "gamma_continuum", "S"]);
+    for nx in -n..=n {
+        for ny in -n..=n {
+            let gm = r.gamma[(nx + n) as usize][(ny + n) as usize];
+            if gm <= 0.0 {
+                continue;
+            }
+            let m = ((nx * nx + ny * ny) as f64).sqrt();
+            let gc = r.n_max.powi(4) * ex.gamma(m / r.n_max);
+            tab.push([
+                nx.to_string(),
+                ny.to_string(),
+                exact(m),
+                exact(gm),
+                exact(gc),
+                exact(m * m / (2.0 * gm)),
+            ]);
+        }
+    }
+    tab.csv()
+}
+
 /// The g grid from `from` to `to` in steps of `step`, each point computed as from + i·step (no
 /// accumulated rounding); `to` is included when it lies on the grid to within 1e-9 steps.
 pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {

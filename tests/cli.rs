@@ -464,3 +464,89 @@ fn plot_ode_and_continuum_error_write_labelled_svgs() {
     refuses(&["plot", "continuum-error", "--q-min", "2"], &["--q-min"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn lattice_json_has_the_documented_shape() {
+    let v = json_of(&["lattice", "--g", "0.1", "--n", "6", "--json"]);
+    for key in [
+        "g",
+        "n",
+        "modes",
+        "n_max",
+        "sweeps",
+        "residual",
+        "seconds",
+        "gamma",
+        "angles",
+        "max_rel_dev",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    assert_eq!(v["modes"], "square");
+    let gamma = v["gamma"].as_array().unwrap();
+    assert_eq!(gamma.len(), 13);
+    assert_eq!(gamma[6][6], 0.0, "the zero mode is not in the set");
+    // gamma[N+nx][N+ny]: Γ(1,0) = Γ(0,1) = Γ(−1,0).
+    let g10 = gamma[7][6].as_f64().unwrap();
+    assert!((gamma[6][7].as_f64().unwrap() / g10 - 1.0).abs() < 1e-12);
+    assert!((gamma[5][6].as_f64().unwrap() / g10 - 1.0).abs() < 1e-12);
+    let angles = v["angles"].as_array().unwrap();
+    assert_eq!(angles.len(), 4);
+    for key in [
+        "degrees",
+        "modes",
+        "n",
+        "S",
+        "S_continuum",
+        "rel_dev",
+        "fit",
+    ] {
+        assert!(!angles[1][key].is_null(), "missing angles[].{key}");
+    }
+    assert!(angles[0]["fit"]["A"].is_f64() && angles[0]["fit"]["B"].is_f64());
+    let v = json_of(&[
+        "lattice", "--g", "0.1", "--n", "6", "--modes", "disk", "--json",
+    ]);
+    assert_eq!(v["modes"], "disk");
+    assert_eq!(v["gamma"][0][0], 0.0, "corners are outside the disk");
+}
+
+#[test]
+fn lattice_prints_a_table_and_writes_csv() {
+    let dir = std::env::temp_dir().join(format!("fvk-lat-{}", std::process::id()));
+    let csv = dir.join("l.csv");
+    let out = fvk()
+        .args(["lattice", "--g", "0.1", "--n", "4", "--csv"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("f(theta)"));
+    let body = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(
+        body.lines().count(),
+        81,
+        "80 modes of [-4,4]^2 without 0, and a header"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn lattice_refuses_bad_input() {
+    refuses(&["lattice", "--g", "0.1", "--n", "0"], &["--n", "1 <= n"]);
+    refuses(&["lattice", "--g", "-1", "--n", "4"], &["--g", ">= 0"]);
+    refuses(&["lattice", "--g", "nan", "--n", "4"], &["--g"]);
+    refuses(
+        &["lattice", "--g", "0.1", "--n", "4", "--tol", "0"],
+        &["--tol"],
+    );
+    refuses(
+        &["lattice", "--g", "0.1", "--n", "4", "--tol", "-1e-3"],
+        &["--tol"],
+    );
+    refuses(&["lattice", "--g", "0.1", "--n", "12000"], &["--n", "GiB"]);
+    refuses(
+        &["lattice", "--g", "0.1", "--n", "4", "--modes", "hexagon"],
+        &["hexagon"],
+    );
+}

@@ -1,0 +1,168 @@
+//! The discrete self-consistency equation on the integer lattice (`eq:disc integ equ`):
+//!
+//! ```text
+//! Γ_n = g|n|⁴ + ½ Σ_{l ≠ n, l ≠ 0} |l|² |n×l|⁴ / (Γ_l |n − l|⁴),   n, l in the mode set,
+//! ```
+//!
+//! solved per lattice point (no isotropy assumed). [`naive`] is the O(N⁴) oracle, [`fft`] the
+//! exact O(N² log N) operator from the kernel's angular harmonics 0, ±2, ±4 (THEORY.md §2),
+//! [`solve`] the iterations, and [`compare`] the validation of the continuum along rays.
+
+pub mod compare;
+pub mod fft;
+pub mod naive;
+pub mod solve;
+
+use crate::error::{Error, Result};
+use crate::modes::ModeSet;
+
+/// A lattice problem: coupling and mode set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LatticeProblem {
+    /// Coupling g ≥ 0.
+    pub g: f64,
+    /// The modes.
+    pub modes: ModeSet,
+}
+
+impl LatticeProblem {
+    /// Validate g (finite, ≥ 0).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `g`.
+    pub fn new(g: f64, modes: ModeSet) -> Result<Self> {
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(Error::invalid("g", g, "must be a finite number >= 0"));
+        }
+        Ok(LatticeProblem { g, modes })
+    }
+
+    /// The continuum prediction n_max⁴ Γ(|n|/n_max) (THEORY.md §3, §6) on the grid, 0 off the
+    /// mode set: the starting guess of the iterations and the reference of [`compare`].
+    pub fn continuum_gamma(&self) -> Vec<f64> {
+        let ex = crate::continuum::ExactGamma::new(self.g, 1.0);
+        let nm = self.modes.n_max();
+        let mut v = vec![0.0; self.modes.side() * self.modes.side()];
+        for (nx, ny) in self.modes.modes() {
+            let r = ((nx * nx + ny * ny) as f64).sqrt();
+            v[self.modes.index(nx, ny)] = nm.powi(4) * ex.gamma(r / nm);
+        }
+        v
+    }
+}
+
+/// The map T(Γ)_n = g|n|⁴ + ½ Σ …, the right-hand side of `eq:disc integ equ`.
+pub trait Operator {
+    /// Write T(Γ) into `out` (both on the (2N+1)² grid, entries off the mode set ignored in
+    /// `gamma` and set to 0 in `out`).
+    fn apply(&mut self, gamma: &[f64], out: &mut [f64]);
+}
+
+/// Physical memory of this machine in bytes (MemTotal of /proc/meminfo; 24 GiB if unreadable).
+pub fn machine_memory() -> u128 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("MemTotal:"))
+                .and_then(|l| {
+                    l.split_whitespace()
+                        .nth(1)
+                        .and_then(|v| v.parse::<u128>().ok())
+                })
+        })
+        .map(|kib| kib * 1024)
+        .unwrap_or(24 << 30)
+}
+
+/// Bytes a solve of half-width N needs: the FFT operator's arrays plus the iteration's vectors
+/// (Anderson history of depth `depth`, Γ, T), all O(N²).
+pub fn solve_memory_bytes(n: usize, depth: usize) -> u128 {
+    let side = (2 * n + 1) as u128;
+    fft::memory_bytes(n) + side * side * 8 * (2 * depth as u128 + 6)
+}
+
+/// Everything `fvk-sce lattice` reports.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LatticeReport {
+    /// Coupling.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: crate::modes::ModeKind,
+    /// n_max.
+    pub n_max: f64,
+    /// Operator applications.
+    pub sweeps: usize,
+    /// Final residual.
+    pub residual: f64,
+    /// Solve time, seconds.
+    pub seconds: f64,
+    /// Γ as gamma[N+nx][N+ny], 0 off the mode set.
+    pub gamma: Vec<Vec<f64>>,
+    /// Rays.
+    pub angles: Vec<compare::Ray>,
+    /// Largest |S/S_continuum − 1| on the rays.
+    pub max_rel_dev: f64,
+    /// Largest |Γ/continuum − 1| over all modes.
+    pub max_rel_dev_all_modes: f64,
+    /// The iteration used.
+    pub iteration: solve::Iteration,
+}
+
+/// The paper's four angles.
+pub const PAPER_ANGLES: [f64; 4] = [0.0, 15.0, 30.0, 45.0];
+
+/// Solve the lattice problem with the FFT operator and compare it with the continuum along the
+/// paper's rays. The memory need is checked before anything is allocated.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for bad g, N, tol, or an N whose memory would exceed 80 % of the
+/// machine; solver errors.
+pub fn run(
+    g: f64,
+    kind: crate::modes::ModeKind,
+    n: usize,
+    params: solve::LatticeParams,
+) -> Result<LatticeReport> {
+    let start = std::time::Instant::now();
+    let modes = ModeSet::new(kind, n)?;
+    let problem = LatticeProblem::new(g, modes)?;
+    params.validate()?;
+    let need = solve_memory_bytes(n, params.depth);
+    let have = machine_memory() * 8 / 10;
+    if need > have {
+        let mut nmax = n;
+        while nmax > 1 && solve_memory_bytes(nmax, params.depth) > have {
+            nmax = nmax * 9 / 10;
+        }
+        return Err(Error::invalid(
+            "n",
+            n,
+            format!(
+                "needs {:.1} GiB, more than 80% of this machine's {:.1} GiB; use n <= {nmax}",
+                need as f64 / (1u64 << 30) as f64,
+                machine_memory() as f64 / (1u64 << 30) as f64
+            ),
+        ));
+    }
+    let mut op = fft::FftOperator::new(&problem);
+    let sol = solve::solve(&problem, &mut op, params, start)?;
+    let cmp = compare::compare(&problem, &sol, &PAPER_ANGLES)?;
+    let side = problem.modes.side();
+    Ok(LatticeReport {
+        g,
+        n,
+        modes: kind,
+        n_max: problem.modes.n_max(),
+        sweeps: sol.sweeps,
+        residual: sol.residual,
+        seconds: sol.seconds,
+        gamma: sol.gamma.chunks(side).map(|c| c.to_vec()).collect(),
+        angles: cmp.angles,
+        max_rel_dev: cmp.max_rel_dev,
+        max_rel_dev_all_modes: cmp.max_rel_dev_all_modes,
+        iteration: params.iteration,
+    })
+}

@@ -1,0 +1,196 @@
+//! Iterations for `eq:disc integ equ`: the robust geometric-mean sweep Γ ← √(Γ·T(Γ)) and
+//! Anderson acceleration of the same map in x = ln Γ. Plain Γ ← T(Γ) oscillates (a large Γ_l
+//! makes its F_l, hence T, small), the geometric mean halves that overshoot in log space.
+
+use super::{LatticeProblem, Operator};
+use crate::error::{Error, Result};
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+use std::time::Instant;
+
+/// Which iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Iteration {
+    /// Γ ← √(Γ·T(Γ)).
+    Baseline,
+    /// Anderson(m) on x ↦ ½(x + ln T(eˣ)).
+    Anderson,
+}
+
+/// Stopping rule and method.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LatticeParams {
+    /// Stop when max_n |T(Γ)_n/Γ_n − 1| ≤ tol.
+    pub tol: f64,
+    /// Sweep cap.
+    pub max_sweeps: usize,
+    /// Method.
+    pub iteration: Iteration,
+    /// Anderson depth m.
+    pub depth: usize,
+}
+
+impl Default for LatticeParams {
+    /// tol 1e-12, 2000 sweeps, Anderson with m = 6.
+    fn default() -> Self {
+        LatticeParams {
+            tol: 1e-12,
+            max_sweeps: 2000,
+            iteration: Iteration::Anderson,
+            depth: 6,
+        }
+    }
+}
+
+impl LatticeParams {
+    /// Check 0 < tol < 1.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `tol`.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1.0) {
+            return Err(Error::invalid("tol", self.tol, "must satisfy 0 < tol < 1"));
+        }
+        Ok(())
+    }
+}
+
+/// A converged lattice solution.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LatticeSolution {
+    /// Γ on the (2N+1)² grid as gamma[N+nx][N+ny] flattened, 0 off the mode set.
+    pub gamma: Vec<f64>,
+    /// Operator applications.
+    pub sweeps: usize,
+    /// Final max_n |T(Γ)_n/Γ_n − 1|.
+    pub residual: f64,
+    /// Residual after each sweep.
+    pub history: Vec<f64>,
+    /// Wall-clock time, operator construction included.
+    pub seconds: f64,
+}
+
+/// Solve from the continuum starting guess with operator `op`.
+///
+/// # Errors
+/// [`Error::NoConvergence`] when the residual stops improving above `tol` (a tolerance below
+/// rounding) or the sweep cap is hit, with the residual reached.
+pub fn solve<O: Operator>(
+    problem: &LatticeProblem,
+    op: &mut O,
+    params: LatticeParams,
+    start: Instant,
+) -> Result<LatticeSolution> {
+    params.validate()?;
+    let ms = &problem.modes;
+    let modes = ms.modes();
+    let idx: Vec<usize> = modes.iter().map(|&(x, y)| ms.index(x, y)).collect();
+    let mut gamma = problem.continuum_gamma();
+    let mut t = vec![0.0; gamma.len()];
+    let k = idx.len();
+    // x = ln Γ on the modes; G(x) = ½(x + ln T(eˣ)).
+    let mut x: Vec<f64> = idx.iter().map(|&i| gamma[i].ln()).collect();
+    let mut history = Vec::new();
+    let (mut dfs, mut dgs): (Vec<DVector<f64>>, Vec<DVector<f64>>) = (Vec::new(), Vec::new());
+    let mut prev: Option<(DVector<f64>, DVector<f64>)> = None;
+    let mut best = f64::INFINITY;
+    let mut best_at = 0;
+    for sweep in 1..=params.max_sweeps {
+        for (j, &i) in idx.iter().enumerate() {
+            gamma[i] = x[j].exp();
+        }
+        op.apply(&gamma, &mut t);
+        let mut res: f64 = 0.0;
+        let mut gx = DVector::zeros(k);
+        for (j, &i) in idx.iter().enumerate() {
+            res = res.max((t[i] / gamma[i] - 1.0).abs());
+            gx[j] = 0.5 * (x[j] + t[i].ln());
+        }
+        history.push(res);
+        if !res.is_finite() {
+            return Err(Error::NoConvergence {
+                method: "lattice iteration",
+                reached: format!("a non-finite residual at sweep {sweep}"),
+                advice: "use --iteration baseline".into(),
+            });
+        }
+        if res <= params.tol {
+            return Ok(LatticeSolution {
+                gamma,
+                sweeps: sweep,
+                residual: res,
+                history,
+                seconds: start.elapsed().as_secs_f64(),
+            });
+        }
+        if res < 0.5 * best {
+            best = res;
+            best_at = sweep;
+        } else if sweep - best_at > 40 {
+            return Err(Error::NoConvergence {
+                method: "lattice iteration",
+                reached: format!(
+                    "residual {:.3e} after {sweep} sweeps (no halving in the last 40; best {:.3e})",
+                    res, best
+                ),
+                advice: format!(
+                    "--tol {:e} is below what rounding allows here; use --tol >= {:.0e}",
+                    params.tol,
+                    (best * 10.0).max(1e-15)
+                ),
+            });
+        }
+        let xv = DVector::from_vec(x.clone());
+        let f = &gx - &xv;
+        let next = match params.iteration {
+            Iteration::Baseline => gx.clone(),
+            Iteration::Anderson => {
+                if let Some((pf, pg)) = &prev {
+                    dfs.push(&f - pf);
+                    dgs.push(&gx - pg);
+                    if dfs.len() > params.depth {
+                        dfs.remove(0);
+                        dgs.remove(0);
+                    }
+                }
+                prev = Some((f.clone(), gx.clone()));
+                if dfs.is_empty() {
+                    gx.clone()
+                } else {
+                    let m = dfs.len();
+                    let df = DMatrix::from_columns(&dfs);
+                    // min ‖f − ΔF γ‖ by the normal equations with a tiny Tikhonov term.
+                    let mut a = df.transpose() * &df;
+                    let scale = (0..m).map(|i| a[(i, i)]).fold(0.0, f64::max);
+                    for i in 0..m {
+                        a[(i, i)] += 1e-14 * scale;
+                    }
+                    let rhs = df.transpose() * &f;
+                    match a.cholesky() {
+                        Some(ch) => {
+                            let gam = ch.solve(&rhs);
+                            let dg = DMatrix::from_columns(&dgs);
+                            &gx - dg * gam
+                        }
+                        None => {
+                            dfs.clear();
+                            dgs.clear();
+                            gx.clone()
+                        }
+                    }
+                }
+            }
+        };
+        x = next.iter().copied().collect();
+    }
+    Err(Error::NoConvergence {
+        method: "lattice iteration",
+        reached: format!(
+            "residual {:.3e} after {} sweeps",
+            history.last().copied().unwrap_or(f64::NAN),
+            params.max_sweeps
+        ),
+        advice: "raise the sweep cap or loosen --tol".into(),
+    })
+}

@@ -1,0 +1,189 @@
+//! The lattice solver against independent routes: the O(N⁴) direct sum, the lattice symmetries
+//! (which the solver does not impose), the continuum on the disk, the linear limit, and the fit
+//! on synthetic data with known (A, B).
+
+use fvk_sce::lattice::compare::fit_s_form;
+use fvk_sce::lattice::fft::FftOperator;
+use fvk_sce::lattice::naive::NaiveOperator;
+use fvk_sce::lattice::solve::{solve, Iteration, LatticeParams};
+use fvk_sce::lattice::{run, LatticeProblem, Operator};
+use fvk_sce::modes::{ModeKind, ModeSet};
+use fvk_sce::Error;
+use std::time::Instant;
+
+/// A fixed-seed LCG: reproducible pseudo-random numbers in [0, 1).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+#[test]
+fn fft_operator_equals_the_direct_sum() {
+    let mut rng = Lcg(20261212);
+    for kind in [ModeKind::Square, ModeKind::Disk] {
+        for n in 1..=7 {
+            let p = LatticeProblem::new(0.37, ModeSet::new(kind, n).unwrap()).unwrap();
+            let ms = &p.modes;
+            let mut gamma = vec![0.0; ms.side() * ms.side()];
+            for (x, y) in ms.modes() {
+                gamma[ms.index(x, y)] = 0.1 + 10.0 * rng.next();
+            }
+            let (mut a, mut b) = (vec![0.0; gamma.len()], vec![0.0; gamma.len()]);
+            NaiveOperator::new(&p).apply(&gamma, &mut a);
+            FftOperator::new(&p).apply(&gamma, &mut b);
+            for (x, y) in ms.modes() {
+                let i = ms.index(x, y);
+                assert!(
+                    ((a[i] - b[i]) / a[i]).abs() < 1e-13,
+                    "{kind:?} N={n} ({x},{y}): {} vs {}",
+                    a[i],
+                    b[i]
+                );
+            }
+        }
+    }
+}
+
+fn solved(g: f64, kind: ModeKind, n: usize, iteration: Iteration) -> (LatticeProblem, Vec<f64>) {
+    let p = LatticeProblem::new(g, ModeSet::new(kind, n).unwrap()).unwrap();
+    let mut op = FftOperator::new(&p);
+    let prm = LatticeParams {
+        iteration,
+        ..Default::default()
+    };
+    let s = solve(&p, &mut op, prm, Instant::now()).unwrap();
+    assert!(s.residual <= 1e-12);
+    (p, s.gamma)
+}
+
+#[test]
+fn solution_satisfies_the_equation_by_the_direct_sum() {
+    for kind in [ModeKind::Square, ModeKind::Disk] {
+        let (p, gamma) = solved(0.1, kind, 6, Iteration::Anderson);
+        let mut t = vec![0.0; gamma.len()];
+        NaiveOperator::new(&p).apply(&gamma, &mut t);
+        for (x, y) in p.modes.modes() {
+            let i = p.modes.index(x, y);
+            assert!((t[i] / gamma[i] - 1.0).abs() < 1e-11, "{kind:?} ({x},{y})");
+        }
+    }
+}
+
+#[test]
+fn solution_has_the_lattice_symmetries() {
+    // Inversion n → −n, the 90° rotation and the reflection y → −y of both mode sets.
+    for kind in [ModeKind::Square, ModeKind::Disk] {
+        let (p, gamma) = solved(0.1, kind, 12, Iteration::Anderson);
+        let ms = &p.modes;
+        let at = |x: i64, y: i64| gamma[ms.index(x, y)];
+        for (x, y) in ms.modes() {
+            let g0 = at(x, y);
+            for (u, v) in [(-x, -y), (-y, x), (x, -y), (y, x)] {
+                assert!(
+                    (at(u, v) / g0 - 1.0).abs() < 1e-12,
+                    "{kind:?} ({x},{y}) vs ({u},{v})"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn baseline_and_anderson_agree() {
+    let (_, a) = solved(0.3, ModeKind::Square, 10, Iteration::Anderson);
+    let (_, b) = solved(0.3, ModeKind::Square, 10, Iteration::Baseline);
+    for (x, y) in a.iter().zip(&b) {
+        if *x > 0.0 {
+            assert!((x / y - 1.0).abs() < 1e-11);
+        }
+    }
+}
+
+#[test]
+fn the_disk_lattice_approaches_the_continuum_as_n_grows() {
+    // THEORY.md §6: Γ_n ≈ n_max⁴ Γ(|n|/n_max) on the disk, the continuum limit's own mode set.
+    let dev = |n: usize| {
+        run(0.1, ModeKind::Disk, n, LatticeParams::default())
+            .unwrap()
+            .max_rel_dev_all_modes
+    };
+    let (d10, d20, d40) = (dev(10), dev(20), dev(40));
+    assert!(d40 < d20 && d20 < d10, "{d10} {d20} {d40}");
+    assert!(d40 < 0.03, "{d40}");
+}
+
+#[test]
+fn large_g_is_the_linear_limit_and_g_0_converges() {
+    let (p, gamma) = solved(1e6, ModeKind::Square, 5, Iteration::Anderson);
+    for (x, y) in p.modes.modes() {
+        let n4 = ((x * x + y * y) as f64).powi(2);
+        assert!((gamma[p.modes.index(x, y)] / (1e6 * n4) - 1.0).abs() < 1e-4);
+    }
+    let (p, gamma) = solved(0.0, ModeKind::Square, 5, Iteration::Anderson);
+    assert!(p
+        .modes
+        .modes()
+        .iter()
+        .all(|&(x, y)| gamma[p.modes.index(x, y)] > 0.0));
+    // N = 1, square: 8 modes; the solve must work and keep the symmetry.
+    let (p, gamma) = solved(0.1, ModeKind::Square, 1, Iteration::Anderson);
+    let a = gamma[p.modes.index(1, 0)];
+    assert!((gamma[p.modes.index(0, -1)] / a - 1.0).abs() < 1e-13);
+}
+
+#[test]
+fn a_tolerance_below_rounding_reports_the_residual_reached() {
+    let p = LatticeProblem::new(0.1, ModeSet::new(ModeKind::Square, 8).unwrap()).unwrap();
+    let mut op = FftOperator::new(&p);
+    let prm = LatticeParams {
+        tol: 1e-19,
+        ..Default::default()
+    };
+    let e = solve(&p, &mut op, prm, Instant::now()).unwrap_err();
+    assert!(matches!(e, Error::NoConvergence { .. }));
+    assert!(e.to_string().contains("residual"), "{e}");
+    assert_eq!(e.exit_code(), 1);
+}
+
+#[test]
+fn too_large_an_n_is_refused_before_allocating() {
+    let e = run(0.1, ModeKind::Square, 16000, LatticeParams::default()).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert!(e.to_string().contains("GiB"));
+    assert!(run(0.1, ModeKind::Square, 0, LatticeParams::default()).is_err());
+    assert!(run(-0.1, ModeKind::Square, 4, LatticeParams::default()).is_err());
+}
+
+#[test]
+fn rays_follow_theory_section_6() {
+    let ms = ModeSet::new(ModeKind::Square, 5).unwrap();
+    assert_eq!(ms.ray(0.0), (1..=5).map(|k| (k, 0)).collect::<Vec<_>>());
+    assert_eq!(ms.ray(45.0), (1..=5).map(|k| (k, k)).collect::<Vec<_>>());
+    let r15 = ms.ray(15.0);
+    assert_eq!(r15[0], (1, 0));
+    assert!(r15.contains(&(4, 1)));
+    let disk = ModeSet::new(ModeKind::Disk, 5).unwrap();
+    assert!(disk.ray(45.0).iter().all(|&(x, y)| x * x + y * y <= 25));
+}
+
+#[test]
+fn the_fit_recovers_known_a_and_b() {
+    let (a, b, nm) = (0.21, -0.31, 30.0);
+    let n: Vec<f64> = (1..=25).map(|k| k as f64).collect();
+    let s: Vec<f64> = n
+        .iter()
+        .map(|&m| {
+            let x = m / nm;
+            1.0 / (m * m * (3.0 * std::f64::consts::PI * (a - f64::ln(x))).sqrt() * (1.0 + b * x))
+        })
+        .collect();
+    let f = fit_s_form(&n, &s, nm, 0.1, -0.2).unwrap();
+    assert!((f.a - a).abs() < 1e-7 && (f.b - b).abs() < 1e-7, "{f:?}");
+    assert!(f.rms < 1e-8);
+}

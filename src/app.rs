@@ -3,7 +3,8 @@
 
 use crate::cli::{
     AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IterationArg, LatticeArgs,
-    MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotOdeArgs, ReportArgs, SeriesArgs,
+    MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs, PlotLatticeArgs, PlotOdeArgs,
+    ReportArgs, SeriesArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -28,6 +29,9 @@ pub fn run(cli: Cli) -> Result<()> {
             Figure::Ab(a) => plot_ab(a),
             Figure::Ode(a) => plot_ode(a),
             Figure::ContinuumError(a) => plot_err(a),
+            Figure::LatticeHeatmap(a) => plot_lattice(a, true),
+            Figure::LatticeRays(a) => plot_lattice(a, false),
+            Figure::LatticeAb(a) => plot_lattice_ab(a),
         },
         Command::Report(a) => run_report(a),
     }
@@ -405,5 +409,43 @@ fn lattice(a: LatticeArgs) -> Result<()> {
     println!(
         "paper's simulation (footnote): f(0) = -0.40, f(15) = 1.35, f(30) = 2.75, f(45) = 3.40"
     );
+    Ok(())
+}
+
+fn mode_kind(m: ModesArg) -> fvk_sce::modes::ModeKind {
+    match m {
+        ModesArg::Square => fvk_sce::modes::ModeKind::Square,
+        ModesArg::Disk => fvk_sce::modes::ModeKind::Disk,
+    }
+}
+
+fn plot_lattice(a: PlotLatticeArgs, heatmap: bool) -> Result<()> {
+    let r = fvk_sce::lattice::run(a.g, mode_kind(a.modes), a.n, Default::default())?;
+    let svg = if heatmap {
+        plot::lattice_heatmap(&r)?
+    } else {
+        plot::lattice_rays(&r).render()?
+    };
+    write_file(&a.out, &svg)?;
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
+    if a.n < 3 {
+        return Err(Error::invalid(
+            "n",
+            a.n,
+            "must be >= 3 (a ray needs 3 points to fit)",
+        ));
+    }
+    let s = fvk_sce::lattice::ab_scan(&a.g, mode_kind(a.modes), a.n)?;
+    let svg = plot::LineChart::render_panels(&plot::lattice_ab_panels(&s), 2)?;
+    write_file(&a.out, &svg)?;
+    if a.json {
+        println!("{}", to_json(&s));
+    } else {
+        println!("wrote {}", a.out.display());
+    }
     Ok(())
 }

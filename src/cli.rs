@@ -243,6 +243,49 @@ pub enum Figure {
     Ode(PlotOdeArgs),
     /// Relative error of each approximation against the exact Γ(q), one panel per g.
     ContinuumError(PlotErrArgs),
+    /// Heat map of Γ_n / continuum over the lattice's mode set.
+    LatticeHeatmap(PlotLatticeArgs),
+    /// S_n along the rays at 0, 15, 30, 45 degrees with the continuum curve and the fits.
+    LatticeRays(PlotLatticeArgs),
+    /// A(θ), B(θ) fitted on the lattice SCE against g, with the branch's A(g), B(g).
+    LatticeAb(PlotLatticeAbArgs),
+}
+
+/// Arguments of `plot lattice-heatmap` and `plot lattice-rays`.
+#[derive(Debug, Args)]
+pub struct PlotLatticeArgs {
+    /// SVG file to write.
+    #[arg(long, default_value = "lattice.svg")]
+    pub out: PathBuf,
+    /// Coupling g (>= 0).
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Half-width N (>= 1).
+    #[arg(long, default_value_t = 20, value_parser = parse_count, allow_negative_numbers = true)]
+    pub n: usize,
+    /// Mode set.
+    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
+    pub modes: ModesArg,
+}
+
+/// Arguments of `plot lattice-ab`.
+#[derive(Debug, Args)]
+pub struct PlotLatticeAbArgs {
+    /// SVG file to write.
+    #[arg(long, default_value = "lattice_ab.svg")]
+    pub out: PathBuf,
+    /// Couplings (each >= 0).
+    #[arg(long, num_args = 1.., default_values_t = [0.0, 0.01, 0.03, 0.1, 0.2, 0.4, 0.6, 0.9], allow_negative_numbers = true)]
+    pub g: Vec<f64>,
+    /// Half-width N (>= 3).
+    #[arg(long, default_value_t = 20, value_parser = parse_count, allow_negative_numbers = true)]
+    pub n: usize,
+    /// Mode set.
+    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
+    pub modes: ModesArg,
+    /// Print one JSON document (the fitted values) on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `plot ode`.

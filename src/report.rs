@@ -1,6 +1,7 @@
 //! The report: every figure and table fvk-sce can make, written into one directory. For now it
 //! holds the (A, B) scene (`ab_table.csv`, `ab.svg`) and the continuum scenes (`ode.svg` with
-//! `ode.json`, `continuum_error.svg` with one `continuum_g*.csv` per panel).
+//! `ode.json`, `continuum_error.svg` with one `continuum_g*.csv` per panel), and the lattice
+//! scenes (heat maps and rays for both mode sets with their CSV, `lattice_ab.svg` with its JSON).
 
 use crate::ab::{AbFigure, AbTable, Branch};
 use crate::error::Result;
@@ -156,6 +157,32 @@ pub fn write_report(out: &Path) -> Result<ReportSummary> {
         write_file(&f, &continuum_csv(c))?;
         files.push(f);
     }
+
+    use crate::modes::ModeKind;
+    for kind in [ModeKind::Square, ModeKind::Disk] {
+        let r = crate::lattice::run(0.1, kind, 20, Default::default())?;
+        let tag = format!("{kind:?}").to_lowercase();
+        let hm = out.join(format!("lattice_heatmap_{tag}.svg"));
+        write_file(&hm, &plot::lattice_heatmap(&r)?)?;
+        let rays = out.join(format!("lattice_rays_{tag}.svg"));
+        plot::lattice_rays(&r).write(&rays)?;
+        let csv = out.join(format!("lattice_{tag}.csv"));
+        write_file(&csv, &lattice_csv(&r))?;
+        files.extend([hm, rays, csv]);
+    }
+    let scan = crate::lattice::ab_scan(
+        &[0.0, 0.01, 0.03, 0.1, 0.2, 0.4, 0.6, 0.9],
+        ModeKind::Square,
+        20,
+    )?;
+    let lab = out.join("lattice_ab.svg");
+    write_file(
+        &lab,
+        &plot::LineChart::render_panels(&plot::lattice_ab_panels(&scan), 2)?,
+    )?;
+    let lab_json = out.join("lattice_ab.json");
+    write_file(&lab_json, &crate::output::to_json(&scan))?;
+    files.extend([lab, lab_json]);
     Ok(ReportSummary {
         out: out.display().to_string(),
         files: files.iter().map(|p| p.display().to_string()).collect(),

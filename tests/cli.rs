@@ -550,3 +550,44 @@ fn lattice_refuses_bad_input() {
         &["hexagon"],
     );
 }
+
+#[test]
+fn lattice_plots_are_written_with_their_labels() {
+    let dir = std::env::temp_dir().join(format!("fvk-lplot-{}", std::process::id()));
+    let hm = dir.join("hm.svg");
+    fvk()
+        .args(["plot", "lattice-heatmap", "--n", "6", "--out"])
+        .arg(&hm)
+        .assert()
+        .success();
+    let body = std::fs::read_to_string(&hm).unwrap();
+    assert!(body.contains("continuum") && body.contains("n_x") && body.contains("ratio"));
+    let rays = dir.join("rays.svg");
+    fvk()
+        .args([
+            "plot",
+            "lattice-rays",
+            "--n",
+            "6",
+            "--modes",
+            "disk",
+            "--out",
+        ])
+        .arg(&rays)
+        .assert()
+        .success();
+    let body = std::fs::read_to_string(&rays).unwrap();
+    for d in ["0°", "15°", "30°", "45°"] {
+        assert!(body.contains(&format!("lattice SCE, {d}")), "no ray {d}");
+    }
+    let lab = dir.join("lab.svg");
+    fvk()
+        .args(["plot", "lattice-ab", "--n", "5", "--g", "0", "0.5", "--out"])
+        .arg(&lab)
+        .assert()
+        .success();
+    let body = std::fs::read_to_string(&lab).unwrap();
+    assert!(body.contains("A(g), branch roots") && body.contains("B(g), branch roots"));
+    refuses(&["plot", "lattice-ab", "--n", "2"], &["--n"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -31,7 +31,9 @@ pub fn fft_len(min: usize) -> usize {
         }
         x == 1
     };
-    (min..).find(|&x| x.is_multiple_of(2) && smooth(x)).unwrap_or(min)
+    (min..)
+        .find(|&x| x.is_multiple_of(2) && smooth(x))
+        .unwrap_or(min)
 }
 
 /// Bytes the operator allocates for half-width N: six L×L complex arrays.

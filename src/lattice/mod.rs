@@ -166,3 +166,62 @@ pub fn run(
         iteration: params.iteration,
     })
 }
+
+/// The fitted (A, B) per ray over a range of g: the data of "A(θ), B(θ) against g".
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct AbScan {
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: crate::modes::ModeKind,
+    /// Couplings.
+    pub g: Vec<f64>,
+    /// Angles, degrees.
+    pub degrees: Vec<f64>,
+    /// a[angle][g]: fitted A.
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    /// b[angle][g]: fitted B.
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+    /// The branch's A(g) (NaN beyond the fold).
+    #[serde(rename = "A_theory")]
+    pub a_theory: Vec<f64>,
+    /// The branch's B(g).
+    #[serde(rename = "B_theory")]
+    pub b_theory: Vec<f64>,
+}
+
+/// Solve the lattice at every g and fit each of the paper's rays.
+///
+/// # Errors
+/// As [`run`]; N ≤ 2 has too few points per ray to fit.
+pub fn ab_scan(gs: &[f64], kind: crate::modes::ModeKind, n: usize) -> Result<AbScan> {
+    let branch = crate::ab::Branch::new()?;
+    let mut a = vec![Vec::new(); PAPER_ANGLES.len()];
+    let mut b = vec![Vec::new(); PAPER_ANGLES.len()];
+    for &g in gs {
+        let r = run(g, kind, n, solve::LatticeParams::default())?;
+        for (k, ray) in r.angles.iter().enumerate() {
+            let f = ray
+                .fit
+                .ok_or_else(|| Error::invalid("n", n, "must be >= 3 to fit rays"))?;
+            a[k].push(f.a);
+            b[k].push(f.b);
+        }
+    }
+    let theory: Vec<(f64, f64)> = gs
+        .iter()
+        .map(|&g| branch.solve(g).map_or((f64::NAN, f64::NAN), |p| (p.a, p.b)))
+        .collect();
+    Ok(AbScan {
+        n,
+        modes: kind,
+        g: gs.to_vec(),
+        degrees: PAPER_ANGLES.to_vec(),
+        a,
+        b,
+        a_theory: theory.iter().map(|t| t.0).collect(),
+        b_theory: theory.iter().map(|t| t.1).collect(),
+    })
+}

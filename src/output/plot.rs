@@ -514,3 +514,275 @@ pub fn continuum_error_panels(cs: &[crate::continuum::Comparison]) -> Vec<LineCh
         })
         .collect()
 }
+
+/// Colour for t ∈ [0, 1] on a blue–white–red diverging scale (dark–light–dark in grey; the
+/// colour bar tells the sides apart).
+fn diverging(t: f64) -> RGBColor {
+    let t = t.clamp(0.0, 1.0);
+    let (blue, white, red) = (
+        (33.0, 102.0, 172.0),
+        (247.0, 247.0, 247.0),
+        (178.0, 24.0, 43.0),
+    );
+    let lerp = |a: (f64, f64, f64), b: (f64, f64, f64), s: f64| {
+        RGBColor(
+            (a.0 + (b.0 - a.0) * s) as u8,
+            (a.1 + (b.1 - a.1) * s) as u8,
+            (a.2 + (b.2 - a.2) * s) as u8,
+        )
+    };
+    if t < 0.5 {
+        lerp(blue, white, t / 0.5)
+    } else {
+        lerp(white, red, (t - 0.5) / 0.5)
+    }
+}
+
+/// Heat map of Γ_n / (continuum) over the mode set, on a log colour scale centred at 1.
+///
+/// # Errors
+/// [`Error::Plot`].
+pub fn lattice_heatmap(r: &crate::lattice::LatticeReport) -> Result<String> {
+    let ex = crate::continuum::ExactGamma::new(r.g, 1.0);
+    let n = r.n as i64;
+    let mut cells = Vec::new();
+    let mut lmax: f64 = 1e-3;
+    for nx in -n..=n {
+        for ny in -n..=n {
+            let gm = r.gamma[(nx + n) as usize][(ny + n) as usize];
+            if gm <= 0.0 {
+                continue;
+            }
+            let m = ((nx * nx + ny * ny) as f64).sqrt();
+            let ratio = gm / (r.n_max.powi(4) * ex.gamma(m / r.n_max));
+            lmax = lmax.max(ratio.ln().abs());
+            cells.push((nx, ny, ratio));
+        }
+    }
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (720, 620)).into_drawing_area();
+        let e = |x| plot_err("<heatmap>", x);
+        root.fill(&WHITE).map_err(e)?;
+        let (main, bar) = root.split_horizontally(600);
+        let lim = n as f64 + 0.5;
+        let mut chart = ChartBuilder::on(&main)
+            .caption(
+                format!("Γ_n / continuum, {:?} N = {}, g = {}", r.modes, r.n, r.g),
+                ("sans-serif", 20),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(48)
+            .build_cartesian_2d(-lim..lim, -lim..lim)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc("n_x")
+            .y_desc("n_y")
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(e)?;
+        chart
+            .draw_series(cells.iter().map(|&(x, y, v)| {
+                let t = 0.5 + 0.5 * v.ln() / lmax;
+                Rectangle::new(
+                    [
+                        (x as f64 - 0.5, y as f64 - 0.5),
+                        (x as f64 + 0.5, y as f64 + 0.5),
+                    ],
+                    diverging(t).filled(),
+                )
+            }))
+            .map_err(e)?;
+        let mut cb = ChartBuilder::on(&bar)
+            .margin_top(50)
+            .margin_bottom(50)
+            .margin_right(40)
+            .y_label_area_size(50)
+            .caption("ratio", ("sans-serif", 14))
+            .build_cartesian_2d(0.0..1.0, -lmax..lmax)
+            .map_err(e)?;
+        cb.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_labels(7)
+            .label_style(("sans-serif", 13))
+            .y_label_formatter(&|v| format!("{:.2}", v.exp()))
+            .draw()
+            .map_err(e)?;
+        let steps = 100;
+        cb.draw_series((0..steps).map(|i| {
+            let y0 = -lmax + 2.0 * lmax * i as f64 / steps as f64;
+            let y1 = y0 + 2.0 * lmax / steps as f64;
+            Rectangle::new(
+                [(0.0, y0), (1.0, y1)],
+                diverging(i as f64 / steps as f64).filled(),
+            )
+        }))
+        .map_err(e)?;
+        root.present().map_err(e)?;
+    }
+    Ok(svg)
+}
+
+/// S_n along the paper's rays (markers), the continuum's S (line) and each ray's fit (dashed),
+/// log-log.
+pub fn lattice_rays(r: &crate::lattice::LatticeReport) -> LineChart {
+    let ex = crate::continuum::ExactGamma::new(r.g, 1.0);
+    let styles = [
+        Style::Circles,
+        Style::Crosses,
+        Style::Circles,
+        Style::Crosses,
+    ];
+    let mut series = Vec::new();
+    let mut lo = f64::INFINITY;
+    let mut hi: f64 = 0.0;
+    for (k, ray) in r.angles.iter().enumerate() {
+        series.push(Series {
+            label: format!("lattice SCE, {}°", ray.degrees),
+            points: ray.n.iter().copied().zip(ray.s.iter().copied()).collect(),
+            style: styles[k % 4],
+            color: 1 + k,
+        });
+        if let Some(f) = ray.fit {
+            series.push(Series {
+                label: String::new(),
+                points: ray
+                    .n
+                    .iter()
+                    .map(|&m| {
+                        let x = m / r.n_max;
+                        let s = 1.0
+                            / (m * m
+                                * (3.0 * std::f64::consts::PI * (f.a - x.ln())).sqrt()
+                                * (1.0 + f.b * x));
+                        (m, s)
+                    })
+                    .collect(),
+                style: Style::Dashed,
+                color: 1 + k,
+            });
+        }
+        for &s in &ray.s {
+            lo = lo.min(s);
+            hi = hi.max(s);
+        }
+    }
+    let cont: Vec<(f64, f64)> = (0..=200)
+        .map(|i| {
+            let m = (r.n_max.ln() * i as f64 / 200.0).exp();
+            (m, m * m / (2.0 * r.n_max.powi(4) * ex.gamma(m / r.n_max)))
+        })
+        .collect();
+    series.push(Series {
+        label: "continuum (exact), S = n²/(2 n_max⁴ Γ(n/n_max))".into(),
+        points: cont,
+        style: Style::Solid,
+        color: 0,
+    });
+    series.push(Series {
+        label: "fits of eq:S_n per ray (dashed)".into(),
+        points: vec![],
+        style: Style::Dashed,
+        color: 0,
+    });
+    LineChart {
+        title: format!("S_n along rays, {:?} N = {}, g = {}", r.modes, r.n, r.g),
+        x_label: "|n|".into(),
+        y_label: "S_n".into(),
+        x_range: (0.9, r.n_max * 1.1),
+        y_range: (lo * 0.5, hi * 2.0),
+        series,
+        vlines: vec![],
+        legend: LegendPos::UpperRight,
+        x_log: true,
+        y_log: true,
+    }
+}
+
+/// "A(θ), B(θ) against g": the fitted constants of each ray against g, with the branch's A(g),
+/// B(g) and, for B, the paper's f(θ)·B(g) with its footnote's f.
+pub fn lattice_ab_panels(s: &crate::lattice::AbScan) -> Vec<LineChart> {
+    let paper_f = [-0.40, 1.35, 2.75, 3.40];
+    let styles = [
+        Style::Circles,
+        Style::Crosses,
+        Style::Circles,
+        Style::Crosses,
+    ];
+    let mut panels = Vec::new();
+    for (which, name) in [(0, "A"), (1, "B")] {
+        let mut series = Vec::new();
+        let data = if which == 0 { &s.a } else { &s.b };
+        for (k, d) in s.degrees.iter().enumerate() {
+            series.push(Series {
+                label: format!("lattice fit, {d}°"),
+                points: s.g.iter().copied().zip(data[k].iter().copied()).collect(),
+                style: styles[k % 4],
+                color: 1 + k,
+            });
+            if which == 1 {
+                series.push(Series {
+                    label: String::new(),
+                    points: s
+                        .g
+                        .iter()
+                        .zip(&s.b_theory)
+                        .map(|(&g, &b)| (g, paper_f[k] * b))
+                        .collect(),
+                    style: Style::Dotted,
+                    color: 1 + k,
+                });
+            }
+        }
+        let th = if which == 0 { &s.a_theory } else { &s.b_theory };
+        series.push(Series {
+            label: format!("{name}(g), branch roots"),
+            points: s.g.iter().copied().zip(th.iter().copied()).collect(),
+            style: Style::Solid,
+            color: 0,
+        });
+        if which == 1 {
+            series.push(Series {
+                label: "paper's f(θ)·B(g) (dotted)".into(),
+                points: vec![],
+                style: Style::Dotted,
+                color: 0,
+            });
+        }
+        let vals: Vec<f64> = data
+            .iter()
+            .flatten()
+            .chain(th.iter())
+            .copied()
+            .filter(|v| v.is_finite())
+            .collect();
+        let (mut lo, mut hi) = vals
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+                (l.min(v), h.max(v))
+            });
+        let pad = 0.1 * (hi - lo).max(1e-3);
+        lo -= pad;
+        hi += pad;
+        panels.push(LineChart {
+            title: format!(
+                "{name}(θ) fitted on the lattice SCE, {:?} N = {}",
+                s.modes, s.n
+            ),
+            x_label: "g".into(),
+            y_label: name.into(),
+            x_range: (0.0, s.g.iter().copied().fold(0.0, f64::max) * 1.05),
+            y_range: (lo, hi),
+            series,
+            vlines: vec![],
+            legend: LegendPos::UpperLeft,
+            x_log: false,
+            y_log: false,
+        });
+    }
+    panels
+}

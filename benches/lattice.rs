@@ -32,7 +32,11 @@ fn bench(c: &mut Criterion) {
 
     let mut group = c.benchmark_group("lattice/solve_tol1e-12");
     group.sample_size(10);
-    for (n, kind) in [(20usize, ModeKind::Square), (20, ModeKind::Disk), (128, ModeKind::Square)] {
+    for (n, kind) in [
+        (20usize, ModeKind::Square),
+        (20, ModeKind::Disk),
+        (128, ModeKind::Square),
+    ] {
         let p = LatticeProblem::new(0.1, ModeSet::new(kind, n).unwrap()).unwrap();
         group.bench_with_input(BenchmarkId::new(format!("{kind:?}"), n), &n, |b, _| {
             b.iter(|| {

@@ -2,9 +2,9 @@
 //! writers. No physics here.
 
 use crate::cli::{
-    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IterationArg, LatticeArgs,
-    MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs, PlotLatticeArgs, PlotOdeArgs,
-    ReportArgs, SeriesArgs,
+    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
+    LatticeArgs, MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs, PlotLatticeArgs,
+    PlotOdeArgs, ReportArgs, SeriesArgs, SimulateArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -25,6 +25,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::G(a) => coupling(a),
         Command::Continuum(a) => continuum(a),
         Command::Lattice(a) => lattice(a),
+        Command::Simulate(a) => simulate(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
             Figure::Ode(a) => plot_ode(a),
@@ -446,6 +447,123 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
         println!("{}", to_json(&s));
     } else {
         println!("wrote {}", a.out.display());
+    }
+    Ok(())
+}
+
+/// Progress on stderr through indicatif (it draws nothing when stderr is not a terminal).
+struct Bar(indicatif::ProgressBar);
+
+impl fvk_sce::langevin::sim::Observe for Bar {
+    fn advance(&self, steps: u64) {
+        self.0.inc(steps);
+    }
+}
+
+fn simulate(a: SimulateArgs) -> Result<()> {
+    use fvk_sce::langevin::sim::{self, Checkpoint, Integrator, SimConfig, SimResult};
+    let kind = mode_kind(a.modes);
+    let integrator = match a.integrator {
+        IntegratorArg::Euler => Integrator::Euler,
+        IntegratorArg::Exp => Integrator::Exp,
+    };
+    // Validate the cheap fields before the burn-in default solves the lattice SCE.
+    let mut cfg = SimConfig {
+        g: a.g,
+        n: a.n,
+        modes: kind,
+        dt: a.dt,
+        steps: a.steps,
+        burn_in: 0,
+        runs: a.runs,
+        seed: a.seed,
+        integrator,
+        linear: a.linear,
+    };
+    cfg.validate()?;
+    cfg.burn_in = match a.burn_in {
+        Some(b) => b,
+        None => sim::default_burn_in(a.g, kind, a.n, a.dt, a.steps)?,
+    };
+    cfg.validate()?;
+    let resume = match &a.resume {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Error::invalid("resume", path.display(), format!("cannot be read: {e}"))
+            })?;
+            let ck: Checkpoint = serde_json::from_str(&text).map_err(|e| {
+                Error::invalid(
+                    "resume",
+                    path.display(),
+                    format!("is not a valid checkpoint: {e}"),
+                )
+            })?;
+            Some(ck)
+        }
+        None => None,
+    };
+    let every = a.checkpoint_every.unwrap_or((cfg.steps / 20).max(1000));
+    let done: u64 = resume
+        .as_ref()
+        .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
+    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
+            .expect("static template"),
+    );
+    bar.set_position(done);
+    let obs = Bar(bar);
+    let out = a.out.clone();
+    let mut save = |ck: &Checkpoint| -> Result<()> {
+        if let Some(path) = &out {
+            write_file(
+                path,
+                &serde_json::to_string(ck).expect("checkpoints serialise"),
+            )?;
+        }
+        Ok(())
+    };
+    let (ck, rate) = sim::simulate(&cfg, resume, every, &obs, &mut save)?;
+    obs.0.finish_and_clear();
+    let r = SimResult::from_checkpoint(&ck, rate)?;
+    if a.json {
+        println!("{}", to_json(&r));
+        return Ok(());
+    }
+    println!(
+        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {:?}{}: {:.0} steps/s",
+        r.g,
+        r.n,
+        r.modes,
+        r.dt,
+        r.steps,
+        r.burn_in,
+        r.runs,
+        r.integrator,
+        if r.linear { ", linear" } else { "" },
+        r.steps_per_second
+    );
+    let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce"]);
+    for ray in &r.angles {
+        for i in 0..ray.n.len() {
+            t.push([
+                if i == 0 {
+                    format!("{}", ray.degrees)
+                } else {
+                    String::new()
+                },
+                sig(ray.n[i], 5),
+                sig(ray.s[i], 6),
+                sig(ray.s_err[i], 2),
+                sig(ray.s_sce[i], 6),
+            ]);
+        }
+    }
+    print!("{}", t.render());
+    for ray in &r.angles {
+        if let Some(f) = ray.fit {
+            println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
+        }
     }
     Ok(())
 }

@@ -32,6 +32,9 @@ pub enum Command {
     /// The discrete SCE on the integer lattice (eq:disc integ equ), FFT-fast, and the continuum
     /// validated against it along rays at 0, 15, 30, 45 degrees.
     Lattice(LatticeArgs),
+    /// Simulate the Langevin equation (eq:fvk fourier dmnless) pseudo-spectrally with conserved
+    /// noise, and measure S_n along the paper's rays.
+    Simulate(SimulateArgs),
     /// Figures as SVG.
     Plot(PlotArgs),
     /// Write every table and figure into a directory (the main job).
@@ -224,6 +227,74 @@ pub struct LatticeArgs {
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// Integrator of `simulate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum IntegratorArg {
+    /// Euler-Maruyama (the paper's).
+    Euler,
+    /// Exponential integrator around the SCE Gamma_n (exact Ornstein-Uhlenbeck part).
+    Exp,
+}
+
+/// Arguments of `simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Coupling g (>= 0; > 0 with --linear).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Half-width N of the mode set (>= 1).
+    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
+    pub n: usize,
+    /// Time step (> 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Steps per run (>= 1).
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_steps)]
+    pub steps: u64,
+    /// Steps discarded before S is accumulated (< steps). Default: 20/(Gamma_1 dt), at most
+    /// steps/2.
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_steps)]
+    pub burn_in: Option<u64>,
+    /// Independent runs (>= 1).
+    #[arg(long, default_value_t = 10, value_parser = parse_count, allow_negative_numbers = true)]
+    pub runs: usize,
+    /// Seed; run k uses the seed's stream jumped k times.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Integrator.
+    #[arg(long, value_enum, default_value_t = IntegratorArg::Euler)]
+    pub integrator: IntegratorArg,
+    /// Mode set.
+    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
+    pub modes: ModesArg,
+    /// Drop the cubic term (then S_n = 1/(2 g |n|^2)).
+    #[arg(long)]
+    pub linear: bool,
+    /// Checkpoint file, rewritten every --checkpoint-every steps.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Continue the run saved in this checkpoint (same configuration required).
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Steps between checkpoints (default: steps/20, at least 1000).
+    #[arg(long, value_parser = parse_steps)]
+    pub checkpoint_every: Option<u64>,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A step count: accepts 1000000 or 1e6.
+fn parse_steps(s: &str) -> Result<u64, String> {
+    if let Ok(v) = s.parse::<u64>() {
+        return Ok(v);
+    }
+    match s.parse::<f64>() {
+        Ok(v) if v >= 0.0 && v.fract() == 0.0 && v <= u64::MAX as f64 => Ok(v as u64),
+        _ => Err(format!("'{s}' is not a non-negative whole number")),
+    }
 }
 
 /// Arguments of `plot`.

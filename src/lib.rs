@@ -28,6 +28,7 @@ pub mod ab;
 pub mod continuum;
 pub mod coupling;
 pub mod error;
+pub mod langevin;
 pub mod lattice;
 pub mod modes;
 pub mod output;

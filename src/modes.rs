@@ -3,10 +3,10 @@
 //! conserved zero mode (THEORY.md §2). Also the rays of THEORY.md §6 used to compare along angles.
 
 use crate::error::{Error, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Which set of lattice modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ModeKind {
     /// The square box [−N, N]², as in the paper's simulation.

@@ -55,6 +55,7 @@ struct FitProblem<'a> {
     x: &'a [f64],
     ln_s: &'a [f64],
     ln_n2: &'a [f64],
+    w: &'a [f64],
 }
 
 impl CostFunction for FitProblem<'_> {
@@ -70,7 +71,7 @@ impl CostFunction for FitProblem<'_> {
                 return Ok(1e30);
             }
             let fit = -self.ln_n2[i] - 0.5 * arg.ln() - lin.ln();
-            c += (fit - self.ln_s[i]).powi(2);
+            c += self.w[i] * (fit - self.ln_s[i]).powi(2);
         }
         Ok(c)
     }
@@ -81,6 +82,22 @@ impl CostFunction for FitProblem<'_> {
 /// # Errors
 /// [`Error::NoConvergence`] if argmin fails (fewer than 3 points, say).
 pub fn fit_s_form(n: &[f64], s: &[f64], n_max: f64, a0: f64, b0: f64) -> Result<Fit> {
+    fit_s_form_weighted(n, s, None, n_max, a0, b0)
+}
+
+/// [`fit_s_form`] with error bars: least squares on ln S weighted by (S/σ)², the inverse
+/// variance of ln S.
+///
+/// # Errors
+/// As [`fit_s_form`].
+pub fn fit_s_form_weighted(
+    n: &[f64],
+    s: &[f64],
+    err: Option<&[f64]>,
+    n_max: f64,
+    a0: f64,
+    b0: f64,
+) -> Result<Fit> {
     if n.len() < 3 {
         return Err(Error::NoConvergence {
             method: "S_n fit",
@@ -91,10 +108,23 @@ pub fn fit_s_form(n: &[f64], s: &[f64], n_max: f64, a0: f64, b0: f64) -> Result<
     let x: Vec<f64> = n.iter().map(|v| v / n_max).collect();
     let ln_s: Vec<f64> = s.iter().map(|v| v.ln()).collect();
     let ln_n2: Vec<f64> = n.iter().map(|v| 2.0 * v.ln()).collect();
+    let w: Vec<f64> = match err {
+        Some(e) => {
+            let raw: Vec<f64> = s
+                .iter()
+                .zip(e)
+                .map(|(v, e)| (v / e.max(1e-300)).powi(2))
+                .collect();
+            let mean = raw.iter().sum::<f64>() / raw.len() as f64;
+            raw.iter().map(|r| r / mean).collect()
+        }
+        None => vec![1.0; n.len()],
+    };
     let prob = FitProblem {
         x: &x,
         ln_s: &ln_s,
         ln_n2: &ln_n2,
+        w: &w,
     };
     let simplex = vec![vec![a0, b0], vec![a0 + 0.05, b0], vec![a0, b0 + 0.05]];
     let err = |e: argmin::core::Error| Error::NoConvergence {
@@ -118,7 +148,7 @@ pub fn fit_s_form(n: &[f64], s: &[f64], n_max: f64, a0: f64, b0: f64) -> Result<
     Ok(Fit {
         a: best[0],
         b: best[1],
-        rms: (cost / n.len() as f64).sqrt(),
+        rms: (cost / w.iter().sum::<f64>()).sqrt(),
     })
 }
 

@@ -1,0 +1,656 @@
+//! Integrators, ensembles, checkpoints and statistics for the Langevin equation
+//! dξ_n/dt = −g|n|⁴ξ_n − N_n(ξ) + η_n with ⟨η_n η_n'⟩ = |n|² δ_{n,−n'} δ(t − t').
+//!
+//! * Euler–Maruyama (the paper's): ξ += dt(−g|n|⁴ξ − N) + |n|√dt (a + ib)/√2.
+//! * Exponential (`exp`): the linear part is the SCE Γ_n of the same mode set (from the lattice
+//!   solver; g|n|⁴ with `--linear`), integrated exactly as an Ornstein–Uhlenbeck process, and the
+//!   remainder (Γ − g|n|⁴)ξ − N explicitly: ξ ← e^{−Γdt}ξ + ((1 − e^{−Γdt})/Γ)·R +
+//!   |n|√((1 − e^{−2Γdt})/(2Γ)) (a + ib)/√2. With `--linear` it is exact for any dt.
+//!
+//! The field is stored on the half spectrum; the independent modes are those with k_y > 0 or
+//! (k_y = 0, k_x > 0), and the k_y = 0 column's k_x < 0 half is set to the conjugates after every
+//! step (copied, never averaged: averaging halves the noise variance there, THEORY.md §1).
+//! Runs are advanced in parallel (rayon) chunk by chunk; between chunks the whole ensemble is
+//! checkpointed. Run k uses the seed's generator jumped k times, so results do not depend on the
+//! thread count, and a resumed run continues bit for bit.
+
+use super::cubic::Cubic;
+use super::rng::Rng;
+use crate::error::{Error, Result};
+use crate::modes::{ModeKind, ModeSet};
+use rayon::prelude::*;
+use rustfft::num_complex::Complex;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+type C = Complex<f64>;
+
+/// Which integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// Euler–Maruyama.
+    Euler,
+    /// Exponential integrator around the SCE Γ_n.
+    Exp,
+}
+
+/// A simulation's configuration (everything that determines its result).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimConfig {
+    /// Coupling g.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// Time step.
+    pub dt: f64,
+    /// Steps per run.
+    pub steps: u64,
+    /// Steps discarded before S is accumulated.
+    pub burn_in: u64,
+    /// Independent runs.
+    pub runs: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Integrator.
+    pub integrator: Integrator,
+    /// Drop the cubic term.
+    pub linear: bool,
+}
+
+impl SimConfig {
+    /// Validate every field; the message names the argument and its range.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`].
+    pub fn validate(&self) -> Result<()> {
+        ModeSet::new(self.modes, self.n)?;
+        if !(self.g.is_finite() && self.g >= 0.0) {
+            return Err(Error::invalid("g", self.g, "must be a finite number >= 0"));
+        }
+        if self.linear && self.g <= 0.0 {
+            return Err(Error::invalid(
+                "g",
+                self.g,
+                "must be > 0 with --linear (the linear model has no stationary state at g = 0)",
+            ));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(Error::invalid("dt", self.dt, "must be a finite number > 0"));
+        }
+        if self.steps == 0 {
+            return Err(Error::invalid("steps", 0, "must be >= 1"));
+        }
+        if self.burn_in >= self.steps {
+            return Err(Error::invalid(
+                "burn-in",
+                self.burn_in,
+                format!("must be < --steps = {}", self.steps),
+            ));
+        }
+        if self.runs == 0 {
+            return Err(Error::invalid("runs", 0, "must be >= 1"));
+        }
+        Ok(())
+    }
+}
+
+/// Batches per run for the batch-means error bar when there is a single run.
+const BATCHES: usize = 10;
+
+/// One run's complete state: enough to continue it bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunState {
+    /// Steps done.
+    pub step: u64,
+    /// ξ on the independent half-modes, as (re, im) bit patterns.
+    pub xi: Vec<(u64, u64)>,
+    /// The generator.
+    pub rng: Rng,
+    /// Σ |ξ_n|² per batch and half-mode, as bit patterns.
+    pub sums: Vec<Vec<u64>>,
+    /// Samples per batch.
+    pub counts: Vec<u64>,
+}
+
+/// A checkpoint: configuration and every run's state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// Format version.
+    pub version: u32,
+    /// The configuration these states belong to.
+    pub config: SimConfig,
+    /// Run states.
+    pub runs: Vec<RunState>,
+}
+
+/// Progress reports; all methods default to nothing.
+pub trait Observe: Sync {
+    /// `steps` more steps done (summed over runs).
+    fn advance(&self, _steps: u64) {}
+}
+
+/// An observer that ignores everything.
+pub struct Quiet;
+impl Observe for Quiet {}
+
+/// Per-mode constants of a stepper.
+struct Stepper {
+    cubic: Cubic,
+    /// Half-spectrum index of each independent mode.
+    idx: Vec<usize>,
+    /// Index of the conjugate partner for k_y = 0, k_x > 0 modes (else usize::MAX).
+    partner: Vec<usize>,
+    lin: Vec<f64>,
+    decay: Vec<f64>,
+    phi1: Vec<f64>,
+    amp: Vec<f64>,
+    xi: Vec<C>,
+    nl: Vec<C>,
+    linear: bool,
+    dt: f64,
+    integrator: Integrator,
+}
+
+/// Γ_n of the square/disk SCE for the mode set, per independent mode (g|n|⁴ with `linear`).
+fn linear_part(cfg: &SimConfig, ms: &ModeSet, modes: &[(usize, i64, i64)]) -> Result<Vec<f64>> {
+    let g4 = |kx: i64, ky: i64| cfg.g * ((kx * kx + ky * ky) as f64).powi(2);
+    if cfg.linear || cfg.integrator == Integrator::Euler {
+        return Ok(modes.iter().map(|&(_, x, y)| g4(x, y)).collect());
+    }
+    let problem = crate::lattice::LatticeProblem::new(cfg.g, ms.clone())?;
+    let mut op = crate::lattice::fft::FftOperator::new(&problem);
+    let sol = crate::lattice::solve::solve(
+        &problem,
+        &mut op,
+        crate::lattice::solve::LatticeParams::default(),
+        Instant::now(),
+    )?;
+    Ok(modes
+        .iter()
+        .map(|&(_, x, y)| sol.gamma[ms.index(x, y)])
+        .collect())
+}
+
+impl Stepper {
+    fn new(cfg: &SimConfig) -> Result<Self> {
+        let ms = ModeSet::new(cfg.modes, cfg.n)?;
+        let cubic = Cubic::new(&ms);
+        let modes = cubic.half_modes.clone();
+        let gamma = linear_part(cfg, &ms, &modes)?;
+        let dt = cfg.dt;
+        let mut s = Stepper {
+            idx: modes.iter().map(|m| m.0).collect(),
+            partner: modes
+                .iter()
+                .map(|&(_, x, y)| {
+                    if y == 0 {
+                        cubic.index(-x, 0)
+                    } else {
+                        usize::MAX
+                    }
+                })
+                .collect(),
+            lin: modes
+                .iter()
+                .map(|&(_, x, y)| cfg.g * ((x * x + y * y) as f64).powi(2))
+                .collect(),
+            decay: Vec::new(),
+            phi1: Vec::new(),
+            amp: Vec::new(),
+            xi: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            nl: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            linear: cfg.linear,
+            dt,
+            integrator: cfg.integrator,
+            cubic,
+        };
+        for (j, &(_, x, y)) in modes.iter().enumerate() {
+            let n2 = (x * x + y * y) as f64;
+            match cfg.integrator {
+                Integrator::Euler => {
+                    s.decay.push(1.0);
+                    s.phi1.push(dt);
+                    s.amp.push((n2 * dt / 2.0).sqrt());
+                }
+                Integrator::Exp => {
+                    let gm = gamma[j];
+                    let e = (-gm * dt).exp();
+                    // (1 − e^{−Γdt})/Γ and (1 − e^{−2Γdt})/(2Γ) via exp_m1 for small Γdt.
+                    s.decay.push(e);
+                    s.phi1.push(-(-gm * dt).exp_m1() / gm);
+                    s.amp
+                        .push((n2 * -(-2.0 * gm * dt).exp_m1() / (2.0 * gm) / 2.0).sqrt());
+                }
+            }
+        }
+        if cfg.integrator == Integrator::Exp {
+            // The remainder is (Γ − g|n|⁴)ξ − N: store Γ − g|n|⁴ in `lin` with the opposite sign.
+            for (j, l) in s.lin.iter_mut().enumerate() {
+                *l -= gamma[j];
+            }
+        }
+        Ok(s)
+    }
+
+    fn load(&mut self, st: &RunState) {
+        for (j, &(re, im)) in st.xi.iter().enumerate() {
+            self.xi[self.idx[j]] = C::new(f64::from_bits(re), f64::from_bits(im));
+        }
+        self.mirror();
+    }
+
+    fn store(&self, st: &mut RunState) {
+        st.xi = self
+            .idx
+            .iter()
+            .map(|&i| (self.xi[i].re.to_bits(), self.xi[i].im.to_bits()))
+            .collect();
+    }
+
+    /// ξ(−k_x, 0) = conj ξ(k_x, 0): copied, not averaged.
+    fn mirror(&mut self) {
+        for j in 0..self.idx.len() {
+            let p = self.partner[j];
+            if p != usize::MAX {
+                self.xi[p] = self.xi[self.idx[j]].conj();
+            }
+        }
+    }
+
+    /// One step. Returns false on blow-up (non-finite or |ξ| > 1e6).
+    fn step(&mut self, rng: &mut Rng) -> bool {
+        if !self.linear {
+            self.cubic.eval(&self.xi, &mut self.nl);
+        }
+        let mut ok = true;
+        for j in 0..self.idx.len() {
+            let i = self.idx[j];
+            let x = self.xi[i];
+            let nl = if self.linear {
+                C::new(0.0, 0.0)
+            } else {
+                self.nl[i]
+            };
+            let noise = C::new(rng.normal(), rng.normal()) * self.amp[j];
+            let new = match self.integrator {
+                // −g|n|⁴ξ − N
+                Integrator::Euler => x + (x * (-self.lin[j]) - nl) * self.dt + noise,
+                // e^{−Γdt}ξ + φ₁((Γ − g|n|⁴)ξ − N) + noise; lin holds g|n|⁴ − Γ.
+                Integrator::Exp => {
+                    x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + noise
+                }
+            };
+            ok &= new.re.is_finite() && new.im.is_finite() && new.norm_sqr() < 1e12;
+            self.xi[i] = new;
+        }
+        self.mirror();
+        ok
+    }
+}
+
+/// 1/max_n Γ_n with the SCE Γ of the mode set (g|n|⁴ with `linear`): the step below which
+/// Euler is stable, within a factor 2.
+fn stable_dt(cfg: &SimConfig) -> Option<f64> {
+    let ms = ModeSet::new(cfg.modes, cfg.n).ok()?;
+    let nn = cfg.n as i64;
+    let gmax = if cfg.linear {
+        cfg.g * (2.0 * (nn * nn) as f64).powi(2)
+    } else {
+        let problem = crate::lattice::LatticeProblem::new(cfg.g, ms.clone()).ok()?;
+        let mut op = crate::lattice::fft::FftOperator::new(&problem);
+        let sol = crate::lattice::solve::solve(
+            &problem,
+            &mut op,
+            crate::lattice::solve::LatticeParams::default(),
+            Instant::now(),
+        )
+        .ok()?;
+        sol.gamma.iter().copied().fold(0.0, f64::max)
+    };
+    (gmax > 0.0).then(|| 1.0 / gmax)
+}
+
+/// Which batch the sample at `step` (> burn-in) falls in.
+fn batch_of(cfg: &SimConfig, step: u64) -> usize {
+    let span = cfg.steps - cfg.burn_in;
+    (((step - cfg.burn_in - 1) as u128 * BATCHES as u128 / span as u128) as usize).min(BATCHES - 1)
+}
+
+fn fresh_state(cfg: &SimConfig, k: usize, modes: usize) -> RunState {
+    RunState {
+        step: 0,
+        xi: vec![(0, 0); modes],
+        rng: Rng::stream(cfg.seed, k),
+        sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
+        counts: vec![0; BATCHES],
+    }
+}
+
+/// Advance one run by up to `chunk` steps.
+fn advance(cfg: &SimConfig, st: &mut RunState, chunk: u64, obs: &dyn Observe) -> Result<()> {
+    let mut sp = Stepper::new(cfg)?;
+    sp.load(st);
+    let end = (st.step + chunk).min(cfg.steps);
+    let mut sums: Vec<Vec<f64>> = st
+        .sums
+        .iter()
+        .map(|b| b.iter().map(|&x| f64::from_bits(x)).collect())
+        .collect();
+    let mut since = 0u64;
+    while st.step < end {
+        if !sp.step(&mut st.rng) {
+            let advice = match (cfg.integrator, stable_dt(cfg)) {
+                (Integrator::Euler, Some(d)) => format!(
+                    "Euler needs dt below about 2/max(Gamma_n) = {:.2e} here: try --dt {:.1e}, or --integrator exp",
+                    2.0 * d,
+                    d.min(cfg.dt / 4.0)
+                ),
+                _ => format!("try --dt {:.1e}", cfg.dt / 4.0),
+            };
+            return Err(Error::NoConvergence {
+                method: "Langevin integration",
+                reached: format!(
+                    "blow-up (an amplitude non-finite or above 1e6) at step {} with dt = {}",
+                    st.step + 1,
+                    cfg.dt
+                ),
+                advice,
+            });
+        }
+        st.step += 1;
+        if st.step > cfg.burn_in {
+            let b = batch_of(cfg, st.step);
+            for (j, &i) in sp.idx.iter().enumerate() {
+                sums[b][j] += sp.xi[i].norm_sqr();
+            }
+            st.counts[b] += 1;
+        }
+        since += 1;
+        if since == 1000 {
+            obs.advance(since);
+            since = 0;
+        }
+    }
+    obs.advance(since);
+    sp.store(st);
+    st.sums = sums
+        .iter()
+        .map(|b| b.iter().map(|x| x.to_bits()).collect())
+        .collect();
+    Ok(())
+}
+
+/// Run (or continue) the ensemble, checkpointing every `every` steps through `save`.
+///
+/// # Errors
+/// Invalid configuration; blow-up (with the step and a dt to try); errors of `save`.
+pub fn simulate(
+    cfg: &SimConfig,
+    resume: Option<Checkpoint>,
+    every: u64,
+    obs: &dyn Observe,
+    save: &mut dyn FnMut(&Checkpoint) -> Result<()>,
+) -> Result<(Checkpoint, f64)> {
+    cfg.validate()?;
+    let ms = ModeSet::new(cfg.modes, cfg.n)?;
+    let modes = Cubic::new(&ms).half_modes.len();
+    let mut ck = match resume {
+        Some(c) => {
+            if &c.config != cfg {
+                return Err(Error::invalid(
+                    "resume",
+                    "(file)",
+                    "was written by a different configuration (g, n, modes, dt, steps, burn-in, runs, seed, integrator, linear must all match)",
+                ));
+            }
+            if c.runs.len() != cfg.runs || c.runs.iter().any(|r| r.xi.len() != modes) {
+                return Err(Error::invalid(
+                    "resume",
+                    "(file)",
+                    "is corrupt: wrong number of runs or modes",
+                ));
+            }
+            c
+        }
+        None => Checkpoint {
+            version: 1,
+            config: cfg.clone(),
+            runs: (0..cfg.runs).map(|k| fresh_state(cfg, k, modes)).collect(),
+        },
+    };
+    let start = Instant::now();
+    let done0: u64 = ck.runs.iter().map(|r| r.step).sum();
+    let every = every.max(1);
+    while ck.runs.iter().any(|r| r.step < cfg.steps) {
+        ck.runs
+            .par_iter_mut()
+            .map(|st| advance(cfg, st, every, obs))
+            .collect::<Result<Vec<()>>>()?;
+        save(&ck)?;
+    }
+    let done: u64 = ck.runs.iter().map(|r| r.step).sum::<u64>() - done0;
+    let secs = start.elapsed().as_secs_f64();
+    // Steps per second of one run (the ensemble's throughput divided by the runs in flight).
+    let rate = if secs > 0.0 {
+        done as f64 / secs
+    } else {
+        f64::NAN
+    };
+    Ok((ck, rate))
+}
+
+/// S_n and its standard error on the independent half-modes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Moments {
+    /// (kx, ky) of each independent mode.
+    pub modes: Vec<(i64, i64)>,
+    /// Mean |ξ_n|².
+    pub s: Vec<f64>,
+    /// Standard error (between runs, or between the 10 batches of a single run).
+    pub s_err: Vec<f64>,
+}
+
+/// Mean and standard error of S_n from a finished checkpoint.
+pub fn moments(ck: &Checkpoint) -> Result<Moments> {
+    let ms = ModeSet::new(ck.config.modes, ck.config.n)?;
+    let cubic = Cubic::new(&ms);
+    let modes: Vec<(i64, i64)> = cubic.half_modes.iter().map(|&(_, x, y)| (x, y)).collect();
+    let k = modes.len();
+    // Samples: one mean per run, or one per batch for a single run.
+    let mut samples: Vec<Vec<f64>> = Vec::new();
+    for r in &ck.runs {
+        let per_batch: Vec<Vec<f64>> = (0..BATCHES)
+            .filter(|&b| r.counts[b] > 0)
+            .map(|b| {
+                r.sums[b]
+                    .iter()
+                    .map(|&x| f64::from_bits(x) / r.counts[b] as f64)
+                    .collect()
+            })
+            .collect();
+        if ck.runs.len() == 1 {
+            samples.extend(per_batch);
+        } else {
+            let total: u64 = r.counts.iter().sum();
+            let mut m = vec![0.0; k];
+            for batch in &r.sums {
+                for (mj, &x) in m.iter_mut().zip(batch) {
+                    *mj += f64::from_bits(x);
+                }
+            }
+            samples.push(m.iter().map(|x| x / total.max(1) as f64).collect());
+        }
+    }
+    let c = samples.len() as f64;
+    let mut s = vec![0.0; k];
+    let mut e = vec![0.0; k];
+    for j in 0..k {
+        let mean = samples.iter().map(|v| v[j]).sum::<f64>() / c;
+        let var = samples.iter().map(|v| (v[j] - mean).powi(2)).sum::<f64>() / (c - 1.0).max(1.0);
+        s[j] = mean;
+        e[j] = (var / c).sqrt();
+    }
+    Ok(Moments { modes, s, s_err: e })
+}
+
+/// One ray of a simulation result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimRay {
+    /// Angle, degrees.
+    pub degrees: f64,
+    /// |n| of each point.
+    pub n: Vec<f64>,
+    /// Measured S_n.
+    #[serde(rename = "S")]
+    pub s: Vec<f64>,
+    /// Its standard error.
+    #[serde(rename = "S_err")]
+    pub s_err: Vec<f64>,
+    /// The SCE prediction |n|²/(2Γ_n) of the same mode set.
+    #[serde(rename = "S_sce")]
+    pub s_sce: Vec<f64>,
+    /// `eq:S_n` fitted with A, B free, weighted by the error bars (None below 3 points).
+    pub fit: Option<crate::lattice::compare::Fit>,
+}
+
+/// What `fvk-sce simulate` reports.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimResult {
+    /// Coupling.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// Time step.
+    pub dt: f64,
+    /// Steps per run.
+    pub steps: u64,
+    /// Burn-in steps.
+    pub burn_in: u64,
+    /// Runs.
+    pub runs: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Integrator.
+    pub integrator: Integrator,
+    /// Cubic term dropped.
+    pub linear: bool,
+    /// Steps per second summed over the runs in flight (this invocation only).
+    pub steps_per_second: f64,
+    /// S_n as S[N+nx][N+ny] (0 off the mode set).
+    #[serde(rename = "S")]
+    pub s: Vec<Vec<f64>>,
+    /// Standard errors, same layout.
+    #[serde(rename = "S_err")]
+    pub s_err: Vec<Vec<f64>>,
+    /// The paper's rays.
+    pub angles: Vec<SimRay>,
+}
+
+/// The default burn-in: 20 relaxation times of the slowest mode, 20/Γ₁ with Γ₁ the SCE Γ at
+/// |n| = 1 (THEORY.md §1 warns the |n| = 1 modes relax several times slower than 1/Γ₁), capped at
+/// half the run.
+///
+/// # Errors
+/// Lattice solver errors.
+pub fn default_burn_in(g: f64, modes: ModeKind, n: usize, dt: f64, steps: u64) -> Result<u64> {
+    let ms = ModeSet::new(modes, n)?;
+    let problem = crate::lattice::LatticeProblem::new(g, ms.clone())?;
+    let mut op = crate::lattice::fft::FftOperator::new(&problem);
+    let sol = crate::lattice::solve::solve(
+        &problem,
+        &mut op,
+        crate::lattice::solve::LatticeParams::default(),
+        Instant::now(),
+    )?;
+    let g1 = sol.gamma[ms.index(1, 0)];
+    let want = (20.0 / (g1 * dt)).ceil();
+    Ok((want.min((steps / 2) as f64)) as u64)
+}
+
+impl SimResult {
+    /// Statistics, rays, SCE prediction and fits of a finished run.
+    ///
+    /// # Errors
+    /// Lattice or fit errors.
+    pub fn from_checkpoint(ck: &Checkpoint, steps_per_second: f64) -> Result<Self> {
+        let cfg = &ck.config;
+        let ms = ModeSet::new(cfg.modes, cfg.n)?;
+        let m = moments(ck)?;
+        let side = ms.side();
+        let mut s = vec![vec![0.0; side]; side];
+        let mut e = vec![vec![0.0; side]; side];
+        let nn = cfg.n as i64;
+        for (j, &(x, y)) in m.modes.iter().enumerate() {
+            for (u, v) in [(x, y), (-x, -y)] {
+                s[(u + nn) as usize][(v + nn) as usize] = m.s[j];
+                e[(u + nn) as usize][(v + nn) as usize] = m.s_err[j];
+            }
+        }
+        let problem = crate::lattice::LatticeProblem::new(cfg.g, ms.clone())?;
+        let mut op = crate::lattice::fft::FftOperator::new(&problem);
+        let sce = crate::lattice::solve::solve(
+            &problem,
+            &mut op,
+            crate::lattice::solve::LatticeParams::default(),
+            Instant::now(),
+        )?;
+        let branch = crate::ab::Branch::new()?;
+        let (a0, b0) = branch
+            .solve(cfg.g)
+            .map(|p| (p.a, p.b))
+            .unwrap_or((crate::ab::a_alone(cfg.g), 0.0));
+        let mut angles = Vec::new();
+        for deg in crate::lattice::PAPER_ANGLES {
+            let pts = ms.ray(deg);
+            let mut ray = SimRay {
+                degrees: deg,
+                n: vec![],
+                s: vec![],
+                s_err: vec![],
+                s_sce: vec![],
+                fit: None,
+            };
+            for (x, y) in pts {
+                let n2 = (x * x + y * y) as f64;
+                ray.n.push(n2.sqrt());
+                ray.s.push(s[(x + nn) as usize][(y + nn) as usize]);
+                ray.s_err.push(e[(x + nn) as usize][(y + nn) as usize]);
+                ray.s_sce.push(n2 / (2.0 * sce.gamma[ms.index(x, y)]));
+            }
+            let usable = ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3;
+            if usable {
+                let err = (ck.runs.len() > 1 || BATCHES > 1).then_some(ray.s_err.as_slice());
+                ray.fit = Some(crate::lattice::compare::fit_s_form_weighted(
+                    &ray.n,
+                    &ray.s,
+                    err.filter(|e| e.iter().all(|v| *v > 0.0)),
+                    ms.n_max(),
+                    a0,
+                    b0,
+                )?);
+            }
+            angles.push(ray);
+        }
+        Ok(SimResult {
+            g: cfg.g,
+            n: cfg.n,
+            modes: cfg.modes,
+            dt: cfg.dt,
+            steps: cfg.steps,
+            burn_in: cfg.burn_in,
+            runs: cfg.runs,
+            seed: cfg.seed,
+            integrator: cfg.integrator,
+            linear: cfg.linear,
+            steps_per_second,
+            s,
+            s_err: e,
+            angles,
+        })
+    }
+}

@@ -1,0 +1,287 @@
+//! The simulator against the physics it must hold (THEORY.md §1, §5): the pseudo-spectral cubic
+//! term equals the direct triple sum, the field stays real with ξ₀ conserved, the linear limit
+//! gives S_n = 1/(2g|n|²) within its own error bars (axis modes checked separately), the
+//! deterministic part lowers the stretching energy, and resuming reproduces a run bit for bit.
+
+use fvk_sce::langevin::cubic::{triple_sum, Cubic};
+use fvk_sce::langevin::rng::Rng;
+use fvk_sce::langevin::sim::{moments, simulate, Checkpoint, Integrator, Quiet, SimConfig};
+use fvk_sce::modes::{ModeKind, ModeSet};
+use rustfft::num_complex::Complex;
+
+type C = Complex<f64>;
+
+/// A random real field on the mode set: independent half, conjugate other half.
+fn random_field(ms: &ModeSet, seed: u64) -> impl Fn(i64, i64) -> C {
+    let mut rng = Rng::new(seed);
+    let mut map = std::collections::HashMap::new();
+    for (x, y) in ms.modes() {
+        if y > 0 || (y == 0 && x > 0) {
+            let v = C::new(rng.normal(), rng.normal());
+            map.insert((x, y), v);
+            map.insert((-x, -y), v.conj());
+        }
+    }
+    move |x, y| map.get(&(x, y)).copied().unwrap_or(C::new(0.0, 0.0))
+}
+
+#[test]
+fn pseudo_spectral_cubic_term_equals_the_triple_sum() {
+    for kind in [ModeKind::Square, ModeKind::Disk] {
+        for n in [1usize, 2, 3, 4] {
+            let ms = ModeSet::new(kind, n).unwrap();
+            let f = random_field(&ms, 7 + n as u64);
+            let mut cubic = Cubic::new(&ms);
+            let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+            for (x, y) in ms.modes() {
+                if y >= 0 {
+                    xi[cubic.index(x, y)] = f(x, y);
+                }
+            }
+            let mut out = vec![C::new(0.0, 0.0); xi.len()];
+            cubic.eval(&xi, &mut out);
+            let reference = triple_sum(&ms, &f);
+            let scale = reference.iter().map(|(_, v)| v.norm()).fold(0.0, f64::max);
+            for ((x, y), v) in reference {
+                if y < 0 {
+                    continue;
+                }
+                let got = out[cubic.index(x, y)];
+                assert!(
+                    (got - v).norm() <= 1e-12 * scale,
+                    "{kind:?} N={n} ({x},{y}): {got} vs {v}"
+                );
+            }
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn cfg(
+    g: f64,
+    n: usize,
+    dt: f64,
+    steps: u64,
+    burn: u64,
+    runs: usize,
+    linear: bool,
+    integ: Integrator,
+) -> SimConfig {
+    SimConfig {
+        g,
+        n,
+        modes: ModeKind::Square,
+        dt,
+        steps,
+        burn_in: burn,
+        runs,
+        seed: 1,
+        integrator: integ,
+        linear,
+    }
+}
+
+#[test]
+fn linear_limit_gives_one_over_2_g_n_squared_within_error_bars() {
+    // Exact OU update: any dt is exact, so a modest run gives tight statistics.
+    let c = cfg(0.5, 3, 0.05, 40_000, 2_000, 4, true, Integrator::Exp);
+    let (ck, _) = simulate(&c, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let m = moments(&ck).unwrap();
+    let mut worst: f64 = 0.0;
+    let mut axis_seen = 0;
+    for (j, &(x, y)) in m.modes.iter().enumerate() {
+        let expect = 1.0 / (2.0 * c.g * (x * x + y * y) as f64);
+        let z = (m.s[j] - expect) / m.s_err[j];
+        worst = worst.max(z.abs());
+        if y == 0 {
+            axis_seen += 1;
+            // The k_y = 0 modes come from the conjugate-copy path: a halved variance would show.
+            assert!(
+                (m.s[j] / expect - 1.0).abs() < 0.1,
+                "axis mode ({x},{y}): {} vs {expect}",
+                m.s[j]
+            );
+        }
+    }
+    assert!(axis_seen >= 3);
+    // 24 modes: a 5σ excursion has probability ~1e-5.
+    assert!(worst < 5.0, "largest deviation {worst:.2} standard errors");
+}
+
+#[test]
+fn euler_in_the_linear_limit_agrees_too() {
+    let c = cfg(0.5, 2, 0.002, 100_000, 5_000, 4, true, Integrator::Euler);
+    let (ck, _) = simulate(&c, None, 50_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let m = moments(&ck).unwrap();
+    for (j, &(x, y)) in m.modes.iter().enumerate() {
+        let n2 = (x * x + y * y) as f64;
+        // Euler's stationary variance is |n|²/(2λ − λ²dt) with λ = g|n|⁴: O(dt) above 1/(2g|n|²).
+        let lam = c.g * n2 * n2;
+        let expect = n2 / (2.0 * lam - lam * lam * c.dt);
+        let z = (m.s[j] - expect) / m.s_err[j];
+        assert!(
+            z.abs() < 5.0,
+            "({x},{y}): {} vs {expect} ± {}",
+            m.s[j],
+            m.s_err[j]
+        );
+    }
+}
+
+#[test]
+fn resuming_a_checkpoint_reproduces_the_uninterrupted_run_exactly() {
+    let c = cfg(0.1, 3, 1e-3, 3_000, 500, 3, false, Integrator::Euler);
+    let (full, _) = simulate(&c, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    // "Kill" after the first checkpoint: keep only what was saved then.
+    let mut first: Option<Checkpoint> = None;
+    let _ = simulate(&c, None, 1_000, &Quiet, &mut |ck| {
+        if first.is_none() {
+            first = Some(ck.clone());
+            return Err(fvk_sce::Error::invalid("test", "stop", "simulated kill"));
+        }
+        Ok(())
+    });
+    let saved = first.unwrap();
+    assert!(saved.runs.iter().all(|r| r.step == 1_000));
+    // Through JSON, as the file would go.
+    let text = serde_json::to_string(&saved).unwrap();
+    let back: Checkpoint = serde_json::from_str(&text).unwrap();
+    let (resumed, _) = simulate(&c, Some(back), 700, &Quiet, &mut |_| Ok(())).unwrap();
+    assert_eq!(
+        resumed, full,
+        "resumed run differs from the uninterrupted one"
+    );
+}
+
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let c = cfg(0.1, 2, 1e-3, 2_000, 200, 3, false, Integrator::Euler);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let a = one.install(|| simulate(&c, None, 500, &Quiet, &mut |_| Ok(())).unwrap().0);
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let b = two.install(|| simulate(&c, None, 500, &Quiet, &mut |_| Ok(())).unwrap().0);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_resume_file_from_another_configuration_is_refused() {
+    let c = cfg(0.1, 2, 1e-3, 200, 10, 1, false, Integrator::Euler);
+    let (ck, _) = simulate(&c, None, 100, &Quiet, &mut |_| Ok(())).unwrap();
+    let mut other = c.clone();
+    other.dt = 2e-3;
+    let e = simulate(&other, Some(ck), 100, &Quiet, &mut |_| Ok(())).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+}
+
+#[test]
+fn blow_up_is_detected_and_reported_with_a_step() {
+    let c = cfg(1.0, 4, 0.5, 1_000, 10, 1, false, Integrator::Euler);
+    let e = simulate(&c, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap_err();
+    let m = e.to_string();
+    assert!(
+        m.contains("blow-up") && m.contains("step") && m.contains("--dt"),
+        "{m}"
+    );
+}
+
+#[test]
+fn bad_configurations_are_refused() {
+    let ok = cfg(0.1, 2, 1e-3, 100, 10, 1, false, Integrator::Euler);
+    let mut bad = vec![];
+    let mut c = ok.clone();
+    c.n = 0;
+    bad.push(c);
+    let mut c = ok.clone();
+    c.dt = 0.0;
+    bad.push(c);
+    let mut c = ok.clone();
+    c.dt = -1.0;
+    bad.push(c);
+    let mut c = ok.clone();
+    c.steps = 0;
+    bad.push(c);
+    let mut c = ok.clone();
+    c.burn_in = 100;
+    bad.push(c);
+    let mut c = ok.clone();
+    c.g = -0.1;
+    bad.push(c);
+    let mut c = ok.clone();
+    c.g = 0.0;
+    c.linear = true;
+    bad.push(c);
+    for c in bad {
+        assert_eq!(c.validate().unwrap_err().exit_code(), 2, "{c:?}");
+    }
+}
+
+/// Stretching energy Σ_{m≠0} |P_m|²/|m|⁴ with P_m = Σ_{l2+l3=m} |l2×l3|² ξ_l2 ξ_l3, directly.
+fn stretching_energy(ms: &ModeSet, xi: &dyn Fn(i64, i64) -> C) -> f64 {
+    let all = ms.modes();
+    let mut p = std::collections::HashMap::new();
+    for &a in &all {
+        for &b in &all {
+            let m = (a.0 + b.0, a.1 + b.1);
+            let c = (a.0 * b.1 - a.1 * b.0) as f64;
+            *p.entry(m).or_insert(C::new(0.0, 0.0)) += xi(a.0, a.1) * xi(b.0, b.1) * (c * c);
+        }
+    }
+    p.iter()
+        .filter(|(m, _)| **m != (0, 0))
+        .map(|(m, v)| v.norm_sqr() / ((m.0 * m.0 + m.1 * m.1) as f64).powi(2))
+        .sum()
+}
+
+#[test]
+fn the_deterministic_cubic_flow_lowers_the_stretching_energy() {
+    let ms = ModeSet::new(ModeKind::Square, 3).unwrap();
+    let f = random_field(&ms, 99);
+    let mut cubic = Cubic::new(&ms);
+    let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+    for (x, y) in ms.modes() {
+        if y >= 0 {
+            xi[cubic.index(x, y)] = f(x, y) * 0.3;
+        }
+    }
+    let field = |xi: &[C], cubic: &Cubic| {
+        let v = xi.to_vec();
+        let idx: Vec<((i64, i64), usize)> = ms
+            .modes()
+            .into_iter()
+            .filter(|&(_, y)| y >= 0)
+            .map(|(x, y)| ((x, y), cubic.index(x, y)))
+            .collect();
+        move |x: i64, y: i64| {
+            let (k, conj) = if y >= 0 {
+                ((x, y), false)
+            } else {
+                ((-x, -y), true)
+            };
+            let i = idx.iter().find(|(m, _)| *m == k).map(|e| e.1);
+            i.map_or(C::new(0.0, 0.0), |i| if conj { v[i].conj() } else { v[i] })
+        }
+    };
+    let mut e_prev = stretching_energy(&ms, &field(&xi, &cubic));
+    let mut out = vec![C::new(0.0, 0.0); xi.len()];
+    for _ in 0..40 {
+        cubic.eval(&xi, &mut out);
+        // N is Hermitian on the k_y = 0 column and zero at k = 0: the flow keeps ξ real and ξ₀.
+        assert!(out[0].norm() == 0.0);
+        for x in 1..=3 {
+            let (a, b) = (out[cubic.index(x, 0)], out[cubic.index(-x, 0)]);
+            assert!((a - b.conj()).norm() <= 1e-12 * (1.0 + a.norm()));
+        }
+        for i in 0..xi.len() {
+            xi[i] -= out[i] * 1e-3;
+        }
+        let e = stretching_energy(&ms, &field(&xi, &cubic));
+        assert!(e < e_prev, "energy rose: {e_prev} -> {e}");
+        e_prev = e;
+    }
+}

@@ -591,3 +591,180 @@ fn lattice_plots_are_written_with_their_labels() {
     refuses(&["plot", "lattice-ab", "--n", "2"], &["--n"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn simulate_json_has_the_documented_shape() {
+    let v = json_of(&[
+        "simulate", "--g", "0.5", "--n", "3", "--dt", "1e-3", "--steps", "2000", "--runs", "2",
+        "--json",
+    ]);
+    for key in [
+        "g",
+        "n",
+        "dt",
+        "steps",
+        "burn_in",
+        "runs",
+        "seed",
+        "integrator",
+        "linear",
+        "steps_per_second",
+        "S",
+        "S_err",
+        "angles",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    assert_eq!(v["S"].as_array().unwrap().len(), 7);
+    assert_eq!(v["S"][3][3], 0.0, "the zero mode is not simulated");
+    let ray = &v["angles"][0];
+    for key in ["degrees", "n", "S", "S_err", "S_sce", "fit"] {
+        assert!(!ray[key].is_null(), "missing angles[].{key}");
+    }
+    assert!(v["burn_in"].as_u64().unwrap() < 2000);
+}
+
+#[test]
+fn simulate_refuses_bad_input() {
+    let base = ["simulate", "--g", "0.1", "--dt", "1e-6"];
+    let with = |extra: &[&'static str]| {
+        let mut v: Vec<&str> = base.to_vec();
+        v.extend_from_slice(extra);
+        v
+    };
+    refuses(&with(&["--n", "0", "--steps", "10"]), &["--n"]);
+    refuses(&with(&["--n", "3", "--steps", "0"]), &["--steps"]);
+    refuses(
+        &with(&["--n", "3", "--steps", "10", "--burn-in", "10"]),
+        &["--burn-in", "< --steps"],
+    );
+    refuses(
+        &[
+            "simulate", "--g", "0.1", "--dt", "0", "--n", "3", "--steps", "10",
+        ],
+        &["--dt", "> 0"],
+    );
+    refuses(
+        &[
+            "simulate", "--g", "0.1", "--dt", "-1e-3", "--n", "3", "--steps", "10",
+        ],
+        &["--dt"],
+    );
+    refuses(
+        &[
+            "simulate", "--g", "-0.1", "--dt", "1e-6", "--n", "3", "--steps", "10",
+        ],
+        &["--g"],
+    );
+    refuses(
+        &[
+            "simulate", "--g", "0", "--dt", "1e-3", "--n", "3", "--steps", "10", "--linear",
+        ],
+        &["--g", "linear"],
+    );
+}
+
+#[test]
+fn simulate_resume_refuses_corrupt_or_foreign_checkpoints_and_never_overwrites_them() {
+    let dir = std::env::temp_dir().join(format!("fvk-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, "{ not json").unwrap();
+    let args = [
+        "simulate", "--g", "0.5", "--n", "2", "--dt", "1e-3", "--steps", "500", "--runs", "1",
+    ];
+    let mut v: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    v.extend([
+        "--resume".into(),
+        bad.display().to_string(),
+        "--out".into(),
+        bad.display().to_string(),
+    ]);
+    let out = fvk().args(&v).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--resume"));
+    assert_eq!(
+        std::fs::read_to_string(&bad).unwrap(),
+        "{ not json",
+        "corrupt file overwritten"
+    );
+
+    let ck = dir.join("ck.json");
+    let mut v: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    v.extend(["--out".into(), ck.display().to_string(), "--json".into()]);
+    let first = fvk().args(&v).output().unwrap();
+    assert!(first.status.success());
+    // Another dt: refused.
+    let mut w: Vec<String> = v.clone();
+    w[6] = "2e-3".into();
+    w.extend(["--resume".into(), ck.display().to_string()]);
+    let out = fvk().args(&w).output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Same configuration: the finished run resumes to the same statistics.
+    let mut r = v.clone();
+    r.extend(["--resume".into(), ck.display().to_string()]);
+    let again = fvk().args(&r).output().unwrap();
+    let a: Value = serde_json::from_slice(&first.stdout).unwrap();
+    let b: Value = serde_json::from_slice(&again.stdout).unwrap();
+    assert_eq!(a["S"], b["S"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_killed_simulation_resumes_to_the_uninterrupted_result() {
+    let dir = std::env::temp_dir().join(format!("fvk-kill-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let args = |out: &std::path::Path| {
+        vec![
+            "simulate".to_string(),
+            "--g".into(),
+            "0.3".into(),
+            "--n".into(),
+            "3".into(),
+            "--dt".into(),
+            "1e-4".into(),
+            "--steps".into(),
+            "200000".into(),
+            "--runs".into(),
+            "2".into(),
+            "--checkpoint-every".into(),
+            "5000".into(),
+            "--json".into(),
+            "--out".into(),
+            out.display().to_string(),
+        ]
+    };
+    let whole = dir.join("whole.json");
+    let uninterrupted = fvk().args(args(&whole)).output().unwrap();
+    assert!(uninterrupted.status.success());
+    let part = dir.join("part.json");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("fvk-sce"))
+        .args(args(&part))
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while !part.exists() && t0.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().ok();
+    child.wait().ok();
+    let mut r = args(&part);
+    r.extend(["--resume".into(), part.display().to_string()]);
+    let resumed = fvk().args(&r).output().unwrap();
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    let a: Value = serde_json::from_slice(&uninterrupted.stdout).unwrap();
+    let b: Value = serde_json::from_slice(&resumed.stdout).unwrap();
+    assert_eq!(a["S"], b["S"]);
+    assert_eq!(a["S_err"], b["S_err"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

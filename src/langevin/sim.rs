@@ -509,7 +509,7 @@ pub struct SimRay {
     /// Its standard error.
     #[serde(rename = "S_err")]
     pub s_err: Vec<f64>,
-    /// The SCE prediction |n|²/(2Γ_n) of the same mode set.
+    /// The SCE prediction |n|²/(2Γ_n) of the same mode set (1/(2g|n|²) with `linear`).
     #[serde(rename = "S_sce")]
     pub s_sce: Vec<f64>,
     /// `eq:S_n` fitted with A, B free, weighted by the error bars (None below 3 points).
@@ -620,7 +620,12 @@ impl SimResult {
                 ray.n.push(n2.sqrt());
                 ray.s.push(s[(x + nn) as usize][(y + nn) as usize]);
                 ray.s_err.push(e[(x + nn) as usize][(y + nn) as usize]);
-                ray.s_sce.push(n2 / (2.0 * sce.gamma[ms.index(x, y)]));
+                // With --linear the prediction is the exact OU one, 1/(2g|n|²).
+                ray.s_sce.push(if cfg.linear {
+                    1.0 / (2.0 * cfg.g * n2)
+                } else {
+                    n2 / (2.0 * sce.gamma[ms.index(x, y)])
+                });
             }
             let usable = ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3;
             if usable {

@@ -3,8 +3,8 @@
 
 use crate::cli::{
     AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
-    LatticeArgs, MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs, PlotLatticeArgs,
-    PlotOdeArgs, ReportArgs, SeriesArgs, SimulateArgs,
+    LatticeArgs, MergeArgs, MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs,
+    PlotLatticeArgs, PlotOdeArgs, ReportArgs, SeriesArgs, SimulateArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -26,6 +26,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Continuum(a) => continuum(a),
         Command::Lattice(a) => lattice(a),
         Command::Simulate(a) => simulate(a),
+        Command::Merge(a) => merge(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
             Figure::Ode(a) => plot_ode(a),
@@ -479,6 +480,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         seed: a.seed,
         integrator,
         linear: a.linear,
+        first_run: a.first_run,
     };
     cfg.validate()?;
     cfg.burn_in = match a.burn_in {
@@ -526,9 +528,46 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     let (ck, rate) = sim::simulate(&cfg, resume, every, &obs, &mut save)?;
     obs.0.finish_and_clear();
     let r = SimResult::from_checkpoint(&ck, rate)?;
-    if a.json {
-        println!("{}", to_json(&r));
-        return Ok(());
+    print_sim(&r, a.json);
+    Ok(())
+}
+
+fn read_checkpoint(
+    name: &'static str,
+    path: &std::path::Path,
+) -> Result<fvk_sce::langevin::sim::Checkpoint> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::invalid(name, path.display(), format!("cannot be read: {e}")))?;
+    serde_json::from_str(&text).map_err(|e| {
+        Error::invalid(
+            name,
+            path.display(),
+            format!("is not a valid checkpoint: {e}"),
+        )
+    })
+}
+
+fn merge(a: MergeArgs) -> Result<()> {
+    use fvk_sce::langevin::sim::{self, SimResult};
+    let parts = a
+        .inputs
+        .iter()
+        .map(|p| read_checkpoint("inputs", p))
+        .collect::<Result<Vec<_>>>()?;
+    let ck = sim::merge(parts)?;
+    write_file(
+        &a.out,
+        &serde_json::to_string(&ck).expect("checkpoints serialise"),
+    )?;
+    let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
+    print_sim(&r, a.json);
+    Ok(())
+}
+
+fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
+    if json {
+        println!("{}", to_json(r));
+        return;
     }
     println!(
         "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {:?}{}: {:.0} steps/s",
@@ -565,5 +604,4 @@ fn simulate(a: SimulateArgs) -> Result<()> {
             println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
         }
     }
-    Ok(())
 }

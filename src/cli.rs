@@ -35,6 +35,9 @@ pub enum Command {
     /// Simulate the Langevin equation (eq:fvk fourier dmnless) pseudo-spectrally with conserved
     /// noise, and measure S_n along the paper's rays.
     Simulate(SimulateArgs),
+    /// Combine finished `simulate --out` checkpoints of separate jobs (disjoint --first-run
+    /// ranges) into the statistics of one run over all of them.
+    Merge(MergeArgs),
     /// Figures as SVG.
     Plot(PlotArgs),
     /// Write every table and figure into a directory (the main job).
@@ -278,10 +281,27 @@ pub struct SimulateArgs {
     /// Continue the run saved in this checkpoint (same configuration required).
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+    /// Index of this job's first run among the seed's streams (for array jobs merged later).
+    #[arg(long, default_value_t = 0, value_parser = parse_count)]
+    pub first_run: usize,
     /// Steps between checkpoints (default: steps/20, at least 1000).
     #[arg(long, value_parser = parse_steps)]
     pub checkpoint_every: Option<u64>,
     /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Checkpoints written by `simulate --out`.
+    #[arg(required = true, num_args = 1..)]
+    pub inputs: Vec<PathBuf>,
+    /// Where to write the combined checkpoint.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Print the combined statistics as one JSON document.
     #[arg(long)]
     pub json: bool,
 }

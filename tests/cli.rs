@@ -768,3 +768,61 @@ fn a_killed_simulation_resumes_to_the_uninterrupted_result() {
     assert_eq!(a["S_err"], b["S_err"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn merge_of_array_jobs_equals_the_single_job() {
+    let dir = std::env::temp_dir().join(format!("fvk-merge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let job = |runs: &str, first: &str, out: &std::path::Path| {
+        let o = fvk()
+            .args([
+                "simulate",
+                "--g",
+                "0.4",
+                "--n",
+                "2",
+                "--dt",
+                "1e-3",
+                "--steps",
+                "800",
+                "--burn-in",
+                "100",
+                "--runs",
+                runs,
+                "--first-run",
+                first,
+                "--json",
+                "--out",
+            ])
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice::<Value>(&o.stdout).unwrap()
+    };
+    let whole = job("3", "0", &dir.join("whole.json"));
+    job("2", "0", &dir.join("a.json"));
+    job("1", "2", &dir.join("b.json"));
+    let merged = fvk()
+        .arg("merge")
+        .arg(dir.join("b.json"))
+        .arg(dir.join("a.json"))
+        .args(["--json", "--out"])
+        .arg(dir.join("all.json"))
+        .output()
+        .unwrap();
+    assert!(
+        merged.status.success(),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
+    let m: Value = serde_json::from_slice(&merged.stdout).unwrap();
+    assert_eq!(m["S"], whole["S"]);
+    assert_eq!(m["S_err"], whole["S_err"]);
+    assert_eq!(m["runs"], 3);
+    refuses(
+        &["merge", "/nonexistent.json", "--out", "/tmp/x.json"],
+        &["--inputs"],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -78,6 +78,7 @@ fn cfg(
         seed: 1,
         integrator: integ,
         linear,
+        first_run: 0,
     }
 }
 
@@ -284,4 +285,27 @@ fn the_deterministic_cubic_flow_lowers_the_stretching_energy() {
         assert!(e < e_prev, "energy rose: {e_prev} -> {e}");
         e_prev = e;
     }
+}
+
+#[test]
+fn merging_separate_jobs_equals_one_job_over_all_runs() {
+    use fvk_sce::langevin::sim::merge;
+    let all = cfg(0.2, 2, 1e-3, 1_500, 300, 3, false, Integrator::Euler);
+    let (whole, _) = simulate(&all, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let mut a = all.clone();
+    a.runs = 2;
+    let mut b = all.clone();
+    b.runs = 1;
+    b.first_run = 2;
+    let (ca, _) = simulate(&a, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let (cb, _) = simulate(&b, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let merged = merge(vec![cb.clone(), ca.clone()]).unwrap();
+    assert_eq!(merged, whole);
+    assert_eq!(moments(&merged).unwrap(), moments(&whole).unwrap());
+    // Overlap and mismatch are refused.
+    assert!(merge(vec![ca.clone(), ca.clone()]).is_err());
+    let mut c = b.clone();
+    c.dt = 2e-3;
+    let (cc, _) = simulate(&c, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    assert!(merge(vec![ca, cc]).is_err());
 }

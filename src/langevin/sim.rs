@@ -58,6 +58,10 @@ pub struct SimConfig {
     pub integrator: Integrator,
     /// Drop the cubic term.
     pub linear: bool,
+    /// Index of this invocation's first run in the seed's family of streams: separate jobs with
+    /// disjoint ranges merge ([`merge`]) into exactly one run over all of them.
+    #[serde(default)]
+    pub first_run: usize,
 }
 
 impl SimConfig {
@@ -323,7 +327,7 @@ fn fresh_state(cfg: &SimConfig, k: usize, modes: usize) -> RunState {
     RunState {
         step: 0,
         xi: vec![(0, 0); modes],
-        rng: Rng::stream(cfg.seed, k),
+        rng: Rng::stream(cfg.seed, cfg.first_run + k),
         sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
         counts: vec![0; BATCHES],
     }
@@ -658,4 +662,61 @@ impl SimResult {
             angles,
         })
     }
+}
+
+/// Combine finished checkpoints of one configuration made as separate jobs (disjoint
+/// `first_run` ranges) into the checkpoint of a single job over all their runs. When the ranges
+/// tile 0..R it equals, state for state, the checkpoint of one `--runs R` invocation.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] (named `inputs`) for an empty list, differing configurations,
+/// overlapping run ranges, or unfinished runs.
+pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
+    if parts.is_empty() {
+        return Err(Error::invalid(
+            "inputs",
+            "(none)",
+            "give at least one checkpoint",
+        ));
+    }
+    parts.sort_by_key(|c| c.config.first_run);
+    let base = parts[0].config.clone();
+    let same = |c: &SimConfig| {
+        let mut a = c.clone();
+        a.runs = base.runs;
+        a.first_run = base.first_run;
+        a == base
+    };
+    let mut next = base.first_run;
+    for p in &parts {
+        if !same(&p.config) {
+            return Err(Error::invalid(
+                "inputs",
+                "(files)",
+                "must share g, n, modes, dt, steps, burn-in, seed, integrator and linear",
+            ));
+        }
+        if p.config.first_run < next {
+            return Err(Error::invalid(
+                "inputs",
+                "(files)",
+                format!("have overlapping run ranges at run {}", p.config.first_run),
+            ));
+        }
+        if p.runs.len() != p.config.runs || p.runs.iter().any(|r| r.step != p.config.steps) {
+            return Err(Error::invalid(
+                "inputs",
+                "(files)",
+                "contain unfinished runs: resume them first",
+            ));
+        }
+        next = p.config.first_run + p.config.runs;
+    }
+    let mut config = base;
+    config.runs = parts.iter().map(|p| p.config.runs).sum();
+    Ok(Checkpoint {
+        version: 1,
+        config,
+        runs: parts.into_iter().flat_map(|p| p.runs).collect(),
+    })
 }

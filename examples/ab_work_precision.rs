@@ -148,6 +148,7 @@ fn main() {
         y_range: (1e-17, 1.0),
         series,
         vlines: vec![],
+        error_bars: vec![],
         legend: LegendPos::UpperRight,
         x_log: true,
         y_log: true,

@@ -110,6 +110,7 @@ fn main() {
         y_range: (1e-16, 1e-2),
         series,
         vlines: vec![],
+        error_bars: vec![],
         legend: LegendPos::UpperRight,
         x_log: true,
         y_log: true,

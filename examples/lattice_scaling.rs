@@ -126,6 +126,7 @@ fn main() {
         y_range: (1e-5, 1e2),
         series,
         vlines: vec![],
+        error_bars: vec![],
         legend: LegendPos::UpperLeft,
         x_log: true,
         y_log: true,

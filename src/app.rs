@@ -4,7 +4,7 @@
 use crate::cli::{
     AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
     LatticeArgs, MergeArgs, MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs,
-    PlotLatticeArgs, PlotOdeArgs, ReportArgs, SeriesArgs, SimulateArgs,
+    PlotLatticeArgs, PlotOdeArgs, PlotSimArgs, ReportArgs, SeriesArgs, SimulateArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -34,6 +34,7 @@ pub fn run(cli: Cli) -> Result<()> {
             Figure::LatticeHeatmap(a) => plot_lattice(a, true),
             Figure::LatticeRays(a) => plot_lattice(a, false),
             Figure::LatticeAb(a) => plot_lattice_ab(a),
+            Figure::Simulation(a) => plot_simulation(a),
         },
         Command::Report(a) => run_report(a),
     }
@@ -604,4 +605,37 @@ fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
             println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
         }
     }
+}
+
+fn plot_simulation(a: PlotSimArgs) -> Result<()> {
+    use fvk_sce::langevin::sim::SimResult;
+    let mut results = Vec::new();
+    for p in &a.inputs {
+        let ck = read_checkpoint("inputs", p)?;
+        if ck.runs.iter().any(|r| r.step < ck.config.steps) {
+            return Err(Error::invalid(
+                "inputs",
+                p.display(),
+                "holds an unfinished run: resume it first",
+            ));
+        }
+        results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
+    }
+    let (kind, n) = (results[0].modes, results[0].n);
+    let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    let sce = (n >= 3)
+        .then(|| fvk_sce::lattice::ab_scan(&gs, kind, n))
+        .transpose()?;
+    let f1 = a.out_dir.join("sim_structure.svg");
+    write_file(
+        &f1,
+        &plot::LineChart::render_panels(&plot::sim_structure_panels(&results), 2)?,
+    )?;
+    let f2 = a.out_dir.join("sim_ab.svg");
+    write_file(
+        &f2,
+        &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref()), 2)?,
+    )?;
+    println!("wrote {}\nwrote {}", f1.display(), f2.display());
+    Ok(())
 }

@@ -340,6 +340,21 @@ pub enum Figure {
     LatticeRays(PlotLatticeArgs),
     /// A(θ), B(θ) fitted on the lattice SCE against g, with the branch's A(g), B(g).
     LatticeAb(PlotLatticeAbArgs),
+    /// The paper's simulation figures from finished `simulate --out` checkpoints: S_n on the
+    /// rays with fits (one panel per file) and the fitted A, B against g with theory and the
+    /// square-box SCE.
+    Simulation(PlotSimArgs),
+}
+
+/// Arguments of `plot simulation`.
+#[derive(Debug, Args)]
+pub struct PlotSimArgs {
+    /// Finished checkpoints (one per g), e.g. from `simulate --out run_g0.1.json`.
+    #[arg(required = true, num_args = 1..)]
+    pub inputs: Vec<PathBuf>,
+    /// Directory for sim_structure.svg and sim_ab.svg.
+    #[arg(long, default_value = ".")]
+    pub out_dir: PathBuf,
 }
 
 /// Arguments of `plot lattice-heatmap` and `plot lattice-rays`.

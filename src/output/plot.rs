@@ -78,6 +78,8 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// Vertical marker lines.
     pub vlines: Vec<VLine>,
+    /// Vertical error bars (x, y, σ), drawn as y ± σ in a series' colour.
+    pub error_bars: Vec<(usize, Vec<(f64, f64, f64)>)>,
     /// Where the legend goes.
     pub legend: LegendPos,
     /// Logarithmic x axis (ranges and points are given in data units).
@@ -257,6 +259,20 @@ impl LineChart {
                 }
             }
         }
+        for (color, bars) in &self.error_bars {
+            let c = PALETTE[color % PALETTE.len()];
+            let pts: Vec<(f64, f64, f64)> = bars
+                .iter()
+                .filter(|&&(x, y, e)| {
+                    x.is_finite() && y.is_finite() && e.is_finite() && y - e > 0.0
+                })
+                .map(|&(x, y, e)| (tx(x), ty(y - e), ty(y + e)))
+                .filter(|&(x, lo, hi)| x >= x0 && x <= x1 && hi >= y0 && lo <= y1)
+                .collect();
+            chart.draw_series(pts.into_iter().map(|(x, lo, hi)| {
+                PathElement::new([(x, lo.max(y0)), (x, hi.min(y1))], c.stroke_width(1))
+            }))?;
+        }
         for v in &self.vlines {
             let v = VLine {
                 x: tx(v.x),
@@ -376,6 +392,7 @@ pub fn ab_figure(fig: &AbFigure) -> LineChart {
         y_range: (-0.45, 1.05),
         series,
         vlines,
+        error_bars: vec![],
         legend: LegendPos::UpperLeft,
         x_log: false,
         y_log: false,
@@ -438,6 +455,7 @@ pub fn ode_figure(fig: &crate::continuum::OdeFigure) -> LineChart {
         y_range: (0.0, 1.05 * y_max),
         series,
         vlines: vec![],
+        error_bars: vec![],
         legend: LegendPos::UpperLeft,
         x_log: false,
         y_log: false,
@@ -507,6 +525,7 @@ pub fn continuum_error_panels(cs: &[crate::continuum::Comparison]) -> Vec<LineCh
                 y_range: (1e-16, 1.0),
                 series,
                 vlines: vec![],
+                error_bars: vec![],
                 legend: LegendPos::MiddleRight,
                 x_log: true,
                 y_log: true,
@@ -697,6 +716,7 @@ pub fn lattice_rays(r: &crate::lattice::LatticeReport) -> LineChart {
         y_range: (lo * 0.5, hi * 2.0),
         series,
         vlines: vec![],
+        error_bars: vec![],
         legend: LegendPos::UpperRight,
         x_log: true,
         y_log: true,
@@ -779,10 +799,210 @@ pub fn lattice_ab_panels(s: &crate::lattice::AbScan) -> Vec<LineChart> {
             y_range: (lo, hi),
             series,
             vlines: vec![],
+            error_bars: vec![],
             legend: LegendPos::UpperLeft,
             x_log: false,
             y_log: false,
         });
     }
     panels
+}
+
+/// The paper's figure "Numerical results for the structure factor" (`fig:S_n Experimental`):
+/// one log-log panel per simulation, S_n on the four rays with error bars, the fit of `eq:S_n`
+/// on each ray (dashed) and an n⁻² guide (dotted).
+pub fn sim_structure_panels(results: &[crate::langevin::sim::SimResult]) -> Vec<LineChart> {
+    let styles = [
+        Style::Crosses,
+        Style::Circles,
+        Style::Crosses,
+        Style::Circles,
+    ];
+    results
+        .iter()
+        .map(|r| {
+            let ms = crate::modes::ModeSet {
+                kind: r.modes,
+                n: r.n,
+            };
+            let nm = ms.n_max();
+            let mut series = Vec::new();
+            let mut bars = Vec::new();
+            let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+            for (k, ray) in r.angles.iter().enumerate() {
+                series.push(Series {
+                    label: format!("{}°", ray.degrees),
+                    points: ray.n.iter().copied().zip(ray.s.iter().copied()).collect(),
+                    style: styles[k % 4],
+                    color: 1 + k,
+                });
+                bars.push((
+                    1 + k,
+                    (0..ray.n.len())
+                        .map(|i| (ray.n[i], ray.s[i], ray.s_err[i]))
+                        .collect(),
+                ));
+                if let Some(f) = ray.fit {
+                    series.push(Series {
+                        label: String::new(),
+                        points: ray
+                            .n
+                            .iter()
+                            .map(|&m| {
+                                let x = m / nm;
+                                (
+                                    m,
+                                    1.0 / (m
+                                        * m
+                                        * (3.0 * std::f64::consts::PI * (f.a - x.ln())).sqrt()
+                                        * (1.0 + f.b * x)),
+                                )
+                            })
+                            .collect(),
+                        style: Style::Dashed,
+                        color: 1 + k,
+                    });
+                }
+                for &v in ray.s.iter().filter(|v| **v > 0.0) {
+                    lo = lo.min(v);
+                    hi = hi.max(v);
+                }
+            }
+            let s1 = r
+                .angles
+                .first()
+                .and_then(|a| a.s.first().copied())
+                .unwrap_or(1.0);
+            series.push(Series {
+                label: "∝ n⁻²".into(),
+                points: vec![(1.0, s1), (nm, s1 / (nm * nm))],
+                style: Style::Dotted,
+                color: 0,
+            });
+            series.push(Series {
+                label: "fits of eq:S_n (dashed)".into(),
+                points: vec![],
+                style: Style::Dashed,
+                color: 0,
+            });
+            LineChart {
+                title: format!(
+                    "S_n from simulation, g = {} ({:?} N = {})",
+                    r.g, r.modes, r.n
+                ),
+                x_label: "|n|".into(),
+                y_label: "S_n".into(),
+                x_range: (0.9, nm * 1.1),
+                y_range: (lo * 0.5, hi * 2.0),
+                series,
+                vlines: vec![],
+                error_bars: bars,
+                legend: LegendPos::UpperRight,
+                x_log: true,
+                y_log: true,
+            }
+        })
+        .collect()
+}
+
+/// "Comparisons between the theoretical values of A(g) and B(g) and the fitted values"
+/// (`fig:A B comparisons`): A and B fitted per ray on the simulations (markers), the branch's
+/// A(g), B(g) (solid) and the square-box SCE's own fits per ray (dotted), against g.
+pub fn sim_ab_panels(
+    results: &[crate::langevin::sim::SimResult],
+    sce: Option<&crate::lattice::AbScan>,
+) -> Vec<LineChart> {
+    let styles = [
+        Style::Crosses,
+        Style::Circles,
+        Style::Crosses,
+        Style::Circles,
+    ];
+    let branch = crate::ab::Branch::new().ok();
+    let mut gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    gs.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let g_max = gs.last().copied().unwrap_or(1.0).max(0.1);
+    (0..2)
+        .map(|which| {
+            let name = if which == 0 { "A" } else { "B" };
+            let mut series = Vec::new();
+            let mut vals = Vec::new();
+            for (k, deg) in crate::lattice::PAPER_ANGLES.iter().enumerate() {
+                let pts: Vec<(f64, f64)> = results
+                    .iter()
+                    .filter_map(|r| {
+                        let f = r.angles.get(k)?.fit?;
+                        Some((r.g, if which == 0 { f.a } else { f.b }))
+                    })
+                    .collect();
+                vals.extend(pts.iter().map(|p| p.1));
+                series.push(Series {
+                    label: format!("simulation fit, {deg}°"),
+                    points: pts,
+                    style: styles[k % 4],
+                    color: 1 + k,
+                });
+                if let Some(s) = sce {
+                    let data = if which == 0 { &s.a[k] } else { &s.b[k] };
+                    let pts: Vec<(f64, f64)> =
+                        s.g.iter().copied().zip(data.iter().copied()).collect();
+                    vals.extend(pts.iter().map(|p| p.1));
+                    series.push(Series {
+                        label: String::new(),
+                        points: pts,
+                        style: Style::Dotted,
+                        color: 1 + k,
+                    });
+                }
+            }
+            if let Some(b) = &branch {
+                let pts: Vec<(f64, f64)> = (0..=100)
+                    .map(|i| g_max.min(b.upper_fold().g) * i as f64 / 100.0)
+                    .filter_map(|g| {
+                        b.solve(g)
+                            .ok()
+                            .map(|p| (g, if which == 0 { p.a } else { p.b }))
+                    })
+                    .collect();
+                vals.extend(pts.iter().map(|p| p.1));
+                series.push(Series {
+                    label: format!("{name}(g), branch roots"),
+                    points: pts,
+                    style: Style::Solid,
+                    color: 0,
+                });
+            }
+            if sce.is_some() {
+                series.push(Series {
+                    label: "square-box SCE, fitted per ray (dotted)".into(),
+                    points: vec![],
+                    style: Style::Dotted,
+                    color: 0,
+                });
+            }
+            let (mut lo, mut hi) = vals
+                .iter()
+                .filter(|v| v.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+                    (l.min(v), h.max(v))
+                });
+            if !lo.is_finite() {
+                (lo, hi) = (-1.0, 1.0);
+            }
+            let pad = 0.1 * (hi - lo).max(1e-3);
+            LineChart {
+                title: format!("{name}(g): simulation fits and theory"),
+                x_label: "g".into(),
+                y_label: name.into(),
+                x_range: (0.0, g_max * 1.05),
+                y_range: (lo - pad, hi + pad),
+                series,
+                vlines: vec![],
+                error_bars: vec![],
+                legend: LegendPos::UpperLeft,
+                x_log: false,
+                y_log: false,
+            }
+        })
+        .collect()
 }

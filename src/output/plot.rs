@@ -26,6 +26,9 @@ pub enum Style {
     LineCircles,
 }
 
+/// One error bar: (x, y, σ).
+pub type ErrorBar = (f64, f64, f64);
+
 /// Legend placement.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LegendPos {
@@ -78,8 +81,8 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// Vertical marker lines.
     pub vlines: Vec<VLine>,
-    /// Vertical error bars (x, y, σ), drawn as y ± σ in a series' colour.
-    pub error_bars: Vec<(usize, Vec<(f64, f64, f64)>)>,
+    /// Vertical error bars, drawn as y ± σ in a palette colour.
+    pub error_bars: Vec<(usize, Vec<ErrorBar>)>,
     /// Where the legend goes.
     pub legend: LegendPos,
     /// Logarithmic x axis (ranges and points are given in data units).

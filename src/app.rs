@@ -605,6 +605,12 @@ fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
             println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
         }
     }
+    if let Some(z) = r.stationarity_z {
+        println!(
+            "stationarity: S of the first and second half differ by {z:.1} standard errors{}",
+            if z > 4.0 { " (burn-in too short?)" } else { "" }
+        );
+    }
 }
 
 fn plot_simulation(a: PlotSimArgs) -> Result<()> {

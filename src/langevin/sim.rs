@@ -553,6 +553,44 @@ pub struct SimResult {
     pub s_err: Vec<Vec<f64>>,
     /// The paper's rays.
     pub angles: Vec<SimRay>,
+    /// Stationarity check (THEORY.md §1): the mode-averaged relative change of S from the first
+    /// to the second half of the accumulation, in standard errors between runs (a t-statistic
+    /// with runs − 1 degrees of freedom); `None` with one run. Above ~4 the burn-in was probably
+    /// too short.
+    pub stationarity_z: Option<f64>,
+}
+
+/// The mode-averaged relative drift D_k = mean_n(S_n(first half)/S_n(second half)) − 1 of each
+/// run k, and mean(D)/(sd(D)/√R): one t-statistic with R − 1 degrees of freedom.
+fn stationarity(ck: &Checkpoint) -> Option<f64> {
+    let runs = ck.runs.len();
+    if runs < 2 {
+        return None;
+    }
+    let k = ck.runs[0].xi.len();
+    let half = |r: &RunState, bs: std::ops::Range<usize>| -> Vec<f64> {
+        let c: u64 = bs.clone().map(|b| r.counts[b]).sum();
+        (0..k)
+            .map(|j| {
+                bs.clone()
+                    .map(|b| f64::from_bits(r.sums[b][j]))
+                    .sum::<f64>()
+                    / c.max(1) as f64
+            })
+            .collect()
+    };
+    let d: Vec<f64> = ck
+        .runs
+        .iter()
+        .map(|r| {
+            let (a, b) = (half(r, 0..BATCHES / 2), half(r, BATCHES / 2..BATCHES));
+            a.iter().zip(&b).map(|(x, y)| x / y - 1.0).sum::<f64>() / k as f64
+        })
+        .collect();
+    let m = d.iter().sum::<f64>() / runs as f64;
+    let var = d.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (runs as f64 - 1.0);
+    let se = (var / runs as f64).sqrt();
+    (se > 0.0).then(|| (m / se).abs())
 }
 
 /// The default burn-in: 20 relaxation times of the slowest mode, 20/Γ₁ with Γ₁ the SCE Γ at
@@ -660,6 +698,7 @@ impl SimResult {
             s,
             s_err: e,
             angles,
+            stationarity_z: stationarity(ck),
         })
     }
 }

@@ -238,15 +238,59 @@ fn plot_ab(a: PlotAbArgs) -> Result<()> {
 }
 
 fn run_report(a: ReportArgs) -> Result<()> {
-    let summary = report::write_report(&a.out)?;
+    let opts = report::ReportOptions {
+        out: a.out.clone(),
+        only: a.only.clone(),
+        quick: a.quick,
+    };
+    opts.validate()?;
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("simulation {bar:40} {pos} steps  {per_sec}")
+            .expect("static template"),
+    );
+    let obs = Bar(bar);
+    let summary = report::write_report(&opts, &obs)?;
+    obs.0.finish_and_clear();
+    let failed: Vec<&report::SceneOutcome> = summary
+        .scenes
+        .iter()
+        .filter(|s| s.error.is_some())
+        .collect();
     if a.json {
         println!("{}", to_json(&summary));
     } else {
-        for f in &summary.files {
-            println!("wrote {f}");
+        let mut t = Table::new(["scene", "seconds", "files", "status"]);
+        for s in &summary.scenes {
+            t.push([
+                s.name.clone(),
+                format!("{:.2}", s.seconds),
+                s.files.len().to_string(),
+                match &s.error {
+                    Some(_) => "FAILED".to_string(),
+                    None if s.cached => "ok (cached)".to_string(),
+                    None => "ok".to_string(),
+                },
+            ]);
         }
-        println!("upper fold g = {:.16}", summary.g_fold);
-        println!("lower fold g = {:.16}", summary.g_end_negative);
+        print!("{}", t.render());
+        println!(
+            "wrote {}/report.md and {}/summary.json",
+            summary.out, summary.out
+        );
+    }
+    if let Some(f) = failed.first() {
+        return Err(Error::NoConvergence {
+            method: "report",
+            reached: format!(
+                "{} of {} scenes failed (first: {}: {})",
+                failed.len(),
+                summary.scenes.len(),
+                f.name,
+                f.error.clone().unwrap_or_default()
+            ),
+            advice: "the other scenes were written; see report.md".into(),
+        });
     }
     Ok(())
 }

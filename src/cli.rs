@@ -451,6 +451,13 @@ pub struct ReportArgs {
     /// Output directory.
     #[arg(long, default_value = "report")]
     pub out: PathBuf,
+    /// Only these scenes, comma-separated: ab, structure-theory, ode, continuum-error, lattice,
+    /// lattice-ab, simulation, work-precision.
+    #[arg(long, value_delimiter = ',')]
+    pub only: Option<Vec<String>>,
+    /// Small simulations (the whole report in well under 2 minutes).
+    #[arg(long)]
+    pub quick: bool,
     /// Print the summary as one JSON document.
     #[arg(long)]
     pub json: bool,

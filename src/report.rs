@@ -1,28 +1,16 @@
-//! The report: every figure and table fvk-sce can make, written into one directory. For now it
-//! holds the (A, B) scene (`ab_table.csv`, `ab.svg`) and the continuum scenes (`ode.svg` with
-//! `ode.json`, `continuum_error.svg` with one `continuum_g*.csv` per panel), and the lattice
-//! scenes (heat maps and rays for both mode sets with their CSV, `lattice_ab.svg` with its JSON).
+//! The report: every figure of the paper and ours, each a *scene* that computes only what it
+//! needs, written into one directory with the tables behind it, `summary.json` and `report.md`.
+//! Simulations, the only expensive inputs, are cached under `DIR/cache/` by a key made of their
+//! whole configuration and the crate version, so re-rendering never reruns them. A scene that
+//! fails is reported and the others are still written.
 
 use crate::ab::{AbFigure, AbTable, Branch};
-use crate::error::Result;
-use crate::output::{plot, table::Table, write_file};
+use crate::error::{Error, Result};
+use crate::output::{plot, table, table::Table, write_file};
 use serde::Serialize;
+use serde_json::json;
 use std::path::{Path, PathBuf};
-
-/// What the report wrote and the numbers that matter.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ReportSummary {
-    /// Output directory.
-    pub out: String,
-    /// Files written.
-    pub files: Vec<String>,
-    /// g at the upper fold.
-    pub g_fold: f64,
-    /// g at the lower fold.
-    pub g_end_negative: f64,
-    /// Radius of convergence of the (A, B) series, estimated at order 60.
-    pub series_radius: Option<f64>,
-}
+use std::time::Instant;
 
 /// The `ab` table as CSV columns g, A, B, A_series, B_series, A_alone, every double round-trip
 /// exact.
@@ -125,69 +113,662 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
     (0..=n).map(|i| from + i as f64 * step).collect()
 }
 
-/// Write the report into `out`.
-///
-/// # Errors
-/// Any solver or I/O error.
-pub fn write_report(out: &Path) -> Result<ReportSummary> {
+/// The scenes, in report order.
+pub const SCENES: [&str; 8] = [
+    "ab",
+    "structure-theory",
+    "ode",
+    "continuum-error",
+    "lattice",
+    "lattice-ab",
+    "simulation",
+    "work-precision",
+];
+
+/// What to render.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportOptions {
+    /// Output directory.
+    pub out: PathBuf,
+    /// Scenes to render (all when `None`).
+    pub only: Option<Vec<String>>,
+    /// Small simulations (≤ 2 minutes in all).
+    pub quick: bool,
+}
+
+impl ReportOptions {
+    /// Check the scene names.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `only` and listing the valid scenes.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(list) = &self.only {
+            for name in list {
+                if !SCENES.contains(&name.as_str()) {
+                    return Err(Error::invalid(
+                        "only",
+                        name,
+                        format!("must be a comma-separated list of: {}", SCENES.join(", ")),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One scene's outcome.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SceneOutcome {
+    /// Scene name.
+    pub name: String,
+    /// Files written (relative to the output directory).
+    pub files: Vec<String>,
+    /// Wall time, seconds.
+    pub seconds: f64,
+    /// Whether its simulations came from the cache.
+    pub cached: bool,
+    /// The error, if the scene failed.
+    pub error: Option<String>,
+    /// The numbers that matter.
+    pub numbers: serde_json::Value,
+    /// Markdown paragraph for report.md.
+    #[serde(skip)]
+    pub text: String,
+}
+
+/// What the report wrote.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReportSummary {
+    /// Output directory.
+    pub out: String,
+    /// Quick mode.
+    pub quick: bool,
+    /// Every scene run.
+    pub scenes: Vec<SceneOutcome>,
+}
+
+struct Scene {
+    files: Vec<String>,
+    numbers: serde_json::Value,
+    text: String,
+    cached: bool,
+}
+
+fn save(out: &Path, name: &str, body: &str, files: &mut Vec<String>) -> Result<()> {
+    write_file(&out.join(name), body)?;
+    files.push(name.to_string());
+    Ok(())
+}
+
+fn scene_ab(out: &Path) -> Result<Scene> {
     let branch = Branch::new()?;
     let table = AbTable::compute(&branch, &grid(0.0, 0.91, 0.01), 4)?;
     let fig = AbFigure::compute(&branch, 400, 4, 60)?;
-    let mut files: Vec<PathBuf> = vec![out.join("ab_table.csv"), out.join("ab.svg")];
-    write_file(&files[0], &ab_csv(&table))?;
-    plot::ab_figure(&fig).write(&files[1])?;
+    let mut files = Vec::new();
+    save(out, "ab_table.csv", &ab_csv(&table), &mut files)?;
+    save(out, "ab.svg", &plot::ab_figure(&fig).render()?, &mut files)?;
+    let (up, lo, p0) = (branch.upper_fold(), branch.lower_fold(), branch.solve(0.0)?);
+    let text = format!(
+        "The physical branch of `eq:A,B 1`, `eq:A,B 2`, continued from g = 0 (A = {:.4}, B = {:.4}), \
+         ends at a fold at g = {:.10} (the paper's \"roughly 0.912\") and at another at \
+         g = {:.10}. The Taylor series' radius of convergence is {:.6}, the lower fold's |g|: the \
+         order-4 series stays within 1 % of the roots up to g = 0.373.",
+        p0.a, p0.b, up.g, lo.g, fig.radius.unwrap_or(f64::NAN)
+    );
+    Ok(Scene {
+        files,
+        numbers: json!({"g_fold": up.g, "A_fold": up.a, "B_fold": up.b, "g_end_negative": lo.g,
+            "A0": p0.a, "B0": p0.b, "series_radius": fig.radius}),
+        text,
+        cached: false,
+    })
+}
 
-    let ode = crate::continuum::OdeFigure::compute(&[0.0, 0.1, 0.5, 1.0], 200, 4)?;
-    let ode_svg = out.join("ode.svg");
-    plot::ode_figure(&ode).write(&ode_svg)?;
-    files.push(ode_svg);
-    let ode_json = out.join("ode.json");
-    write_file(&ode_json, &crate::output::to_json(&ode))?;
-    files.push(ode_json);
-
-    let cs = continuum_errors(&[0.0, 0.1, 0.5, 0.9], 1e-6)?;
-    let err_svg = out.join("continuum_error.svg");
-    write_file(
-        &err_svg,
-        &plot::LineChart::render_panels(&plot::continuum_error_panels(&cs), 2)?,
-    )?;
-    files.push(err_svg);
-    for c in &cs {
-        let f = out.join(format!("continuum_g{}.csv", c.g));
-        write_file(&f, &continuum_csv(c))?;
-        files.push(f);
+fn scene_structure_theory(out: &Path) -> Result<Scene> {
+    let branch = Branch::new()?;
+    let nm: f64 = 100.0;
+    let mut series = Vec::new();
+    let mut tab = Table::new(["g", "n", "S"]);
+    let styles = [
+        plot::Style::Solid,
+        plot::Style::Dashed,
+        plot::Style::Solid,
+        plot::Style::Dashed,
+    ];
+    for (k, g) in [0.0, 0.01, 0.1, 0.5].into_iter().enumerate() {
+        let p = branch.solve(g)?;
+        let pts: Vec<(f64, f64)> = (0..=200)
+            .map(|i| {
+                let n = (nm.ln() * i as f64 / 200.0).exp();
+                let x = n / nm;
+                let s = 1.0
+                    / (n * n
+                        * (3.0 * std::f64::consts::PI * (p.a - x.ln())).sqrt()
+                        * (1.0 + p.b * x));
+                (n, s)
+            })
+            .collect();
+        for &(n, s) in pts.iter().step_by(10) {
+            tab.push([g.to_string(), table::exact(n), table::exact(s)]);
+        }
+        series.push(plot::Series {
+            label: format!("eq:S_n, g = {g}"),
+            points: pts,
+            style: styles[k],
+            color: 1 + k,
+        });
     }
+    series.push(plot::Series {
+        label: "∝ n⁻²".into(),
+        points: vec![(1.0, 0.3), (nm, 0.3 / (nm * nm))],
+        style: plot::Style::Dotted,
+        color: 0,
+    });
+    let chart = plot::LineChart {
+        title: "The first-order structure factor (eq:S_n), n_max = 100".into(),
+        x_label: "n".into(),
+        y_label: "S_n".into(),
+        x_range: (1.0, nm),
+        y_range: (1e-5, 1.0),
+        series,
+        vlines: vec![],
+        error_bars: vec![],
+        legend: plot::LegendPos::UpperRight,
+        x_log: true,
+        y_log: true,
+    };
+    let mut files = Vec::new();
+    save(out, "sn_theory.svg", &chart.render()?, &mut files)?;
+    save(out, "sn_theory.csv", &tab.csv(), &mut files)?;
+    Ok(Scene {
+        files,
+        numbers: json!({}),
+        text: "The paper's Fig. \"The first order approximation for the structure factor\": \
+               `eq:S_n` with (A, B) from the roots for g = 0 … 0.5 against an n⁻² guide; the \
+               logarithmic correction bends it at small n, the factor 1 + B n/n_max at large n."
+            .into(),
+        cached: false,
+    })
+}
 
+fn scene_ode(out: &Path) -> Result<Scene> {
+    let gs = [0.0, 0.1, 0.5, 1.0];
+    let fig = crate::continuum::OdeFigure::compute(&gs, 200, 4)?;
+    let mut files = Vec::new();
+    save(
+        out,
+        "ode.svg",
+        &plot::ode_figure(&fig).render()?,
+        &mut files,
+    )?;
+    save(out, "ode.json", &crate::output::to_json(&fig), &mut files)?;
+    let errs: Vec<serde_json::Value> = fig
+        .curves
+        .iter()
+        .map(|c| {
+            let e = c
+                .theory
+                .iter()
+                .zip(&c.exact)
+                .filter(|(_, e)| **e > 0.0)
+                .map(|(t, e)| (t / e - 1.0).abs())
+                .fold(0.0, f64::max);
+            json!({"g": c.g, "max_rel_err_theory_vs_exact": e})
+        })
+        .collect();
+    Ok(Scene {
+        files,
+        text: format!(
+            "The paper's Fig. \"Comparison between numerical solutions of (ODE) and the theory\": \
+             the downward shooting (lines) against `eq:ODE sol` with the order-4 series (markers). \
+             Largest relative error of the theory against the exact solution on q ∈ [0.005, 1]: {}.",
+            errs.iter()
+                .map(|e| format!("{:.1} % at g = {}", 100.0 * e["max_rel_err_theory_vs_exact"].as_f64().unwrap_or(f64::NAN), e["g"]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        numbers: json!({ "curves": errs }),
+        cached: false,
+    })
+}
+
+fn scene_continuum_error(out: &Path) -> Result<Scene> {
+    let cs = continuum_errors(&[0.0, 0.1, 0.5, 0.9], 1e-6)?;
+    let mut files = Vec::new();
+    save(
+        out,
+        "continuum_error.svg",
+        &plot::LineChart::render_panels(&plot::continuum_error_panels(&cs), 2)?,
+        &mut files,
+    )?;
+    for c in &cs {
+        save(
+            out,
+            &format!("continuum_g{}.csv", c.g),
+            &continuum_csv(c),
+            &mut files,
+        )?;
+    }
+    let nums: Vec<serde_json::Value> = cs
+        .iter()
+        .map(|c| json!({"g": c.g, "max_rel_err": c.max_rel_err}))
+        .collect();
+    let line = |c: &crate::continuum::Comparison| {
+        format!(
+            "g = {}: two-point {:.1} %, small-q {:.1} %, shoot-log {:.0e}",
+            c.g,
+            100.0 * c.max_rel_err.two_point.unwrap_or(f64::NAN),
+            100.0 * c.max_rel_err.small_q,
+            c.max_rel_err.shoot_log.unwrap_or(f64::NAN)
+        )
+    };
+    Ok(Scene {
+        files,
+        text: format!(
+            "Relative error of each approximation of the paper against the exact Γ(q) \
+             (THEORY.md §3), q from 1e-6 to 1; maxima: {}.",
+            cs.iter().map(line).collect::<Vec<_>>().join("; ")
+        ),
+        numbers: json!({ "comparisons": nums }),
+        cached: false,
+    })
+}
+
+fn scene_lattice(out: &Path) -> Result<Scene> {
     use crate::modes::ModeKind;
+    let mut files = Vec::new();
+    let mut nums = Vec::new();
+    let mut text = String::from(
+        "The discrete SCE solved per lattice point (N = 20, g = 0.1) against the continuum \
+         n_max⁴Γ(|n|/n_max): ",
+    );
     for kind in [ModeKind::Square, ModeKind::Disk] {
         let r = crate::lattice::run(0.1, kind, 20, Default::default())?;
         let tag = format!("{kind:?}").to_lowercase();
-        let hm = out.join(format!("lattice_heatmap_{tag}.svg"));
-        write_file(&hm, &plot::lattice_heatmap(&r)?)?;
-        let rays = out.join(format!("lattice_rays_{tag}.svg"));
-        plot::lattice_rays(&r).write(&rays)?;
-        let csv = out.join(format!("lattice_{tag}.csv"));
-        write_file(&csv, &lattice_csv(&r))?;
-        files.extend([hm, rays, csv]);
+        save(
+            out,
+            &format!("lattice_heatmap_{tag}.svg"),
+            &plot::lattice_heatmap(&r)?,
+            &mut files,
+        )?;
+        save(
+            out,
+            &format!("lattice_rays_{tag}.svg"),
+            &plot::lattice_rays(&r).render()?,
+            &mut files,
+        )?;
+        save(
+            out,
+            &format!("lattice_{tag}.csv"),
+            &lattice_csv(&r),
+            &mut files,
+        )?;
+        let f: Vec<Option<f64>> = r.angles.iter().map(|a| a.f_theta).collect();
+        text.push_str(&format!(
+            "{tag}: largest deviation {:.1} % over all modes, f(θ) = B_fit/B_theory = {} for 0°, 15°, 30°, 45°. ",
+            100.0 * r.max_rel_dev_all_modes,
+            f.iter().map(|v| v.map_or("-".into(), |x| format!("{x:.2}"))).collect::<Vec<_>>().join(", ")
+        ));
+        nums.push(
+            json!({"modes": tag, "max_rel_dev_all_modes": r.max_rel_dev_all_modes, "f_theta": f}),
+        );
     }
+    text.push_str("The paper's simulation found f = −0.40, 1.35, 2.75, 3.40.");
+    Ok(Scene {
+        files,
+        numbers: json!({"lattice": nums}),
+        text,
+        cached: false,
+    })
+}
+
+fn scene_lattice_ab(out: &Path) -> Result<Scene> {
     let scan = crate::lattice::ab_scan(
         &[0.0, 0.01, 0.03, 0.1, 0.2, 0.4, 0.6, 0.9],
-        ModeKind::Square,
+        crate::modes::ModeKind::Square,
         20,
     )?;
-    let lab = out.join("lattice_ab.svg");
-    write_file(
-        &lab,
+    let mut files = Vec::new();
+    save(
+        out,
+        "lattice_ab.svg",
         &plot::LineChart::render_panels(&plot::lattice_ab_panels(&scan), 2)?,
+        &mut files,
     )?;
-    let lab_json = out.join("lattice_ab.json");
-    write_file(&lab_json, &crate::output::to_json(&scan))?;
-    files.extend([lab, lab_json]);
-    Ok(ReportSummary {
-        out: out.display().to_string(),
-        files: files.iter().map(|p| p.display().to_string()).collect(),
-        g_fold: branch.upper_fold().g,
-        g_end_negative: branch.lower_fold().g,
-        series_radius: fig.radius,
+    save(
+        out,
+        "lattice_ab.json",
+        &crate::output::to_json(&scan),
+        &mut files,
+    )?;
+    Ok(Scene {
+        files,
+        numbers: serde_json::to_value(&scan).unwrap_or_default(),
+        text:
+            "A(θ) and B(θ) fitted on each ray of the square-box SCE (N = 20) against g, with the \
+               branch's A(g), B(g) and the paper's f(θ)·B(g): the square mode set alone makes B \
+               grow with the angle, and A too, unlike the simulation's isotropic A."
+                .into(),
+        cached: false,
     })
+}
+
+/// The simulations of the `simulation` scene.
+pub fn simulation_configs(quick: bool) -> Vec<crate::langevin::sim::SimConfig> {
+    use crate::langevin::sim::{Integrator, SimConfig};
+    [1.0, 0.1, 0.01, 0.0]
+        .into_iter()
+        .map(|g| {
+            // Quick: N = 8, ~30 s in all. Default: N = 12, ~3 minutes on 2 cores.
+            let (n, dt, steps, runs) = if quick {
+                (8, 1e-4, 100_000, 4)
+            } else {
+                (12, 3e-5, 100_000, 10)
+            };
+            SimConfig {
+                g,
+                n,
+                modes: crate::modes::ModeKind::Square,
+                dt,
+                steps,
+                burn_in: steps / 5,
+                runs,
+                seed: 1,
+                integrator: Integrator::Exp,
+                linear: false,
+                first_run: 0,
+            }
+        })
+        .collect()
+}
+
+/// FNV-1a of a string: the cache file name of a configuration.
+fn fnv(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
+fn cached_simulation(
+    out: &Path,
+    cfg: &crate::langevin::sim::SimConfig,
+    obs: &dyn crate::langevin::sim::Observe,
+) -> Result<(crate::langevin::sim::Checkpoint, bool)> {
+    use crate::langevin::sim::{simulate, Checkpoint};
+    let key = format!(
+        "{}|{}",
+        env!("CARGO_PKG_VERSION"),
+        serde_json::to_string(cfg).unwrap_or_default()
+    );
+    let path = out
+        .join("cache")
+        .join(format!("sim-{:016x}.json", fnv(&key)));
+    if let Ok(text) = std::fs::read_to_string(&path) {
+        if let Ok(ck) = serde_json::from_str::<Checkpoint>(&text) {
+            if &ck.config == cfg && ck.runs.iter().all(|r| r.step == cfg.steps) {
+                return Ok((ck, true));
+            }
+        }
+    }
+    let resume = std::fs::read_to_string(&path)
+        .ok()
+        .and_then(|t| serde_json::from_str::<Checkpoint>(&t).ok())
+        .filter(|c| &c.config == cfg);
+    let mut saver =
+        |ck: &Checkpoint| write_file(&path, &serde_json::to_string(ck).unwrap_or_default());
+    let (ck, _) = simulate(cfg, resume, (cfg.steps / 10).max(1000), obs, &mut saver)?;
+    Ok((ck, false))
+}
+
+fn scene_simulation(
+    out: &Path,
+    quick: bool,
+    obs: &dyn crate::langevin::sim::Observe,
+) -> Result<Scene> {
+    use crate::langevin::sim::SimResult;
+    let mut results = Vec::new();
+    let mut all_cached = true;
+    let mut files = Vec::new();
+    for cfg in simulation_configs(quick) {
+        let (ck, cached) = cached_simulation(out, &cfg, obs)?;
+        all_cached &= cached;
+        let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
+        save(
+            out,
+            &format!("sim_g{}.json", cfg.g),
+            &crate::output::to_json(&r),
+            &mut files,
+        )?;
+        results.push(r);
+    }
+    let (kind, n) = (results[0].modes, results[0].n);
+    let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    let sce = crate::lattice::ab_scan(&gs, kind, n)?;
+    save(
+        out,
+        "sim_structure.svg",
+        &plot::LineChart::render_panels(&plot::sim_structure_panels(&results), 2)?,
+        &mut files,
+    )?;
+    save(
+        out,
+        "sim_ab.svg",
+        &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, Some(&sce)), 2)?,
+        &mut files,
+    )?;
+    let fits: Vec<serde_json::Value> = results
+        .iter()
+        .map(|r| {
+            json!({"g": r.g, "stationarity_z": r.stationarity_z,
+                "fits": r.angles.iter().map(|a| json!({"degrees": a.degrees, "fit": a.fit})).collect::<Vec<_>>()})
+        })
+        .collect();
+    let c = &simulation_configs(quick)[0];
+    Ok(Scene {
+        files,
+        text: format!(
+            "The paper's Figs. \"Numerical results for the structure factor\" and \"Comparisons \
+             between the theoretical values of A(g) and B(g) and the fitted values\", from our \
+             simulations ({:?} N = {}, exponential integrator, dt = {:e}, {} runs × {} steps per g{}), \
+             with the square-box SCE's own fits added. Error bars are standard errors between runs.",
+            c.modes, c.n, c.dt, c.runs, c.steps, if quick { ", --quick" } else { "" }
+        ),
+        numbers: json!({ "simulations": fits }),
+        cached: all_cached,
+    })
+}
+
+fn scene_work_precision(out: &Path) -> Result<Scene> {
+    use crate::continuum::shooting::{shoot_log, shoot_q, ShootingParams};
+    use crate::continuum::{log_grid, ContinuumParams, ExactGamma};
+    let p = ContinuumParams::new(0.1, 1.0)?;
+    let ex = ExactGamma::new(0.1, 1.0);
+    let mut series = Vec::new();
+    let mut tab = Table::new(["solver", "parameter", "seconds", "error"]);
+    for (mi, name) in ["shoot-q", "shoot-log"].iter().enumerate() {
+        let qs = if mi == 0 {
+            log_grid(0.3, 1.0, 5)
+        } else {
+            log_grid(1e-6, 1.0, 50)
+        };
+        let mut pts = Vec::new();
+        for tol in [1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
+            let prm = ShootingParams {
+                tol,
+                ..Default::default()
+            };
+            let s = if mi == 0 {
+                shoot_q(p, &qs, prm)?
+            } else {
+                shoot_log(p, &qs, prm)?
+            };
+            let e =
+                s.q.iter()
+                    .zip(&s.u)
+                    .map(|(&q, &u)| (u / ex.u(q) - 1.0).abs())
+                    .fold(0.0, f64::max)
+                    .max(1e-17);
+            tab.push([
+                name.to_string(),
+                format!("tol {tol:e}"),
+                format!("{:.3e}", s.seconds),
+                format!("{e:.3e}"),
+            ]);
+            pts.push((s.seconds, e));
+        }
+        series.push(plot::Series {
+            label: format!("continuum {name}"),
+            points: pts,
+            style: plot::Style::LineCircles,
+            color: 1 + mi,
+        });
+    }
+    // Lattice: time to 1e-12 against N, as "error" the residual; plotted as time vs N elsewhere.
+    let mut lat = Vec::new();
+    for n in [8usize, 16, 32, 64] {
+        let r = crate::lattice::run(0.1, crate::modes::ModeKind::Square, n, Default::default())?;
+        tab.push([
+            "lattice".into(),
+            format!("N = {n}"),
+            format!("{:.3e}", r.seconds),
+            format!("{:.3e}", r.residual),
+        ]);
+        lat.push((r.seconds, r.residual.max(1e-17)));
+    }
+    series.push(plot::Series {
+        label: "lattice SCE to tol 1e-12, N = 8…64 (residual)".into(),
+        points: lat,
+        style: plot::Style::Crosses,
+        color: 3,
+    });
+    let chart = plot::LineChart {
+        title: "Work-precision: run time against achieved error (g = 0.1)".into(),
+        x_label: "seconds".into(),
+        y_label: "error against the exact solution (lattice: residual)".into(),
+        x_range: (1e-6, 10.0),
+        y_range: (1e-16, 1e-2),
+        series,
+        vlines: vec![],
+        error_bars: vec![],
+        legend: plot::LegendPos::UpperRight,
+        x_log: true,
+        y_log: true,
+    };
+    let mut files = Vec::new();
+    save(out, "work_precision.svg", &chart.render()?, &mut files)?;
+    save(out, "work_precision.csv", &tab.csv(), &mut files)?;
+    Ok(Scene {
+        files,
+        numbers: json!({}),
+        text: "Run time against achieved error for the continuum shooting solvers as the tolerance \
+               goes from 1e-4 to 1e-14, and for the lattice solver at N = 8 … 64 (the full studies, \
+               with the (A, B) solvers and the simulator, are in docs/benchmarks.md)."
+            .into(),
+        cached: false,
+    })
+}
+
+/// Render the report.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for unknown scene names; [`Error::Io`] if the summary cannot be
+/// written. Scene failures are recorded in the summary, not returned.
+pub fn write_report(
+    opts: &ReportOptions,
+    obs: &dyn crate::langevin::sim::Observe,
+) -> Result<ReportSummary> {
+    opts.validate()?;
+    let out = opts.out.as_path();
+    let mut scenes = Vec::new();
+    for name in SCENES {
+        if let Some(only) = &opts.only {
+            if !only.iter().any(|o| o == name) {
+                continue;
+            }
+        }
+        let t = Instant::now();
+        let r = match name {
+            "ab" => scene_ab(out),
+            "structure-theory" => scene_structure_theory(out),
+            "ode" => scene_ode(out),
+            "continuum-error" => scene_continuum_error(out),
+            "lattice" => scene_lattice(out),
+            "lattice-ab" => scene_lattice_ab(out),
+            "simulation" => scene_simulation(out, opts.quick, obs),
+            _ => scene_work_precision(out),
+        };
+        let seconds = t.elapsed().as_secs_f64();
+        scenes.push(match r {
+            Ok(s) => SceneOutcome {
+                name: name.into(),
+                files: s.files,
+                seconds,
+                cached: s.cached,
+                error: None,
+                numbers: s.numbers,
+                text: s.text,
+            },
+            Err(e) => SceneOutcome {
+                name: name.into(),
+                files: vec![],
+                seconds,
+                cached: false,
+                error: Some(e.to_string()),
+                numbers: json!({}),
+                text: String::new(),
+            },
+        });
+    }
+    let summary = ReportSummary {
+        out: out.display().to_string(),
+        quick: opts.quick,
+        scenes,
+    };
+    write_file(&out.join("summary.json"), &crate::output::to_json(&summary))?;
+    write_file(&out.join("report.md"), &report_md(&summary))?;
+    Ok(summary)
+}
+
+fn report_md(s: &ReportSummary) -> String {
+    let mut md = String::from(
+        "# fvk-sce report\n\nEvery figure of the paper and ours, computed by `fvk-sce report`",
+    );
+    md.push_str(if s.quick {
+        " --quick (small simulations).\n\n"
+    } else {
+        ".\n\n"
+    });
+    for sc in &s.scenes {
+        md.push_str(&format!("## {}\n\n", sc.name));
+        if let Some(e) = &sc.error {
+            md.push_str(&format!("**This scene failed:** {e}\n\n"));
+            continue;
+        }
+        md.push_str(&sc.text);
+        md.push_str("\n\n");
+        for f in sc.files.iter().filter(|f| f.ends_with(".svg")) {
+            md.push_str(&format!("![{f}]({f})\n\n"));
+        }
+        let data: Vec<&String> = sc.files.iter().filter(|f| !f.ends_with(".svg")).collect();
+        if !data.is_empty() {
+            md.push_str(&format!(
+                "Data: {}.\n\n",
+                data.iter()
+                    .map(|f| format!("[{f}]({f})"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+        md.push_str(&format!(
+            "_{:.2} s{}_\n\n",
+            sc.seconds,
+            if sc.cached {
+                ", simulations from the cache"
+            } else {
+                ""
+            }
+        ));
+    }
+    md
 }

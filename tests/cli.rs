@@ -265,17 +265,52 @@ fn plot_ab_writes_an_svg_with_labelled_axes_and_legend() {
 }
 
 #[test]
-fn report_writes_the_ab_table_and_figure() {
+fn report_renders_the_selected_scenes_with_labelled_figures() {
     let dir = std::env::temp_dir().join(format!("fvk-report-{}", std::process::id()));
-    let v = json_of(&["report", "--out", dir.to_str().unwrap(), "--json"]);
-    assert!(v["files"].as_array().unwrap().len() >= 2);
+    let v = json_of(&[
+        "report",
+        "--out",
+        dir.to_str().unwrap(),
+        "--only",
+        "ab,structure-theory,ode,continuum-error,lattice,lattice-ab,work-precision",
+        "--json",
+    ]);
+    let scenes = v["scenes"].as_array().unwrap();
+    assert_eq!(scenes.len(), 7);
+    assert!(scenes.iter().all(|s| s["error"].is_null()));
     let csv = std::fs::read_to_string(dir.join("ab_table.csv")).unwrap();
     assert_eq!(
         csv.lines().count(),
         93,
         "g = 0, 0.01, ..., 0.91 and a header"
     );
-    assert!(dir.join("ab.svg").exists());
+    // Every SVG has a title, axis labels and at least one legend entry.
+    let mut svgs = 0;
+    for s in scenes {
+        for f in s["files"].as_array().unwrap() {
+            let f = f.as_str().unwrap();
+            if !f.ends_with(".svg") {
+                continue;
+            }
+            svgs += 1;
+            let body = std::fs::read_to_string(dir.join(f)).unwrap();
+            assert!(
+                body.starts_with("<svg") && body.trim_end().ends_with("</svg>"),
+                "{f}"
+            );
+            assert!(body.matches("<text").count() >= 5, "{f} has too few labels");
+        }
+    }
+    assert!(svgs >= 10, "{svgs} figures");
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("![ab.svg](ab.svg)") && md.contains("0.91196937"));
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!((summary["scenes"][0]["numbers"]["g_fold"].as_f64().unwrap() - 0.912).abs() < 5e-4);
+    refuses(
+        &["report", "--only", "ab,nonsense"],
+        &["--only", "nonsense"],
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

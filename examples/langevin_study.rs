@@ -4,7 +4,8 @@
 //!     standard error, and the time per unit of simulated time (docs/langevin_work_precision.csv);
 //! (2) square box against disk: B fitted on each ray per run, mean ± standard error over runs
 //!     (docs/langevin_square_vs_disk.csv).
-//! Run: `cargo run --release --example langevin_study` (about 10 minutes on 2 cores).
+//! Run: `cargo run --release --example langevin_study` (about 15 minutes on 2 cores);
+//! `-- --square-vs-disk` for part (2) alone (about 4 minutes).
 
 use fvk_sce::langevin::sim::{moments, simulate, Integrator, Quiet, SimConfig, SimResult};
 use fvk_sce::modes::ModeKind;
@@ -29,6 +30,10 @@ fn config(modes: ModeKind, dt: f64, t_total: f64, runs: usize, integ: Integrator
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "--square-vs-disk") {
+        square_vs_disk();
+        return;
+    }
     // Reference: exp with a small step.
     let t_total = 40.0;
     let runs = 8;
@@ -104,7 +109,10 @@ fn main() {
     print!("{}", wp.render());
     std::fs::create_dir_all("docs").unwrap();
     std::fs::write("docs/langevin_work_precision.csv", wp.csv()).unwrap();
+    square_vs_disk();
+}
 
+fn square_vs_disk() {
     let mut sd = Table::new([
         "modes",
         "degrees",
@@ -115,7 +123,8 @@ fn main() {
         "B_sce_lattice",
     ]);
     for modes in [ModeKind::Square, ModeKind::Disk] {
-        let c = config(modes, 1.6e-4, 80.0, 10, Integrator::Exp);
+        // Euler at 4e-5: stable at N = 8 and within ~0.1 % of the dt → 0 limit (part 1).
+        let c = config(modes, 4e-5, 20.0, 10, Integrator::Euler);
         let (ck, _) = simulate(&c, None, u64::MAX, &Quiet, &mut |_| Ok(())).unwrap();
         let lattice = fvk_sce::lattice::run(0.1, modes, 8, Default::default()).unwrap();
         let fits: Vec<SimResult> = (0..c.runs)

@@ -460,11 +460,13 @@ pub fn simulation_configs(quick: bool) -> Vec<crate::langevin::sim::SimConfig> {
     [1.0, 0.1, 0.01, 0.0]
         .into_iter()
         .map(|g| {
-            // Quick: N = 8, ~30 s in all. Default: N = 12, ~3 minutes on 2 cores.
+            // Euler, whose bias at these steps is ~0.1 % (docs/benchmarks.md); its stable step
+            // scales like n_max⁻⁴: ≥ 8e-5 at N = 8, so ~1.5e-5 at N = 12.
+            // Quick: N = 8, 2 time units × 4 runs (~15 s). Default: N = 12, 2.25 × 8 (~3 min).
             let (n, dt, steps, runs) = if quick {
-                (8, 1e-4, 100_000, 4)
+                (8, 4e-5, 50_000, 4)
             } else {
-                (12, 3e-5, 100_000, 10)
+                (12, 1.5e-5, 150_000, 8)
             };
             SimConfig {
                 g,
@@ -472,10 +474,10 @@ pub fn simulation_configs(quick: bool) -> Vec<crate::langevin::sim::SimConfig> {
                 modes: crate::modes::ModeKind::Square,
                 dt,
                 steps,
-                burn_in: steps / 5,
+                burn_in: steps / 4,
                 runs,
                 seed: 1,
-                integrator: Integrator::Exp,
+                integrator: Integrator::Euler,
                 linear: false,
                 first_run: 0,
             }
@@ -570,7 +572,7 @@ fn scene_simulation(
         text: format!(
             "The paper's Figs. \"Numerical results for the structure factor\" and \"Comparisons \
              between the theoretical values of A(g) and B(g) and the fitted values\", from our \
-             simulations ({:?} N = {}, exponential integrator, dt = {:e}, {} runs × {} steps per g{}), \
+             simulations ({:?} N = {}, Euler, dt = {:e}, {} runs × {} steps per g{}), \
              with the square-box SCE's own fits added. Error bars are standard errors between runs.",
             c.modes, c.n, c.dt, c.runs, c.steps, if quick { ", --quick" } else { "" }
         ),

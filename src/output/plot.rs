@@ -876,6 +876,9 @@ pub fn sim_structure_panels(results: &[crate::langevin::sim::SimResult]) -> Vec<
                 .first()
                 .and_then(|a| a.s.first().copied())
                 .unwrap_or(1.0);
+            // The guide runs through the data's first point; the y range must hold its far end
+            // too, or the two-point line is dropped.
+            lo = lo.min(s1 / (nm * nm));
             series.push(Series {
                 label: "∝ n⁻²".into(),
                 points: vec![(1.0, s1), (nm, s1 / (nm * nm))],

@@ -164,17 +164,10 @@ fn linear_part(cfg: &SimConfig, ms: &ModeSet, modes: &[(usize, i64, i64)]) -> Re
     if cfg.linear || cfg.integrator == Integrator::Euler {
         return Ok(modes.iter().map(|&(_, x, y)| g4(x, y)).collect());
     }
-    let problem = crate::lattice::LatticeProblem::new(cfg.g, ms.clone())?;
-    let mut op = crate::lattice::fft::FftOperator::new(&problem);
-    let sol = crate::lattice::solve::solve(
-        &problem,
-        &mut op,
-        crate::lattice::solve::LatticeParams::default(),
-        Instant::now(),
-    )?;
+    let sol_gamma = crate::lattice::sce_gamma(cfg.g, ms)?;
     Ok(modes
         .iter()
-        .map(|&(_, x, y)| sol.gamma[ms.index(x, y)])
+        .map(|&(_, x, y)| sol_gamma[ms.index(x, y)])
         .collect())
 }
 
@@ -303,16 +296,8 @@ fn stable_dt(cfg: &SimConfig) -> Option<f64> {
     let gmax = if cfg.linear {
         cfg.g * (2.0 * (nn * nn) as f64).powi(2)
     } else {
-        let problem = crate::lattice::LatticeProblem::new(cfg.g, ms.clone()).ok()?;
-        let mut op = crate::lattice::fft::FftOperator::new(&problem);
-        let sol = crate::lattice::solve::solve(
-            &problem,
-            &mut op,
-            crate::lattice::solve::LatticeParams::default(),
-            Instant::now(),
-        )
-        .ok()?;
-        sol.gamma.iter().copied().fold(0.0, f64::max)
+        let sol_gamma = crate::lattice::sce_gamma(cfg.g, &ms).ok()?;
+        sol_gamma.iter().copied().fold(0.0, f64::max)
     };
     (gmax > 0.0).then(|| 1.0 / gmax)
 }
@@ -601,15 +586,8 @@ fn stationarity(ck: &Checkpoint) -> Option<f64> {
 /// Lattice solver errors.
 pub fn default_burn_in(g: f64, modes: ModeKind, n: usize, dt: f64, steps: u64) -> Result<u64> {
     let ms = ModeSet::new(modes, n)?;
-    let problem = crate::lattice::LatticeProblem::new(g, ms.clone())?;
-    let mut op = crate::lattice::fft::FftOperator::new(&problem);
-    let sol = crate::lattice::solve::solve(
-        &problem,
-        &mut op,
-        crate::lattice::solve::LatticeParams::default(),
-        Instant::now(),
-    )?;
-    let g1 = sol.gamma[ms.index(1, 0)];
+    let sol_gamma = crate::lattice::sce_gamma(g, &ms)?;
+    let g1 = sol_gamma[ms.index(1, 0)];
     let want = (20.0 / (g1 * dt)).ceil();
     Ok((want.min((steps / 2) as f64)) as u64)
 }
@@ -633,14 +611,7 @@ impl SimResult {
                 e[(u + nn) as usize][(v + nn) as usize] = m.s_err[j];
             }
         }
-        let problem = crate::lattice::LatticeProblem::new(cfg.g, ms.clone())?;
-        let mut op = crate::lattice::fft::FftOperator::new(&problem);
-        let sce = crate::lattice::solve::solve(
-            &problem,
-            &mut op,
-            crate::lattice::solve::LatticeParams::default(),
-            Instant::now(),
-        )?;
+        let sce_gamma = crate::lattice::sce_gamma(cfg.g, &ms)?;
         let branch = crate::ab::Branch::new()?;
         let (a0, b0) = branch
             .solve(cfg.g)
@@ -666,7 +637,7 @@ impl SimResult {
                 ray.s_sce.push(if cfg.linear {
                     1.0 / (2.0 * cfg.g * n2)
                 } else {
-                    n2 / (2.0 * sce.gamma[ms.index(x, y)])
+                    n2 / (2.0 * sce_gamma[ms.index(x, y)])
                 });
             }
             let usable = ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3;

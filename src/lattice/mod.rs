@@ -111,6 +111,23 @@ pub struct LatticeReport {
     pub iteration: solve::Iteration,
 }
 
+/// Γ_n of the SCE for g on `modes` with the default tolerance (1e-12): the linear part of the
+/// exponential integrator, the simulator's stability and burn-in estimates, and its S_sce.
+///
+/// # Errors
+/// As [`solve::solve`].
+pub fn sce_gamma(g: f64, modes: &ModeSet) -> Result<Vec<f64>> {
+    let problem = LatticeProblem::new(g, modes.clone())?;
+    let mut op = fft::FftOperator::new(&problem);
+    Ok(solve::solve(
+        &problem,
+        &mut op,
+        solve::LatticeParams::default(),
+        std::time::Instant::now(),
+    )?
+    .gamma)
+}
+
 /// The paper's four angles.
 pub const PAPER_ANGLES: [f64; 4] = [0.0, 15.0, 30.0, 45.0];
 

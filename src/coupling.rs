@@ -57,6 +57,11 @@ fn positive(name: &'static str, x: f64, unit: &str) -> Result<()> {
 impl Material {
     /// The paper's steel sheet: h = 0.5 mm, E = 200 GPa, D = 5·10⁻³ N²/Hz, γ = 5 Hz,
     /// ρ = 8·10³ kg/m³, 1 − ν² ≈ 1 (ν = 0). Its g is about 0.08 ("g ~ 0.1" in the paper).
+    ///
+    /// ```
+    /// let g = fvk_sce::coupling::Material::paper_steel().coupling().unwrap().g;
+    /// assert!((g - std::f64::consts::PI / 6.0 * 0.025f64.sqrt()).abs() < 1e-15);
+    /// ```
     pub fn paper_steel() -> Self {
         Material {
             thickness: 0.5e-3,

@@ -861,3 +861,28 @@ fn merge_of_array_jobs_equals_the_single_job() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_failing_scene_is_reported_and_the_others_are_still_written() {
+    let dir = std::env::temp_dir().join(format!("fvk-fail-{}", std::process::id()));
+    // A directory where ab.svg should go makes the ab scene fail to write its figure.
+    std::fs::create_dir_all(dir.join("ab.svg").join("blocker")).unwrap();
+    let out = fvk()
+        .args(["report", "--only", "ab,ode", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("1 of 2 scenes failed") && err.contains("ab"),
+        "{err}"
+    );
+    assert!(
+        dir.join("ode.svg").exists(),
+        "the other scene was not written"
+    );
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("This scene failed") && md.contains("ode.svg"));
+    std::fs::remove_dir_all(&dir).ok();
+}

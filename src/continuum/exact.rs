@@ -101,6 +101,15 @@ fn erf_inv_polished(w: f64) -> f64 {
 }
 
 /// The exact continuum solution for one (g, Λ).
+///
+/// ```
+/// use fvk_sce::continuum::ExactGamma;
+/// let ex = ExactGamma::new(0.0, 1.0);
+/// assert!((ex.gamma(1.0) - 3f64.sqrt() / 4.0).abs() < 1e-16); // THEORY.md §3
+/// let ex = ExactGamma::new(0.3, 2.0);
+/// assert!((ex.dgamma(2.0) - 4.0 * 0.3 / 2.0).abs() < 1e-15); // Γ′(Λ) = 4g/Λ
+/// assert!(ex.ln_gamma(1e-300).is_finite() && ex.gamma(1e-300) == 0.0);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ExactGamma {
     /// Coupling g ≥ 0.

@@ -522,6 +522,14 @@ const LOG_PAD: f64 = 12.0;
 /// The stable shooting in t = ln(q/Λ) from below q_min up to Λ, shooting on the constant A of the
 /// small-q asymptotics. Returns u at the grid `qs` (ascending, within (0, Λ]).
 ///
+/// ```
+/// use fvk_sce::continuum::{log_grid, shooting, ContinuumParams, ExactGamma};
+/// let p = ContinuumParams::new(0.1, 1.0).unwrap();
+/// let s = shooting::shoot_log(p, &log_grid(1e-6, 1.0, 20), Default::default()).unwrap();
+/// let exact = ExactGamma::new(0.1, 1.0).gamma_at_cutoff();
+/// assert!((s.gamma_at_cutoff / exact - 1.0).abs() < 1e-9);
+/// ```
+///
 /// # Errors
 /// As [`shoot_q`].
 pub fn shoot_log(

@@ -374,6 +374,18 @@ fn advance(cfg: &SimConfig, st: &mut RunState, chunk: u64, obs: &dyn Observe) ->
 
 /// Run (or continue) the ensemble, checkpointing every `every` steps through `save`.
 ///
+/// ```
+/// use fvk_sce::langevin::sim::{moments, simulate, Integrator, Quiet, SimConfig};
+/// let cfg = SimConfig { g: 0.5, n: 2, modes: fvk_sce::modes::ModeKind::Square, dt: 0.05,
+///     steps: 20_000, burn_in: 1_000, runs: 2, seed: 1, integrator: Integrator::Exp,
+///     linear: true, first_run: 0 };
+/// let (ck, _) = simulate(&cfg, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
+/// let m = moments(&ck).unwrap();
+/// // Linear limit: S_n = 1/(2g|n|²) = 1 at |n| = 1.
+/// let i = m.modes.iter().position(|&k| k == (1, 0)).unwrap();
+/// assert!((m.s[i] - 1.0).abs() < 6.0 * m.s_err[i]);
+/// ```
+///
 /// # Errors
 /// Invalid configuration; blow-up (with the step and a dt to try); errors of `save`.
 pub fn simulate(

@@ -134,6 +134,12 @@ pub const PAPER_ANGLES: [f64; 4] = [0.0, 15.0, 30.0, 45.0];
 /// Solve the lattice problem with the FFT operator and compare it with the continuum along the
 /// paper's rays. The memory need is checked before anything is allocated.
 ///
+/// ```
+/// use fvk_sce::{lattice, modes::ModeKind};
+/// let r = lattice::run(0.1, ModeKind::Disk, 8, Default::default()).unwrap();
+/// assert!(r.residual <= 1e-12 && r.max_rel_dev_all_modes < 0.05);
+/// ```
+///
 /// # Errors
 /// [`Error::InvalidArgument`] for bad g, N, tol, or an N whose memory would exceed 80 % of the
 /// machine; solver errors.

@@ -1,0 +1,118 @@
+//! Every figure builder, rendered: the SVG must carry the chart's title, both axis labels and
+//! one legend entry per labelled series (the count the chart declares), and be well formed.
+
+use fvk_sce::ab::{AbFigure, Branch};
+use fvk_sce::output::plot::{self, LineChart};
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('\'', "&apos;")
+        .replace('"', "&quot;")
+}
+
+fn check(chart: &LineChart) {
+    let svg = chart.render().unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert_eq!(svg.matches("<text").count(), svg.matches("</text>").count());
+    for label in [&chart.title, &chart.x_label, &chart.y_label] {
+        assert!(
+            svg.contains(&escape(label)),
+            "no {label:?} in {:?}",
+            chart.title
+        );
+    }
+    let labelled: Vec<&String> = chart
+        .series
+        .iter()
+        .map(|s| &s.label)
+        .filter(|l| !l.is_empty())
+        .collect();
+    assert!(!labelled.is_empty(), "{:?} has no legend", chart.title);
+    for l in &labelled {
+        assert!(
+            svg.contains(&escape(l)),
+            "legend entry {l:?} missing in {:?}",
+            chart.title
+        );
+    }
+}
+
+#[test]
+fn ab_and_continuum_figures_carry_their_labels_and_series() {
+    let branch = Branch::new().unwrap();
+    check(&plot::ab_figure(
+        &AbFigure::compute(&branch, 50, 4, 60).unwrap(),
+    ));
+    let ode = fvk_sce::continuum::OdeFigure::compute(&[0.0, 0.5], 30, 4).unwrap();
+    let chart = plot::ode_figure(&ode);
+    assert_eq!(
+        chart.series.iter().filter(|s| !s.label.is_empty()).count(),
+        3,
+        "two g and the marker key"
+    );
+    check(&chart);
+    let cs = fvk_sce::report::continuum_errors(&[0.0, 0.9], 1e-4).unwrap();
+    let panels = plot::continuum_error_panels(&cs);
+    assert_eq!(panels.len(), 2);
+    for p in &panels {
+        check(p);
+    }
+    assert!(
+        LineChart::render_panels(&panels, 2)
+            .unwrap()
+            .matches("error against the exact")
+            .count()
+            == 2
+    );
+}
+
+#[test]
+fn lattice_figures_carry_their_labels_and_series() {
+    let r = fvk_sce::lattice::run(0.1, fvk_sce::modes::ModeKind::Square, 6, Default::default())
+        .unwrap();
+    let rays = plot::lattice_rays(&r);
+    assert_eq!(
+        rays.series.iter().filter(|s| !s.label.is_empty()).count(),
+        6,
+        "4 rays, continuum, fit key"
+    );
+    check(&rays);
+    let hm = plot::lattice_heatmap(&r).unwrap();
+    assert!(hm.contains("n_x") && hm.contains("n_y") && hm.contains("ratio"));
+    let scan = fvk_sce::lattice::ab_scan(&[0.0, 0.5], fvk_sce::modes::ModeKind::Square, 5).unwrap();
+    for p in plot::lattice_ab_panels(&scan) {
+        check(&p);
+    }
+}
+
+#[test]
+fn simulation_figures_carry_their_labels_series_and_error_bars() {
+    use fvk_sce::langevin::sim::{simulate, Integrator, Quiet, SimConfig, SimResult};
+    let cfg = SimConfig {
+        g: 0.3,
+        n: 3,
+        modes: fvk_sce::modes::ModeKind::Square,
+        dt: 1e-3,
+        steps: 2_000,
+        burn_in: 200,
+        runs: 2,
+        seed: 5,
+        integrator: Integrator::Euler,
+        linear: false,
+        first_run: 0,
+    };
+    let (ck, _) = simulate(&cfg, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let r = SimResult::from_checkpoint(&ck, f64::NAN).unwrap();
+    let panels = plot::sim_structure_panels(std::slice::from_ref(&r));
+    assert_eq!(
+        panels[0].error_bars.len(),
+        4,
+        "one set of error bars per ray"
+    );
+    check(&panels[0]);
+    for p in plot::sim_ab_panels(&[r], None) {
+        check(&p);
+    }
+}

@@ -559,11 +559,44 @@ fn scene_simulation(
         &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, Some(&sce)), 2)?,
         &mut files,
     )?;
+    // Simulation against the first-order SCE of the same mode set: mean S/S_sce − 1 over the
+    // ray points, with the standard error of that mean from the points' own error bars.
+    let vs_sce = |r: &SimResult| {
+        let (mut sum, mut var, mut k) = (0.0, 0.0, 0.0);
+        for a in &r.angles {
+            for i in 0..a.s.len() {
+                sum += a.s[i] / a.s_sce[i] - 1.0;
+                var += (a.s_err[i] / a.s_sce[i]).powi(2);
+                k += 1.0;
+            }
+        }
+        (sum / k, var.sqrt() / k)
+    };
     let fits: Vec<serde_json::Value> = results
         .iter()
         .map(|r| {
+            let (d, e) = vs_sce(r);
             json!({"g": r.g, "stationarity_z": r.stationarity_z,
+                "mean_S_over_S_sce_minus_1": d, "its_std_err": e,
                 "fits": r.angles.iter().map(|a| json!({"degrees": a.degrees, "fit": a.fit})).collect::<Vec<_>>()})
+        })
+        .collect();
+    let per_g: Vec<String> = results
+        .iter()
+        .map(|r| {
+            let (d, e) = vs_sce(r);
+            let bs: Vec<String> = r
+                .angles
+                .iter()
+                .map(|a| a.fit.map_or("-".into(), |f| format!("{:.3}", f.b)))
+                .collect();
+            format!(
+                "g = {}: S/S_sce − 1 = {:+.1} % ± {:.1} %, B(0°, 15°, 30°, 45°) = {}",
+                r.g,
+                100.0 * d,
+                100.0 * e,
+                bs.join(", ")
+            )
         })
         .collect();
     let c = &simulation_configs(quick)[0];
@@ -573,8 +606,9 @@ fn scene_simulation(
             "The paper's Figs. \"Numerical results for the structure factor\" and \"Comparisons \
              between the theoretical values of A(g) and B(g) and the fitted values\", from our \
              simulations ({:?} N = {}, Euler, dt = {:e}, {} runs × {} steps per g{}), \
-             with the square-box SCE's own fits added. Error bars are standard errors between runs.",
-            c.modes, c.n, c.dt, c.runs, c.steps, if quick { ", --quick" } else { "" }
+             with the square-box SCE's own fits added. Error bars are standard errors between runs. \
+             Simulation against the SCE prediction |n|²/(2Γ_n) of the same mode set, and the fitted B: {}.",
+            c.modes, c.n, c.dt, c.runs, c.steps, if quick { ", --quick" } else { "" }, per_g.join("; ")
         ),
         numbers: json!({ "simulations": fits }),
         cached: all_cached,
@@ -644,12 +678,75 @@ fn scene_work_precision(out: &Path) -> Result<Scene> {
         style: plot::Style::Crosses,
         color: 3,
     });
+    // (A, B): Newton after k steps from the tabulated predictor, and the series at order K,
+    // against the converged roots on a grid over the branch (series: |g| ≤ 0.3).
+    let branch = Branch::new()?;
+    let (glo, ghi) = (branch.lower_fold().g, branch.upper_fold().g);
+    let gs: Vec<f64> = (0..200)
+        .map(|i| glo + (ghi - glo) * (i as f64 + 0.5) / 200.0)
+        .collect();
+    let exact: Vec<_> = gs.iter().map(|&g| branch.solve(g)).collect::<Result<_>>()?;
+    let mut newton = Vec::new();
+    for k in 1..=4 {
+        let t = Instant::now();
+        let mut e: f64 = 0.0;
+        for (g, x) in gs.iter().zip(&exact) {
+            if let Some(p) = branch.newton_steps(*g, k) {
+                e = e
+                    .max(((p.a - x.a) / x.a).abs())
+                    .max(((p.b - x.b) / x.b).abs());
+            }
+        }
+        let secs = t.elapsed().as_secs_f64() / gs.len() as f64;
+        tab.push([
+            "ab newton".into(),
+            format!("{k} steps"),
+            format!("{secs:.3e}"),
+            format!("{e:.3e}"),
+        ]);
+        newton.push((secs, e.max(1e-17)));
+    }
+    series.push(plot::Series {
+        label: "(A, B) Newton, 1…4 steps (per point)".into(),
+        points: newton,
+        style: plot::Style::LineCircles,
+        color: 4,
+    });
+    let p0 = branch.solve(0.0)?;
+    let mut ser = Vec::new();
+    let sg: Vec<f64> = (0..=60).map(|i| -0.3 + 0.01 * i as f64).collect();
+    let sx: Vec<_> = sg.iter().map(|&g| branch.solve(g)).collect::<Result<_>>()?;
+    for order in [4usize, 8, 16, 32, 64] {
+        // Timed: the coefficients and the 61 evaluations, not the reference roots.
+        let t = Instant::now();
+        let s = crate::ab::AbSeries::compute(crate::ab::SeriesParams { order }, p0.a, p0.b)?;
+        let vals: Vec<(f64, f64)> = sg.iter().map(|&g| s.eval(g)).collect();
+        let secs = t.elapsed().as_secs_f64();
+        let mut e: f64 = 0.0;
+        for ((a, b), x) in vals.iter().zip(&sx) {
+            e = e.max(((a - x.a) / x.a).abs()).max(((b - x.b) / x.b).abs());
+        }
+        tab.push([
+            "ab series".into(),
+            format!("order {order}"),
+            format!("{secs:.3e}"),
+            format!("{e:.3e}"),
+        ]);
+        ser.push((secs, e.max(1e-17)));
+    }
+    series.push(plot::Series {
+        label: "(A, B) Taylor series, order 4…64, 61 points on |g| ≤ 0.3".into(),
+        points: ser,
+        style: plot::Style::Crosses,
+        color: 5,
+    });
     let chart = plot::LineChart {
         title: "Work-precision: run time against achieved error (g = 0.1)".into(),
         x_label: "seconds".into(),
         y_label: "error against the exact solution (lattice: residual)".into(),
-        x_range: (1e-6, 10.0),
-        y_range: (1e-16, 1e-2),
+        // Room on the right for the legend, clear of the data.
+        x_range: (1e-8, 1e4),
+        y_range: (1e-17, 1.0),
         series,
         vlines: vec![],
         error_bars: vec![],
@@ -663,10 +760,12 @@ fn scene_work_precision(out: &Path) -> Result<Scene> {
     Ok(Scene {
         files,
         numbers: json!({}),
-        text: "Run time against achieved error for the continuum shooting solvers as the tolerance \
-               goes from 1e-4 to 1e-14, and for the lattice solver at N = 8 … 64 (the full studies, \
-               with the (A, B) solvers and the simulator, are in docs/benchmarks.md)."
-            .into(),
+        text:
+            "Run time against achieved error: the continuum shooting solvers as the tolerance goes \
+               from 1e-4 to 1e-14, the lattice solver at N = 8 … 64, and the (A, B) Newton steps \
+               and Taylor series. The simulator's (S_n bias against dt, minutes of runs) is in \
+               docs/benchmarks.md and examples/langevin_study.rs."
+                .into(),
         cached: false,
     })
 }

@@ -474,7 +474,11 @@ fn plot_lattice(a: PlotLatticeArgs, heatmap: bool) -> Result<()> {
         plot::lattice_rays(&r).render()?
     };
     write_file(&a.out, &svg)?;
-    println!("wrote {}", a.out.display());
+    if a.json {
+        println!("{}", to_json(&r));
+    } else {
+        println!("wrote {}", a.out.display());
+    }
     Ok(())
 }
 
@@ -686,6 +690,10 @@ fn plot_simulation(a: PlotSimArgs) -> Result<()> {
         &f2,
         &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref()), 2)?,
     )?;
-    println!("wrote {}\nwrote {}", f1.display(), f2.display());
+    if a.json {
+        println!("{}", to_json(&json!({"results": results, "sce": sce})));
+    } else {
+        println!("wrote {}\nwrote {}", f1.display(), f2.display());
+    }
     Ok(())
 }

@@ -355,6 +355,9 @@ pub struct PlotSimArgs {
     /// Directory for sim_structure.svg and sim_ab.svg.
     #[arg(long, default_value = ".")]
     pub out_dir: PathBuf,
+    /// Print the statistics behind the figures as one JSON document.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `plot lattice-heatmap` and `plot lattice-rays`.
@@ -372,6 +375,9 @@ pub struct PlotLatticeArgs {
     /// Mode set.
     #[arg(long, value_enum, default_value_t = ModesArg::Square)]
     pub modes: ModesArg,
+    /// Print the lattice solution behind the figure as one JSON document.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `plot lattice-ab`.

@@ -261,8 +261,8 @@ impl AbTable {
     /// Roots, series and "A alone" at every g.
     ///
     /// # Errors
-    /// The first g that is not finite or lies beyond the branch ([`Error::InvalidArgument`],
-    /// [`Error::BeyondBranch`]); an order outside its range.
+    /// The first g that is not finite or lies beyond the branch ([`crate::Error::InvalidArgument`],
+    /// [`crate::Error::BeyondBranch`]); an order outside its range.
     pub fn compute(branch: &Branch, gs: &[f64], order: usize) -> crate::Result<Self> {
         let root0 = branch.solve(0.0)?;
         let series = AbSeries::compute(SeriesParams { order }, root0.a, root0.b)?;
@@ -313,7 +313,7 @@ impl AbFigure {
     /// Sample `n` points from g = 0 to the fold.
     ///
     /// # Errors
-    /// As [`AbTable::compute`]; `n < 2` is [`Error::InvalidArgument`].
+    /// As [`AbTable::compute`]; `n < 2` is [`crate::Error::InvalidArgument`].
     pub fn compute(
         branch: &Branch,
         n: usize,

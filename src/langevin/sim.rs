@@ -542,7 +542,7 @@ pub struct SimResult {
     pub linear: bool,
     /// Steps per second summed over the runs in flight (this invocation only).
     pub steps_per_second: f64,
-    /// S_n as S[N+nx][N+ny] (0 off the mode set).
+    /// S_n as `S[N+nx][N+ny]` (0 off the mode set).
     #[serde(rename = "S")]
     pub s: Vec<Vec<f64>>,
     /// Standard errors, same layout.

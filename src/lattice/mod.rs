@@ -99,7 +99,7 @@ pub struct LatticeReport {
     pub residual: f64,
     /// Solve time, seconds.
     pub seconds: f64,
-    /// Γ as gamma[N+nx][N+ny], 0 off the mode set.
+    /// Γ as `gamma[N+nx][N+ny]`, 0 off the mode set.
     pub gamma: Vec<Vec<f64>>,
     /// Rays.
     pub angles: Vec<compare::Ray>,
@@ -201,10 +201,10 @@ pub struct AbScan {
     pub g: Vec<f64>,
     /// Angles, degrees.
     pub degrees: Vec<f64>,
-    /// a[angle][g]: fitted A.
+    /// `a[angle][g]`: fitted A.
     #[serde(rename = "A")]
     pub a: Vec<Vec<f64>>,
-    /// b[angle][g]: fitted B.
+    /// `b[angle][g]`: fitted B.
     #[serde(rename = "B")]
     pub b: Vec<Vec<f64>>,
     /// The branch's A(g) (NaN beyond the fold).

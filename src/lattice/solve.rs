@@ -59,7 +59,7 @@ impl LatticeParams {
 /// A converged lattice solution.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LatticeSolution {
-    /// Γ on the (2N+1)² grid as gamma[N+nx][N+ny] flattened, 0 off the mode set.
+    /// Γ on the (2N+1)² grid as `gamma[N+nx][N+ny]` flattened, 0 off the mode set.
     pub gamma: Vec<f64>,
     /// Operator applications.
     pub sweeps: usize,

@@ -26,6 +26,7 @@ fn config(modes: ModeKind, dt: f64, t_total: f64, runs: usize, integ: Integrator
         integrator: integ,
         linear: false,
         first_run: 0,
+        sce_start: false,
     }
 }
 

@@ -530,6 +530,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         integrator,
         linear: a.linear,
         first_run: a.first_run,
+        sce_start: a.sce_start,
     };
     cfg.validate()?;
     cfg.burn_in = match a.burn_in {

@@ -281,6 +281,9 @@ pub struct SimulateArgs {
     /// Continue the run saved in this checkpoint (same configuration required).
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+    /// Start from the SCE's stationary Gaussian field instead of xi = 0.
+    #[arg(long)]
+    pub sce_start: bool,
     /// Index of this job's first run among the seed's streams (for array jobs merged later).
     #[arg(long, default_value_t = 0, value_parser = parse_count)]
     pub first_run: usize,

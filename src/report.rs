@@ -480,6 +480,7 @@ pub fn simulation_configs(quick: bool) -> Vec<crate::langevin::sim::SimConfig> {
                 integrator: Integrator::Euler,
                 linear: false,
                 first_run: 0,
+                sce_start: true,
             }
         })
         .collect()

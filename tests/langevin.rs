@@ -79,6 +79,7 @@ fn cfg(
         integrator: integ,
         linear,
         first_run: 0,
+        sce_start: false,
     }
 }
 
@@ -308,4 +309,24 @@ fn merging_separate_jobs_equals_one_job_over_all_runs() {
     c.dt = 2e-3;
     let (cc, _) = simulate(&c, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
     assert!(merge(vec![ca, cc]).is_err());
+}
+
+#[test]
+fn starting_from_the_stationary_gaussian_needs_no_burn_in() {
+    // Linear limit, exact OU stepping, ξ drawn from 1/(2g|n|²) at t = 0, burn-in 1 step: the very
+    // first samples are already stationary.
+    let mut c = cfg(0.5, 3, 0.05, 400, 1, 200, true, Integrator::Exp);
+    c.sce_start = true;
+    let (ck, _) = simulate(&c, None, 400, &Quiet, &mut |_| Ok(())).unwrap();
+    let m = moments(&ck).unwrap();
+    for (j, &(x, y)) in m.modes.iter().enumerate() {
+        let expect = 1.0 / (2.0 * c.g * (x * x + y * y) as f64);
+        let z = (m.s[j] - expect) / m.s_err[j];
+        assert!(
+            z.abs() < 5.0,
+            "({x},{y}): {} vs {expect} ± {}",
+            m.s[j],
+            m.s_err[j]
+        );
+    }
 }

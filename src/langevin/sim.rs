@@ -62,6 +62,11 @@ pub struct SimConfig {
     /// disjoint ranges merge ([`merge`]) into exactly one run over all of them.
     #[serde(default)]
     pub first_run: usize,
+    /// Start from the SCE's stationary Gaussian field (ξ_n with ⟨|ξ_n|²⟩ = |n|²/(2Γ_n)) instead
+    /// of ξ = 0: the fast modes start equilibrated, which shortens the burn-in and avoids the
+    /// growth transient.
+    #[serde(default)]
+    pub sce_start: bool,
 }
 
 impl SimConfig {
@@ -308,11 +313,24 @@ fn batch_of(cfg: &SimConfig, step: u64) -> usize {
     (((step - cfg.burn_in - 1) as u128 * BATCHES as u128 / span as u128) as usize).min(BATCHES - 1)
 }
 
-fn fresh_state(cfg: &SimConfig, k: usize, modes: usize) -> RunState {
+fn fresh_state(cfg: &SimConfig, k: usize, start_var: &[f64]) -> RunState {
+    let modes = start_var.len();
+    let mut rng = Rng::stream(cfg.seed, cfg.first_run + k);
+    let xi = if cfg.sce_start {
+        start_var
+            .iter()
+            .map(|&v| {
+                let a = (v / 2.0).sqrt();
+                ((rng.normal() * a).to_bits(), (rng.normal() * a).to_bits())
+            })
+            .collect()
+    } else {
+        vec![(0, 0); modes]
+    };
     RunState {
         step: 0,
-        xi: vec![(0, 0); modes],
-        rng: Rng::stream(cfg.seed, cfg.first_run + k),
+        xi,
+        rng,
         sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
         counts: vec![0; BATCHES],
     }
@@ -378,7 +396,7 @@ fn advance(cfg: &SimConfig, st: &mut RunState, chunk: u64, obs: &dyn Observe) ->
 /// use fvk_sce::langevin::sim::{moments, simulate, Integrator, Quiet, SimConfig};
 /// let cfg = SimConfig { g: 0.5, n: 2, modes: fvk_sce::modes::ModeKind::Square, dt: 0.05,
 ///     steps: 20_000, burn_in: 1_000, runs: 2, seed: 1, integrator: Integrator::Exp,
-///     linear: true, first_run: 0 };
+///     linear: true, first_run: 0, sce_start: false };
 /// let (ck, _) = simulate(&cfg, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
 /// let m = moments(&ck).unwrap();
 /// // Linear limit: S_n = 1/(2g|n|²) = 1 at |n| = 1.
@@ -419,7 +437,31 @@ pub fn simulate(
         None => Checkpoint {
             version: 1,
             config: cfg.clone(),
-            runs: (0..cfg.runs).map(|k| fresh_state(cfg, k, modes)).collect(),
+            runs: {
+                // ⟨|ξ_n|²⟩ of the start: the SCE's |n|²/(2Γ_n) (1/(2g|n|²) with --linear).
+                let cubic = Cubic::new(&ms);
+                let var: Vec<f64> = if cfg.sce_start {
+                    let gam = if cfg.linear {
+                        None
+                    } else {
+                        Some(crate::lattice::sce_gamma(cfg.g, &ms)?)
+                    };
+                    cubic
+                        .half_modes
+                        .iter()
+                        .map(|&(_, x, y)| {
+                            let n2 = (x * x + y * y) as f64;
+                            match &gam {
+                                Some(gm) => n2 / (2.0 * gm[ms.index(x, y)]),
+                                None => 1.0 / (2.0 * cfg.g * n2),
+                            }
+                        })
+                        .collect()
+                } else {
+                    vec![0.0; modes]
+                };
+                (0..cfg.runs).map(|k| fresh_state(cfg, k, &var)).collect()
+            },
         },
     };
     let start = Instant::now();

@@ -1,5 +1,5 @@
-//! Heavier versions of the core checks, `#[ignore]`d so CI stays fast. Run them with
-//! `cargo test --release --test heavy -- --ignored` (about a minute on 2 cores).
+//! Larger versions of the core checks (a few seconds in all).
+//! They run with the rest of `cargo test --release`.
 
 use fvk_sce::langevin::cubic::{triple_sum, Cubic};
 use fvk_sce::langevin::rng::Rng;
@@ -11,7 +11,6 @@ use fvk_sce::modes::{ModeKind, ModeSet};
 use rustfft::num_complex::Complex;
 
 #[test]
-#[ignore]
 fn cubic_term_equals_the_triple_sum_at_n_6() {
     for kind in [ModeKind::Square, ModeKind::Disk] {
         let ms = ModeSet::new(kind, 6).unwrap();
@@ -46,7 +45,6 @@ fn cubic_term_equals_the_triple_sum_at_n_6() {
 }
 
 #[test]
-#[ignore]
 fn fft_operator_equals_the_direct_sum_at_n_16() {
     for kind in [ModeKind::Square, ModeKind::Disk] {
         let p = LatticeProblem::new(0.2, ModeSet::new(kind, 16).unwrap()).unwrap();
@@ -62,7 +60,6 @@ fn fft_operator_equals_the_direct_sum_at_n_16() {
 }
 
 #[test]
-#[ignore]
 fn linear_limit_at_n_12_within_error_bars() {
     let c = SimConfig {
         g: 0.2,

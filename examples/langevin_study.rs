@@ -7,7 +7,9 @@
 //! Run: `cargo run --release --example langevin_study` (about 15 minutes on 2 cores);
 //! `-- --square-vs-disk` for part (2) alone (about 4 minutes).
 
-use fvk_sce::langevin::sim::{moments, simulate, Integrator, Quiet, SimConfig, SimResult};
+use fvk_sce::langevin::sim::{
+    moments, simulate, Checkpoint, Integrator, Quiet, SimConfig, SimResult,
+};
 use fvk_sce::modes::ModeKind;
 use fvk_sce::output::table::Table;
 use std::time::Instant;
@@ -27,6 +29,18 @@ fn config(modes: ModeKind, dt: f64, t_total: f64, runs: usize, integ: Integrator
         linear: false,
         first_run: 0,
         sce_start: false,
+    }
+}
+
+/// Run k of a finished ensemble as an ensemble of its own (its statistics alone).
+fn single_run(c: &SimConfig, ck: &Checkpoint, k: usize) -> Checkpoint {
+    Checkpoint {
+        version: 1,
+        config: SimConfig {
+            runs: 1,
+            ..c.clone()
+        },
+        runs: vec![ck.runs[k].clone()],
     }
 }
 
@@ -67,14 +81,7 @@ fn main() {
                     // Bias per run of the mode-averaged ratio, then mean ± standard error over runs.
                     let per_run: Vec<f64> = (0..runs)
                         .map(|k| {
-                            let one = fvk_sce::langevin::sim::Checkpoint {
-                                version: 1,
-                                config: SimConfig {
-                                    runs: 1,
-                                    ..c.clone()
-                                },
-                                runs: vec![ck.runs[k].clone()],
-                            };
+                            let one = single_run(&c, &ck, k);
                             let m = moments(&one).unwrap();
                             m.s.iter()
                                 .zip(&reference.s)
@@ -130,14 +137,7 @@ fn square_vs_disk() {
         let lattice = fvk_sce::lattice::run(0.1, modes, 8, Default::default()).unwrap();
         let fits: Vec<SimResult> = (0..c.runs)
             .map(|k| {
-                let one = fvk_sce::langevin::sim::Checkpoint {
-                    version: 1,
-                    config: SimConfig {
-                        runs: 1,
-                        ..c.clone()
-                    },
-                    runs: vec![ck.runs[k].clone()],
-                };
+                let one = single_run(&c, &ck, k);
                 SimResult::from_checkpoint(&one, f64::NAN).unwrap()
             })
             .collect();

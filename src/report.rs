@@ -241,12 +241,7 @@ fn scene_structure_theory(out: &Path) -> Result<Scene> {
         let pts: Vec<(f64, f64)> = (0..=200)
             .map(|i| {
                 let n = (nm.ln() * i as f64 / 200.0).exp();
-                let x = n / nm;
-                let s = 1.0
-                    / (n * n
-                        * (3.0 * std::f64::consts::PI * (p.a - x.ln())).sqrt()
-                        * (1.0 + p.b * x));
-                (n, s)
+                (n, crate::lattice::compare::s_form(p.a, p.b, n, nm))
             })
             .collect();
         for &(n, s) in pts.iter().step_by(10) {

@@ -163,25 +163,34 @@ struct Stepper {
     integrator: Integrator,
 }
 
-/// Γ_n of the square/disk SCE for the mode set, per independent mode (g|n|⁴ with `linear`).
-fn linear_part(cfg: &SimConfig, ms: &ModeSet, modes: &[(usize, i64, i64)]) -> Result<Vec<f64>> {
-    let g4 = |kx: i64, ky: i64| cfg.g * ((kx * kx + ky * ky) as f64).powi(2);
-    if cfg.linear || cfg.integrator == Integrator::Euler {
-        return Ok(modes.iter().map(|&(_, x, y)| g4(x, y)).collect());
-    }
-    let sol_gamma = crate::lattice::sce_gamma(cfg.g, ms)?;
+/// Γ_n of the square/disk SCE for the mode set, per independent mode.
+fn sce_per_mode(g: f64, ms: &ModeSet, modes: &[(usize, i64, i64)]) -> Result<Vec<f64>> {
+    let gamma = crate::lattice::sce_gamma(g, ms)?;
     Ok(modes
         .iter()
-        .map(|&(_, x, y)| sol_gamma[ms.index(x, y)])
+        .map(|&(_, x, y)| gamma[ms.index(x, y)])
         .collect())
 }
 
+/// The stepper's linear part per independent mode: g|n|⁴ for Euler and with `linear`, the SCE
+/// Γ_n for the exponential integrator.
+fn linear_part(cfg: &SimConfig, ms: &ModeSet, modes: &[(usize, i64, i64)]) -> Result<Vec<f64>> {
+    if cfg.linear || cfg.integrator == Integrator::Euler {
+        return Ok(modes
+            .iter()
+            .map(|&(_, x, y)| cfg.g * ((x * x + y * y) as f64).powi(2))
+            .collect());
+    }
+    sce_per_mode(cfg.g, ms, modes)
+}
+
 impl Stepper {
-    fn new(cfg: &SimConfig) -> Result<Self> {
+    /// `gamma`: the linear part per independent mode, from [`linear_part`] (solved once per
+    /// simulation: for `exp` it is a lattice SCE solve).
+    fn new(cfg: &SimConfig, gamma: &[f64]) -> Result<Self> {
         let ms = ModeSet::new(cfg.modes, cfg.n)?;
         let cubic = Cubic::new(&ms);
         let modes = cubic.half_modes.clone();
-        let gamma = linear_part(cfg, &ms, &modes)?;
         let dt = cfg.dt;
         let mut s = Stepper {
             idx: modes.iter().map(|m| m.0).collect(),
@@ -337,8 +346,14 @@ fn fresh_state(cfg: &SimConfig, k: usize, start_var: &[f64]) -> RunState {
 }
 
 /// Advance one run by up to `chunk` steps.
-fn advance(cfg: &SimConfig, st: &mut RunState, chunk: u64, obs: &dyn Observe) -> Result<()> {
-    let mut sp = Stepper::new(cfg)?;
+fn advance(
+    cfg: &SimConfig,
+    gamma: &[f64],
+    st: &mut RunState,
+    chunk: u64,
+    obs: &dyn Observe,
+) -> Result<()> {
+    let mut sp = Stepper::new(cfg, gamma)?;
     sp.load(st);
     let end = (st.step + chunk).min(cfg.steps);
     let mut sums: Vec<Vec<f64>> = st
@@ -415,7 +430,9 @@ pub fn simulate(
 ) -> Result<(Checkpoint, f64)> {
     cfg.validate()?;
     let ms = ModeSet::new(cfg.modes, cfg.n)?;
-    let modes = Cubic::new(&ms).half_modes.len();
+    let half_modes = Cubic::new(&ms).half_modes;
+    let modes = half_modes.len();
+    let gamma = linear_part(cfg, &ms, &half_modes)?;
     let mut ck = match resume {
         Some(c) => {
             if &c.config != cfg {
@@ -438,24 +455,18 @@ pub fn simulate(
             version: 1,
             config: cfg.clone(),
             runs: {
-                // ⟨|ξ_n|²⟩ of the start: the SCE's |n|²/(2Γ_n) (1/(2g|n|²) with --linear).
-                let cubic = Cubic::new(&ms);
+                // ⟨|ξ_n|²⟩ of the start: |n|²/(2Γ_n) with the SCE Γ (g|n|⁴ with --linear); the
+                // exponential integrator's linear part already is that Γ.
                 let var: Vec<f64> = if cfg.sce_start {
-                    let gam = if cfg.linear {
-                        None
+                    let rate = if cfg.linear || cfg.integrator == Integrator::Exp {
+                        gamma.clone()
                     } else {
-                        Some(crate::lattice::sce_gamma(cfg.g, &ms)?)
+                        sce_per_mode(cfg.g, &ms, &half_modes)?
                     };
-                    cubic
-                        .half_modes
+                    half_modes
                         .iter()
-                        .map(|&(_, x, y)| {
-                            let n2 = (x * x + y * y) as f64;
-                            match &gam {
-                                Some(gm) => n2 / (2.0 * gm[ms.index(x, y)]),
-                                None => 1.0 / (2.0 * cfg.g * n2),
-                            }
-                        })
+                        .zip(&rate)
+                        .map(|(&(_, x, y), r)| (x * x + y * y) as f64 / (2.0 * r))
                         .collect()
                 } else {
                     vec![0.0; modes]
@@ -470,7 +481,7 @@ pub fn simulate(
     while ck.runs.iter().any(|r| r.step < cfg.steps) {
         ck.runs
             .par_iter_mut()
-            .map(|st| advance(cfg, st, every, obs))
+            .map(|st| advance(cfg, &gamma, st, every, obs))
             .collect::<Result<Vec<()>>>()?;
         save(&ck)?;
     }

@@ -14,6 +14,12 @@ use argmin::solver::neldermead::NelderMead;
 use serde::Serialize;
 use std::f64::consts::PI;
 
+/// The paper's S_n form (`eq:S_n`), 1/(n² √(3π[A − ln(n/n_max)]) [1 + B n/n_max]), written as
+/// 1/(2n²u) with u the two-point form of [`crate::continuum::two_point_u`].
+pub fn s_form(a: f64, b: f64, n: f64, n_max: f64) -> f64 {
+    1.0 / (2.0 * n * n * crate::continuum::two_point_u(a, b, n / n_max))
+}
+
 /// (A, B) fitted on one ray.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Fit {

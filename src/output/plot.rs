@@ -675,14 +675,7 @@ pub fn lattice_rays(r: &crate::lattice::LatticeReport) -> LineChart {
                 points: ray
                     .n
                     .iter()
-                    .map(|&m| {
-                        let x = m / r.n_max;
-                        let s = 1.0
-                            / (m * m
-                                * (3.0 * std::f64::consts::PI * (f.a - x.ln())).sqrt()
-                                * (1.0 + f.b * x));
-                        (m, s)
-                    })
+                    .map(|&m| (m, crate::lattice::compare::s_form(f.a, f.b, m, r.n_max)))
                     .collect(),
                 style: Style::Dashed,
                 color: 1 + k,
@@ -851,16 +844,7 @@ pub fn sim_structure_panels(results: &[crate::langevin::sim::SimResult]) -> Vec<
                         points: ray
                             .n
                             .iter()
-                            .map(|&m| {
-                                let x = m / nm;
-                                (
-                                    m,
-                                    1.0 / (m
-                                        * m
-                                        * (3.0 * std::f64::consts::PI * (f.a - x.ln())).sqrt()
-                                        * (1.0 + f.b * x)),
-                                )
-                            })
+                            .map(|&m| (m, crate::lattice::compare::s_form(f.a, f.b, m, nm)))
                             .collect(),
                         style: Style::Dashed,
                         color: 1 + k,

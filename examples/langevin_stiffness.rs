@@ -186,6 +186,7 @@ fn main() {
             linear: false,
             first_run: 0,
             sce_start: true,
+            corr_lags: None,
         };
         let (ck, _) = simulate(&cfg, None, u64::MAX, &Quiet, &mut |_| Ok(())).expect("run");
         eprintln!(

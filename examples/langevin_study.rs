@@ -34,6 +34,7 @@ fn config(modes: ModeKind, dt: f64, t_total: f64, runs: usize, integ: Integrator
         linear: false,
         first_run: 0,
         sce_start: false,
+        corr_lags: None,
     }
 }
 
@@ -207,6 +208,7 @@ fn bands() {
             linear: false,
             first_run: 0,
             sce_start: true,
+            corr_lags: None,
         };
         let t = Instant::now();
         let out = simulate(&c, None, u64::MAX, &Quiet, &mut |_| Ok(()))

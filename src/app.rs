@@ -533,6 +533,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         linear: a.linear,
         first_run: a.first_run,
         sce_start: a.sce_start,
+        corr_lags: None,
     };
     cfg.validate()?;
     cfg.burn_in = match a.burn_in {

@@ -25,6 +25,7 @@
 #![warn(missing_docs)]
 
 pub mod ab;
+pub mod analysis;
 pub mod continuum;
 pub mod coupling;
 pub mod error;

@@ -480,6 +480,7 @@ pub fn simulation_configs(quick: bool) -> Vec<crate::langevin::sim::SimConfig> {
                 linear: false,
                 first_run: 0,
                 sce_start: true,
+                corr_lags: None,
             }
         })
         .collect()

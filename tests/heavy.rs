@@ -74,6 +74,7 @@ fn linear_limit_at_n_12_within_error_bars() {
         linear: true,
         first_run: 0,
         sce_start: false,
+        corr_lags: None,
     };
     let (ck, _) = simulate(&c, None, 20_000, &Quiet, &mut |_| Ok(())).unwrap();
     let m = moments(&ck).unwrap();

@@ -104,6 +104,7 @@ fn cfg(
         linear,
         first_run: 0,
         sce_start: false,
+        corr_lags: None,
     }
 }
 

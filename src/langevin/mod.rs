@@ -1,7 +1,43 @@
 //! The Langevin equation itself (`eq:fvk fourier dmnless`), simulated pseudo-spectrally with
-//! conserved noise: the cubic term ([`cubic`]), the random numbers ([`rng`]), and the integrators
-//! and statistics ([`sim`]).
+//! conserved noise:
+//! dξ_n/dt = −g|n|⁴ξ_n − N_n(ξ) + η_n with ⟨η_n η_n'⟩ = |n|² δ_{n,−n'} δ(t − t').
+//!
+//! | file | owns |
+//! |---|---|
+//! | [`config`] | [`Integrator`], [`SimConfig`] and its validation |
+//! | [`cubic`] | the pseudo-spectral cubic term N_n and its triple-sum oracle |
+//! | [`rng`] | xoshiro256++ streams and normals |
+//! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm) |
+//! | [`ensemble`] | [`LangevinSim`]: planned once, runs in parallel, checkpoints |
+//! | [`checkpoint`] | [`RunState`], [`Checkpoint`], [`merge`] |
+//! | [`correlator`] | the multiple-tau correlator of C_n(t) |
+//! | [`stats`] | S_n with errors over symmetry orbits, the stationarity check |
+//! | [`advice`] | the step limit after a blow-up, as numbers |
+//!
+//! What a finished run means physically (rays, fits, the SCE beside it, decay rates) is
+//! analysis: [`crate::analysis::simulation`] and [`crate::analysis::dynamics`].
 
+pub mod advice;
+pub mod checkpoint;
+pub mod config;
+pub mod correlator;
 pub mod cubic;
+pub mod ensemble;
 pub mod rng;
-pub mod sim;
+pub mod stats;
+pub mod stepper;
+
+pub use checkpoint::{merge, Checkpoint, RunState};
+pub use config::{Integrator, SimConfig};
+pub use ensemble::{burn_in_for, default_burn_in, simulate, LangevinSim, Observe, Quiet};
+pub use stats::{moments, orbit, stationarity, Moments};
+
+/// The paths of version 0.1 (`langevin::sim::…`), kept so that scripts and examples written
+/// against them still build.
+pub mod sim {
+    pub use super::checkpoint::{merge, Checkpoint, RunState};
+    pub use super::config::{Integrator, SimConfig};
+    pub use super::ensemble::{default_burn_in, simulate, Observe, Quiet};
+    pub use super::stats::{moments, orbit, Moments};
+    pub use crate::analysis::simulation::{SimRay, SimResult};
+}

@@ -1,0 +1,142 @@
+//! The step limit after a blow-up, as numbers: the integrator's approximate stable step here
+//! and a step to try.
+//!
+//! With the linear model, Euler's bound is exactly 2/max g|n|⁴ (and exp is exact for any dt).
+//! With the cubic term the limit is set by the drift's Jacobian, whose largest eigenvalue is
+//! about 3.7 times the largest SCE Γ_n at a stationary state (examples/langevin_stiffness.rs):
+//! the measured limits are ≈ 0.55/max Γ_n for Euler and ≈ 0.8/max Γ_n for exp at N = 20, and
+//! between 0.4 and 0.8 over max Γ_n for both at N = 8 (docs/benchmarks.md). The suggestions,
+//! 0.3/max Γ_n and 0.4/max Γ_n, ran 20,000 steps without blow-up at N = 8 and N = 20
+//! [tests/langevin.rs].
+
+use super::config::{Integrator, SimConfig};
+use crate::modes::ModeSet;
+
+/// Where the step limit of a configuration lies, and what to try instead.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepLimit {
+    /// The linear model with an explicit linear part: stable below `limit` = 2/max g|n|⁴.
+    LinearExplicit {
+        /// 2/max g|n|⁴.
+        limit: f64,
+        /// A step to try with the same integrator.
+        suggested_dt: f64,
+    },
+    /// The linear model with an exact linear part: no step limit; an amplitude beyond the
+    /// guard means g itself is too small.
+    LinearExact {
+        /// The coupling.
+        g: f64,
+    },
+    /// The cubic term's stiffness: stable below about `limit`.
+    Cubic {
+        /// The approximate limit (0.55 or 0.8 over max Γ_n).
+        limit: f64,
+        /// The largest SCE Γ_n.
+        gamma_max: f64,
+        /// A step to try with the same integrator.
+        suggested_dt: f64,
+        /// For Euler and lm, a step for exp-lm (its limit is larger); `None` for exp, exp-lm.
+        exp_lm_dt: Option<f64>,
+    },
+    /// Nothing better known: a quarter of the step.
+    Unknown {
+        /// dt/4.
+        suggested_dt: f64,
+    },
+}
+
+impl StepLimit {
+    /// The step to try next, whatever the case.
+    pub fn suggested_dt(&self, dt: f64) -> f64 {
+        match *self {
+            StepLimit::LinearExplicit { suggested_dt, .. }
+            | StepLimit::Cubic { suggested_dt, .. }
+            | StepLimit::Unknown { suggested_dt } => suggested_dt,
+            StepLimit::LinearExact { .. } => dt,
+        }
+    }
+}
+
+/// The step limit of `cfg`, from the SCE Γ_n of its mode set (`sce`, any order; `None` in the
+/// linear model or when it is not known).
+pub fn step_limit(cfg: &SimConfig, sce: Option<&[f64]>) -> StepLimit {
+    let fallback = StepLimit::Unknown {
+        suggested_dt: cfg.dt / 4.0,
+    };
+    let Ok(ms) = ModeSet::new(cfg.modes, cfg.n) else {
+        return fallback;
+    };
+    // A smaller step for the same integrator; a step for exp-lm stands on its own.
+    let suggest = |d: f64| if d < cfg.dt { d } else { cfg.dt / 4.0 };
+    if cfg.linear {
+        // The largest g|n|⁴ of the mode set: the square's corner or the disk's rim.
+        let lin_max = cfg.g * ms.n_max().powi(4);
+        return match cfg.integrator {
+            Integrator::Euler | Integrator::Lm if lin_max > 0.0 => StepLimit::LinearExplicit {
+                limit: 2.0 / lin_max,
+                suggested_dt: suggest(1.0 / lin_max),
+            },
+            _ => StepLimit::LinearExact { g: cfg.g },
+        };
+    }
+    let Some(gamma) = sce else {
+        return fallback;
+    };
+    let gmax = gamma.iter().copied().fold(0.0, f64::max);
+    if gmax <= 0.0 {
+        return fallback;
+    }
+    if cfg.integrator.exponential() {
+        StepLimit::Cubic {
+            limit: 0.8 / gmax,
+            gamma_max: gmax,
+            suggested_dt: suggest(0.4 / gmax),
+            exp_lm_dt: None,
+        }
+    } else {
+        StepLimit::Cubic {
+            limit: 0.55 / gmax,
+            gamma_max: gmax,
+            suggested_dt: suggest(0.3 / gmax),
+            exp_lm_dt: Some(0.4 / gmax),
+        }
+    }
+}
+
+/// The advice in words, as the command line has printed it since 0.1 (flag names included:
+/// transitional until the binary words errors itself).
+pub fn blow_up_advice(cfg: &SimConfig, limit: &StepLimit) -> String {
+    let name = match cfg.integrator {
+        Integrator::Euler => "Euler",
+        other => other.name(),
+    };
+    match *limit {
+        StepLimit::LinearExplicit {
+            limit,
+            suggested_dt,
+        } => format!(
+            "{name} is stable below 2/max(g|n|^4) = {limit:.2e} here: try --dt {suggested_dt:.1e}, or --integrator exp (exact for any dt)"
+        ),
+        StepLimit::LinearExact { g } => format!(
+            "{name} is exact for the linear model at any dt, so the amplitude itself passed the 1e6 guard (g = {g} is very small): increase g"
+        ),
+        StepLimit::Cubic {
+            limit,
+            gamma_max,
+            suggested_dt,
+            exp_lm_dt: None,
+        } => format!(
+            "{name} is stable below about 0.8/max(Gamma_n) = {limit:.1e} here (max Gamma_n = {gamma_max:.3e}; the cubic term stiffens the drift to ~3.7 max Gamma_n): try --dt {suggested_dt:.1e}"
+        ),
+        StepLimit::Cubic {
+            limit,
+            gamma_max,
+            suggested_dt,
+            exp_lm_dt: Some(e),
+        } => format!(
+            "{name} is stable below about 0.55/max(Gamma_n) = {limit:.1e} here (max Gamma_n = {gamma_max:.3e}; the cubic term stiffens the drift to ~3.7 max Gamma_n): try --dt {suggested_dt:.1e}, or --integrator exp-lm --dt {e:.1e}"
+        ),
+        StepLimit::Unknown { suggested_dt } => format!("try --dt {suggested_dt:.1e}"),
+    }
+}

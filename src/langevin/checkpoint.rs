@@ -1,0 +1,141 @@
+//! A run's complete state, the ensemble's checkpoint, and the exact merge of array jobs.
+
+use super::config::SimConfig;
+use super::correlator::MultiTau;
+use super::rng::Rng;
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// One run's complete state: enough to continue it bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunState {
+    /// Steps done.
+    pub step: u64,
+    /// ξ on the independent half-modes, as (re, im) bit patterns.
+    pub xi: Vec<(u64, u64)>,
+    /// The generator.
+    pub rng: Rng,
+    /// Σ |ξ_n|² per batch and half-mode, as bit patterns.
+    pub sums: Vec<Vec<u64>>,
+    /// Samples per batch.
+    pub counts: Vec<u64>,
+    /// The time-correlation accumulator of every independent mode, when the configuration asks
+    /// for correlations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub corr: Option<MultiTau>,
+}
+
+/// A checkpoint: configuration and every run's state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// Format version.
+    pub version: u32,
+    /// The configuration these states belong to.
+    pub config: SimConfig,
+    /// Run states.
+    pub runs: Vec<RunState>,
+}
+
+impl Checkpoint {
+    /// Whether every run has done all its steps.
+    pub fn finished(&self) -> bool {
+        self.runs.iter().all(|r| r.step >= self.config.steps)
+    }
+}
+
+/// Check that a checkpoint can continue `cfg` with `modes` independent modes.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] (named `resume`) for another configuration, a checkpoint without
+/// the correlations `cfg` asks for (or with correlations it does not ask for), or a corrupt file.
+pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Result<()> {
+    if &c.config != cfg {
+        let mut other = c.config.clone();
+        other.corr_lags = cfg.corr_lags;
+        if &other == cfg {
+            let what = match (c.config.corr_lags, cfg.corr_lags) {
+                (None, Some(_)) => "was made without correlations: resume it without them, or start a new run with them".to_string(),
+                (Some(p), None) => format!("was made with correlations (p = {p}): resume it with them"),
+                (Some(p), Some(q)) => format!("was made with {p} correlator lags per level, not {q}"),
+                (None, None) => unreachable!("configurations differ only in corr_lags"),
+            };
+            return Err(Error::invalid("resume", "(file)", what));
+        }
+        return Err(Error::invalid(
+            "resume",
+            "(file)",
+            "was written by a different configuration (g, n, modes, dt, steps, burn-in, runs, seed, integrator, linear must all match)",
+        ));
+    }
+    let corr_ok = |r: &RunState| match (&r.corr, cfg.corr_lags) {
+        (None, None) => true,
+        (Some(m), Some(p)) => m.lags_per_level() == p && m.modes() == modes,
+        _ => false,
+    };
+    if c.runs.len() != cfg.runs || c.runs.iter().any(|r| r.xi.len() != modes || !corr_ok(r)) {
+        return Err(Error::invalid(
+            "resume",
+            "(file)",
+            "is corrupt: wrong number of runs or modes",
+        ));
+    }
+    Ok(())
+}
+
+/// Combine finished checkpoints of one configuration made as separate jobs (disjoint
+/// `first_run` ranges) into the checkpoint of a single job over all their runs. When the ranges
+/// tile 0..R it equals, state for state, the checkpoint of one `--runs R` invocation (each run's
+/// correlator travels with its run, so correlations merge exactly too).
+///
+/// # Errors
+/// [`Error::InvalidArgument`] (named `inputs`) for an empty list, differing configurations,
+/// overlapping run ranges, or unfinished runs.
+pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
+    if parts.is_empty() {
+        return Err(Error::invalid(
+            "inputs",
+            "(none)",
+            "give at least one checkpoint",
+        ));
+    }
+    parts.sort_by_key(|c| c.config.first_run);
+    let base = parts[0].config.clone();
+    let same = |c: &SimConfig| {
+        let mut a = c.clone();
+        a.runs = base.runs;
+        a.first_run = base.first_run;
+        a == base
+    };
+    let mut next = base.first_run;
+    for p in &parts {
+        if !same(&p.config) {
+            return Err(Error::invalid(
+                "inputs",
+                "(files)",
+                "must share g, n, modes, dt, steps, burn-in, seed, integrator, linear and correlations",
+            ));
+        }
+        if p.config.first_run < next {
+            return Err(Error::invalid(
+                "inputs",
+                "(files)",
+                format!("have overlapping run ranges at run {}", p.config.first_run),
+            ));
+        }
+        if p.runs.len() != p.config.runs || p.runs.iter().any(|r| r.step != p.config.steps) {
+            return Err(Error::invalid(
+                "inputs",
+                "(files)",
+                "contain unfinished runs: resume them first",
+            ));
+        }
+        next = p.config.first_run + p.config.runs;
+    }
+    let mut config = base;
+    config.runs = parts.iter().map(|p| p.config.runs).sum();
+    Ok(Checkpoint {
+        version: 1,
+        config,
+        runs: parts.into_iter().flat_map(|p| p.runs).collect(),
+    })
+}

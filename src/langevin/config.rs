@@ -1,0 +1,133 @@
+//! What determines a simulation: the integrator and the configuration, validated once.
+
+use crate::error::{Error, Result};
+use crate::modes::{ModeKind, ModeSet};
+use serde::{Deserialize, Serialize};
+
+/// Which integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// Euler–Maruyama.
+    Euler,
+    /// Exponential integrator around the SCE Γ_n.
+    Exp,
+    /// Leimkuhler–Matthews: Euler with the noise of two consecutive steps averaged,
+    /// x_{k+1} = x_k + dt f(x_k) + (σ√dt/2)(ξ_k + ξ_{k+1}); same cost and stability as Euler.
+    Lm,
+    /// The exponential integrator with Leimkuhler–Matthews noise: the OU part around Γ_n exact,
+    /// the noise split over two consecutive steps as in `Lm`.
+    #[serde(rename = "exp-lm")]
+    ExpLm,
+}
+
+impl Integrator {
+    /// The integrator's short name ("euler", "exp", "lm", "exp-lm"), as serialised.
+    pub fn name(self) -> &'static str {
+        match self {
+            Integrator::Euler => "euler",
+            Integrator::Exp => "exp",
+            Integrator::Lm => "lm",
+            Integrator::ExpLm => "exp-lm",
+        }
+    }
+
+    /// Whether the linear part is the SCE Γ_n, integrated exactly.
+    pub fn exponential(self) -> bool {
+        matches!(self, Integrator::Exp | Integrator::ExpLm)
+    }
+
+    /// Whether the noise is split over consecutive steps (the state is y_k = x_k − noise_k/2).
+    pub fn split_noise(self) -> bool {
+        matches!(self, Integrator::Lm | Integrator::ExpLm)
+    }
+}
+
+/// The valid range of the correlator's lags per level (p of the multiple-tau scheme).
+pub const CORR_LAGS_RANGE: (usize, usize) = (4, 256);
+
+/// A simulation's configuration (everything that determines its result).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimConfig {
+    /// Coupling g.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// Time step.
+    pub dt: f64,
+    /// Steps per run.
+    pub steps: u64,
+    /// Steps discarded before S is accumulated.
+    pub burn_in: u64,
+    /// Independent runs.
+    pub runs: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Integrator.
+    pub integrator: Integrator,
+    /// Drop the cubic term.
+    pub linear: bool,
+    /// Index of this invocation's first run in the seed's family of streams: separate jobs with
+    /// disjoint ranges merge ([`super::merge`]) into exactly one run over all of them.
+    #[serde(default)]
+    pub first_run: usize,
+    /// Start from the SCE's stationary Gaussian field (ξ_n with ⟨|ξ_n|²⟩ = |n|²/(2Γ_n)) instead
+    /// of ξ = 0: the fast modes start equilibrated, which shortens the burn-in and avoids the
+    /// growth transient.
+    #[serde(default)]
+    pub sce_start: bool,
+    /// Measure the time correlations C_n(t) with a multiple-tau correlator of this many lags
+    /// per level ([`super::correlator::MultiTau`]); `None`: not measured. Absent from the JSON
+    /// when `None`, so configurations without correlations keep their serialised form.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub corr_lags: Option<usize>,
+}
+
+impl SimConfig {
+    /// Validate every field; the message names the argument and its range.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`].
+    pub fn validate(&self) -> Result<()> {
+        ModeSet::new(self.modes, self.n)?;
+        if !(self.g.is_finite() && self.g >= 0.0) {
+            return Err(Error::invalid("g", self.g, "must be a finite number >= 0"));
+        }
+        if self.linear && self.g <= 0.0 {
+            return Err(Error::invalid(
+                "g",
+                self.g,
+                "must be > 0 with --linear (the linear model has no stationary state at g = 0)",
+            ));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(Error::invalid("dt", self.dt, "must be a finite number > 0"));
+        }
+        if self.steps == 0 {
+            return Err(Error::invalid("steps", 0, "must be >= 1"));
+        }
+        if self.burn_in >= self.steps {
+            return Err(Error::invalid(
+                "burn-in",
+                self.burn_in,
+                format!("must be < --steps = {}", self.steps),
+            ));
+        }
+        if self.runs == 0 {
+            return Err(Error::invalid("runs", 0, "must be >= 1"));
+        }
+        if let Some(p) = self.corr_lags {
+            let (lo, hi) = CORR_LAGS_RANGE;
+            if p < lo || p > hi || p % 2 != 0 {
+                return Err(Error::invalid(
+                    "corr-lags",
+                    p,
+                    format!("must be an even number with {lo} <= p <= {hi}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}

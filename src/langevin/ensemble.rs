@@ -1,0 +1,335 @@
+//! The ensemble driver: a [`LangevinSim`] is planned once per simulation (mode set, the SCE
+//! Γ_n it needs, the linear part), then runs are advanced in parallel (rayon) chunk by chunk,
+//! each with its own [`Stepper`] built once; between chunks the whole ensemble is checkpointed.
+//! Run k uses the seed's generator jumped k times, so results do not depend on the thread
+//! count, and a resumed run continues bit for bit.
+
+use super::advice::{blow_up_advice, step_limit};
+use super::checkpoint::{check_resume, Checkpoint, RunState};
+use super::config::SimConfig;
+use super::correlator::MultiTau;
+use super::cubic::Cubic;
+use super::rng::Rng;
+use super::stats::BATCHES;
+use super::stepper::Stepper;
+use crate::error::{Error, Result};
+use crate::modes::{ModeKind, ModeSet};
+use rayon::prelude::*;
+use rustfft::num_complex::Complex;
+use std::time::Instant;
+
+type C = Complex<f64>;
+
+/// Progress reports; all methods default to nothing.
+pub trait Observe: Sync {
+    /// `steps` more steps done (summed over runs).
+    fn advance(&self, _steps: u64) {}
+}
+
+/// An observer that ignores everything.
+pub struct Quiet;
+impl Observe for Quiet {}
+
+/// A simulation planned once: its configuration (validated), mode set, independent modes, the
+/// SCE Γ_n of the mode set where the run needs it, and the integrator's linear part.
+#[derive(Debug, Clone)]
+pub struct LangevinSim {
+    cfg: SimConfig,
+    ms: ModeSet,
+    /// (half-spectrum index, kx, ky) of each independent mode.
+    half_modes: Vec<(usize, i64, i64)>,
+    /// The SCE Γ on the mode set's full index ([`ModeSet::index`]), when known.
+    sce: Option<Vec<f64>>,
+    /// The linear part per independent mode: g|n|⁴, or the SCE Γ_n for exp and exp-lm.
+    gamma: Vec<f64>,
+}
+
+impl LangevinSim {
+    /// Plan `cfg`. `sce` is the lattice SCE Γ of the mode set (as [`crate::lattice::sce_gamma`]
+    /// returns it) when the caller has it already; without it the plan solves it if the run
+    /// needs it (exp and exp-lm, or `sce_start`, with the cubic term).
+    ///
+    /// # Errors
+    /// Invalid configuration; lattice solver errors; an `sce` of the wrong length.
+    pub fn new(cfg: &SimConfig, sce: Option<Vec<f64>>) -> Result<Self> {
+        cfg.validate()?;
+        let ms = ModeSet::new(cfg.modes, cfg.n)?;
+        let half_modes = Cubic::new(&ms).half_modes;
+        let needs_sce = !cfg.linear && (cfg.integrator.exponential() || cfg.sce_start);
+        let sce = match sce {
+            Some(s) if s.len() != ms.side() * ms.side() => {
+                return Err(Error::invalid(
+                    "sce",
+                    s.len(),
+                    format!("must hold one Γ per mode of the box, {}", ms.side().pow(2)),
+                ))
+            }
+            Some(s) => Some(s),
+            None if needs_sce => Some(crate::lattice::sce_gamma(cfg.g, &ms)?),
+            None => None,
+        };
+        let gamma = half_modes
+            .iter()
+            .map(|&(_, x, y)| match &sce {
+                Some(s) if needs_sce && cfg.integrator.exponential() => s[ms.index(x, y)],
+                _ => cfg.g * ((x * x + y * y) as f64).powi(2),
+            })
+            .collect();
+        Ok(LangevinSim {
+            cfg: cfg.clone(),
+            ms,
+            half_modes,
+            sce,
+            gamma,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &SimConfig {
+        &self.cfg
+    }
+
+    /// The mode set.
+    pub fn mode_set(&self) -> &ModeSet {
+        &self.ms
+    }
+
+    /// (kx, ky) of each independent mode, in the order of the run states.
+    pub fn modes(&self) -> Vec<(i64, i64)> {
+        self.half_modes.iter().map(|&(_, x, y)| (x, y)).collect()
+    }
+
+    /// The linear part per independent mode (g|n|⁴, or the SCE Γ_n for exp and exp-lm).
+    pub fn linear_part(&self) -> &[f64] {
+        &self.gamma
+    }
+
+    /// The SCE Γ on the mode set's full index, if the plan holds it.
+    pub fn sce(&self) -> Option<&[f64]> {
+        self.sce.as_deref()
+    }
+
+    /// ⟨|ξ_n|²⟩ of the start per independent mode: |n|²/(2Γ_n) with the SCE Γ (g|n|⁴ in the
+    /// linear model) for `sce_start`, else 0.
+    fn start_variance(&self) -> Vec<f64> {
+        if !self.cfg.sce_start {
+            return vec![0.0; self.half_modes.len()];
+        }
+        self.half_modes
+            .iter()
+            .map(|&(_, x, y)| {
+                let n2 = (x * x + y * y) as f64;
+                let rate = match &self.sce {
+                    Some(s) if !self.cfg.linear => s[self.ms.index(x, y)],
+                    _ => self.cfg.g * n2.powi(2),
+                };
+                n2 / (2.0 * rate)
+            })
+            .collect()
+    }
+
+    /// Run `k`'s state before its first step.
+    fn fresh_state(&self, k: usize, start_var: &[f64]) -> RunState {
+        let cfg = &self.cfg;
+        let modes = start_var.len();
+        let mut rng = Rng::stream(cfg.seed, cfg.first_run + k);
+        let xi = if cfg.sce_start {
+            start_var
+                .iter()
+                .map(|&v| {
+                    let a = (v / 2.0).sqrt();
+                    ((rng.normal() * a).to_bits(), (rng.normal() * a).to_bits())
+                })
+                .collect()
+        } else {
+            vec![(0, 0); modes]
+        };
+        RunState {
+            step: 0,
+            xi,
+            rng,
+            sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
+            counts: vec![0; BATCHES],
+            corr: cfg.corr_lags.map(|p| MultiTau::new(p, modes)),
+        }
+    }
+
+    /// The checkpoint before the first step.
+    pub fn start(&self) -> Checkpoint {
+        let var = self.start_variance();
+        Checkpoint {
+            version: 1,
+            config: self.cfg.clone(),
+            runs: (0..self.cfg.runs)
+                .map(|k| self.fresh_state(k, &var))
+                .collect(),
+        }
+    }
+
+    /// Run (or continue, from `resume`) the ensemble, checkpointing every `every` steps through
+    /// `save`. Returns the finished checkpoint and the steps per second summed over the runs.
+    ///
+    /// # Errors
+    /// A `resume` of another configuration; blow-up (with the step and a dt to try); errors of
+    /// `save`.
+    pub fn run(
+        &self,
+        resume: Option<Checkpoint>,
+        every: u64,
+        obs: &dyn Observe,
+        save: &mut dyn FnMut(&Checkpoint) -> Result<()>,
+    ) -> Result<(Checkpoint, f64)> {
+        let cfg = &self.cfg;
+        let mut ck = match resume {
+            Some(c) => {
+                check_resume(&c, cfg, self.half_modes.len())?;
+                c
+            }
+            None => self.start(),
+        };
+        let mut steppers: Vec<Stepper> = (0..cfg.runs).map(|_| Stepper::new(self)).collect();
+        let start = Instant::now();
+        let done0: u64 = ck.runs.iter().map(|r| r.step).sum();
+        let every = every.max(1);
+        while ck.runs.iter().any(|r| r.step < cfg.steps) {
+            ck.runs
+                .par_iter_mut()
+                .zip(steppers.par_iter_mut())
+                .map(|(st, sp)| self.advance(sp, st, every, obs))
+                .collect::<Result<Vec<()>>>()?;
+            save(&ck)?;
+        }
+        let done: u64 = ck.runs.iter().map(|r| r.step).sum::<u64>() - done0;
+        let secs = start.elapsed().as_secs_f64();
+        let rate = if secs > 0.0 {
+            done as f64 / secs
+        } else {
+            f64::NAN
+        };
+        Ok((ck, rate))
+    }
+
+    /// The error for a blow-up at `step`.
+    fn blow_up(&self, step: u64) -> Error {
+        // The plan holds the SCE Γ only where the run needed it; the advice needs it too.
+        let solved;
+        let sce = match (&self.sce, self.cfg.linear) {
+            (Some(s), _) => Some(s.as_slice()),
+            (None, false) => {
+                solved = crate::lattice::sce_gamma(self.cfg.g, &self.ms).ok();
+                solved.as_deref()
+            }
+            (None, true) => None,
+        };
+        let limit = step_limit(&self.cfg, sce);
+        Error::NoConvergence {
+            method: "Langevin integration",
+            reached: format!(
+                "blow-up (an amplitude non-finite or above 1e6) at step {step} with dt = {}",
+                self.cfg.dt
+            ),
+            advice: blow_up_advice(&self.cfg, &limit),
+        }
+    }
+
+    /// Advance one run by up to `chunk` steps.
+    fn advance(
+        &self,
+        sp: &mut Stepper,
+        st: &mut RunState,
+        chunk: u64,
+        obs: &dyn Observe,
+    ) -> Result<()> {
+        let cfg = &self.cfg;
+        sp.load(st);
+        let end = (st.step + chunk).min(cfg.steps);
+        let mut sums: Vec<Vec<f64>> = st
+            .sums
+            .iter()
+            .map(|b| b.iter().map(|&x| f64::from_bits(x)).collect())
+            .collect();
+        let modes = sp.modes();
+        let mut sample: Vec<C> = vec![C::new(0.0, 0.0); modes];
+        let mut since = 0u64;
+        while st.step < end {
+            if !sp.step(&mut st.rng) {
+                return Err(self.blow_up(st.step + 1));
+            }
+            st.step += 1;
+            if st.step > cfg.burn_in {
+                let b = batch_of(cfg, st.step);
+                for (j, x) in sample.iter_mut().enumerate() {
+                    *x = sp.observed(j);
+                    sums[b][j] += x.norm_sqr();
+                }
+                st.counts[b] += 1;
+                if let Some(c) = st.corr.as_mut() {
+                    c.push(&sample);
+                }
+            }
+            since += 1;
+            if since == 1000 {
+                obs.advance(since);
+                since = 0;
+            }
+        }
+        obs.advance(since);
+        sp.store(st);
+        st.sums = sums
+            .iter()
+            .map(|b| b.iter().map(|x| x.to_bits()).collect())
+            .collect();
+        Ok(())
+    }
+}
+
+/// Which batch the sample at `step` (> burn-in) falls in.
+fn batch_of(cfg: &SimConfig, step: u64) -> usize {
+    let span = cfg.steps - cfg.burn_in;
+    (((step - cfg.burn_in - 1) as u128 * BATCHES as u128 / span as u128) as usize).min(BATCHES - 1)
+}
+
+/// Run (or continue) the ensemble of `cfg`, checkpointing every `every` steps through `save`:
+/// [`LangevinSim::new`] (solving the SCE if the run needs it) and [`LangevinSim::run`].
+///
+/// ```
+/// use fvk_sce::langevin::{moments, simulate, Integrator, Quiet, SimConfig};
+/// let cfg = SimConfig { g: 0.5, n: 2, modes: fvk_sce::modes::ModeKind::Square, dt: 0.05,
+///     steps: 20_000, burn_in: 1_000, runs: 2, seed: 1, integrator: Integrator::Exp,
+///     linear: true, first_run: 0, sce_start: false, corr_lags: None };
+/// let (ck, _) = simulate(&cfg, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
+/// let m = moments(&ck).unwrap();
+/// // Linear limit: S_n = 1/(2g|n|²) = 1 at |n| = 1.
+/// let i = m.modes.iter().position(|&k| k == (1, 0)).unwrap();
+/// assert!((m.s[i] - 1.0).abs() < 6.0 * m.s_err[i]);
+/// ```
+///
+/// # Errors
+/// Invalid configuration; blow-up (with the step and a dt to try); errors of `save`.
+pub fn simulate(
+    cfg: &SimConfig,
+    resume: Option<Checkpoint>,
+    every: u64,
+    obs: &dyn Observe,
+    save: &mut dyn FnMut(&Checkpoint) -> Result<()>,
+) -> Result<(Checkpoint, f64)> {
+    LangevinSim::new(cfg, None)?.run(resume, every, obs, save)
+}
+
+/// The default burn-in: 20 relaxation times of the slowest mode, 20/Γ₁ with Γ₁ = `gamma1`, the
+/// SCE Γ at |n| = 1 (THEORY.md §1 warns the |n| = 1 modes relax several times slower than
+/// 1/Γ₁), capped at half the run.
+pub fn burn_in_for(gamma1: f64, dt: f64, steps: u64) -> u64 {
+    let want = (20.0 / (gamma1 * dt)).ceil();
+    (want.min((steps / 2) as f64)) as u64
+}
+
+/// [`burn_in_for`] with Γ₁ from a lattice solve of the mode set.
+///
+/// # Errors
+/// Lattice solver errors.
+pub fn default_burn_in(g: f64, modes: ModeKind, n: usize, dt: f64, steps: u64) -> Result<u64> {
+    let ms = ModeSet::new(modes, n)?;
+    let sol_gamma = crate::lattice::sce_gamma(g, &ms)?;
+    Ok(burn_in_for(sol_gamma[ms.index(1, 0)], dt, steps))
+}

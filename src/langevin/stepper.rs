@@ -1,0 +1,248 @@
+//! One run's integrator: the per-mode constants of Euler, exp, lm and exp-lm, the noise on the
+//! independent half-modes, and the k_y = 0 mirror. Built once per run; a step allocates nothing.
+//!
+//! * Euler–Maruyama (the paper's): ξ += dt(−g|n|⁴ξ − N) + |n|√dt (a + ib)/√2.
+//! * Exponential (`exp`): the linear part is the SCE Γ_n of the same mode set (from the lattice
+//!   solver; g|n|⁴ in the linear model), integrated exactly as an Ornstein–Uhlenbeck process, and
+//!   the remainder (Γ − g|n|⁴)ξ − N explicitly: ξ ← e^{−Γdt}ξ + ((1 − e^{−Γdt})/Γ)·R +
+//!   |n|√((1 − e^{−2Γdt})/(2Γ)) (a + ib)/√2. In the linear model it is exact for any dt.
+//! * Leimkuhler–Matthews (`lm`, `exp-lm`): the same drift steps, but the noise of step k enters
+//!   half in step k and half in step k + 1, x_{k+1} = x_k + dt f(x_k) + (σ√dt/2)(ζ_k + ζ_{k+1}).
+//!   Stored as y_k = x_k − σ√dt ζ_k/2 (so a checkpoint holds one field and resumes exactly), the
+//!   drift is evaluated at x_k = y_k + σ√dt ζ_k/2 and the statistics are taken on x_k. For a
+//!   linear SDE dx = Jx dt + σ dW its stationary covariance C satisfies
+//!   JC + CJ + σσᵀ = (dt/4)[J, [J, C]] + O(dt²), against Euler's −dt·JCJ: the first-order error
+//!   is left only where C and J do not commute, and a single mode is exact at any stable dt.
+//!   `exp-lm` does the same around the exact OU part: x_k = y_k + c ζ_k,
+//!   y_{k+1} = e^{−Γdt}x_k + φ₁·R(x_k) + c ζ_k with c² = |n|²(1 − e^{−Γdt})/(8Γ) per component,
+//!   which makes a lone OU mode exact for any dt. Same cost per step as Euler.
+//!
+//! The field is stored on the half spectrum; the independent modes are those with k_y > 0 or
+//! (k_y = 0, k_x > 0), and the k_y = 0 column's k_x < 0 half is set to the conjugates after every
+//! step (copied, never averaged: averaging halves the noise variance there, THEORY.md §1).
+
+use super::checkpoint::RunState;
+use super::config::Integrator;
+use super::cubic::Cubic;
+use super::ensemble::LangevinSim;
+use super::rng::Rng;
+use rustfft::num_complex::Complex;
+
+type C = Complex<f64>;
+
+/// An integrator for one run of a [`LangevinSim`], with its FFT plans and scratch.
+pub struct Stepper {
+    cubic: Cubic,
+    /// Half-spectrum index of each independent mode.
+    idx: Vec<usize>,
+    /// Index of the conjugate partner for k_y = 0, k_x > 0 modes (else usize::MAX).
+    partner: Vec<usize>,
+    lin: Vec<f64>,
+    decay: Vec<f64>,
+    phi1: Vec<f64>,
+    amp: Vec<f64>,
+    xi: Vec<C>,
+    nl: Vec<C>,
+    /// Lm: this step's noise per independent mode, and the point x_k = y_k + noise/2 at which
+    /// the drift is evaluated (`xi` holds y_k = x_k − noise_k/2).
+    noise: Vec<C>,
+    point: Vec<C>,
+    linear: bool,
+    dt: f64,
+    integrator: Integrator,
+}
+
+impl std::fmt::Debug for Stepper {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Stepper {{ {:?}, {:?} }}", self.integrator, self.cubic)
+    }
+}
+
+impl Stepper {
+    /// The integrator of `sim`'s configuration, with the field at zero.
+    pub fn new(sim: &LangevinSim) -> Self {
+        let cfg = sim.config();
+        let gamma = sim.linear_part();
+        let cubic = Cubic::new(sim.mode_set());
+        let modes = cubic.half_modes.clone();
+        let dt = cfg.dt;
+        let mut s = Stepper {
+            idx: modes.iter().map(|m| m.0).collect(),
+            partner: modes
+                .iter()
+                .map(|&(_, x, y)| {
+                    if y == 0 {
+                        cubic.index(-x, 0)
+                    } else {
+                        usize::MAX
+                    }
+                })
+                .collect(),
+            lin: modes
+                .iter()
+                .map(|&(_, x, y)| cfg.g * ((x * x + y * y) as f64).powi(2))
+                .collect(),
+            decay: Vec::new(),
+            phi1: Vec::new(),
+            amp: Vec::new(),
+            xi: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            nl: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            noise: vec![C::new(0.0, 0.0); modes.len()],
+            point: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            linear: cfg.linear,
+            dt,
+            integrator: cfg.integrator,
+            cubic,
+        };
+        for (j, &(_, x, y)) in modes.iter().enumerate() {
+            let n2 = (x * x + y * y) as f64;
+            match cfg.integrator {
+                Integrator::Euler | Integrator::Lm => {
+                    s.decay.push(1.0);
+                    s.phi1.push(dt);
+                    s.amp.push((n2 * dt / 2.0).sqrt());
+                }
+                Integrator::Exp => {
+                    let gm = gamma[j];
+                    let e = (-gm * dt).exp();
+                    // (1 − e^{−Γdt})/Γ and (1 − e^{−2Γdt})/(2Γ) via exp_m1 for small Γdt.
+                    s.decay.push(e);
+                    s.phi1.push(-(-gm * dt).exp_m1() / gm);
+                    s.amp
+                        .push((n2 * -(-2.0 * gm * dt).exp_m1() / (2.0 * gm) / 2.0).sqrt());
+                }
+                Integrator::ExpLm => {
+                    // With x = y + c·ζ and y' = a·x + c·ζ (a = e^{−Γdt}), Var x = 2c²/(1 − a) per
+                    // component; c² = |n|²(1 − a)/(8Γ) makes it the exact |n|²/(4Γ). `amp` is 2c.
+                    let gm = gamma[j];
+                    s.decay.push((-gm * dt).exp());
+                    s.phi1.push(-(-gm * dt).exp_m1() / gm);
+                    s.amp.push((n2 * -(-gm * dt).exp_m1() / (2.0 * gm)).sqrt());
+                }
+            }
+        }
+        if cfg.integrator.exponential() {
+            // The remainder is (Γ − g|n|⁴)ξ − N: store Γ − g|n|⁴ in `lin` with the opposite sign.
+            for (j, l) in s.lin.iter_mut().enumerate() {
+                *l -= gamma[j];
+            }
+        }
+        s
+    }
+
+    /// Number of independent modes.
+    pub fn modes(&self) -> usize {
+        self.idx.len()
+    }
+
+    /// Take the field of a run's state.
+    pub fn load(&mut self, st: &RunState) {
+        for (j, &(re, im)) in st.xi.iter().enumerate() {
+            self.xi[self.idx[j]] = C::new(f64::from_bits(re), f64::from_bits(im));
+        }
+        self.mirror();
+    }
+
+    /// Put the field into a run's state.
+    pub fn store(&self, st: &mut RunState) {
+        st.xi = self
+            .idx
+            .iter()
+            .map(|&i| (self.xi[i].re.to_bits(), self.xi[i].im.to_bits()))
+            .collect();
+    }
+
+    /// ξ(−k_x, 0) = conj ξ(k_x, 0): copied, not averaged.
+    fn mirror(&mut self) {
+        for j in 0..self.idx.len() {
+            let p = self.partner[j];
+            if p != usize::MAX {
+                self.xi[p] = self.xi[self.idx[j]].conj();
+            }
+        }
+    }
+
+    /// The sample of independent mode `j` after a step: the state, or for Lm the point x_k of
+    /// the step just taken (its y_k is not a sample of the process).
+    #[inline]
+    pub fn observed(&self, j: usize) -> C {
+        let i = self.idx[j];
+        if self.integrator.split_noise() {
+            self.point[i]
+        } else {
+            self.xi[i]
+        }
+    }
+
+    /// The state ξ_n of independent mode `j` (for Lm the stored y_k, not a sample).
+    pub fn state(&self, j: usize) -> C {
+        self.xi[self.idx[j]]
+    }
+
+    /// One Leimkuhler–Matthews step in the variables y_k = x_k − noise_k/2:
+    /// x_k = y_k + noise_k/2, y_{k+1} = x_k + dt f(x_k) + noise_k/2 (Lm), or with the linear
+    /// part Γ exact, y_{k+1} = e^{−Γdt}x_k + φ₁·((Γ − g|n|⁴)x_k − N(x_k)) + noise_k/2 (ExpLm).
+    fn step_lm(&mut self, rng: &mut Rng) -> bool {
+        for j in 0..self.idx.len() {
+            self.noise[j] = C::new(rng.normal(), rng.normal()) * self.amp[j];
+            let i = self.idx[j];
+            self.point[i] = self.xi[i] + self.noise[j] * 0.5;
+            if self.partner[j] != usize::MAX {
+                self.point[self.partner[j]] = self.point[i].conj();
+            }
+        }
+        if !self.linear {
+            self.cubic.eval(&self.point, &mut self.nl);
+        }
+        let mut ok = true;
+        for j in 0..self.idx.len() {
+            let i = self.idx[j];
+            let x = self.point[i];
+            let nl = if self.linear {
+                C::new(0.0, 0.0)
+            } else {
+                self.nl[i]
+            };
+            let new =
+                x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + self.noise[j] * 0.5;
+            ok &= new.re.is_finite() && new.im.is_finite() && new.norm_sqr() < 1e12;
+            self.xi[i] = new;
+        }
+        self.mirror();
+        ok
+    }
+
+    /// One step. Returns false on blow-up (non-finite or |ξ| > 1e6).
+    pub fn step(&mut self, rng: &mut Rng) -> bool {
+        if self.integrator.split_noise() {
+            return self.step_lm(rng);
+        }
+        if !self.linear {
+            self.cubic.eval(&self.xi, &mut self.nl);
+        }
+        let mut ok = true;
+        for j in 0..self.idx.len() {
+            let i = self.idx[j];
+            let x = self.xi[i];
+            let nl = if self.linear {
+                C::new(0.0, 0.0)
+            } else {
+                self.nl[i]
+            };
+            let noise = C::new(rng.normal(), rng.normal()) * self.amp[j];
+            let new = match self.integrator {
+                // −g|n|⁴ξ − N
+                Integrator::Euler => x + (x * (-self.lin[j]) - nl) * self.dt + noise,
+                // e^{−Γdt}ξ + φ₁((Γ − g|n|⁴)ξ − N) + noise; lin holds g|n|⁴ − Γ.
+                Integrator::Exp => {
+                    x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + noise
+                }
+                Integrator::Lm | Integrator::ExpLm => unreachable!("split-noise steps in step_lm"),
+            };
+            ok &= new.re.is_finite() && new.im.is_finite() && new.norm_sqr() < 1e12;
+            self.xi[i] = new;
+        }
+        self.mirror();
+        ok
+    }
+}

@@ -533,7 +533,8 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         linear: a.linear,
         first_run: a.first_run,
         sce_start: a.sce_start,
-        corr_lags: None,
+        // 16 lags per level: Ramírez et al.'s default, 8 points per octave of lag.
+        corr_lags: a.corr_lags.or(a.correlations.then_some(16)),
     };
     cfg.validate()?;
     cfg.burn_in = match a.burn_in {
@@ -657,12 +658,55 @@ fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
             println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
         }
     }
+    if let Some(c) = &r.correlations {
+        print_correlations(c);
+    }
     if let Some(z) = r.stationarity_z {
         println!(
             "stationarity: S of the first and second half differ by {z:.1} standard errors{}",
             if z > 4.0 { " (burn-in too short?)" } else { "" }
         );
     }
+}
+
+/// One line per ray mode: the SCE's rate against the three measured ones.
+fn print_correlations(c: &fvk_sce::analysis::dynamics::Correlations) {
+    let opt = |v: Option<f64>, e: Option<f64>| match (v, e) {
+        (Some(v), Some(e)) => format!("{} ± {}", sig(v, 5), sig(e, 2)),
+        (Some(v), None) => sig(v, 5),
+        _ => "-".to_string(),
+    };
+    let mut t = Table::new([
+        "angle",
+        "n",
+        "|n|",
+        "Gamma_sce",
+        "Gamma_initial",
+        "Gamma_half",
+        "1/tau",
+        "nonexp",
+    ]);
+    for m in &c.modes {
+        let inv_tau = m.tau.map(|t| 1.0 / t);
+        let inv_tau_err = m.tau.zip(m.tau_err).map(|(t, e)| e / (t * t));
+        t.push([
+            format!("{}", m.angle),
+            format!("({}, {})", m.n[0], m.n[1]),
+            sig(m.abs_n, 5),
+            sig(m.gamma_sce, 5),
+            opt(Some(m.gamma_initial), m.gamma_initial_err),
+            opt(m.gamma_half, m.gamma_half_err),
+            opt(inv_tau, inv_tau_err),
+            opt(m.nonexp, m.nonexp_err),
+        ]);
+    }
+    println!(
+        "time correlations ({} lags from {:.3e} to {:.3e}; - : the run is too short for that decay, see --json):",
+        c.lags.len(),
+        c.lags.get(1).copied().unwrap_or(0.0),
+        c.lags.last().copied().unwrap_or(0.0)
+    );
+    print!("{}", t.render());
 }
 
 fn plot_simulation(a: PlotSimArgs) -> Result<()> {

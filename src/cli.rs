@@ -301,6 +301,13 @@ pub struct SimulateArgs {
     /// Steps between checkpoints (default: steps/20, at least 1000).
     #[arg(long, value_parser = parse_steps)]
     pub checkpoint_every: Option<u64>,
+    /// Measure the time correlations C_n(t) of every mode (multiple-tau correlator, lags from
+    /// dt to the run length); the output gains decay rates per ray mode.
+    #[arg(long)]
+    pub correlations: bool,
+    /// Correlator lags per level (p, even, 4..=256; implies --correlations).
+    #[arg(long, value_name = "P", value_parser = parse_count)]
+    pub corr_lags: Option<usize>,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
     pub json: bool,

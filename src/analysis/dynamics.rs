@@ -78,12 +78,15 @@ pub struct ModeCorrelation {
     pub nonexp_err: Option<f64>,
 }
 
+/// `[run][mode][lag]`.
+pub type PerRun = Vec<Vec<Vec<f64>>>;
+
 /// Each run's correlation of every independent mode, `[run][mode][lag]`, with the lag grid in
 /// steps (not orbit-averaged).
 ///
 /// # Errors
 /// A checkpoint without correlations, or whose runs have different lag grids (unfinished).
-pub fn per_run(ck: &Checkpoint) -> Result<(Vec<u64>, Vec<Vec<Vec<f64>>>)> {
+pub fn per_run(ck: &Checkpoint) -> Result<(Vec<u64>, PerRun)> {
     let mut lags: Option<Vec<u64>> = None;
     let mut out = Vec::new();
     for r in &ck.runs {
@@ -188,7 +191,7 @@ pub fn correlation_time(t: &[f64], c: &[f64]) -> std::result::Result<f64, String
     let sxx: f64 = pts.iter().map(|p| (p.0 - mt).powi(2)).sum();
     let sxy: f64 = pts.iter().map(|p| (p.0 - mt) * (p.1 - my)).sum();
     let rate = -sxy / sxx;
-    if !(rate > 0.0) {
+    if rate.is_nan() || rate <= 0.0 {
         return Err("the fitted tail does not decay".into());
     }
     let at_cut = (my - rate * (t[cut] - mt)).exp();

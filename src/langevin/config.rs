@@ -120,7 +120,7 @@ impl SimConfig {
         }
         if let Some(p) = self.corr_lags {
             let (lo, hi) = CORR_LAGS_RANGE;
-            if p < lo || p > hi || p % 2 != 0 {
+            if p < lo || p > hi || !p.is_multiple_of(2) {
                 return Err(Error::invalid(
                     "corr-lags",
                     p,

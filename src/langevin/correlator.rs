@@ -100,7 +100,7 @@ impl MultiTau {
     /// # Panics
     /// If `p` is odd or below 4 (validated earlier by [`super::SimConfig::validate`]).
     pub fn new(p: usize, modes: usize) -> Self {
-        assert!(p >= 4 && p % 2 == 0, "p must be even and >= 4");
+        assert!(p >= 4 && p.is_multiple_of(2), "p must be even and >= 4");
         MultiTau {
             p,
             modes,
@@ -129,6 +129,8 @@ impl MultiTau {
             let lo = if l == 0 { 0 } else { self.p / 2 };
             let passed = add_to_level(&mut self.levels[l], self.p, lo, &mut self.carry);
             if !passed || l + 1 >= MAX_LEVELS {
+                // Scratch, not state: a resumed correlator must compare equal.
+                self.carry.clear();
                 break;
             }
             l += 1;
@@ -190,13 +192,9 @@ fn add_to_level(lev: &mut Level, p: usize, lo: usize, x: &mut [C]) -> bool {
         let sums = &mut lev.sums[base..base + p];
         // Lag j pairs the new value with slot head − j (mod p): j ≤ head directly, the rest
         // wrapped from the end of the ring.
-        for j in lo..filled.min(head + 1) {
-            let s = head - j;
-            sums[j] += v.re * re[s] + v.im * im[s];
-        }
-        for j in (head + 1).max(lo)..filled {
-            let s = head + p - j;
-            sums[j] += v.re * re[s] + v.im * im[s];
+        for (j, sum) in sums.iter_mut().enumerate().take(filled).skip(lo) {
+            let s = if j <= head { head - j } else { head + p - j };
+            *sum += v.re * re[s] + v.im * im[s];
         }
     }
     if lev.acc_n == 0 {

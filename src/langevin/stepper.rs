@@ -49,6 +49,7 @@ pub struct Stepper {
     point: Vec<C>,
     linear: bool,
     dt: f64,
+    g: f64,
     integrator: Integrator,
 }
 
@@ -91,6 +92,7 @@ impl Stepper {
             point: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
             linear: cfg.linear,
             dt,
+            g: cfg.g,
             integrator: cfg.integrator,
             cubic,
         };
@@ -177,6 +179,37 @@ impl Stepper {
     /// The state ξ_n of independent mode `j` (for Lm the stored y_k, not a sample).
     pub fn state(&self, j: usize) -> C {
         self.xi[self.idx[j]]
+    }
+
+    /// |D_n|² per independent mode at the current state, D_n = −g|n|⁴ξ_n − N_n(ξ) the drift of
+    /// `eq:fvk fourier dmnless` (for Lm at the stored y_k). For the Euler chain's exact identity
+    /// (S_n − C_n(dt))/dt = |n|²/2 + (dt/2)⟨|D_n|²⟩ (THEORY.md §7). Costs one cubic evaluation.
+    pub fn drift_sq(&mut self) -> Vec<f64> {
+        if !self.linear {
+            self.cubic.eval(&self.xi, &mut self.nl);
+        }
+        let gamma = self.lin_g();
+        (0..self.idx.len())
+            .map(|j| {
+                let i = self.idx[j];
+                let nl = if self.linear {
+                    C::new(0.0, 0.0)
+                } else {
+                    self.nl[i]
+                };
+                (self.xi[i] * (-gamma[j]) - nl).norm_sqr()
+            })
+            .collect()
+    }
+
+    /// g|n|⁴ per independent mode (what `lin` holds before the exponential integrators'
+    /// shift).
+    fn lin_g(&self) -> Vec<f64> {
+        let m = self.cubic.half_modes();
+        let g = self.g;
+        m.iter()
+            .map(|&(_, x, y)| g * ((x * x + y * y) as f64).powi(2))
+            .collect()
     }
 
     /// One Leimkuhler–Matthews step in the variables y_k = x_k − noise_k/2:

@@ -68,12 +68,12 @@ fn the_multiple_tau_correlator_equals_the_all_pairs_correlation_of_its_block_mea
         let mut mt = MultiTau::new(p, xs.len());
         for t in 0..xs[0].len() {
             let sample: Vec<C> = xs.iter().map(|x| x[t]).collect();
-            mt.push(&sample);
+            mt.push(&sample, &sample);
         }
         let lags = mt.lags();
         let got = mt.correlation();
         for (m, x) in xs.iter().enumerate() {
-            let want = naive_multi_tau(x, p);
+            let want = naive_multi_tau(x, x, p);
             assert_eq!(
                 lags,
                 want.iter().map(|w| w.0).collect::<Vec<_>>(),
@@ -93,6 +93,21 @@ fn the_multiple_tau_correlator_equals_the_all_pairs_correlation_of_its_block_mea
                 assert!((got[m][k] - c).abs() <= 1e-12 * plain[0]);
             }
         }
+        // A cross-correlation (the split-noise integrators' x against y) by the same oracle.
+        let mut cross = MultiTau::new(p, 1);
+        for t in 0..xs[0].len() {
+            cross.push(&[xs[0][t]], &[xs[1][t]]);
+        }
+        let want = naive_multi_tau(&xs[0], &xs[1], p);
+        let got_x = cross.correlation();
+        let scale = want.iter().map(|w| w.1.abs()).fold(0.0, f64::max);
+        for (k, &(lag, c)) in want.iter().enumerate() {
+            assert!(
+                (got_x[0][k] - c).abs() <= 1e-12 * scale,
+                "p = {p}, cross, lag {lag}: {} vs {c}",
+                got_x[0][k]
+            );
+        }
         // The grid runs to the series' length: 5,000 samples reach lags of more than 2,000.
         assert!(*lags.last().unwrap() > 2_000, "p = {p}: {:?}", lags.last());
     }
@@ -104,7 +119,7 @@ fn a_correlator_resumed_from_json_continues_bit_for_bit() {
     let push = |mt: &mut MultiTau, range: std::ops::Range<usize>| {
         for t in range {
             let s: Vec<C> = xs.iter().map(|x| x[t]).collect();
-            mt.push(&s);
+            mt.push(&s, &s);
         }
     };
     let mut whole = MultiTau::new(8, 2);
@@ -171,7 +186,9 @@ fn assert_decays(c: &Correlations, label: &str, want: &dyn Fn(f64, u64) -> f64) 
 fn the_linear_model_decays_as_its_closed_forms_lag_by_lag() {
     // λ = g|n|⁴ from 1 to 64 at g = 1: λdt from 0.01 to 0.64.
     let (g, dt) = (1.0, 0.01);
-    for integ in [Integrator::Euler, Integrator::Exp] {
+    // exp-lm's samples alone would decay as ρ^{k−1}(1 + ρ)/2 (an offset of up to 28 % here):
+    // its correlator pairs them with the state, which decays exactly (Stepper::observed_pair).
+    for integ in [Integrator::Euler, Integrator::Exp, Integrator::ExpLm] {
         let c = cfg(g, 2, dt, 100_000, 2_000, 16, true, integ, 16);
         let (ck, _) = simulate(&c, None, 100_000, &Quiet, &mut |_| Ok(())).unwrap();
         let corr = correlations(&ck, &[]).unwrap();
@@ -187,7 +204,7 @@ fn the_linear_model_decays_as_its_closed_forms_lag_by_lag() {
         };
         assert_decays(&corr, integ.name(), &want);
         // exp: one exponential exactly, so the three rates agree with λ.
-        if integ == Integrator::Exp {
+        if integ != Integrator::Euler {
             for m in &corr.modes {
                 let lam = g * m.abs_n.powi(4);
                 let half = m.gamma_half.unwrap();
@@ -227,7 +244,7 @@ fn the_euler_chain_satisfies_its_exact_lag_one_identity_mode_by_mode() {
                     for (j, x) in sample.iter_mut().enumerate() {
                         *x = sp.observed(j);
                     }
-                    mt.push(&sample);
+                    mt.push(&sample, &sample);
                     for (a, b) in d2.iter_mut().zip(sp.drift_sq()) {
                         *a += b;
                     }

@@ -81,8 +81,8 @@ pub struct ModeCorrelation {
 /// `[run][mode][lag]`.
 pub type PerRun = Vec<Vec<Vec<f64>>>;
 
-/// Each run's correlation of every independent mode, `[run][mode][lag]`, with the lag grid in
-/// steps (not orbit-averaged).
+/// Each run's C_n(t) of every independent mode, `[run][mode][lag]`, with the lag grid in steps
+/// (not orbit-averaged): the correlator's X(t) scaled to the run's S_n at t = 0.
 ///
 /// # Errors
 /// A checkpoint without correlations, or whose runs have different lag grids (unfinished).
@@ -108,7 +108,22 @@ pub fn per_run(ck: &Checkpoint) -> Result<(Vec<u64>, PerRun)> {
             }
             _ => lags = Some(l),
         }
-        out.push(c.correlation());
+        // C = S · X(t)/X(0): X is the sample's autocorrelation (X(0) = S) for Euler and exp,
+        // its cross-correlation with the state for the split-noise integrators, whose lag-0
+        // value is Var y, not S (Stepper::observed_pair).
+        let total: u64 = r.counts.iter().sum();
+        let runs_c = c
+            .correlation()
+            .into_iter()
+            .enumerate()
+            .map(|(m, x)| {
+                let s: f64 =
+                    r.sums.iter().map(|b| f64::from_bits(b[m])).sum::<f64>() / total.max(1) as f64;
+                let x0 = x[0];
+                x.into_iter().map(|v| s * (v / x0)).collect()
+            })
+            .collect();
+        out.push(runs_c);
     }
     Ok((lags.unwrap_or_default(), out))
 }

@@ -1,8 +1,10 @@
-//! The multiple-tau correlator of C_n(t) = Re⟨ξ_n(s + t) conj ξ_n(s)⟩ (Ramírez, Sukumaran,
+//! The multiple-tau correlator of X_n(t) = Re⟨a_n(s + t) conj b_n(s)⟩ (Ramírez, Sukumaran,
 //! Vorselaars, Likhtman, J. Chem. Phys. 133, 154103 (2010); THEORY.md §7), and its naive
-//! all-pairs oracle.
+//! all-pairs oracle. For C_n(t) = Re⟨ξ_n(s + t) conj ξ_n(s)⟩ both signals are the sample; the
+//! split-noise integrators correlate their sample x_k with their state y_k (see
+//! [`super::stepper::Stepper::observed_pair`]).
 //!
-//! Level 0 keeps the last p samples and correlates each new sample with them: lags 0 … p − 1
+//! Level 0 keeps the last p values of b and correlates each new a with them: lags 0 … p − 1
 //! steps. Level l ≥ 1 is fed the mean of each two consecutive values of level l − 1 (so its
 //! values are means over 2^l steps) and correlates lags p/2 … p − 1 in its units of 2^l steps.
 //! The lag grid therefore runs from one step to the run length with p/2 points per octave, for
@@ -43,8 +45,8 @@ mod bits {
 /// One level of the correlator, for every mode at once.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Level {
-    /// The last p values per mode (real and imaginary parts), ring buffers of length p laid
-    /// end to end: mode m's slot s is at m·p + s.
+    /// The last p values of b per mode (real and imaginary parts), ring buffers of length p
+    /// laid end to end: mode m's slot s is at m·p + s.
     #[serde(with = "bits")]
     re: Vec<f64>,
     #[serde(with = "bits")]
@@ -53,16 +55,15 @@ struct Level {
     head: usize,
     /// Values stored so far (≤ p).
     filled: usize,
-    /// Σ Re(x(t) conj x(t − j)) per mode and lag index j, at m·p + j.
+    /// Σ Re(a(t) conj b(t − j)) per mode and lag index j, at m·p + j.
     #[serde(with = "bits")]
     sums: Vec<f64>,
     /// Pairs accumulated per lag index (the same for every mode).
     counts: Vec<u64>,
-    /// Running sum of the values not yet passed on to the next level.
+    /// The value of a and of b (re, im, interleaved per mode: a.re, a.im, b.re, b.im) waiting
+    /// for its partner before the pair mean is passed on to the next level.
     #[serde(with = "bits")]
-    acc_re: Vec<f64>,
-    #[serde(with = "bits")]
-    acc_im: Vec<f64>,
+    acc: Vec<f64>,
     /// How many values are in `acc` (0 or 1).
     acc_n: u32,
 }
@@ -76,8 +77,7 @@ impl Level {
             filled: 0,
             sums: vec![0.0; modes * p],
             counts: vec![0; p],
-            acc_re: vec![0.0; modes],
-            acc_im: vec![0.0; modes],
+            acc: vec![0.0; 4 * modes],
             acc_n: 0,
         }
     }
@@ -91,7 +91,9 @@ pub struct MultiTau {
     levels: Vec<Level>,
     /// Scratch for the pair means passed down (not state: always empty between pushes).
     #[serde(skip)]
-    carry: Vec<C>,
+    carry_a: Vec<C>,
+    #[serde(skip)]
+    carry_b: Vec<C>,
 }
 
 impl MultiTau {
@@ -105,7 +107,8 @@ impl MultiTau {
             p,
             modes,
             levels: vec![Level::new(p, modes)],
-            carry: Vec::new(),
+            carry_a: Vec::new(),
+            carry_b: Vec::new(),
         }
     }
 
@@ -119,18 +122,28 @@ impl MultiTau {
         self.modes
     }
 
-    /// Add one sample of every signal (`x.len() == modes`).
-    pub fn push(&mut self, x: &[C]) {
-        debug_assert_eq!(x.len(), self.modes);
-        self.carry.clear();
-        self.carry.extend_from_slice(x);
+    /// Add one sample of every signal's pair (a, b) (`a.len() == b.len() == modes`); for an
+    /// autocorrelation pass the same slice twice.
+    pub fn push(&mut self, a: &[C], b: &[C]) {
+        debug_assert!(a.len() == self.modes && b.len() == self.modes);
+        self.carry_a.clear();
+        self.carry_a.extend_from_slice(a);
+        self.carry_b.clear();
+        self.carry_b.extend_from_slice(b);
         let mut l = 0;
         loop {
             let lo = if l == 0 { 0 } else { self.p / 2 };
-            let passed = add_to_level(&mut self.levels[l], self.p, lo, &mut self.carry);
+            let passed = add_to_level(
+                &mut self.levels[l],
+                self.p,
+                lo,
+                &mut self.carry_a,
+                &mut self.carry_b,
+            );
             if !passed || l + 1 >= MAX_LEVELS {
                 // Scratch, not state: a resumed correlator must compare equal.
-                self.carry.clear();
+                self.carry_a.clear();
+                self.carry_b.clear();
                 break;
             }
             l += 1;
@@ -159,7 +172,7 @@ impl MultiTau {
         self.grid().into_iter().map(|g| g.0).collect()
     }
 
-    /// C at each lag of [`MultiTau::lags`] for every signal: `out[m][k]`.
+    /// X at each lag of [`MultiTau::lags`] for every signal: `out[m][k]`.
     pub fn correlation(&self) -> Vec<Vec<f64>> {
         let grid = self.grid();
         (0..self.modes)
@@ -175,8 +188,8 @@ impl MultiTau {
     }
 }
 
-/// Push `x` into one level; if a pair mean is completed, leave it in `x` and return true.
-fn add_to_level(lev: &mut Level, p: usize, lo: usize, x: &mut [C]) -> bool {
+/// Push (a, b) into one level; if a pair mean is completed, leave it in (a, b) and return true.
+fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) -> bool {
     lev.head = (lev.head + 1) % p;
     let head = lev.head;
     lev.filled = (lev.filled + 1).min(p);
@@ -184,29 +197,29 @@ fn add_to_level(lev: &mut Level, p: usize, lo: usize, x: &mut [C]) -> bool {
     for j in lo..filled {
         lev.counts[j] += 1;
     }
-    for (m, v) in x.iter().enumerate() {
+    for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {
         let base = m * p;
         let (re, im) = (&mut lev.re[base..base + p], &mut lev.im[base..base + p]);
         re[head] = v.re;
         im[head] = v.im;
         let sums = &mut lev.sums[base..base + p];
-        // Lag j pairs the new value with slot head − j (mod p): j ≤ head directly, the rest
-        // wrapped from the end of the ring.
+        // Lag j pairs the new a with b's slot head − j (mod p).
         for (j, sum) in sums.iter_mut().enumerate().take(filled).skip(lo) {
             let s = if j <= head { head - j } else { head + p - j };
-            *sum += v.re * re[s] + v.im * im[s];
+            *sum += u.re * re[s] + u.im * im[s];
         }
     }
     if lev.acc_n == 0 {
-        for (m, v) in x.iter().enumerate() {
-            lev.acc_re[m] = v.re;
-            lev.acc_im[m] = v.im;
+        for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {
+            lev.acc[4 * m..4 * m + 4].copy_from_slice(&[u.re, u.im, v.re, v.im]);
         }
         lev.acc_n = 1;
         false
     } else {
-        for (m, v) in x.iter_mut().enumerate() {
-            *v = C::new((lev.acc_re[m] + v.re) * 0.5, (lev.acc_im[m] + v.im) * 0.5);
+        for (m, (u, v)) in a.iter_mut().zip(b.iter_mut()).enumerate() {
+            let w = &lev.acc[4 * m..4 * m + 4];
+            *u = C::new((w[0] + u.re) * 0.5, (w[1] + u.im) * 0.5);
+            *v = C::new((w[2] + v.re) * 0.5, (w[3] + v.im) * 0.5);
         }
         lev.acc_n = 0;
         true
@@ -225,25 +238,26 @@ pub fn naive_correlation(x: &[C], max_lag: usize) -> Vec<f64> {
 }
 
 /// The oracle for the multiple-tau scheme itself: the block means of level l (means over 2^l
-/// consecutive samples, aligned at the start) correlated at lag j by all pairs, as the fast
-/// kernel computes them. Returns (lag in samples, C) for the same grid as [`MultiTau::lags`].
-pub fn naive_multi_tau(x: &[C], p: usize) -> Vec<(u64, f64)> {
+/// consecutive samples, aligned at the start) of a and b, correlated at lag j by all pairs,
+/// Σ_s Re(ā[s + j] conj b̄[s]) / (len − j), as the fast kernel computes them. Returns
+/// (lag in samples, X) for the same grid as [`MultiTau::lags`].
+pub fn naive_multi_tau(a: &[C], b: &[C], p: usize) -> Vec<(u64, f64)> {
     let mut out = Vec::new();
-    let mut level: Vec<C> = x.to_vec();
+    let (mut la, mut lb): (Vec<C>, Vec<C>) = (a.to_vec(), b.to_vec());
     let mut l = 0;
-    while !level.is_empty() {
+    while !la.is_empty() {
         let lo = if l == 0 { 0 } else { p / 2 };
         for j in lo..p {
-            if j < level.len() {
-                let n = level.len() - j;
-                let c = (0..n)
-                    .map(|s| (level[s + j] * level[s].conj()).re)
-                    .sum::<f64>()
-                    / n as f64;
+            if j < la.len() {
+                let n = la.len() - j;
+                let c = (0..n).map(|s| (la[s + j] * lb[s].conj()).re).sum::<f64>() / n as f64;
                 out.push(((j as u64) << l, c));
             }
         }
-        level = level.chunks_exact(2).map(|w| (w[0] + w[1]) * 0.5).collect();
+        let halve =
+            |v: &[C]| -> Vec<C> { v.chunks_exact(2).map(|w| (w[0] + w[1]) * 0.5).collect() };
+        la = halve(&la);
+        lb = halve(&lb);
         l += 1;
     }
     out

@@ -250,6 +250,7 @@ impl LangevinSim {
             .collect();
         let modes = sp.modes();
         let mut sample: Vec<C> = vec![C::new(0.0, 0.0); modes];
+        let mut partner: Vec<C> = vec![C::new(0.0, 0.0); modes];
         let mut since = 0u64;
         while st.step < end {
             if !sp.step(&mut st.rng) {
@@ -258,14 +259,20 @@ impl LangevinSim {
             st.step += 1;
             if st.step > cfg.burn_in {
                 let b = batch_of(cfg, st.step);
-                for (j, x) in sample.iter_mut().enumerate() {
-                    *x = sp.observed(j);
-                    sums[b][j] += x.norm_sqr();
+                if let Some(c) = st.corr.as_mut() {
+                    for j in 0..modes {
+                        let (x, y) = sp.observed_pair(j);
+                        sample[j] = x;
+                        partner[j] = y;
+                        sums[b][j] += x.norm_sqr();
+                    }
+                    c.push(&sample, &partner);
+                } else {
+                    for (j, s) in sums[b].iter_mut().enumerate() {
+                        *s += sp.observed(j).norm_sqr();
+                    }
                 }
                 st.counts[b] += 1;
-                if let Some(c) = st.corr.as_mut() {
-                    c.push(&sample);
-                }
             }
             since += 1;
             if since == 1000 {

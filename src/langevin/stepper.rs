@@ -176,6 +176,22 @@ impl Stepper {
         }
     }
 
+    /// The pair the correlator takes after a step: (sample x_k, x_k) for Euler and exp; for
+    /// Lm and exp-lm (sample x_k, state y_k = x_k − noise_k/2). In the linear model
+    /// y_{k+1} = ρ y_k + (1 + ρ)c ζ_k, so Re⟨x_{k+j} conj y_k⟩ = ρ^j Var y exactly, while the
+    /// samples' own correlation is ρ^{j−1}(1 + ρ)/2 · Var x for j ≥ 1: an offset of
+    /// (1 − ρ)/(2ρ) ≈ Γdt/2 that the cross-correlation, normalised at lag 0, does not have.
+    #[inline]
+    pub fn observed_pair(&self, j: usize) -> (C, C) {
+        let i = self.idx[j];
+        if self.integrator.split_noise() {
+            let x = self.point[i];
+            (x, x - self.noise[j] * 0.5)
+        } else {
+            (self.xi[i], self.xi[i])
+        }
+    }
+
     /// The state ξ_n of independent mode `j` (for Lm the stored y_k, not a sample).
     pub fn state(&self, j: usize) -> C {
         self.xi[self.idx[j]]

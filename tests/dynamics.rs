@@ -95,8 +95,8 @@ fn the_multiple_tau_correlator_equals_the_all_pairs_correlation_of_its_block_mea
         }
         // A cross-correlation (the split-noise integrators' x against y) by the same oracle.
         let mut cross = MultiTau::new(p, 1);
-        for t in 0..xs[0].len() {
-            cross.push(&[xs[0][t]], &[xs[1][t]]);
+        for (a, b) in xs[0].iter().zip(&xs[1]) {
+            cross.push(&[*a], &[*b]);
         }
         let want = naive_multi_tau(&xs[0], &xs[1], p);
         let got_x = cross.correlation();

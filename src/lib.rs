@@ -34,5 +34,6 @@ pub mod lattice;
 pub mod modes;
 pub mod output;
 pub mod report;
+pub mod zero_d;
 
 pub use error::{Error, Result};

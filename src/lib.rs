@@ -25,13 +25,16 @@
 #![warn(missing_docs)]
 
 pub mod ab;
+pub mod analysis;
 pub mod continuum;
 pub mod coupling;
 pub mod error;
+pub mod fit;
 pub mod langevin;
 pub mod lattice;
 pub mod modes;
 pub mod output;
 pub mod report;
+pub mod theory;
 
 pub use error::{Error, Result};

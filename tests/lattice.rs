@@ -2,7 +2,7 @@
 //! (which the solver does not impose), the continuum on the disk, the linear limit, and the fit
 //! on synthetic data with known (A, B).
 
-use fvk_sce::lattice::compare::fit_s_form;
+use fvk_sce::fit::fit_s_form;
 use fvk_sce::lattice::fft::FftOperator;
 use fvk_sce::lattice::naive::NaiveOperator;
 use fvk_sce::lattice::solve::{solve, Iteration, LatticeParams};

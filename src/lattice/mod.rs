@@ -6,15 +6,21 @@
 //!
 //! solved per lattice point (no isotropy assumed). [`naive`] is the O(N⁴) oracle, [`fft`] the
 //! exact O(N² log N) operator from the kernel's angular harmonics 0, ±2, ±4 (THEORY.md §2),
-//! [`solve`] the iterations, and [`compare`] the validation of the continuum along rays.
+//! [`solve`] the iterations; the validation of the continuum along rays is
+//! [`crate::analysis::rays`].
 
-pub mod compare;
 pub mod fft;
 pub mod naive;
 pub mod solve;
 
 use crate::error::{Error, Result};
 use crate::modes::ModeSet;
+
+/// The S_n-form fit at its old path; it lives in [`crate::fit`].
+// transitional: langevin still imports this (crate::lattice::compare::{Fit, fit_s_form_weighted})
+pub mod compare {
+    pub use crate::fit::*;
+}
 
 /// A lattice problem: coupling and mode set.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,7 +44,8 @@ impl LatticeProblem {
     }
 
     /// The continuum prediction n_max⁴ Γ(|n|/n_max) (THEORY.md §3, §6) on the grid, 0 off the
-    /// mode set: the starting guess of the iterations and the reference of [`compare`].
+    /// mode set: the starting guess of the iterations and the reference of
+    /// [`crate::analysis::rays`].
     pub fn continuum_gamma(&self) -> Vec<f64> {
         let ex = crate::continuum::ExactGamma::new(self.g, 1.0);
         let nm = self.modes.n_max();
@@ -102,7 +109,7 @@ pub struct LatticeReport {
     /// Γ as `gamma[N+nx][N+ny]`, 0 off the mode set.
     pub gamma: Vec<Vec<f64>>,
     /// Rays.
-    pub angles: Vec<compare::Ray>,
+    pub angles: Vec<crate::analysis::rays::Ray>,
     /// Largest |S/S_continuum − 1| on the rays.
     pub max_rel_dev: f64,
     /// Largest |Γ/continuum − 1| over all modes.
@@ -172,7 +179,7 @@ pub fn run(
     }
     let mut op = fft::FftOperator::new(&problem);
     let sol = solve::solve(&problem, &mut op, params, start)?;
-    let cmp = compare::compare(&problem, &sol, &PAPER_ANGLES)?;
+    let cmp = crate::analysis::rays::compare(&problem, &sol, &PAPER_ANGLES)?;
     let side = problem.modes.side();
     Ok(LatticeReport {
         g,

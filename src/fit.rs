@@ -1,13 +1,10 @@
-//! Validation of the continuum against the lattice solution along rays (THEORY.md §6), and the
-//! fit of the paper's S_n form (`eq:S_n`) with A, B free per ray.
+//! The least-squares fit of the paper's S_n form (`eq:S_n`) with A, B free: shared by the
+//! lattice comparison along rays, the simulator's statistics, the figures and the report.
 //!
-//! S_n = |n|²/(2Γ_n) (`eq:2pt 0 order`); the continuum's is |n|²/(2 n_max⁴ Γ(|n|/n_max)). The fit
-//! minimises Σ (ln S_fit − ln S_n)² over the ray with
-//! S_fit = 1/(n² √(3π[A − ln(n/n_max)]) [1 + B n/n_max]), by argmin's Nelder–Mead from the
-//! branch's (A, B) (or "A alone", B = 0 beyond the fold).
+//! The fit minimises Σ w_i (ln S_fit − ln S_i)² with
+//! S_fit = 1/(n² √(3π[A − ln(n/n_max)]) [1 + B n/n_max]), by argmin's Nelder–Mead from a given
+//! start (the branch's (A, B), or "A alone", B = 0 beyond the fold).
 
-use super::solve::LatticeSolution;
-use super::LatticeProblem;
 use crate::error::{Error, Result};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
@@ -31,30 +28,6 @@ pub struct Fit {
     pub b: f64,
     /// RMS of ln S_fit − ln S over the ray.
     pub rms: f64,
-}
-
-/// One ray of the comparison.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Ray {
-    /// Angle, degrees.
-    pub degrees: f64,
-    /// Lattice points on the ray.
-    pub modes: Vec<(i64, i64)>,
-    /// |n| of each.
-    pub n: Vec<f64>,
-    /// S_n = |n|²/(2Γ_n) from the lattice solution.
-    #[serde(rename = "S")]
-    pub s: Vec<f64>,
-    /// The continuum's S at the same |n|.
-    #[serde(rename = "S_continuum")]
-    pub s_continuum: Vec<f64>,
-    /// S/S_continuum − 1.
-    pub rel_dev: Vec<f64>,
-    /// The S_n form fitted on this ray (`None` with fewer than 3 points, N ≤ 2).
-    pub fit: Option<Fit>,
-    /// f(θ) = B_fit / B_theory with B_theory the paper's eq:B theory (series to g³), as in the
-    /// paper's footnote.
-    pub f_theta: Option<f64>,
 }
 
 struct FitProblem<'a> {
@@ -155,86 +128,5 @@ pub fn fit_s_form_weighted(
         a: best[0],
         b: best[1],
         rms: (cost / w.iter().sum::<f64>()).sqrt(),
-    })
-}
-
-/// The comparison of a solution with the continuum along rays at `degrees`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RayComparison {
-    /// One entry per angle.
-    pub angles: Vec<Ray>,
-    /// Largest |rel_dev| over all rays.
-    pub max_rel_dev: f64,
-    /// Largest |Γ_n / continuum − 1| over the whole mode set.
-    pub max_rel_dev_all_modes: f64,
-}
-
-/// Compare `sol` with the continuum along the rays at `degrees`, and fit each ray.
-///
-/// # Errors
-/// Fit errors (rays with fewer than 3 points).
-pub fn compare(
-    problem: &LatticeProblem,
-    sol: &LatticeSolution,
-    degrees: &[f64],
-) -> Result<RayComparison> {
-    let ms = &problem.modes;
-    let nm = ms.n_max();
-    let cont = problem.continuum_gamma();
-    let branch = crate::ab::Branch::new()?;
-    let (a0, b0) = branch
-        .solve(problem.g)
-        .map(|p| (p.a, p.b))
-        .unwrap_or((crate::ab::a_alone(problem.g), 0.0));
-    let root0 = branch.solve(0.0)?;
-    let series =
-        crate::ab::AbSeries::compute(crate::ab::SeriesParams { order: 3 }, root0.a, root0.b)?;
-    let b_theory = series.eval(problem.g).1;
-    let mut angles = Vec::new();
-    let mut max_dev: f64 = 0.0;
-    for &deg in degrees {
-        let modes = ms.ray(deg);
-        let mut n = Vec::new();
-        let mut s = Vec::new();
-        let mut sc = Vec::new();
-        let mut dev = Vec::new();
-        for &(x, y) in &modes {
-            let n2 = (x * x + y * y) as f64;
-            let i = ms.index(x, y);
-            let (si, sci) = (n2 / (2.0 * sol.gamma[i]), n2 / (2.0 * cont[i]));
-            n.push(n2.sqrt());
-            s.push(si);
-            sc.push(sci);
-            dev.push(si / sci - 1.0);
-            max_dev = max_dev.max((si / sci - 1.0).abs());
-        }
-        let fit = if n.len() >= 3 {
-            Some(fit_s_form(&n, &s, nm, a0, b0)?)
-        } else {
-            None
-        };
-        angles.push(Ray {
-            degrees: deg,
-            modes,
-            n,
-            s,
-            s_continuum: sc,
-            rel_dev: dev,
-            f_theta: fit.map(|f| f.b / b_theory),
-            fit,
-        });
-    }
-    let all = ms
-        .modes()
-        .iter()
-        .map(|&(x, y)| {
-            let i = ms.index(x, y);
-            (sol.gamma[i] / cont[i] - 1.0).abs()
-        })
-        .fold(0.0, f64::max);
-    Ok(RayComparison {
-        angles,
-        max_rel_dev: max_dev,
-        max_rel_dev_all_modes: all,
     })
 }

@@ -1,0 +1,9 @@
+//! Comparisons between solvers, each producing a plain result struct that the output layer
+//! draws and the report summarises: the lattice against the continuum along rays ([`rays`]) and
+//! over every mode ([`lattice_vs_continuum`]), the paper's approximations against the exact
+//! continuum ([`continuum_errors`]), and simulations against the SCE ([`sim_vs_sce`]).
+
+pub mod continuum_errors;
+pub mod lattice_vs_continuum;
+pub mod rays;
+pub mod sim_vs_sce;

@@ -1,0 +1,75 @@
+//! Simulations against the first-order SCE of the same mode set: the mean of S/S_sce − 1 over
+//! the ray points with its standard error, the fitted S_n form as curves, and the theory's
+//! A(g), B(g) over the simulated range. The simulation figures and the report read these.
+
+use crate::fit::s_form;
+use crate::modes::ModeSet;
+use crate::theory::Theory;
+use serde::Serialize;
+
+/// The result of one simulation (its statistics and fits), at the path the figures read it from.
+pub use crate::langevin::sim::SimResult;
+
+/// One simulation against the SCE prediction |n|²/(2Γ_n) on its rays.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SimVsSce {
+    /// Coupling.
+    pub g: f64,
+    /// Mean of S/S_sce − 1 over every ray point.
+    pub mean_rel_dev: f64,
+    /// Its standard error, from the points' own error bars: √(Σ (σ/S_sce)²)/k.
+    pub std_err: f64,
+}
+
+impl SimVsSce {
+    /// Compare one simulation's rays with its S_sce.
+    pub fn of(r: &SimResult) -> Self {
+        let (mut sum, mut var, mut k) = (0.0, 0.0, 0.0);
+        for a in &r.angles {
+            for i in 0..a.s.len() {
+                sum += a.s[i] / a.s_sce[i] - 1.0;
+                var += (a.s_err[i] / a.s_sce[i]).powi(2);
+                k += 1.0;
+            }
+        }
+        SimVsSce {
+            g: r.g,
+            mean_rel_dev: sum / k,
+            std_err: var.sqrt() / k,
+        }
+    }
+}
+
+/// `eq:S_n` with each ray's fitted (A, B) at the ray's |n|, one entry per ray (`None` without a
+/// fit): the dashed lines of the structure figure.
+pub fn fit_curves(r: &SimResult) -> Vec<Option<Vec<(f64, f64)>>> {
+    let nm = ModeSet {
+        kind: r.modes,
+        n: r.n,
+    }
+    .n_max();
+    r.angles
+        .iter()
+        .map(|ray| {
+            ray.fit.map(|f| {
+                ray.n
+                    .iter()
+                    .map(|&m| (m, s_form(f.a, f.b, m, nm)))
+                    .collect()
+            })
+        })
+        .collect()
+}
+
+/// The largest simulated g (at least 0.1; 1 with no results): the right end of the A, B panels.
+pub fn g_max(results: &[SimResult]) -> f64 {
+    let mut gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    gs.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    gs.last().copied().unwrap_or(1.0).max(0.1)
+}
+
+/// The theory's A(g), B(g) as (g, A, B) on 101 points from 0 to the panels' right end (or the
+/// fold).
+pub fn ab_theory_curve(results: &[SimResult], theory: &Theory) -> Vec<(f64, f64, f64)> {
+    theory.ab_curve(g_max(results), 100)
+}

@@ -88,7 +88,7 @@ fn ab(a: AbArgs) -> Result<()> {
     let branch = Branch::new()?;
     let table = AbTable::compute(&branch, &gs, a.order)?;
     if let Some(path) = &a.csv {
-        write_file(path, &report::ab_csv(&table))?;
+        write_file(path, &fvk_sce::output::csv::ab_csv(&table))?;
     }
     if a.json {
         println!("{}", to_json(&table));
@@ -318,7 +318,7 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         &branch,
     )?;
     if let Some(path) = &a.csv {
-        write_file(path, &report::continuum_csv(&c))?;
+        write_file(path, &fvk_sce::output::csv::continuum_csv(&c))?;
     }
     if a.json {
         println!("{}", to_json(&c));
@@ -389,8 +389,10 @@ fn plot_ode(a: PlotOdeArgs) -> Result<()> {
 }
 
 fn plot_err(a: PlotErrArgs) -> Result<()> {
-    let cs = report::continuum_errors(&a.g, a.q_min)?;
-    let svg = plot::LineChart::render_panels(&plot::continuum_error_panels(&cs), 2)?;
+    use fvk_sce::analysis::continuum_errors::{compare, ErrorCurves};
+    let cs = compare(&a.g, a.q_min, &fvk_sce::theory::Theory::new()?)?;
+    let curves: Vec<ErrorCurves> = cs.iter().map(ErrorCurves::from_comparison).collect();
+    let svg = plot::LineChart::render_panels(&plot::continuum_error_panels(&curves), 2)?;
     write_file(&a.out, &svg)?;
     if a.json {
         println!("{}", to_json(&cs));
@@ -417,7 +419,8 @@ fn lattice(a: LatticeArgs) -> Result<()> {
     };
     let r = fvk_sce::lattice::run(a.g, kind, a.n, params)?;
     if let Some(path) = &a.csv {
-        write_file(path, &report::lattice_csv(&r))?;
+        let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
+        write_file(path, &fvk_sce::output::csv::lattice_csv(&fig))?;
     }
     if a.json {
         println!("{}", to_json(&r));
@@ -468,10 +471,11 @@ fn mode_kind(m: ModesArg) -> fvk_sce::modes::ModeKind {
 
 fn plot_lattice(a: PlotLatticeArgs, heatmap: bool) -> Result<()> {
     let r = fvk_sce::lattice::run(a.g, mode_kind(a.modes), a.n, Default::default())?;
+    let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
     let svg = if heatmap {
-        plot::lattice_heatmap(&r)?
+        plot::lattice_heatmap(&fig)?
     } else {
-        plot::lattice_rays(&r).render()?
+        plot::lattice_rays(&fig).render()?
     };
     write_file(&a.out, &svg)?;
     if a.json {
@@ -683,15 +687,18 @@ fn plot_simulation(a: PlotSimArgs) -> Result<()> {
     let sce = (n >= 3)
         .then(|| fvk_sce::lattice::ab_scan(&gs, kind, n))
         .transpose()?;
+    use fvk_sce::analysis::sim_vs_sce::{ab_theory_curve, fit_curves};
+    let fits: Vec<_> = results.iter().map(fit_curves).collect();
+    let ab = ab_theory_curve(&results, &fvk_sce::theory::Theory::new()?);
     let f1 = a.out_dir.join("sim_structure.svg");
     write_file(
         &f1,
-        &plot::LineChart::render_panels(&plot::sim_structure_panels(&results), 2)?,
+        &plot::LineChart::render_panels(&plot::sim_structure_panels(&results, &fits), 2)?,
     )?;
     let f2 = a.out_dir.join("sim_ab.svg");
     write_file(
         &f2,
-        &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref()), 2)?,
+        &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref(), &ab), 2)?,
     )?;
     if a.json {
         println!("{}", to_json(&json!({"results": results, "sce": sce})));

@@ -53,8 +53,10 @@ fn ab_and_continuum_figures_carry_their_labels_and_series() {
         "two g and the marker key"
     );
     check(&chart);
-    let cs = fvk_sce::report::continuum_errors(&[0.0, 0.9], 1e-4).unwrap();
-    let panels = plot::continuum_error_panels(&cs);
+    use fvk_sce::analysis::continuum_errors::{compare, ErrorCurves};
+    let cs = compare(&[0.0, 0.9], 1e-4, &fvk_sce::theory::Theory::new().unwrap()).unwrap();
+    let curves: Vec<ErrorCurves> = cs.iter().map(ErrorCurves::from_comparison).collect();
+    let panels = plot::continuum_error_panels(&curves);
     assert_eq!(panels.len(), 2);
     for p in &panels {
         check(p);
@@ -72,14 +74,15 @@ fn ab_and_continuum_figures_carry_their_labels_and_series() {
 fn lattice_figures_carry_their_labels_and_series() {
     let r = fvk_sce::lattice::run(0.1, fvk_sce::modes::ModeKind::Square, 6, Default::default())
         .unwrap();
-    let rays = plot::lattice_rays(&r);
+    let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
+    let rays = plot::lattice_rays(&fig);
     assert_eq!(
         rays.series.iter().filter(|s| !s.label.is_empty()).count(),
         6,
         "4 rays, continuum, fit key"
     );
     check(&rays);
-    let hm = plot::lattice_heatmap(&r).unwrap();
+    let hm = plot::lattice_heatmap(&fig).unwrap();
     assert!(hm.contains("n_x") && hm.contains("n_y") && hm.contains("ratio"));
     let scan = fvk_sce::lattice::ab_scan(&[0.0, 0.5], fvk_sce::modes::ModeKind::Square, 5).unwrap();
     for p in plot::lattice_ab_panels(&scan) {
@@ -106,14 +109,17 @@ fn simulation_figures_carry_their_labels_series_and_error_bars() {
     };
     let (ck, _) = simulate(&cfg, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
     let r = SimResult::from_checkpoint(&ck, f64::NAN).unwrap();
-    let panels = plot::sim_structure_panels(std::slice::from_ref(&r));
+    let fits = [fvk_sce::analysis::sim_vs_sce::fit_curves(&r)];
+    let panels = plot::sim_structure_panels(std::slice::from_ref(&r), &fits);
     assert_eq!(
         panels[0].error_bars.len(),
         4,
         "one set of error bars per ray"
     );
     check(&panels[0]);
-    for p in plot::sim_ab_panels(&[r], None) {
+    let theory = fvk_sce::theory::Theory::new().unwrap();
+    let ab = fvk_sce::analysis::sim_vs_sce::ab_theory_curve(std::slice::from_ref(&r), &theory);
+    for p in plot::sim_ab_panels(&[r], None, &ab) {
         check(&p);
     }
 }

@@ -1,8 +1,13 @@
-//! Writers that read result structs: aligned text tables, CSV files, JSON documents and SVG
-//! figures. Nothing here computes physics.
+//! Writers that read result structs: aligned text tables ([`table`]), CSV files ([`csv`]),
+//! JSON documents ([`json`]) and SVG figures ([`plot`]), and the atomic file write they share.
+//! Nothing here computes physics or calls a solver: every number and curve arrives in a result.
 
+pub mod csv;
+pub mod json;
 pub mod plot;
 pub mod table;
+
+pub use json::to_json;
 
 use crate::error::{Error, Result};
 use std::path::Path;
@@ -23,10 +28,4 @@ pub fn write_file(path: &Path, contents: &str) -> Result<()> {
     let tmp = path.with_extension("partial");
     std::fs::write(&tmp, contents).map_err(io)?;
     std::fs::rename(&tmp, path).map_err(io)
-}
-
-/// Serialise `value` as pretty JSON. Non-finite floats have no JSON form; serde_json writes them
-/// as `null`, which is how this crate represents "not available".
-pub fn to_json<T: serde::Serialize>(value: &T) -> String {
-    serde_json::to_string_pretty(value).expect("result structs always serialise")
 }

@@ -1,0 +1,58 @@
+//! CSV files of result structs, every double written round-trip exact.
+
+use crate::ab::AbTable;
+use crate::analysis::lattice_vs_continuum::LatticeFigure;
+use crate::continuum::Comparison;
+use crate::output::table::{exact, Table};
+
+/// The `ab` table as CSV columns g, A, B, A_series, B_series, A_alone.
+pub fn ab_csv(t: &AbTable) -> String {
+    let mut tab = Table::new(["g", "A", "B", "A_series", "B_series", "A_alone"]);
+    for r in &t.points {
+        tab.push([r.g, r.a, r.b, r.a_series, r.b_series, r.a_alone].map(exact));
+    }
+    tab.csv()
+}
+
+/// The continuum comparison as CSV: q and Γ from every route (empty where a route does not
+/// apply).
+pub fn continuum_csv(c: &Comparison) -> String {
+    let o = |x: Option<f64>| x.map(exact).unwrap_or_default();
+    let mut tab = Table::new([
+        "q",
+        "exact",
+        "shoot_q",
+        "shoot_log",
+        "two_point",
+        "two_point_series",
+        "small_q",
+    ]);
+    for r in &c.points {
+        tab.push([
+            exact(r.q),
+            exact(r.exact),
+            o(r.shoot_q),
+            o(r.shoot_log),
+            o(r.two_point),
+            exact(r.two_point_series),
+            exact(r.small_q),
+        ]);
+    }
+    tab.csv()
+}
+
+/// Every mode of a lattice solution as CSV: nx, ny, |n|, Γ, the continuum's Γ, S.
+pub fn lattice_csv(r: &LatticeFigure) -> String {
+    let mut tab = Table::new(["nx", "ny", "n", "gamma", "gamma_continuum", "S"]);
+    for c in &r.cells {
+        tab.push([
+            c.nx.to_string(),
+            c.ny.to_string(),
+            exact(c.n),
+            exact(c.gamma),
+            exact(c.gamma_continuum),
+            exact(c.n * c.n / (2.0 * c.gamma)),
+        ]);
+    }
+    tab.csv()
+}

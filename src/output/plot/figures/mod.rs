@@ -1,0 +1,10 @@
+//! Figure builders: each turns result structs (and the curves analysis/ and the theory computed
+//! for them) into a [`LineChart`](super::LineChart) or an SVG, one figure or family per file.
+
+pub mod ab;
+pub mod continuum_error;
+pub mod lattice;
+pub mod ode;
+pub mod simulation;
+pub mod structure_theory;
+pub mod work_precision;

@@ -1,0 +1,63 @@
+//! The report's file cache of simulations, the only expensive inputs: one checkpoint per
+//! configuration under `DIR/cache/`, named by a hash of the configuration and the crate
+//! version, so re-rendering never reruns a finished simulation and an interrupted one resumes.
+
+use crate::error::Result;
+use crate::langevin::sim::{simulate, Checkpoint, Observe, SimConfig};
+use crate::output::write_file;
+use std::path::{Path, PathBuf};
+
+/// FNV-1a of a string: the cache file name of a configuration.
+fn fnv(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
+/// The cache file of `cfg` under `out`: `cache/sim-<FNV-1a of "version|config JSON">.json`.
+pub fn path(out: &Path, cfg: &SimConfig) -> PathBuf {
+    let key = format!(
+        "{}|{}",
+        env!("CARGO_PKG_VERSION"),
+        serde_json::to_string(cfg).unwrap_or_default()
+    );
+    out.join("cache")
+        .join(format!("sim-{:016x}.json", fnv(&key)))
+}
+
+/// The cached checkpoint of `cfg`, if one of the same configuration is readable.
+fn read(path: &Path, cfg: &SimConfig) -> Option<Checkpoint> {
+    std::fs::read_to_string(path)
+        .ok()
+        .and_then(|t| serde_json::from_str::<Checkpoint>(&t).ok())
+        .filter(|c| &c.config == cfg)
+}
+
+/// Steps still to run for `cfg` (summed over its runs), given what the cache holds: the total
+/// of the report's progress bar.
+pub fn remaining_steps(out: &Path, cfg: &SimConfig) -> u64 {
+    let all = cfg.steps * cfg.runs as u64;
+    match read(&path(out, cfg), cfg) {
+        Some(ck) if ck.runs.len() == cfg.runs => {
+            all - ck.runs.iter().map(|r| r.step.min(cfg.steps)).sum::<u64>()
+        }
+        _ => all,
+    }
+}
+
+/// The finished checkpoint of `cfg`: from the cache if complete (then `true`), else simulated,
+/// resuming a partial cached one and saving every `steps/10` (at least 1000) steps.
+///
+/// # Errors
+/// Simulation errors; [`crate::Error::Io`] if the cache cannot be written.
+pub fn simulation(out: &Path, cfg: &SimConfig, obs: &dyn Observe) -> Result<(Checkpoint, bool)> {
+    let path = path(out, cfg);
+    let resume = match read(&path, cfg) {
+        Some(ck) if ck.runs.iter().all(|r| r.step == cfg.steps) => return Ok((ck, true)),
+        partial => partial,
+    };
+    let mut saver =
+        |ck: &Checkpoint| write_file(&path, &serde_json::to_string(ck).unwrap_or_default());
+    let (ck, _) = simulate(cfg, resume, (cfg.steps / 10).max(1000), obs, &mut saver)?;
+    Ok((ck, false))
+}

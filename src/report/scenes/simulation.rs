@@ -1,0 +1,148 @@
+//! Scene `simulation`: the paper's figures "Numerical results for the structure factor" and
+//! "Comparisons between the theoretical values of A(g) and B(g) and the fitted values", from
+//! our simulations (cached), with the square-box SCE's own fits and the simulation against the
+//! SCE of the same mode set.
+
+use super::{Context, Scene, SceneOutput};
+use crate::analysis::sim_vs_sce::{ab_theory_curve, fit_curves, SimResult, SimVsSce};
+use crate::error::Result;
+use crate::langevin::sim::{Integrator, SimConfig};
+use crate::output::{plot, to_json};
+use crate::report::cache;
+use serde_json::json;
+
+/// The `simulation` scene.
+pub struct Simulation;
+
+/// The simulations of the `simulation` scene.
+pub fn simulation_configs(quick: bool) -> Vec<SimConfig> {
+    [1.0, 0.1, 0.01, 0.0]
+        .into_iter()
+        .map(|g| {
+            // exp-lm: its OU part is exact and its noise split keeps the stationary variance
+            // right where Euler's is not. Measured within ~1 % in every |n| band at N = 20 up to
+            // dt·max Γ_n ≈ 0.7 (g = 0.1) and 0.5 (g = 0) (docs/benchmarks.md). At g = 1 the
+            // default steps reach dt·max Γ_n = 1.36, where Euler's corner modes would be 2–3×
+            // too high; there the linear part, which exp-lm treats exactly, dominates (its
+            // accuracy at that ratio is not measured). Stable for all four g.
+            // Quick: N = 8, 2 time units × 4 runs (~15 s). Default: N = 12, 2.25 × 8 (~3 min).
+            let (n, dt, steps, runs) = if quick {
+                (8, 4e-5, 50_000, 4)
+            } else {
+                (12, 1.5e-5, 150_000, 8)
+            };
+            SimConfig {
+                g,
+                n,
+                modes: crate::modes::ModeKind::Square,
+                dt,
+                steps,
+                burn_in: steps / 4,
+                runs,
+                seed: 1,
+                integrator: Integrator::ExpLm,
+                linear: false,
+                first_run: 0,
+                sce_start: true,
+            }
+        })
+        .collect()
+}
+
+impl Scene for Simulation {
+    fn name(&self) -> &'static str {
+        "simulation"
+    }
+
+    fn inputs(&self, quick: bool) -> serde_json::Value {
+        json!({ "simulations": simulation_configs(quick) })
+    }
+
+    fn run(&self, ctx: &Context<'_>) -> Result<SceneOutput> {
+        let mut o = SceneOutput {
+            cached: true,
+            ..Default::default()
+        };
+        let mut results = Vec::new();
+        for cfg in simulation_configs(ctx.quick) {
+            let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
+            o.cached &= cached;
+            let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
+            o.save(ctx.out, &format!("sim_g{}.json", cfg.g), &to_json(&r))?;
+            results.push(r);
+        }
+        let (kind, n) = (results[0].modes, results[0].n);
+        let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+        let sce = crate::lattice::ab_scan(&gs, kind, n)?;
+        let fits: Vec<_> = results.iter().map(fit_curves).collect();
+        o.save(
+            ctx.out,
+            "sim_structure.svg",
+            &plot::LineChart::render_panels(&plot::sim_structure_panels(&results, &fits), 2)?,
+        )?;
+        let theory = ab_theory_curve(&results, ctx.theory);
+        o.save(
+            ctx.out,
+            "sim_ab.svg",
+            &plot::LineChart::render_panels(
+                &plot::sim_ab_panels(&results, Some(&sce), &theory),
+                2,
+            )?,
+        )?;
+        o.numbers = json!({ "simulations": numbers(&results) });
+        o.text = text(&results, ctx.quick);
+        Ok(o)
+    }
+}
+
+/// Per simulation: stationarity, the comparison with the SCE and the fits per ray.
+fn numbers(results: &[SimResult]) -> Vec<serde_json::Value> {
+    results
+        .iter()
+        .map(|r| {
+            let v = SimVsSce::of(r);
+            json!({"g": r.g, "stationarity_z": r.stationarity_z,
+                "mean_S_over_S_sce_minus_1": v.mean_rel_dev, "its_std_err": v.std_err,
+                "fits": r.angles.iter().map(|a| json!({"degrees": a.degrees, "fit": a.fit})).collect::<Vec<_>>()})
+        })
+        .collect()
+}
+
+/// The scene's paragraph: the configuration and, per g, S/S_sce − 1 and the fitted B.
+fn text(results: &[SimResult], quick: bool) -> String {
+    let per_g: Vec<String> = results
+        .iter()
+        .map(|r| {
+            let v = SimVsSce::of(r);
+            let bs: Vec<String> = r
+                .angles
+                .iter()
+                .map(|a| a.fit.map_or("-".into(), |f| format!("{:.3}", f.b)))
+                .collect();
+            format!(
+                "g = {}: S/S_sce − 1 = {:+.1} % ± {:.1} %, B(0°, 15°, 30°, 45°) = {}",
+                r.g,
+                100.0 * v.mean_rel_dev,
+                100.0 * v.std_err,
+                bs.join(", ")
+            )
+        })
+        .collect();
+    let c = &simulation_configs(quick)[0];
+    format!(
+        "The paper's Figs. \"Numerical results for the structure factor\" and \"Comparisons \
+         between the theoretical values of A(g) and B(g) and the fitted values\", from our \
+         simulations ({:?} N = {}, integrator {}, dt = {:e}, {} runs × {} steps per g{}), \
+         with the square-box SCE's own fits added. Error bars are standard errors between runs \
+         of S averaged over each mode's symmetry orbit. \
+         Simulation against the SCE prediction |n|²/(2Γ_n) of the same mode set, and the fitted B: {}.",
+        c.modes,
+        c.n,
+        c.integrator.name(),
+        c.dt,
+        c.runs,
+        c.steps,
+        if quick { ", --quick" } else { "" },
+        per_g.join("; ")
+    )
+}

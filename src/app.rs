@@ -244,10 +244,12 @@ fn run_report(a: ReportArgs) -> Result<()> {
         quick: a.quick,
     };
     opts.validate()?;
-    let bar = indicatif::ProgressBar::new(0);
+    let bar = indicatif::ProgressBar::new(opts.planned_steps());
     bar.set_style(
-        indicatif::ProgressStyle::with_template("simulation {bar:40} {pos} steps  {per_sec}")
-            .expect("static template"),
+        indicatif::ProgressStyle::with_template(
+            "simulation {bar:40} {pos}/{len} steps  {per_sec}  eta {eta}",
+        )
+        .expect("static template"),
     );
     let obs = Bar(bar);
     let summary = report::write_report(&opts, &obs)?;

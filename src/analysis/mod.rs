@@ -3,6 +3,9 @@
 //! over every mode ([`lattice_vs_continuum`]), the paper's approximations against the exact
 //! continuum ([`continuum_errors`]), and simulations against the SCE ([`sim_vs_sce`]).
 
+/// A curve as (x, y) points.
+pub type Curve = Vec<(f64, f64)>;
+
 pub mod continuum_errors;
 pub mod lattice_vs_continuum;
 pub mod rays;

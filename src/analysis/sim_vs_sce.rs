@@ -40,9 +40,12 @@ impl SimVsSce {
     }
 }
 
+/// Per ray of one simulation, the fitted S_n form as a curve (`None` without a fit).
+pub type RayFits = Vec<Option<crate::analysis::Curve>>;
+
 /// `eq:S_n` with each ray's fitted (A, B) at the ray's |n|, one entry per ray (`None` without a
 /// fit): the dashed lines of the structure figure.
-pub fn fit_curves(r: &SimResult) -> Vec<Option<Vec<(f64, f64)>>> {
+pub fn fit_curves(r: &SimResult) -> RayFits {
     let nm = ModeSet {
         kind: r.modes,
         n: r.n,

@@ -3,6 +3,7 @@
 //! series. The timing of the solvers is this scene's measurement, so it happens here.
 
 use super::{Context, Scene, SceneOutput};
+use crate::analysis::Curve;
 use crate::continuum::shooting::{shoot_log, shoot_q, ShootingParams};
 use crate::continuum::{log_grid, ContinuumParams, ExactGamma};
 use crate::error::Result;
@@ -62,7 +63,7 @@ impl Scene for WorkPrecisionScene {
 
 /// shoot-q (5 points on [0.3, 1]) and shoot-log (50 on [1e-6, 1]) at each tolerance: time and
 /// largest |u/u_exact − 1|.
-fn shooting(tab: &mut Table) -> Result<Vec<(String, Vec<(f64, f64)>)>> {
+fn shooting(tab: &mut Table) -> Result<Vec<(String, Curve)>> {
     let p = ContinuumParams::new(G, 1.0)?;
     let ex = ExactGamma::new(G, 1.0);
     let mut out = Vec::new();

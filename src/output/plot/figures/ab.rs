@@ -6,6 +6,9 @@ use crate::output::plot::{LegendPos, LineChart, Series, Style, VLine};
 /// The paper's figure "A and B as functions of g" (`fig:A B plot`): the branch (solid) up to the
 /// fold, the series at the paper's order (dashed) and at a high order (crosses, drawn only inside
 /// its radius of convergence, where it means something), the fold marked.
+///
+/// Long (~90 lines) because it spells out its seven series and two marker lines in drawing
+/// order, which fixes the SVG; helpers would only rename them.
 pub fn ab_figure(fig: &AbFigure) -> LineChart {
     let pick = |pts: &[AbPoint], f: fn(&AbPoint) -> f64| {
         pts.iter().map(|p| (p.g, f(p))).collect::<Vec<_>>()

@@ -3,7 +3,7 @@
 //! [`SimResult`]s and the curves [`crate::analysis::sim_vs_sce`] computes for them.
 
 use crate::analysis::lattice_vs_continuum::AbScan;
-use crate::analysis::sim_vs_sce::{g_max, SimResult};
+use crate::analysis::sim_vs_sce::{g_max, RayFits, SimResult};
 use crate::modes::ModeSet;
 use crate::output::plot::{LegendPos, LineChart, Series, Style};
 use crate::theory::PAPER_ANGLES;
@@ -19,10 +19,9 @@ const SIM_STYLES: [Style; 4] = [
 /// The paper's figure "Numerical results for the structure factor" (`fig:S_n Experimental`):
 /// one log-log panel per simulation, S_n on the four rays with error bars, the fit of `eq:S_n`
 /// on each ray (dashed, `fits[result][ray]`) and an n⁻² guide (dotted).
-pub fn sim_structure_panels(
-    results: &[SimResult],
-    fits: &[Vec<Option<Vec<(f64, f64)>>>],
-) -> Vec<LineChart> {
+///
+/// ~80 lines: series, error bars, guide and legend key of each panel in drawing order.
+pub fn sim_structure_panels(results: &[SimResult], fits: &[RayFits]) -> Vec<LineChart> {
     results
         .iter()
         .zip(fits)
@@ -105,6 +104,9 @@ pub fn sim_structure_panels(
 /// (`fig:A B comparisons`): A and B fitted per ray on the simulations (markers), the branch's
 /// A(g), B(g) (solid, `theory` as (g, A, B)) and the square-box SCE's own fits per ray (dotted),
 /// against g.
+///
+/// ~80 lines: the per-ray markers, the SCE fits, the theory line and the legend key of two
+/// panels in drawing order, which fixes the SVG.
 pub fn sim_ab_panels(
     results: &[SimResult],
     sce: Option<&AbScan>,

@@ -81,3 +81,19 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(work_precision::WorkPrecisionScene),
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scenes_run_in_the_order_of_their_names_and_declare_their_inputs() {
+        let names: Vec<&str> = all().iter().map(|s| s.name()).collect();
+        assert_eq!(names, super::super::SCENES);
+        for s in all() {
+            for quick in [false, true] {
+                assert!(s.inputs(quick).is_object(), "{} inputs", s.name());
+            }
+        }
+    }
+}

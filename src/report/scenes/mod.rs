@@ -59,7 +59,9 @@ impl SceneOutput {
 pub trait Scene {
     /// Its name (the `--only` word and the report.md heading).
     fn name(&self) -> &'static str;
-    /// Everything its files depend on, as JSON: its cache key.
+    /// Everything its files depend on, as JSON: the key its results are cached by. Only the
+    /// simulations are worth caching today; [`crate::report::cache`] keys each of the
+    /// `simulation` scene's configurations (its inputs) by their JSON and the crate version.
     fn inputs(&self, quick: bool) -> serde_json::Value;
     /// Compute and write its files.
     ///

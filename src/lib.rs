@@ -29,11 +29,13 @@ pub mod analysis;
 pub mod continuum;
 pub mod coupling;
 pub mod error;
+pub mod fit;
 pub mod langevin;
 pub mod lattice;
 pub mod modes;
 pub mod output;
 pub mod report;
+pub mod theory;
 pub mod zero_d;
 
 pub use error::{Error, Result};

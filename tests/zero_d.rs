@@ -6,9 +6,9 @@ use fvk_sce::zero_d::{at_phi, closure_gamma, exact_moment, langevin_moment, poin
 
 #[test]
 fn at_a_zero_the_quadrature_gives_the_gamma_function_closed_forms() {
-    for b in [0.01, 1.0, 37.0] {
+    for b in [0.01f64, 1.0, 37.0] {
         // Real: ⟨x²⟩ = √(2/b) Γ(3/4)/Γ(1/4).
-        let real = (2.0 / b as f64).sqrt() * libm::tgamma(0.75) / libm::tgamma(0.25);
+        let real = (2.0 / b).sqrt() * libm::tgamma(0.75) / libm::tgamma(0.25);
         let got = exact_moment(Field::Real, 0.0, b);
         assert!(
             (got / real - 1.0).abs() < 1e-12,

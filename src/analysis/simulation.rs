@@ -26,7 +26,7 @@ pub struct SimRay {
     #[serde(rename = "S_sce")]
     pub s_sce: Vec<f64>,
     /// `eq:S_n` fitted with A, B free, weighted by the error bars (None below 3 points).
-    pub fit: Option<crate::lattice::compare::Fit>,
+    pub fit: Option<crate::fit::Fit>,
 }
 
 /// What `fvk-sce simulate` reports.
@@ -89,12 +89,8 @@ impl SimResult {
         let cfg = &ck.config;
         let ms = ModeSet::new(cfg.modes, cfg.n)?;
         let sce = crate::lattice::sce_gamma(cfg.g, &ms)?;
-        let branch = crate::ab::Branch::new()?;
-        let start = branch
-            .solve(cfg.g)
-            .map(|p| (p.a, p.b))
-            .unwrap_or((crate::ab::a_alone(cfg.g), 0.0));
-        Self::from_parts(ck, steps_per_second, &sce, start)
+        let theory = crate::theory::Theory::new()?;
+        Self::from_parts(ck, steps_per_second, &sce, theory.fit_start(cfg.g))
     }
 
     /// As [`SimResult::from_checkpoint`], with the lattice SCE Γ of the run's mode set (`sce`,
@@ -150,7 +146,7 @@ impl SimResult {
             let usable = ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3;
             if usable {
                 let err = (ck.runs.len() > 1 || BATCHES > 1).then_some(ray.s_err.as_slice());
-                ray.fit = Some(crate::lattice::compare::fit_s_form_weighted(
+                ray.fit = Some(crate::fit::fit_s_form_weighted(
                     &ray.n,
                     &ray.s,
                     err.filter(|e| e.iter().all(|v| *v > 0.0)),

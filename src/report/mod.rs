@@ -29,7 +29,7 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 8] = [
+pub const SCENES: [&str; 9] = [
     "ab",
     "structure-theory",
     "ode",
@@ -37,6 +37,7 @@ pub const SCENES: [&str; 8] = [
     "lattice",
     "lattice-ab",
     "simulation",
+    "dynamics",
     "work-precision",
 ];
 
@@ -79,9 +80,10 @@ impl ReportOptions {
     }
 
     /// Simulation steps (summed over runs) the report still has to run, given the cache: the
-    /// total of a progress bar over the `simulation` scene.
+    /// total of a progress bar over the `simulation` and `dynamics` scenes.
     pub fn planned_steps(&self) -> u64 {
-        if !self.wants("simulation") {
+        // The dynamics scene reads the simulation scene's runs: the same steps, run once.
+        if !self.wants("simulation") && !self.wants("dynamics") {
             return 0;
         }
         simulation_configs(self.quick)

@@ -4,6 +4,7 @@
 
 pub mod ab;
 pub mod continuum_error;
+pub mod dynamics;
 pub mod lattice;
 pub mod lattice_ab;
 pub mod ode;
@@ -80,6 +81,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(lattice::Lattice),
         Box::new(lattice_ab::LatticeAb),
         Box::new(simulation::Simulation),
+        Box::new(dynamics::Dynamics),
         Box::new(work_precision::WorkPrecisionScene),
     ]
 }

@@ -1,0 +1,134 @@
+//! Scene `dynamics`: the time correlations C_n(t) of the `simulation` scene's runs (read from
+//! its cache, no extra simulation) against the first-order SCE's e^{−Γ_n t}, and whether the
+//! SCE's error is in the rate or in the shape of the decay.
+
+use super::simulation::simulation_configs;
+use super::{Context, Scene, SceneOutput};
+use crate::analysis::dynamics::{decay_panel, rate_or_shape, rate_panel, Mean, RateOrShape};
+use crate::analysis::simulation::SimResult;
+use crate::error::{Error, Result};
+use crate::modes::ModeSet;
+use crate::output::plot;
+use crate::report::cache;
+use serde_json::json;
+
+/// The `dynamics` scene.
+pub struct Dynamics;
+
+/// The couplings whose decays are drawn, and the modes drawn (0° ray).
+const DECAY_G: [f64; 2] = [0.1, 1.0];
+const DECAY_N: [f64; 4] = [1.0, 2.0, 4.0, 8.0];
+
+impl Scene for Dynamics {
+    fn name(&self) -> &'static str {
+        "dynamics"
+    }
+
+    fn inputs(&self, quick: bool) -> serde_json::Value {
+        json!({ "simulations": simulation_configs(quick) })
+    }
+
+    fn run(&self, ctx: &Context<'_>) -> Result<SceneOutput> {
+        let mut o = SceneOutput {
+            cached: true,
+            ..Default::default()
+        };
+        let mut results = Vec::new();
+        for cfg in simulation_configs(ctx.quick) {
+            let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
+            o.cached &= cached;
+            results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
+        }
+        let corr = |r: &SimResult| {
+            r.correlations.clone().ok_or_else(|| {
+                Error::invalid("correlations", r.g, "were not measured in this simulation")
+            })
+        };
+        let (kind, n) = (results[0].modes, results[0].n);
+        let n_max = ModeSet { kind, n }.n_max();
+        let mut decays = Vec::new();
+        let mut rates = Vec::new();
+        let mut verdicts = Vec::new();
+        for r in &results {
+            let c = corr(r)?;
+            if DECAY_G.iter().any(|g| (g - r.g).abs() < 1e-12) {
+                decays.push(decay_panel(r.g, &c, &DECAY_N, 6.0));
+            }
+            rates.push(rate_panel(r.g, &c));
+            verdicts.push(rate_or_shape(r.g, &c));
+        }
+        o.save(
+            ctx.out,
+            "dynamics_decay.svg",
+            &plot::LineChart::render_panels(&plot::decay_panels(&decays, n), 2)?,
+        )?;
+        o.save(
+            ctx.out,
+            "dynamics_rates.svg",
+            &plot::LineChart::render_panels(&plot::rate_panels(&rates, n_max), 2)?,
+        )?;
+        o.save(
+            ctx.out,
+            "dynamics.json",
+            &crate::output::to_json(&json!({ "rate_or_shape": verdicts, "rates": rates,
+                "correlations": results.iter().map(|r| json!({"g": r.g, "correlations": r.correlations})).collect::<Vec<_>>() })),
+        )?;
+        o.numbers = json!({ "rate_or_shape": verdicts });
+        o.text = text(&verdicts, &results[0], ctx.quick);
+        Ok(o)
+    }
+}
+
+/// "x ± e" in percent of a ratio's distance from 1, or "-".
+fn pct(m: &Option<Mean>, minus_one: bool) -> String {
+    m.map_or("-".into(), |m| {
+        let v = if minus_one { m.mean - 1.0 } else { m.mean };
+        format!("{:+.1} % ± {:.1} %", 100.0 * v, 100.0 * m.err)
+    })
+}
+
+/// The scene's paragraph: per g the three rates against Γ_n and the non-exponentiality, then
+/// which of the two carries the SCE's error.
+fn text(v: &[RateOrShape], r: &SimResult, quick: bool) -> String {
+    let per_g: Vec<String> = v
+        .iter()
+        .map(|x| {
+            let ext = x.nonexp_extreme.map_or(String::new(), |(n, e, s)| {
+                format!(" (largest {e:+.3} ± {s:.3} at |n| = {n:.2})")
+            });
+            let verdict = match (x.inv_tau_over_sce, x.nonexp) {
+                (Some(t), Some(ne)) if (1.0 - t.mean).abs() > 3.0 * ne.mean.abs() => {
+                    "the rate: C_n is close to one exponential, at a rate off Γ_n"
+                }
+                (Some(_), Some(_)) => "the shape as much as the rate",
+                _ => "not decided (decays unresolved)",
+            };
+            format!(
+                "g = {}: Γ_half/Γ_n − 1 = {}, 1/(τΓ_n) − 1 = {}, Γ_initial/Γ_n − 1 = {}, nonexp = {}{}: {}",
+                x.g,
+                pct(&x.half_over_sce, true),
+                pct(&x.inv_tau_over_sce, true),
+                pct(&x.initial_over_sce, true),
+                x.nonexp
+                    .map_or("-".into(), |m| format!("{:+.3} ± {:.3}", m.mean, m.err)),
+                ext,
+                verdict
+            )
+        })
+        .collect();
+    format!(
+        "Time correlations C_n(t) = Re⟨ξ_n(s + t) conj ξ_n(s)⟩ of the simulation scene's runs \
+         ({:?} N = {}, {} runs, {} steps of {:e}{}), measured by a multiple-tau correlator and \
+         averaged over symmetry orbits, against the first-order SCE's e^{{−Γ_n t}}. Three rates \
+         per mode: Γ_initial = |n|²/(2S_n) (the exact initial slope), Γ_half = ln 2/t½ and 1/τ \
+         with τ = ∫C dt/S; nonexp = Γ_initial τ − 1 is 0 for a single exponential. Weighted means \
+         over the distinct ray modes with |n| ≥ 2 (errors: jackknife over runs). {}.",
+        r.modes,
+        r.n,
+        r.runs,
+        r.steps,
+        r.dt,
+        if quick { ", --quick" } else { "" },
+        per_g.join("; ")
+    )
+}

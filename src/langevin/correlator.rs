@@ -45,8 +45,9 @@ mod bits {
 /// One level of the correlator, for every mode at once.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Level {
-    /// The last p values of b per mode (real and imaginary parts), ring buffers of length p
-    /// laid end to end: mode m's slot s is at m·p + s.
+    /// The last p values of b (real and imaginary parts), a ring of p slots, each slot holding
+    /// every mode: slot s, mode m at s·modes + m (slot-major, so the lag loop runs over
+    /// contiguous modes and vectorises).
     #[serde(with = "bits")]
     re: Vec<f64>,
     #[serde(with = "bits")]
@@ -55,7 +56,7 @@ struct Level {
     head: usize,
     /// Values stored so far (≤ p).
     filled: usize,
-    /// Σ Re(a(t) conj b(t − j)) per mode and lag index j, at m·p + j.
+    /// Σ Re(a(t) conj b(t − j)) per lag index j and mode, at j·modes + m.
     #[serde(with = "bits")]
     sums: Vec<f64>,
     /// Pairs accumulated per lag index (the same for every mode).
@@ -180,7 +181,7 @@ impl MultiTau {
                 grid.iter()
                     .map(|&(_, l, j)| {
                         let lev = &self.levels[l];
-                        lev.sums[m * self.p + j] / lev.counts[j] as f64
+                        lev.sums[j * self.modes + m] / lev.counts[j] as f64
                     })
                     .collect()
             })
@@ -190,23 +191,30 @@ impl MultiTau {
 
 /// Push (a, b) into one level; if a pair mean is completed, leave it in (a, b) and return true.
 fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) -> bool {
+    let modes = a.len();
     lev.head = (lev.head + 1) % p;
     let head = lev.head;
     lev.filled = (lev.filled + 1).min(p);
     let filled = lev.filled;
+    {
+        let slot = head * modes;
+        let (re, im) = (
+            &mut lev.re[slot..slot + modes],
+            &mut lev.im[slot..slot + modes],
+        );
+        for ((r, i), v) in re.iter_mut().zip(im.iter_mut()).zip(b.iter()) {
+            *r = v.re;
+            *i = v.im;
+        }
+    }
     for j in lo..filled {
         lev.counts[j] += 1;
-    }
-    for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {
-        let base = m * p;
-        let (re, im) = (&mut lev.re[base..base + p], &mut lev.im[base..base + p]);
-        re[head] = v.re;
-        im[head] = v.im;
-        let sums = &mut lev.sums[base..base + p];
         // Lag j pairs the new a with b's slot head − j (mod p).
-        for (j, sum) in sums.iter_mut().enumerate().take(filled).skip(lo) {
-            let s = if j <= head { head - j } else { head + p - j };
-            *sum += u.re * re[s] + u.im * im[s];
+        let s = if j <= head { head - j } else { head + p - j } * modes;
+        let (re, im) = (&lev.re[s..s + modes], &lev.im[s..s + modes]);
+        let sums = &mut lev.sums[j * modes..(j + 1) * modes];
+        for (((sum, u), r), i) in sums.iter_mut().zip(a.iter()).zip(re).zip(im) {
+            *sum += u.re * r + u.im * i;
         }
     }
     if lev.acc_n == 0 {

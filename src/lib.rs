@@ -36,6 +36,7 @@ pub mod modes;
 pub mod output;
 pub mod report;
 pub mod theory;
+pub mod validity;
 pub mod zero_d;
 
 pub use error::{Error, Result};

@@ -13,3 +13,4 @@ pub mod lattice_vs_continuum;
 pub mod rays;
 pub mod sim_vs_sce;
 pub mod simulation;
+pub mod validity;

@@ -56,3 +56,50 @@ pub fn lattice_csv(r: &LatticeFigure) -> String {
     }
     tab.csv()
 }
+
+/// The validity map as CSV, one row per band: g, n, modes, dt, runs, time_units, n_lo, n_hi,
+/// excess, excess_err, phi, orbits (a failed cell gives one row with empty band columns).
+pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
+    let mut tab = Table::new([
+        "g",
+        "n",
+        "modes",
+        "dt",
+        "runs",
+        "time_units",
+        "n_lo",
+        "n_hi",
+        "excess",
+        "excess_err",
+        "phi",
+        "orbits",
+    ]);
+    for c in &r.cells {
+        let head = [
+            exact(c.g),
+            c.n.to_string(),
+            format!("{:?}", c.modes).to_lowercase(),
+            exact(c.dt),
+            c.runs.to_string(),
+            exact(c.time_units),
+        ];
+        if c.bands.is_empty() {
+            let mut row: Vec<String> = head.to_vec();
+            row.extend(std::iter::repeat_n(String::new(), 6));
+            tab.push(row);
+        }
+        for b in &c.bands {
+            let mut row: Vec<String> = head.to_vec();
+            row.extend([
+                exact(b.n_lo),
+                exact(b.n_hi),
+                exact(b.excess),
+                exact(b.excess_err),
+                exact(b.phi),
+                b.orbits.to_string(),
+            ]);
+            tab.push(row);
+        }
+    }
+    tab.csv()
+}

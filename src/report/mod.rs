@@ -29,7 +29,7 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 9] = [
+pub const SCENES: [&str; 10] = [
     "ab",
     "structure-theory",
     "ode",
@@ -38,6 +38,7 @@ pub const SCENES: [&str; 9] = [
     "lattice-ab",
     "simulation",
     "dynamics",
+    "validity",
     "work-precision",
 ];
 
@@ -83,7 +84,7 @@ impl ReportOptions {
     /// total of a progress bar over the `simulation` and `dynamics` scenes.
     pub fn planned_steps(&self) -> u64 {
         // The dynamics scene reads the simulation scene's runs: the same steps, run once.
-        if !self.wants("simulation") && !self.wants("dynamics") {
+        if !self.wants("simulation") && !self.wants("dynamics") && !self.wants("validity") {
             return 0;
         }
         simulation_configs(self.quick)

@@ -10,6 +10,7 @@ pub mod lattice_ab;
 pub mod ode;
 pub mod simulation;
 pub mod structure_theory;
+pub mod validity;
 pub mod work_precision;
 
 use crate::error::Result;
@@ -82,6 +83,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(lattice_ab::LatticeAb),
         Box::new(simulation::Simulation),
         Box::new(dynamics::Dynamics),
+        Box::new(validity::Validity),
         Box::new(work_precision::WorkPrecisionScene),
     ]
 }

@@ -8,4 +8,5 @@ pub mod lattice;
 pub mod ode;
 pub mod simulation;
 pub mod structure_theory;
+pub mod validity;
 pub mod work_precision;

@@ -1,0 +1,321 @@
+//! Where the first-order SCE holds: a sweep of simulations over (g, N, mode set), each cell
+//! read by bands of |n| against the SCE of its own mode set ([`crate::analysis::validity`]),
+//! beside the exactly solvable 0-D analogue ([`crate::zero_d`]).
+//!
+//! A cell is planned from its own lattice SCE Γ_n (solved once per cell): exp-lm, whose OU part
+//! around Γ_n is exact, with dt = 0.25/max_n(Γ_n − g|n|⁴) (the part it treats explicitly; at
+//! g = 0.1 this is ≈ 0.4/max Γ_n, where docs/benchmarks.md measured exp-lm within ~1 % in
+//! every band, and at g = 0 it is 0.25/max Γ_n), capped at 0.25/Γ₁ so slow modes are resolved,
+//! started from the SCE Gaussian with a burn-in of 3/Γ₁, and run for a wall-time budget per
+//! cell that grows with N (the cost model below). A cell that blows up is retried once at half
+//! the step (same time span) and marked; a second failure is recorded, never fatal. Cells
+//! are simulated through [`crate::report::cache`], so a killed sweep resumes where it stopped.
+
+use crate::analysis::validity::{bands, Band};
+use crate::error::{Error, Result};
+use crate::langevin::{moments, Checkpoint, Integrator, Observe, SimConfig};
+use crate::modes::{ModeKind, ModeSet};
+use crate::zero_d::{self, Field, ZeroDPoint};
+use serde::Serialize;
+use std::path::Path;
+
+/// What to sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidityParams {
+    /// Couplings g ≥ 0.
+    pub gs: Vec<f64>,
+    /// Half-widths N ≥ 2.
+    pub ns: Vec<usize>,
+    /// Mode sets.
+    pub modes: Vec<ModeKind>,
+    /// Wall-time budget of a cell at N = 12 on this machine's two cores, seconds (other N
+    /// scale with the cost model); the default grid takes ≈ 14 cells × (1 + 0.3 + 0.1) × this.
+    pub seconds_at_12: f64,
+    /// Independent runs per cell (even, so both cores stay busy).
+    pub runs: usize,
+    /// Seed of every cell.
+    pub seed: u64,
+}
+
+impl Default for ValidityParams {
+    fn default() -> Self {
+        ValidityParams {
+            gs: vec![0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0],
+            ns: vec![4, 8, 12],
+            modes: vec![ModeKind::Square, ModeKind::Disk],
+            seconds_at_12: 40.0,
+            runs: 4,
+            seed: 1,
+        }
+    }
+}
+
+impl ValidityParams {
+    /// Validate every list.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the list and its range.
+    pub fn validate(&self) -> Result<()> {
+        if self.gs.is_empty() || self.gs.iter().any(|g| !(g.is_finite() && *g >= 0.0)) {
+            return Err(Error::invalid(
+                "g",
+                format!("{:?}", self.gs),
+                "must be a non-empty list of finite numbers >= 0",
+            ));
+        }
+        if self.ns.is_empty() || self.ns.iter().any(|&n| !(2..=64).contains(&n)) {
+            return Err(Error::invalid(
+                "n",
+                format!("{:?}", self.ns),
+                "must be a non-empty list of whole numbers with 2 <= N <= 64",
+            ));
+        }
+        if self.modes.is_empty() {
+            return Err(Error::invalid(
+                "modes",
+                "(none)",
+                "give square, disk or both",
+            ));
+        }
+        if !(self.seconds_at_12.is_finite() && self.seconds_at_12 > 0.0) {
+            return Err(Error::invalid(
+                "budget",
+                self.seconds_at_12,
+                "must be a number of seconds > 0",
+            ));
+        }
+        if self.runs < 2 {
+            return Err(Error::invalid("runs", self.runs, "must be >= 2"));
+        }
+        Ok(())
+    }
+
+    /// Every cell, in sweep order (N, then mode set, then g).
+    pub fn cells(&self) -> Vec<(f64, usize, ModeKind)> {
+        let mut out = Vec::new();
+        for &n in &self.ns {
+            for &m in &self.modes {
+                for &g in &self.gs {
+                    out.push((g, n, m));
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Steps per second of one run on one core at half-width `n`: 8,000 at N = 12 (measured,
+/// exp-lm, docs/benchmarks.md), scaled by the cubic term's M² log M (M the FFT grid).
+pub fn steps_per_second(n: usize) -> f64 {
+    let cost = |n: usize| {
+        let m = crate::lattice::fft::fft_len(4 * n + 1) as f64;
+        m * m * m.ln()
+    };
+    8_000.0 * cost(12) / cost(n)
+}
+
+/// The configuration of one cell, from its lattice SCE `sce` (on [`ModeSet::index`]).
+pub fn plan_cell(g: f64, n: usize, kind: ModeKind, sce: &[f64], p: &ValidityParams) -> SimConfig {
+    let ms = ModeSet { kind, n };
+    let (mut nl_max, mut g_max) = (0.0f64, 0.0f64);
+    for (x, y) in ms.modes() {
+        let n2 = (x * x + y * y) as f64;
+        let gamma = sce[ms.index(x, y)];
+        nl_max = nl_max.max(gamma - g * n2 * n2);
+        g_max = g_max.max(gamma);
+    }
+    let gamma1 = sce[ms.index(1, 0)];
+    let dt_stiff = if nl_max > 0.0 {
+        0.25 / nl_max
+    } else {
+        0.25 / g_max
+    };
+    let dt = dt_stiff.min(0.25 / gamma1);
+    // Wall time of the cell: the N = 12 budget scaled by the cost ratio, at most 4× smaller.
+    let rate = steps_per_second(n);
+    let seconds = p.seconds_at_12 * (steps_per_second(12) / rate).max(0.25);
+    // Two cores: runs/2 rounds of one run per core.
+    let rounds = p.runs.div_ceil(2) as f64;
+    let burn = ((3.0 / gamma1) / dt).ceil().max(1_000.0) as u64;
+    let steps = ((seconds * rate / rounds) as u64).max(burn + 2_000);
+    SimConfig {
+        g,
+        n,
+        modes: kind,
+        dt,
+        steps,
+        burn_in: burn,
+        runs: p.runs,
+        seed: p.seed,
+        integrator: Integrator::ExpLm,
+        linear: false,
+        first_run: 0,
+        sce_start: true,
+        corr_lags: None,
+    }
+}
+
+/// One cell of the map.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Cell {
+    /// Coupling.
+    pub g: f64,
+    /// Half-width.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// Time step used (halved after a blow-up).
+    pub dt: f64,
+    /// Runs.
+    pub runs: usize,
+    /// Time units per run after the burn-in.
+    pub time_units: f64,
+    /// S/S_SCE − 1 by bands of |n|.
+    pub bands: Vec<Band>,
+    /// Inverse-variance mean of S/S_SCE − 1 over the orbits with |n| ≥ 2.
+    pub excess_all: Option<f64>,
+    /// Its standard error.
+    pub excess_all_err: Option<f64>,
+    /// Whether the first attempt blew up and the cell was rerun at half the step.
+    pub retried: bool,
+    /// Why the cell has no result, if it failed twice.
+    pub error: Option<String>,
+}
+
+/// The whole map, with the 0-D curves.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ValidityResult {
+    /// One per (g, N, mode set).
+    pub cells: Vec<Cell>,
+    /// The 0-D analogue: `real` and `complex` curves of exact/closure − 1 against φ.
+    pub zero_d: ZeroD,
+}
+
+/// The two 0-D curves.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ZeroD {
+    /// dx = −(ax + bx³)dt + dW.
+    pub real: Vec<ZeroDPoint>,
+    /// dξ = −(aξ + b|ξ|²ξ)dt + dW.
+    pub complex: Vec<ZeroDPoint>,
+}
+
+/// The 0-D curves on 41 values of φ from 0 to 1.
+pub fn zero_d_curves() -> ZeroD {
+    ZeroD {
+        real: zero_d::curve(Field::Real, 41),
+        complex: zero_d::curve(Field::Complex, 41),
+    }
+}
+
+/// A finished cell's bands.
+///
+/// # Errors
+/// An invalid mode set in the checkpoint.
+pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
+    let c = &ck.config;
+    let ms = ModeSet::new(c.modes, c.n)?;
+    let m = moments(ck)?;
+    let (b, all) = bands(&m, sce, &ms, c.g);
+    Ok(Cell {
+        g: c.g,
+        n: c.n,
+        modes: c.modes,
+        dt: c.dt,
+        runs: c.runs,
+        time_units: (c.steps - c.burn_in) as f64 * c.dt,
+        bands: b,
+        excess_all: all.map(|a| a.0),
+        excess_all_err: all.map(|a| a.1),
+        retried,
+        error: None,
+    })
+}
+
+/// A sweep planned once: every cell's configuration and lattice SCE (solved once per cell and
+/// used for the step, the burn-in, the start and the excess).
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// Per cell: its configuration and the SCE Γ of its mode set.
+    pub cells: Vec<(SimConfig, Vec<f64>)>,
+    runs: usize,
+}
+
+impl Plan {
+    /// Plan every cell of `p`.
+    ///
+    /// # Errors
+    /// Invalid parameters; lattice solver errors.
+    pub fn new(p: &ValidityParams) -> Result<Self> {
+        p.validate()?;
+        let mut cells = Vec::new();
+        for (g, n, kind) in p.cells() {
+            let sce = crate::lattice::sce_gamma(g, &ModeSet::new(kind, n)?)?;
+            cells.push((plan_cell(g, n, kind, &sce, p), sce));
+        }
+        Ok(Plan {
+            cells,
+            runs: p.runs,
+        })
+    }
+
+    /// Steps (summed over runs) and estimated seconds on two cores of the whole sweep, before
+    /// it starts: the progress bar's total and the budget printed before the first cell.
+    pub fn budget(&self) -> (u64, f64) {
+        let (mut steps, mut secs) = (0u64, 0.0);
+        for (c, _) in &self.cells {
+            steps += c.steps * c.runs as u64;
+            secs += c.steps as f64 * self.runs.div_ceil(2) as f64 / steps_per_second(c.n);
+        }
+        (steps, secs)
+    }
+
+    /// Sweep every cell, simulations cached under `out/cache`; `each` is told every finished
+    /// cell (index, cell) as it completes, so a caller can save partial results.
+    ///
+    /// # Errors
+    /// Errors other than a numerical failure (I/O of the cache). A cell's own blow-ups are
+    /// recorded in the cell, not returned.
+    pub fn sweep(
+        &self,
+        out: &Path,
+        obs: &dyn Observe,
+        each: &mut dyn FnMut(usize, &Cell),
+    ) -> Result<ValidityResult> {
+        let mut cells = Vec::new();
+        for (k, (cfg, sce)) in self.cells.iter().enumerate() {
+            let cell = match crate::report::cache::simulation(out, cfg, obs) {
+                Ok((ck, _)) => read_cell(&ck, sce, false)?,
+                Err(first) if first.exit_code() == 1 => {
+                    let mut half = cfg.clone();
+                    half.dt = cfg.dt / 2.0;
+                    half.steps = cfg.steps * 2;
+                    half.burn_in = cfg.burn_in * 2;
+                    match crate::report::cache::simulation(out, &half, obs) {
+                        Ok((ck, _)) => read_cell(&ck, sce, true)?,
+                        Err(second) => Cell {
+                            g: cfg.g,
+                            n: cfg.n,
+                            modes: cfg.modes,
+                            dt: half.dt,
+                            runs: half.runs,
+                            time_units: (half.steps - half.burn_in) as f64 * half.dt,
+                            bands: vec![],
+                            excess_all: None,
+                            excess_all_err: None,
+                            retried: true,
+                            error: Some(format!("{first}; at half the step: {second}")),
+                        },
+                    }
+                }
+                Err(e) => return Err(e),
+            };
+            each(k, &cell);
+            cells.push(cell);
+        }
+        Ok(ValidityResult {
+            cells,
+            zero_d: zero_d_curves(),
+        })
+    }
+}

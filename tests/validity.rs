@@ -1,0 +1,159 @@
+//! The validity map: its bands (the edges of docs/benchmarks.md scaled to N, the excess as an
+//! inverse-variance mean over orbits), the plan of a cell, and a tiny sweep that resumes from
+//! its cache to the same numbers.
+
+use fvk_sce::analysis::validity::{band_edges, bands, versus_zero_d, Band};
+use fvk_sce::langevin::Moments;
+use fvk_sce::modes::{ModeKind, ModeSet};
+use fvk_sce::validity::{plan_cell, Plan, ValidityParams};
+
+#[test]
+fn the_bands_are_the_benchmark_bands_scaled_to_n() {
+    let e = band_edges(20, 20.0 * 2f64.sqrt());
+    let want = [1.0, 2.0, 3.0, 6.0, 10.0, 15.0, 20.0, 25.0];
+    assert_eq!(&e[..want.len()], &want);
+    assert!((e[want.len()] - 20.0 * 2f64.sqrt()).abs() < 1e-6 && e.len() == want.len() + 1);
+    // N = 12: 6·12/20 = 3.6, 6, 9, 12, 15 below n_max = 16.97.
+    let e = band_edges(12, 12.0 * 2f64.sqrt());
+    for (a, b) in e.iter().zip([1.0, 2.0, 3.0, 3.6, 6.0, 9.0, 12.0, 15.0]) {
+        assert!((a - b).abs() < 1e-9, "{e:?}");
+    }
+}
+
+#[test]
+fn a_band_s_excess_is_the_inverse_variance_mean_over_its_orbits() {
+    // A synthetic run on the square N = 2 with S = S_sce(1 + k/100) on the k-th orbit.
+    let ms = ModeSet::new(ModeKind::Square, 2).unwrap();
+    let g = 0.5;
+    let sce: Vec<f64> = (0..ms.side() * ms.side()).map(|i| 1.0 + i as f64).collect();
+    let modes: Vec<(i64, i64)> = ms
+        .modes()
+        .into_iter()
+        .filter(|&(x, y)| y > 0 || (y == 0 && x > 0))
+        .collect();
+    let orbit_of = |x: i64, y: i64| fvk_sce::langevin::orbit(x, y)[0];
+    let mut reps: Vec<(i64, i64)> = modes.iter().map(|&(x, y)| orbit_of(x, y)).collect();
+    reps.sort_unstable();
+    reps.dedup();
+    let k_of = |m: (i64, i64)| reps.iter().position(|r| *r == m).unwrap() as f64;
+    let s_sce = |x: i64, y: i64| ((x * x + y * y) as f64) / (2.0 * sce[ms.index(x, y)]);
+    let s: Vec<f64> = modes
+        .iter()
+        .map(|&(x, y)| {
+            let r = orbit_of(x, y);
+            s_sce(r.0, r.1) * (1.0 + k_of(r) / 100.0)
+        })
+        .collect();
+    let s_err: Vec<f64> = modes
+        .iter()
+        .map(|&(x, y)| {
+            let r = orbit_of(x, y);
+            s_sce(r.0, r.1) * 0.01 * (1.0 + k_of(r))
+        })
+        .collect();
+    let m = Moments {
+        modes: modes.clone(),
+        s: s.clone(),
+        s_err: s_err.clone(),
+        s_mode: s,
+        s_mode_err: s_err,
+        orbit_size: vec![1; modes.len()],
+    };
+    let (b, all) = bands(&m, &sce, &ms, g);
+    // Orbits at |n| = 1, √2, 2, √5, √8: bands 1–2 hold two, 2–3 hold three.
+    assert_eq!(b.iter().map(|x| x.orbits).collect::<Vec<_>>(), vec![2, 3]);
+    for band in &b {
+        let inside: Vec<(i64, i64)> = reps
+            .iter()
+            .copied()
+            .filter(|&(x, y)| {
+                let n = ((x * x + y * y) as f64).sqrt();
+                // Upper edges are exclusive except n_max, which the last band holds.
+                n >= band.n_lo - 1e-9
+                    && (n < band.n_hi - 1e-9 || (band.n_hi - ms.n_max()).abs() < 1e-9)
+            })
+            .collect();
+        let w: Vec<f64> = inside
+            .iter()
+            .map(|&r| (0.01 * (1.0 + k_of(r))).powi(-2))
+            .collect();
+        let want = inside
+            .iter()
+            .zip(&w)
+            .map(|(&r, w)| w * k_of(r) / 100.0)
+            .sum::<f64>()
+            / w.iter().sum::<f64>();
+        assert!((band.excess - want).abs() < 1e-12, "{band:?} vs {want}");
+        assert!((band.excess_err - w.iter().sum::<f64>().sqrt().recip()).abs() < 1e-12);
+        let phi = inside
+            .iter()
+            .map(|&(x, y)| {
+                let n2 = (x * x + y * y) as f64;
+                1.0 - g * n2 * n2 / sce[ms.index(x, y)]
+            })
+            .sum::<f64>()
+            / inside.len() as f64;
+        assert!((band.phi - phi).abs() < 1e-12);
+    }
+    // |n| ≥ 2: three orbits.
+    assert!(all.is_some());
+}
+
+#[test]
+fn the_zero_d_comparison_counts_bands_on_each_side() {
+    let c = fvk_sce::zero_d::at_phi(fvk_sce::zero_d::Field::Complex, 0.8).excess;
+    let mk = |excess: f64| Band {
+        n_lo: 3.0,
+        n_hi: 4.0,
+        excess,
+        excess_err: 0.001,
+        phi: 0.8,
+        orbits: 3,
+    };
+    let bs = [mk(c + 0.05), mk(c - 0.05), mk(c)];
+    let v = versus_zero_d(bs.iter()).unwrap();
+    assert_eq!((v.bands, v.above_complex, v.below_complex), (3, 1, 1));
+    assert!(v.mean_minus_complex.abs() < 1e-12);
+}
+
+#[test]
+fn a_cell_is_planned_from_its_sce_and_a_tiny_sweep_resumes_from_its_cache() {
+    let p = ValidityParams {
+        gs: vec![0.0, 1.0],
+        ns: vec![2],
+        modes: vec![ModeKind::Square],
+        seconds_at_12: 0.5,
+        runs: 2,
+        seed: 4,
+    };
+    let ms = ModeSet::new(ModeKind::Square, 2).unwrap();
+    let sce = fvk_sce::lattice::sce_gamma(1.0, &ms).unwrap();
+    let c = plan_cell(1.0, 2, ModeKind::Square, &sce, &p);
+    let g1 = sce[ms.index(1, 0)];
+    assert!(c.dt <= 0.25 / g1 + 1e-15 && c.burn_in as f64 * c.dt >= 3.0 / g1 - c.dt);
+    assert!(c.sce_start && c.steps > c.burn_in);
+
+    let dir = std::env::temp_dir().join(format!("fvk-validity-{}", std::process::id()));
+    let plan = Plan::new(&p).unwrap();
+    let mut seen = 0;
+    let a = plan
+        .sweep(&dir, &fvk_sce::langevin::Quiet, &mut |_, _| seen += 1)
+        .unwrap();
+    assert_eq!(seen, 2);
+    assert!(a
+        .cells
+        .iter()
+        .all(|c| c.error.is_none() && !c.bands.is_empty()));
+    let b = plan
+        .sweep(&dir, &fvk_sce::langevin::Quiet, &mut |_, _| {})
+        .unwrap();
+    assert_eq!(a, b, "the cached sweep differs");
+    // Bad input names the list.
+    let mut bad = p.clone();
+    bad.ns = vec![1];
+    assert_eq!(Plan::new(&bad).unwrap_err().exit_code(), 2);
+    bad = p.clone();
+    bad.gs = vec![-1.0];
+    assert_eq!(Plan::new(&bad).unwrap_err().exit_code(), 2);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -469,12 +469,14 @@ fn weighted(points: impl Iterator<Item = (f64, f64)>) -> Option<Mean> {
     })
 }
 
-/// Rate against shape for one run: over the distinct ray modes with |n| ≥ 2, the weighted means
-/// of the three rates over Γ_n and of nonexp, and the largest |nonexp| with its mode.
+/// Rate against shape over a range of |n|: the weighted means of the three rates over Γ_n and
+/// of nonexp over the distinct ray modes in the range, and the largest |nonexp| with its mode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RateOrShape {
-    /// Coupling.
-    pub g: f64,
+pub struct RateShape {
+    /// Lower end of |n| (inclusive).
+    pub n_lo: f64,
+    /// Upper end of |n| (exclusive).
+    pub n_hi: f64,
     /// gamma_initial/Γ_n.
     pub initial_over_sce: Option<Mean>,
     /// gamma_half/Γ_n.
@@ -487,17 +489,32 @@ pub struct RateOrShape {
     pub nonexp_extreme: Option<(f64, f64, f64)>,
 }
 
-/// [`RateOrShape`] of one run's correlations.
-pub fn rate_or_shape(g: f64, c: &Correlations) -> RateOrShape {
-    let modes: Vec<&ModeCorrelation> = distinct(c).into_iter().filter(|m| m.abs_n >= 2.0).collect();
+/// Rate against shape for one run, in two ranges of |n|: the bulk, 2 ≤ |n| < n_max/2, and the
+/// outer modes, |n| ≥ n_max/2 (the square's corners among them), where the decay's shape departs
+/// most and the step's bias is largest.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RateOrShape {
+    /// Coupling.
+    pub g: f64,
+    /// 2 ≤ |n| < n_max/2.
+    pub bulk: RateShape,
+    /// |n| ≥ n_max/2.
+    pub outer: RateShape,
+}
+
+/// [`RateShape`] of the distinct ray modes with n_lo ≤ |n| < n_hi.
+fn rate_shape(c: &Correlations, n_lo: f64, n_hi: f64) -> RateShape {
+    let modes: Vec<&ModeCorrelation> = distinct(c)
+        .into_iter()
+        .filter(|m| m.abs_n >= n_lo && m.abs_n < n_hi)
+        .collect();
     let ratio = |v: Option<f64>, e: Option<f64>, gs: f64| v.zip(e).map(|(v, e)| (v / gs, e / gs));
-    RateOrShape {
-        g,
-        initial_over_sce: weighted(
-            modes
-                .iter()
-                .filter_map(|m| ratio(Some(m.gamma_initial), m.gamma_initial_err, m.gamma_sce)),
-        ),
+    RateShape {
+        n_lo,
+        n_hi,
+        initial_over_sce: weighted(modes.iter().filter_map(|m| {
+            ratio(Some(m.gamma_initial), m.gamma_initial_err, m.gamma_sce)
+        })),
         half_over_sce: weighted(
             modes
                 .iter()
@@ -513,5 +530,14 @@ pub fn rate_or_shape(g: f64, c: &Correlations) -> RateOrShape {
             .iter()
             .filter_map(|m| m.nonexp.zip(m.nonexp_err).map(|(v, e)| (m.abs_n, v, e)))
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())),
+    }
+}
+
+/// [`RateOrShape`] of one run's correlations on a mode set with largest |n| = `n_max`.
+pub fn rate_or_shape(g: f64, c: &Correlations, n_max: f64) -> RateOrShape {
+    RateOrShape {
+        g,
+        bulk: rate_shape(c, 2.0, n_max / 2.0),
+        outer: rate_shape(c, n_max / 2.0, n_max + 1.0),
     }
 }

@@ -4,7 +4,9 @@
 
 use super::simulation::simulation_configs;
 use super::{Context, Scene, SceneOutput};
-use crate::analysis::dynamics::{decay_panel, rate_or_shape, rate_panel, Mean, RateOrShape};
+use crate::analysis::dynamics::{
+    decay_panel, rate_or_shape, rate_panel, Mean, RateOrShape, RateShape,
+};
 use crate::analysis::simulation::SimResult;
 use crate::error::{Error, Result};
 use crate::modes::ModeSet;
@@ -55,7 +57,7 @@ impl Scene for Dynamics {
                 decays.push(decay_panel(r.g, &c, &DECAY_N, 6.0));
             }
             rates.push(rate_panel(r.g, &c));
-            verdicts.push(rate_or_shape(r.g, &c));
+            verdicts.push(rate_or_shape(r.g, &c, n_max));
         }
         o.save(
             ctx.out,
@@ -87,32 +89,48 @@ fn pct(m: &Option<Mean>, minus_one: bool) -> String {
     })
 }
 
-/// The scene's paragraph: per g the three rates against Γ_n and the non-exponentiality, then
-/// which of the two carries the SCE's error.
+/// One range of |n| in words: the three rates against Γ_n and the non-exponentiality.
+fn range_text(x: &RateShape) -> String {
+    let ext = x.nonexp_extreme.map_or(String::new(), |(n, e, s)| {
+        format!(", largest {e:+.3} ± {s:.3} at |n| = {n:.2}")
+    });
+    format!(
+        "{:.1} ≤ |n| < {:.1}: Γ_half/Γ_n − 1 = {}, 1/(τΓ_n) − 1 = {}, Γ_initial/Γ_n − 1 = {}, \
+         nonexp = {}{}",
+        x.n_lo,
+        x.n_hi,
+        pct(&x.half_over_sce, true),
+        pct(&x.inv_tau_over_sce, true),
+        pct(&x.initial_over_sce, true),
+        x.nonexp
+            .map_or("-".into(), |m| format!("{:+.3} ± {:.3}", m.mean, m.err)),
+        ext
+    )
+}
+
+/// Which of rate and shape carries the error in a range: the rate when 1/(τΓ_n) is further
+/// from 1 than three times |nonexp|.
+fn verdict(x: &RateShape) -> &'static str {
+    match (x.inv_tau_over_sce, x.nonexp) {
+        (Some(t), Some(ne)) if (1.0 - t.mean).abs() > 3.0 * ne.mean.abs() => "the rate",
+        (Some(_), Some(_)) => "rate and shape alike",
+        _ => "undecided",
+    }
+}
+
+/// The scene's paragraph: per g the bulk's and the outer modes' rates and shape, and which of
+/// the two carries the SCE's error.
 fn text(v: &[RateOrShape], r: &SimResult, quick: bool) -> String {
     let per_g: Vec<String> = v
         .iter()
         .map(|x| {
-            let ext = x.nonexp_extreme.map_or(String::new(), |(n, e, s)| {
-                format!(" (largest {e:+.3} ± {s:.3} at |n| = {n:.2})")
-            });
-            let verdict = match (x.inv_tau_over_sce, x.nonexp) {
-                (Some(t), Some(ne)) if (1.0 - t.mean).abs() > 3.0 * ne.mean.abs() => {
-                    "the rate: C_n is close to one exponential, at a rate off Γ_n"
-                }
-                (Some(_), Some(_)) => "the shape as much as the rate",
-                _ => "not decided (decays unresolved)",
-            };
             format!(
-                "g = {}: Γ_half/Γ_n − 1 = {}, 1/(τΓ_n) − 1 = {}, Γ_initial/Γ_n − 1 = {}, nonexp = {}{}: {}",
+                "g = {}: {} ({}); {} ({})",
                 x.g,
-                pct(&x.half_over_sce, true),
-                pct(&x.inv_tau_over_sce, true),
-                pct(&x.initial_over_sce, true),
-                x.nonexp
-                    .map_or("-".into(), |m| format!("{:+.3} ± {:.3}", m.mean, m.err)),
-                ext,
-                verdict
+                range_text(&x.bulk),
+                verdict(&x.bulk),
+                range_text(&x.outer),
+                verdict(&x.outer)
             )
         })
         .collect();
@@ -122,7 +140,11 @@ fn text(v: &[RateOrShape], r: &SimResult, quick: bool) -> String {
          averaged over symmetry orbits, against the first-order SCE's e^{{−Γ_n t}}. Three rates \
          per mode: Γ_initial = |n|²/(2S_n) (the exact initial slope), Γ_half = ln 2/t½ and 1/τ \
          with τ = ∫C dt/S; nonexp = Γ_initial τ − 1 is 0 for a single exponential. Weighted means \
-         over the distinct ray modes with |n| ≥ 2 (errors: jackknife over runs). {}.",
+         over the distinct ray modes of the bulk (2 ≤ |n| < n_max/2) and of the outer modes \
+         (errors: jackknife over runs); \"the rate\" where 1/(τΓ_n) is further from 1 than three \
+         times |nonexp|. {}. At the outer modes part of nonexp is the step's: at g = 0.1, N = 12 \
+         a third of the step (5e-6) lowers it from +0.16 to +0.11 at |n| = 12 while the bulk's \
+         rates move by less than 2 % (docs/benchmarks.md).",
         r.modes,
         r.n,
         r.runs,

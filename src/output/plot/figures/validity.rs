@@ -36,7 +36,7 @@ pub fn excess_vs_g(r: &ValidityResult) -> LineChart {
         Style::Dotted,
     ];
     for (k, (n, modes)) in keys.iter().enumerate() {
-        let pts: Vec<(f64, f64, f64)> = r
+        let mut pts: Vec<(f64, f64, f64)> = r
             .cells
             .iter()
             .filter(|c| c.n == *n && format!("{:?}", c.modes) == *modes)
@@ -45,6 +45,7 @@ pub fn excess_vs_g(r: &ValidityResult) -> LineChart {
                 c.excess_all.zip(c.excess_all_err).map(|(e, s)| (x, e, s))
             })
             .collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
         for p in &pts {
             lo = lo.min(p.1 - p.2);
             hi = hi.max(p.1 + p.2);

@@ -1,7 +1,7 @@
 //! The dimensionless coupling g of the nondimensional model (`eq:fvk fourier dmnless`) from a
 //! sheet's material constants in SI units: g = 2π/(12(1 − ν²)) · √(α h⁵ E / D).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use serde::Serialize;
 
 /// How the friction coefficient α (kg m⁻² s⁻¹) is given.
@@ -42,15 +42,11 @@ pub struct Coupling {
     pub friction: f64,
 }
 
-fn positive(name: &'static str, x: f64, unit: &str) -> Result<()> {
+fn positive(param: Param, x: f64, unit: &'static str) -> Result<()> {
     if x.is_finite() && x > 0.0 {
         Ok(())
     } else {
-        Err(Error::invalid(
-            name,
-            x,
-            format!("must be a finite positive number ({unit})"),
-        ))
+        Err(Error::bad(param, x, Range::Positive { unit }))
     }
 }
 
@@ -78,26 +74,26 @@ impl Material {
     /// Check every constant: h, E, D, α (or ρ, γ) finite and positive; −1 < ν ≤ 0.5.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming the first argument out of range.
+    /// [`Error::Invalid`] naming the first argument out of range.
     pub fn validate(&self) -> Result<()> {
-        positive("thickness", self.thickness, "metres")?;
-        positive("young", self.young, "pascals")?;
-        positive("noise", self.noise, "N^2/Hz")?;
+        positive(Param::Thickness, self.thickness, "metres")?;
+        positive(Param::Young, self.young, "pascals")?;
+        positive(Param::Noise, self.noise, "N^2/Hz")?;
         if !(self.poisson.is_finite() && self.poisson > -1.0 && self.poisson <= 0.5) {
-            return Err(Error::invalid(
-                "poisson",
+            return Err(Error::bad(
+                Param::Poisson,
                 self.poisson,
-                "must satisfy -1 < poisson <= 0.5",
+                Range::LeftOpen { lo: -1.0, hi: 0.5 },
             ));
         }
         match self.friction {
-            Friction::Alpha(a) => positive("friction", a, "kg m^-2 s^-1")?,
+            Friction::Alpha(a) => positive(Param::Friction, a, "kg m^-2 s^-1")?,
             Friction::DensityDamping {
                 density,
                 damping_rate,
             } => {
-                positive("density", density, "kg/m^3")?;
-                positive("damping-rate", damping_rate, "1/s")?;
+                positive(Param::Density, density, "kg/m^3")?;
+                positive(Param::DampingRate, damping_rate, "1/s")?;
             }
         }
         Ok(())

@@ -1,25 +1,563 @@
-//! The crate's one error type. Every variant carries the numbers a user needs to act on it, and
-//! [`Error::exit_code`] maps it onto the CLI's contract: 2 for bad input, 1 for a numerical failure.
+//! The crate's one error type. Every variant carries numbers, not advice: the library is also
+//! what a Python user will call, where there are no command-line flags. Parameters are named by
+//! [`Param`] (its [`Param::name`] is the neutral spelling, `burn_in`, `q_min`), valid ranges by
+//! [`Range`], and how a solver stopped by [`Reached`] (diffsol's `TooManyErrorTestFailures
+//! { time, num_failures }` is the model). The binary words these for its flags and adds advice.
+//! [`Error::exit_code`] maps an error onto the CLI's contract: 2 for bad input, 1 for a numerical
+//! or I/O failure.
 
+use std::fmt;
 use thiserror::Error;
+
+/// A parameter a user supplies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Param {
+    /// The coupling g.
+    G,
+    /// The half-width N of the mode set.
+    N,
+    /// The time step.
+    Dt,
+    /// Steps per run.
+    Steps,
+    /// Steps discarded before statistics are accumulated.
+    BurnIn,
+    /// Independent runs.
+    Runs,
+    /// A relative tolerance.
+    Tol,
+    /// Order of the (A, B) Taylor series.
+    Order,
+    /// The cut-off Λ.
+    Cutoff,
+    /// Smallest q of a grid.
+    QMin,
+    /// Where the downward shooting stops, as a fraction of Λ.
+    QStop,
+    /// Number of grid points or samples.
+    Points,
+    /// Sheet thickness h.
+    Thickness,
+    /// Young's modulus E.
+    Young,
+    /// Poisson ratio ν.
+    Poisson,
+    /// Friction coefficient α.
+    Friction,
+    /// Density ρ.
+    Density,
+    /// Damping rate γ.
+    DampingRate,
+    /// Noise strength D.
+    Noise,
+    /// First g of a range.
+    From,
+    /// Last g of a range.
+    To,
+    /// Step of a range.
+    Step,
+    /// A checkpoint to continue.
+    Resume,
+    /// Checkpoints to combine or plot.
+    Inputs,
+    /// A selection of report scenes.
+    Only,
+}
+
+impl Param {
+    /// The neutral name, as a Python user would write the keyword argument.
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::G => "g",
+            Param::N => "n",
+            Param::Dt => "dt",
+            Param::Steps => "steps",
+            Param::BurnIn => "burn_in",
+            Param::Runs => "runs",
+            Param::Tol => "tol",
+            Param::Order => "order",
+            Param::Cutoff => "cutoff",
+            Param::QMin => "q_min",
+            Param::QStop => "q_stop",
+            Param::Points => "points",
+            Param::Thickness => "thickness",
+            Param::Young => "young",
+            Param::Poisson => "poisson",
+            Param::Friction => "friction",
+            Param::Density => "density",
+            Param::DampingRate => "damping_rate",
+            Param::Noise => "noise",
+            Param::From => "from",
+            Param::To => "to",
+            Param::Step => "step",
+            Param::Resume => "resume",
+            Param::Inputs => "inputs",
+            Param::Only => "only",
+        }
+    }
+
+    /// The parameter a flag-style name (`burn-in`) or neutral name (`burn_in`) stands for.
+    ///
+    /// # Panics
+    /// For a name that is no parameter (a programming error at the call site).
+    // transitional: langevin (its sites still pass names; remove once they pass a Param)
+    pub fn from_flag(name: &str) -> Param {
+        const ALL: [Param; 25] = [
+            Param::G,
+            Param::N,
+            Param::Dt,
+            Param::Steps,
+            Param::BurnIn,
+            Param::Runs,
+            Param::Tol,
+            Param::Order,
+            Param::Cutoff,
+            Param::QMin,
+            Param::QStop,
+            Param::Points,
+            Param::Thickness,
+            Param::Young,
+            Param::Poisson,
+            Param::Friction,
+            Param::Density,
+            Param::DampingRate,
+            Param::Noise,
+            Param::From,
+            Param::To,
+            Param::Step,
+            Param::Resume,
+            Param::Inputs,
+            Param::Only,
+        ];
+        let neutral = name.replace('-', "_");
+        ALL.into_iter()
+            .find(|p| p.name() == neutral)
+            .unwrap_or_else(|| panic!("no parameter is called {name:?}"))
+    }
+}
+
+impl fmt::Display for Param {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What a valid value of a [`Param`] looks like. Numbers only; [`Range::describe`] words it.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Range {
+    /// Any finite number.
+    Finite,
+    /// A finite number ≥ `min`.
+    FiniteAtLeast(f64),
+    /// A finite number > `min`.
+    FiniteAbove(f64),
+    /// A finite positive number in `unit`.
+    Positive {
+        /// The SI unit, for the reader.
+        unit: &'static str,
+    },
+    /// A number > `min` (a range step).
+    Above(f64),
+    /// A whole number ≥ `min`.
+    AtLeast(u64),
+    /// `lo < x < hi`.
+    Open {
+        /// Exclusive lower end.
+        lo: f64,
+        /// Exclusive upper end.
+        hi: f64,
+    },
+    /// `lo < x <= hi`.
+    LeftOpen {
+        /// Exclusive lower end.
+        lo: f64,
+        /// Inclusive upper end.
+        hi: f64,
+    },
+    /// `lo <= x <= hi` for a whole number.
+    Between {
+        /// Inclusive lower end.
+        lo: u64,
+        /// Inclusive upper end.
+        hi: u64,
+    },
+    /// `0 < x < other = bound` (a grid's q_min below the cut-off).
+    OpenBelow {
+        /// The other parameter.
+        other: Param,
+        /// Its value.
+        bound: f64,
+    },
+    /// `x < other = bound` for a whole number (burn-in below the steps).
+    Below {
+        /// The other parameter.
+        other: Param,
+        /// Its value.
+        bound: u64,
+    },
+    /// `x >= other = bound`, else a range would be empty.
+    NotBelow {
+        /// The other parameter.
+        other: Param,
+        /// Its value.
+        bound: f64,
+    },
+    /// A finite number on the physical (A, B) branch, `lo <= g <= hi`.
+    OnBranch {
+        /// The lower fold.
+        lo: f64,
+        /// The upper fold.
+        hi: f64,
+    },
+    /// > 0 for the linear model, which has no stationary state at g = 0.
+    PositiveForLinear,
+    /// At most `max` points in a range (it would give `points`).
+    MaxPoints {
+        /// Points the range would give.
+        points: f64,
+        /// The cap.
+        max: usize,
+    },
+    /// A size whose memory fits the machine.
+    Memory {
+        /// GiB the size needs.
+        need_gib: f64,
+        /// GiB of this machine.
+        have_gib: f64,
+        /// The largest size that fits in 80 % of it.
+        max: usize,
+    },
+    /// At least `min` points on a ray, so that a fit is possible.
+    Fit {
+        /// Points a fit needs.
+        min: usize,
+    },
+    /// A finite g whose lattice solution Γ ∝ √g·n_max⁴ stays representable: `0 <= g <= max`.
+    Representable {
+        /// The largest g.
+        max: f64,
+    },
+    /// One of these names.
+    OneOf(&'static [&'static str]),
+    /// At least one value.
+    NonEmpty,
+    /// Friction given directly, or as density and damping rate.
+    FrictionForm,
+    /// A readable checkpoint file (`reason` is what reading or parsing said).
+    Readable {
+        /// The I/O or parse error.
+        reason: String,
+    },
+    /// A file that parses as a checkpoint (`reason` is what the parser said).
+    Checkpoint {
+        /// The parse error.
+        reason: String,
+    },
+    /// A checkpoint whose runs have all reached their last step.
+    Finished,
+    /// Free text from a module not yet converted to typed ranges.
+    // transitional: langevin
+    #[doc(hidden)]
+    Text(String),
+}
+
+impl Range {
+    /// Word the range for a parameter spelled `name` (the library passes [`Param::name`], the
+    /// binary its flag). `flag` turns another parameter into the same spelling.
+    pub fn describe(&self, name: &str, flag: &dyn Fn(Param) -> String) -> String {
+        match self {
+            Range::Finite => "must be a finite number".into(),
+            Range::FiniteAtLeast(m) => format!("must be a finite number >= {m}"),
+            Range::FiniteAbove(m) => format!("must be a finite number > {m}"),
+            Range::Positive { unit } => format!("must be a finite positive number ({unit})"),
+            Range::Above(m) => format!("must be > {m}"),
+            Range::AtLeast(m) => format!("must be at least {m}"),
+            Range::Open { lo, hi } => format!("must satisfy {lo} < {name} < {hi}"),
+            Range::LeftOpen { lo, hi } => format!("must satisfy {lo} < {name} <= {hi}"),
+            Range::Between { lo, hi } => format!("must satisfy {lo} <= {name} <= {hi}"),
+            Range::OpenBelow { other, bound } => {
+                format!("must satisfy 0 < {name} < {} = {bound}", other.name())
+            }
+            Range::Below { other, bound } => format!("must be < {} = {bound}", flag(*other)),
+            Range::NotBelow { other, bound } => format!(
+                "must be >= {} = {bound} (the range would be empty)",
+                flag(*other)
+            ),
+            Range::OnBranch { lo, hi } => format!("must be a finite number in [{lo}, {hi}]"),
+            Range::PositiveForLinear => {
+                "must be > 0 for the linear model (it has no stationary state at g = 0)".into()
+            }
+            Range::MaxPoints { points, max } => {
+                format!("gives {points:.0} points; at most {max} allowed")
+            }
+            Range::Memory {
+                need_gib,
+                have_gib,
+                max,
+            } => format!(
+                "needs {need_gib:.1} GiB, more than 80% of this machine's {have_gib:.1} GiB; \
+                 {name} <= {max} fits"
+            ),
+            Range::Fit { min } => format!("must be >= {min} (a ray needs {min} points to fit)"),
+            Range::Representable { max } => format!(
+                "must satisfy 0 <= {name} <= {max:e} (beyond, the iteration leaves the range of a double)"
+            ),
+            Range::OneOf(names) => {
+                format!("must be a comma-separated list of: {}", names.join(", "))
+            }
+            Range::NonEmpty => "give at least one value".into(),
+            Range::FrictionForm => format!(
+                "give {}, or {} with {}",
+                flag(Param::Friction),
+                flag(Param::Density),
+                flag(Param::DampingRate)
+            ),
+            Range::Readable { reason } => format!("cannot be read: {reason}"),
+            Range::Checkpoint { reason } => format!("is not a valid checkpoint: {reason}"),
+            Range::Finished => "must hold finished runs only".into(),
+            Range::Text(s) => s.clone(),
+        }
+    }
+}
+
+/// How far an iterative method got before it stopped.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Reached {
+    /// The residual after the sweep cap.
+    Residual {
+        /// The last residual.
+        value: f64,
+        /// Sweeps done.
+        sweeps: usize,
+    },
+    /// The residual stopped improving above the tolerance: rounding wins.
+    Stalled {
+        /// The last residual.
+        value: f64,
+        /// Sweeps done.
+        sweeps: usize,
+        /// The best residual seen.
+        best: f64,
+        /// Sweeps without halving the best residual.
+        window: usize,
+        /// The tolerance asked for.
+        tol: f64,
+        /// A tolerance rounding allows here.
+        min_tol: f64,
+    },
+    /// A residual turned non-finite.
+    NonFinite {
+        /// At this sweep.
+        sweep: usize,
+    },
+    /// A root bracket that did not shrink to the tolerance.
+    Bracket {
+        /// One end.
+        lo: f64,
+        /// The other end.
+        hi: f64,
+        /// Function evaluations spent.
+        evals: usize,
+        /// The tolerance asked for.
+        tol: f64,
+        /// The smallest tolerance the method resolves.
+        min_tol: f64,
+    },
+    /// The tolerance asked for is below double precision; the answer at the smallest one.
+    Precision {
+        /// Γ(Λ) found at `min_tol`.
+        gamma_at_cutoff: f64,
+        /// One end of the final bracket.
+        lo: f64,
+        /// The other end.
+        hi: f64,
+        /// The tolerance asked for.
+        tol: f64,
+        /// The smallest tolerance the method meets.
+        min_tol: f64,
+    },
+    /// No sign change of a shooting function over the values tried (x, f(x)).
+    NoSignChange {
+        /// The values tried.
+        tried: Vec<(f64, f64)>,
+    },
+    /// The ODE integrator stopped (its own message).
+    Integrator {
+        /// What the integrator said.
+        message: String,
+    },
+    /// A Newton iteration (A, B or the fold's augmented system) did not converge.
+    Newton {
+        /// Starting A.
+        a: f64,
+        /// Starting B.
+        b: f64,
+        /// Starting g.
+        g: f64,
+        /// Size of the last step, if one was taken.
+        last_step: Option<f64>,
+    },
+    /// The branch continuation's step fell below its floor at (a, b, g).
+    StepSize {
+        /// The step.
+        h: f64,
+        /// A there.
+        a: f64,
+        /// B there.
+        b: f64,
+        /// g there.
+        g: f64,
+    },
+    /// The branch continuation ran out of steps at (a, b, g) without a fold.
+    NoFold {
+        /// Steps taken.
+        steps: usize,
+        /// A there.
+        a: f64,
+        /// B there.
+        b: f64,
+        /// g there.
+        g: f64,
+    },
+    /// No root on the branch between two stored nodes.
+    NoRoot {
+        /// The coupling asked for.
+        g: f64,
+        /// g of the lower node.
+        lo: f64,
+        /// g of the upper node.
+        hi: f64,
+    },
+    /// The series' start is not a regular root at g = 0.
+    BadStart {
+        /// A0.
+        a0: f64,
+        /// B0.
+        b0: f64,
+        /// The residual there.
+        residual: [f64; 2],
+        /// det J there.
+        det: f64,
+    },
+    /// A fit had too few points.
+    TooFewPoints {
+        /// Points given.
+        points: usize,
+    },
+    /// An optimiser failed (its own message).
+    Optimizer {
+        /// What it said.
+        message: String,
+    },
+    /// Free text from a module not yet converted to typed variants.
+    // transitional: langevin
+    #[doc(hidden)]
+    Text(String),
+}
+
+impl fmt::Display for Reached {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Reached::Residual { value, sweeps } => {
+                write!(f, "residual {value:.3e} after {sweeps} sweeps")
+            }
+            Reached::Stalled {
+                value,
+                sweeps,
+                best,
+                window,
+                ..
+            } => write!(
+                f,
+                "residual {value:.3e} after {sweeps} sweeps (no halving in the last {window}; \
+                 best {best:.3e})"
+            ),
+            Reached::NonFinite { sweep } => write!(f, "a non-finite residual at sweep {sweep}"),
+            Reached::Bracket { lo, hi, evals, .. } => write!(
+                f,
+                "bracket [{lo:.17e}, {hi:.17e}] (relative width {:.1e}) after {evals} evaluations",
+                (hi - lo).abs() / hi.abs().max(1.0)
+            ),
+            Reached::Precision {
+                gamma_at_cutoff,
+                lo,
+                hi,
+                tol,
+                min_tol,
+            } => write!(
+                f,
+                "Gamma(cutoff) = {gamma_at_cutoff:.17e} with the bracket [{lo:.17e}, {hi:.17e}] \
+                 at tolerance {min_tol:e}; tol = {tol:e} is below what double precision allows"
+            ),
+            Reached::NoSignChange { tried } => {
+                let list: Vec<String> = tried
+                    .iter()
+                    .map(|(x, y)| format!("{x:.6e} -> {y:.3e}"))
+                    .collect();
+                write!(
+                    f,
+                    "no sign change of the shooting function; tried {}",
+                    list.join(", ")
+                )
+            }
+            Reached::Integrator { message } => write!(f, "Dop853 stopped: {message}"),
+            Reached::Newton {
+                a,
+                b,
+                g,
+                last_step: Some(h),
+            } => write!(f, "last step {h:e} from start A = {a}, B = {b}, g = {g}"),
+            Reached::Newton { a, b, g, .. } => {
+                write!(f, "no convergence from A = {a}, B = {b}, g = {g}")
+            }
+            Reached::StepSize { h, a, b, g } => {
+                write!(f, "step size {h:e} at A = {a}, B = {b}, g = {g}")
+            }
+            Reached::NoFold { steps, a, b, g } => {
+                write!(
+                    f,
+                    "{steps} steps without a fold, at A = {a}, B = {b}, g = {g}"
+                )
+            }
+            Reached::NoRoot { lo, hi, .. } => {
+                write!(f, "no root on the branch between g = {lo} and g = {hi}")
+            }
+            Reached::BadStart {
+                a0,
+                b0,
+                residual,
+                det,
+            } => write!(
+                f,
+                "start A0 = {a0}, B0 = {b0} has residual {residual:?}, det J {det}"
+            ),
+            Reached::TooFewPoints { points } => write!(f, "{points} points on the ray"),
+            Reached::Optimizer { message } => f.write_str(message),
+            Reached::Text(s) => f.write_str(s),
+        }
+    }
+}
 
 /// Everything that can go wrong in fvk-sce.
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum Error {
     /// A user-supplied value is outside its valid range.
-    #[error("invalid --{name} = {value}: {range}")]
-    InvalidArgument {
-        /// Name of the argument as the CLI spells it (without the leading dashes).
-        name: &'static str,
+    #[error("invalid {param} = {value}: {}", valid.describe(param.name(), &|p| p.name().to_string()))]
+    Invalid {
+        /// Which parameter.
+        param: Param,
         /// The offending value, as text.
         value: String,
-        /// The valid range, stated for a person ("must satisfy 0 < x <= 1").
-        range: String,
+        /// What would have been valid.
+        valid: Range,
     },
     /// A coupling g outside the physical (A, B) branch, which exists only between its two folds.
     #[error(
-        "invalid --g = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
+        "invalid g = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
          valid range {g_min} <= g <= {g_max}"
     )]
     BeyondBranch {
@@ -35,14 +573,24 @@ pub enum Error {
         g_end: f64,
     },
     /// An iterative method stopped without meeting its tolerance.
-    #[error("{method} did not converge: {reached}; {advice}")]
-    NoConvergence {
+    #[error("{method} did not converge: {reached}")]
+    NotConverged {
         /// Which solver.
         method: &'static str,
-        /// What was reached (residual, iterations, parameter values).
-        reached: String,
-        /// What to change.
-        advice: String,
+        /// How far it got.
+        reached: Reached,
+    },
+    /// Some scenes of a report failed; the others were written.
+    #[error("{failed} of {total} scenes failed (first: {first}: {why})")]
+    ScenesFailed {
+        /// Scenes that failed.
+        failed: usize,
+        /// Scenes run.
+        total: usize,
+        /// The first that failed.
+        first: String,
+        /// Why it failed.
+        why: String,
     },
     /// Writing a file failed.
     #[error("cannot write {path}: {source}")]
@@ -61,24 +609,48 @@ pub enum Error {
         /// What the backend said.
         message: String,
     },
+    /// Today's untyped convergence failure, kept while the simulator is rewritten.
+    // transitional: langevin
+    #[doc(hidden)]
+    #[error("{method} did not converge: {reached}; {advice}")]
+    NoConvergence {
+        /// Which solver.
+        method: &'static str,
+        /// What was reached.
+        reached: String,
+        /// What to change (may name flags: langevin has not been converted yet).
+        advice: String,
+    },
 }
 
 impl Error {
     /// Process exit code for this error: 2 for bad input, 1 for numerical or I/O failure.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::InvalidArgument { .. } | Error::BeyondBranch { .. } => 2,
+            Error::Invalid { .. } | Error::BeyondBranch { .. } => 2,
             _ => 1,
         }
     }
 
-    /// Shorthand for [`Error::InvalidArgument`].
-    pub fn invalid(name: &'static str, value: impl ToString, range: impl Into<String>) -> Self {
-        Error::InvalidArgument {
-            name,
+    /// [`Error::Invalid`] from its three parts.
+    pub fn bad(param: Param, value: impl ToString, valid: Range) -> Self {
+        Error::Invalid {
+            param,
             value: value.to_string(),
-            range: range.into(),
+            valid,
         }
+    }
+
+    /// Today's shorthand: a flag-style name and a free-text range.
+    // transitional: langevin
+    #[doc(hidden)]
+    pub fn invalid(name: &'static str, value: impl ToString, range: impl Into<String>) -> Self {
+        Error::bad(Param::from_flag(name), value, Range::Text(range.into()))
+    }
+
+    /// [`Error::NotConverged`] from its two parts.
+    pub fn not_converged(method: &'static str, reached: Reached) -> Self {
+        Error::NotConverged { method, reached }
     }
 }
 

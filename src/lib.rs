@@ -28,10 +28,13 @@ pub mod ab;
 pub mod continuum;
 pub mod coupling;
 pub mod error;
+pub mod fft2;
 pub mod langevin;
 pub mod lattice;
 pub mod modes;
+pub mod observe;
 pub mod output;
 pub mod report;
+pub mod sysinfo;
 
 pub use error::{Error, Result};

@@ -2,7 +2,7 @@
 //! (n_max = N√2) and the disk |n| ≤ N the continuum limit assumes (n_max = N), always without the
 //! conserved zero mode (THEORY.md §2). Also the rays of THEORY.md §6 used to compare along angles.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use serde::{Deserialize, Serialize};
 
 /// Which set of lattice modes.
@@ -36,13 +36,16 @@ impl ModeSet {
     /// Validate 1 ≤ N ≤ [`MAX_N`].
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `n`.
+    /// [`Error::Invalid`] naming `n`.
     pub fn new(kind: ModeKind, n: usize) -> Result<Self> {
         if n == 0 || n > MAX_N {
-            return Err(Error::invalid(
-                "n",
+            return Err(Error::bad(
+                Param::N,
                 n,
-                format!("must satisfy 1 <= n <= {MAX_N}"),
+                Range::Between {
+                    lo: 1,
+                    hi: MAX_N as u64,
+                },
             ));
         }
         Ok(ModeSet { kind, n })

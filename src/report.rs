@@ -140,15 +140,15 @@ impl ReportOptions {
     /// Check the scene names.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `only` and listing the valid scenes.
+    /// [`Error::Invalid`] naming `only` and listing the valid scenes.
     pub fn validate(&self) -> Result<()> {
         if let Some(list) = &self.only {
             for name in list {
                 if !SCENES.contains(&name.as_str()) {
-                    return Err(Error::invalid(
-                        "only",
+                    return Err(Error::bad(
+                        crate::error::Param::Only,
                         name,
-                        format!("must be a comma-separated list of: {}", SCENES.join(", ")),
+                        crate::error::Range::OneOf(&SCENES),
                     ));
                 }
             }

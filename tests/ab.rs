@@ -288,7 +288,7 @@ fn outside_the_branch_is_an_error_that_names_the_end() {
     }
     for g in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let e = branch.solve(g).unwrap_err();
-        assert!(matches!(e, Error::InvalidArgument { .. }), "{e}");
+        assert!(matches!(e, Error::Invalid { .. }), "{e}");
     }
     // The fold's own g is on the branch.
     let f = branch.upper_fold();

@@ -222,7 +222,7 @@ fn a_tolerance_below_double_precision_is_an_error_that_says_what_was_reached() {
     };
     for r in [shoot_log(p, &qs, prm), shoot_q(p, &qs, prm)] {
         let e = r.unwrap_err();
-        assert!(matches!(e, Error::NoConvergence { .. }));
+        assert!(matches!(e, Error::NotConverged { .. }));
         assert_eq!(e.exit_code(), 1);
         let m = e.to_string();
         assert!(

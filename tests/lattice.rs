@@ -146,7 +146,7 @@ fn a_tolerance_below_rounding_reports_the_residual_reached() {
         ..Default::default()
     };
     let e = solve(&p, &mut op, prm, Instant::now()).unwrap_err();
-    assert!(matches!(e, Error::NoConvergence { .. }));
+    assert!(matches!(e, Error::NotConverged { .. }));
     assert!(e.to_string().contains("residual"), "{e}");
     assert_eq!(e.exit_code(), 1);
 }

@@ -9,7 +9,7 @@
 //! bracketing nodes' box. Other real roots of the system are therefore never returned.
 
 use super::{derivatives, residual, AbPoint};
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Reached, Result};
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use serde::Serialize;
 
@@ -179,11 +179,16 @@ fn polish_fold(a0: f64, b0: f64, g0: f64) -> Result<Fold> {
             });
         }
     }
-    Err(Error::NoConvergence {
-        method: "fold Newton (F = 0, det J = 0)",
-        reached: format!("last step {last:e} from start A = {a0}, B = {b0}, g = {g0}"),
-        advice: "this is a bug: the fold is a regular root of the augmented system".into(),
-    })
+    // Not expected: the fold is a regular root of the augmented system.
+    Err(Error::not_converged(
+        "fold Newton (F = 0, det J = 0)",
+        Reached::Newton {
+            a: a0,
+            b: b0,
+            g: g0,
+            last_step: Some(last),
+        },
+    ))
 }
 
 /// Continue the branch from (a, b, 0) in the direction of increasing (dir = +1) or decreasing
@@ -232,14 +237,16 @@ fn continue_to_fold(
             stats.rejected += 1;
             h *= 0.5;
             if h < H_MIN {
-                return Err(Error::NoConvergence {
-                    method: "(A, B) branch continuation",
-                    reached: format!(
-                        "step size {h:e} at A = {}, B = {}, g = {}",
-                        x[0], x[1], x[2]
-                    ),
-                    advice: "this is a bug: the branch is smooth between its folds".into(),
-                });
+                // Not expected: the branch is smooth between its folds.
+                return Err(Error::not_converged(
+                    "(A, B) branch continuation",
+                    Reached::StepSize {
+                        h,
+                        a: x[0],
+                        b: x[1],
+                        g: x[2],
+                    },
+                ));
             }
             continue;
         }
@@ -266,28 +273,34 @@ fn continue_to_fold(
         t = tn;
         h = (h * 1.3).min(H_MAX);
     }
-    Err(Error::NoConvergence {
-        method: "(A, B) branch continuation",
-        reached: format!(
-            "{MAX_STEPS} steps without a fold, at A = {}, B = {}, g = {}",
-            x[0], x[1], x[2]
-        ),
-        advice: "this is a bug: the branch has a fold on each side".into(),
-    })
+    // Not expected: the branch has a fold on each side.
+    Err(Error::not_converged(
+        "(A, B) branch continuation",
+        Reached::NoFold {
+            steps: MAX_STEPS,
+            a: x[0],
+            b: x[1],
+            g: x[2],
+        },
+    ))
 }
 
 impl Branch {
     /// Build the branch: solve at g = 0 from (0.1374, −0.2654), continue both ways to the folds.
     ///
     /// # Errors
-    /// [`Error::NoConvergence`] if any Newton solve fails (not expected for these equations).
+    /// [`Error::NotConverged`] if any Newton solve fails (not expected for these equations).
     pub fn new() -> Result<Self> {
         let (a0, b0, _) = newton_fixed_g(0.0, G0_GUESS.0, G0_GUESS.1, 50).ok_or_else(|| {
-            Error::NoConvergence {
-                method: "(A, B) Newton at g = 0",
-                reached: format!("no convergence from A = {}, B = {}", G0_GUESS.0, G0_GUESS.1),
-                advice: "this is a bug".into(),
-            }
+            Error::not_converged(
+                "(A, B) Newton at g = 0",
+                Reached::Newton {
+                    a: G0_GUESS.0,
+                    b: G0_GUESS.1,
+                    g: 0.0,
+                    last_step: None,
+                },
+            )
         })?;
         let d0 = derivatives(a0, b0, 0.0);
         let mut stats = BranchStats {
@@ -380,18 +393,18 @@ impl Branch {
     /// A(g), B(g) on the physical branch.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] for a non-finite g, [`Error::BeyondBranch`] for g outside
-    /// [g_lower_fold, g_upper_fold], [`Error::NoConvergence`] if Newton cannot stay on the branch
+    /// [`Error::Invalid`] for a non-finite g, [`Error::BeyondBranch`] for g outside
+    /// [g_lower_fold, g_upper_fold], [`Error::NotConverged`] if Newton cannot stay on the branch
     /// (not expected).
     pub fn solve(&self, g: f64) -> Result<AbPoint> {
         if !g.is_finite() {
-            return Err(Error::invalid(
-                "g",
+            return Err(Error::bad(
+                Param::G,
                 g,
-                format!(
-                    "must be a finite number in [{}, {}]",
-                    self.lower.g, self.upper.g
-                ),
+                Range::OnBranch {
+                    lo: self.lower.g,
+                    hi: self.upper.g,
+                },
             ));
         }
         let tol_end = |gf: f64| 4.0 * f64::EPSILON * gf.abs();
@@ -501,16 +514,15 @@ impl Branch {
                 return Ok(AbPoint { g, a, b });
             }
         }
-        Err(Error::NoConvergence {
-            method: "(A, B) Newton on the physical branch",
-            reached: format!(
-                "no root on the branch between g = {} and g = {}",
-                lo.g, hi.g
-            ),
-            advice: format!(
-                "this is a bug at g = {g}; the nearest fold is given by `fvk-sce fold`"
-            ),
-        })
+        // Not expected: Newton stays on the branch between two nodes.
+        Err(Error::not_converged(
+            "(A, B) Newton on the physical branch",
+            Reached::NoRoot {
+                g,
+                lo: lo.g,
+                hi: hi.g,
+            },
+        ))
     }
 }
 

@@ -261,7 +261,7 @@ impl AbTable {
     /// Roots, series and "A alone" at every g.
     ///
     /// # Errors
-    /// The first g that is not finite or lies beyond the branch ([`crate::Error::InvalidArgument`],
+    /// The first g that is not finite or lies beyond the branch ([`crate::Error::Invalid`],
     /// [`crate::Error::BeyondBranch`]); an order outside its range.
     pub fn compute(branch: &Branch, gs: &[f64], order: usize) -> crate::Result<Self> {
         let root0 = branch.solve(0.0)?;
@@ -313,7 +313,7 @@ impl AbFigure {
     /// Sample `n` points from g = 0 to the fold.
     ///
     /// # Errors
-    /// As [`AbTable::compute`]; `n < 2` is [`crate::Error::InvalidArgument`].
+    /// As [`AbTable::compute`]; `n < 2` is [`crate::Error::Invalid`].
     pub fn compute(
         branch: &Branch,
         n: usize,
@@ -321,7 +321,11 @@ impl AbFigure {
         high_order: usize,
     ) -> crate::Result<Self> {
         if n < 2 {
-            return Err(crate::Error::invalid("points", n, "must be at least 2"));
+            return Err(crate::Error::bad(
+                crate::error::Param::Points,
+                n,
+                crate::error::Range::AtLeast(2),
+            ));
         }
         let fold = branch.upper_fold();
         let root0 = branch.solve(0.0)?;

@@ -8,7 +8,7 @@
 //! coefficient of each product is computed per order, so order K costs O(K²).
 
 use super::{derivatives, residual, C1};
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Reached, Result};
 use serde::Serialize;
 
 /// Highest series order the tool accepts. The coefficients grow like |g_c|⁻ⁿ with
@@ -34,13 +34,16 @@ impl SeriesParams {
     /// Check 1 ≤ order ≤ [`MAX_ORDER`].
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `order` and its range.
+    /// [`Error::Invalid`] naming `order` and its range.
     pub fn validate(&self) -> Result<()> {
         if self.order == 0 || self.order > MAX_ORDER {
-            return Err(Error::invalid(
-                "order",
+            return Err(Error::bad(
+                Param::Order,
                 self.order,
-                format!("must satisfy 1 <= order <= {MAX_ORDER}"),
+                Range::Between {
+                    lo: 1,
+                    hi: MAX_ORDER as u64,
+                },
             ));
         }
         Ok(())
@@ -73,21 +76,23 @@ impl AbSeries {
     /// Compute the series to `params.order`, starting from the physical root (a0, b0) at g = 0.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] for an order outside its range; [`Error::NoConvergence`] if
+    /// [`Error::Invalid`] for an order outside its range; [`Error::NotConverged`] if
     /// (a0, b0) is not a regular root at g = 0.
     pub fn compute(params: SeriesParams, a0: f64, b0: f64) -> Result<Self> {
         params.validate()?;
         let r = residual(a0, b0, 0.0);
         let d = derivatives(a0, b0, 0.0);
         if r[0].abs().max(r[1].abs()) > 1e-12 || d.det.abs() < 1e-12 || a0 <= 0.0 {
-            return Err(Error::NoConvergence {
-                method: "(A, B) series",
-                reached: format!(
-                    "start A0 = {a0}, B0 = {b0} has residual {r:?}, det J {}",
-                    d.det
-                ),
-                advice: "start from the physical root at g = 0 (Branch::solve(0.0))".into(),
-            });
+            // The caller should start from the physical root at g = 0 (`Branch::solve(0.0)`).
+            return Err(Error::not_converged(
+                "(A, B) series",
+                Reached::BadStart {
+                    a0,
+                    b0,
+                    residual: [r[0], r[1]],
+                    det: d.det,
+                },
+            ));
         }
         let k = params.order.max(RADIUS_ORDER);
         let mut s = Products::new(k, a0, b0);

@@ -8,7 +8,7 @@ pub use exact::ExactGamma;
 pub mod residual;
 pub mod shooting;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Reached, Result};
 use serde::Serialize;
 
 /// A validated continuum problem: coupling g ≥ 0 and cut-off Λ > 0.
@@ -24,17 +24,13 @@ impl ContinuumParams {
     /// Validate g (finite, ≥ 0) and Λ (finite, > 0).
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `g` or `cutoff`.
+    /// [`Error::Invalid`] naming `g` or `cutoff`.
     pub fn new(g: f64, cutoff: f64) -> Result<Self> {
         if !(g.is_finite() && g >= 0.0) {
-            return Err(Error::invalid("g", g, "must be a finite number >= 0"));
+            return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
         }
         if !(cutoff.is_finite() && cutoff > 0.0) {
-            return Err(Error::invalid(
-                "cutoff",
-                cutoff,
-                "must be a finite number > 0",
-            ));
+            return Err(Error::bad(Param::Cutoff, cutoff, Range::FiniteAbove(0.0)));
         }
         Ok(ContinuumParams { g, cutoff })
     }
@@ -69,6 +65,27 @@ pub struct Methods {
     pub shoot_q: bool,
     /// The stable shooting in ln q.
     pub shoot_log: bool,
+}
+
+/// What [`Comparison::compute_with`] does when a shooting solver fails.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OnFailure {
+    /// Return the solver's error.
+    Stop,
+    /// Record it in [`Comparison::failed`] and compare the other routes.
+    Record,
+}
+
+/// A shooting solver that failed, and how far it got.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Failed {
+    /// The solver (`shoot-q`, `shoot-log`).
+    pub method: &'static str,
+    /// Why, in words.
+    pub why: String,
+    /// Why, as data.
+    #[serde(skip)]
+    pub reached: Reached,
 }
 
 /// One grid point of a [`Comparison`]: Γ from every route. `None` where a route does not apply
@@ -150,6 +167,9 @@ pub struct Comparison {
     pub shooting_gamma_at_cutoff: PerSolver,
     /// Solver run times, seconds.
     pub seconds: PerSolver,
+    /// Shooting solvers that failed (only with [`OnFailure::Record`]); their columns are absent.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub failed: Vec<Failed>,
 }
 
 /// Relative error of `approx` against `exact` (both as Γ/x⁴), `None` if `approx` is not finite.
@@ -166,7 +186,7 @@ impl Comparison {
     /// Compute every route on the log grid of `points` from `q_min` to Λ.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] for q_min outside (0, Λ) or fewer than 2 points or a bad
+    /// [`Error::Invalid`] for q_min outside (0, Λ) or fewer than 2 points or a bad
     /// series order; solver errors from [`shooting`].
     pub fn compute(
         p: ContinuumParams,
@@ -177,15 +197,48 @@ impl Comparison {
         series_order: usize,
         branch: &crate::ab::Branch,
     ) -> Result<Self> {
+        Self::compute_with(
+            p,
+            q_min,
+            points,
+            methods,
+            shooting,
+            series_order,
+            branch,
+            OnFailure::Stop,
+        )
+    }
+
+    /// [`Comparison::compute`], with a choice of what a failing shooting solver does: with
+    /// [`OnFailure::Record`] the exact solution and the approximations are still compared and
+    /// the failure is listed in [`Comparison::failed`] (at g = 1e300 both shots fail, the exact
+    /// Γ(Λ) does not).
+    ///
+    /// # Errors
+    /// As [`Comparison::compute`]; with [`OnFailure::Record`] no shooting error.
+    #[allow(clippy::too_many_arguments)]
+    pub fn compute_with(
+        p: ContinuumParams,
+        q_min: f64,
+        points: usize,
+        methods: Methods,
+        shooting: shooting::ShootingParams,
+        series_order: usize,
+        branch: &crate::ab::Branch,
+        on_failure: OnFailure,
+    ) -> Result<Self> {
         if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
-            return Err(Error::invalid(
-                "q-min",
+            return Err(Error::bad(
+                Param::QMin,
                 q_min,
-                format!("must satisfy 0 < q-min < cutoff = {}", p.cutoff),
+                Range::OpenBelow {
+                    other: Param::Cutoff,
+                    bound: p.cutoff,
+                },
             ));
         }
         if points < 2 {
-            return Err(Error::invalid("points", points, "must be at least 2"));
+            return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
         }
         crate::ab::SeriesParams {
             order: series_order,
@@ -204,13 +257,26 @@ impl Comparison {
         )?;
         let ab_series = series.eval(p.g);
         let a_alone = crate::ab::a_alone(p.g);
+        let mut failed = Vec::new();
+        let mut keep = |r: Result<shooting::ShootingSolution>| match (r, on_failure) {
+            (Ok(s), _) => Ok(Some(s)),
+            (Err(Error::NotConverged { method, reached }), OnFailure::Record) => {
+                failed.push(Failed {
+                    method,
+                    why: reached.to_string(),
+                    reached,
+                });
+                Ok(None)
+            }
+            (Err(e), _) => Err(e),
+        };
         let sq = if methods.shoot_q {
-            Some(shooting::shoot_q(p, &qs, shooting)?)
+            keep(shooting::shoot_q(p, &qs, shooting))?
         } else {
             None
         };
         let sl = if methods.shoot_log {
-            Some(shooting::shoot_log(p, &qs, shooting)?)
+            keep(shooting::shoot_log(p, &qs, shooting))?
         } else {
             None
         };
@@ -267,6 +333,7 @@ impl Comparison {
                 shoot_q: sq.as_ref().map(|s| s.seconds),
                 shoot_log: sl.as_ref().map(|s| s.seconds),
             },
+            failed,
         })
     }
 }
@@ -305,7 +372,7 @@ impl OdeFigure {
     /// Solver errors; `n < 2` is invalid.
     pub fn compute(gs: &[f64], n: usize, series_order: usize) -> Result<Self> {
         if n < 2 {
-            return Err(Error::invalid("points", n, "must be at least 2"));
+            return Err(Error::bad(Param::Points, n, Range::AtLeast(2)));
         }
         let branch = crate::ab::Branch::new()?;
         let root0 = branch.solve(0.0)?;

@@ -21,7 +21,8 @@
 //! backward or negative-x runs (../shared/DEPENDENCIES.md), and use Sparse output.
 
 use super::ContinuumParams;
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Reached, Result};
+use crate::observe::{Observe, Quiet};
 use ode_solvers::{Dop853, OutputType, SVector, System, Vector2, Vector3};
 use roots::Convergency;
 use serde::Serialize;
@@ -61,16 +62,20 @@ impl ShootingParams {
     /// Check 0 < tol < 1 and 0 < q_stop < 1.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `tol`.
+    /// [`Error::Invalid`] naming `tol`.
     pub fn validate(&self) -> Result<()> {
         if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1.0) {
-            return Err(Error::invalid("tol", self.tol, "must satisfy 0 < tol < 1"));
+            return Err(Error::bad(
+                Param::Tol,
+                self.tol,
+                Range::Open { lo: 0.0, hi: 1.0 },
+            ));
         }
         if !(self.q_stop > 0.0 && self.q_stop < 1.0) {
-            return Err(Error::invalid(
-                "q-stop",
+            return Err(Error::bad(
+                Param::QStop,
                 self.q_stop,
-                "must satisfy 0 < q-stop < 1",
+                Range::Open { lo: 0.0, hi: 1.0 },
             ));
         }
         Ok(())
@@ -170,11 +175,12 @@ fn run<const N: usize, S: System<f64, SVector<f64, N>>>(
             });
         }
         Err(e) => {
-            return Err(Error::NoConvergence {
+            return Err(Error::not_converged(
                 method,
-                reached: format!("Dop853 stopped: {e}"),
-                advice: "loosen --tol".into(),
-            })
+                Reached::Integrator {
+                    message: e.to_string(),
+                },
+            ))
         }
     };
     let (xs, ys) = (solver.x_out(), solver.y_out());
@@ -206,8 +212,10 @@ impl Convergency<f64> for Width {
 
 /// A shooting function with a memo (roots' Brent re-evaluates the bracket ends every
 /// iteration) and a record of the tightest sign-change bracket seen.
-struct Shot<F: FnMut(f64) -> Result<f64>> {
+struct Shot<'o, F: FnMut(f64) -> Result<f64>> {
     f: F,
+    method: &'static str,
+    obs: &'o dyn Observe,
     memo: Vec<(f64, f64)>,
     neg: f64,
     pos: f64,
@@ -215,10 +223,12 @@ struct Shot<F: FnMut(f64) -> Result<f64>> {
     evaluations: usize,
 }
 
-impl<F: FnMut(f64) -> Result<f64>> Shot<F> {
-    fn new(f: F) -> Self {
+impl<'o, F: FnMut(f64) -> Result<f64>> Shot<'o, F> {
+    fn new(f: F, method: &'static str, obs: &'o dyn Observe) -> Self {
         Shot {
             f,
+            method,
+            obs,
             memo: Vec::new(),
             neg: f64::NEG_INFINITY,
             pos: f64::INFINITY,
@@ -228,7 +238,13 @@ impl<F: FnMut(f64) -> Result<f64>> Shot<F> {
     }
 
     fn eval(&mut self, x: f64) -> f64 {
-        if let Some(&(_, y)) = self.memo.iter().rev().find(|(m, _)| *m == x) {
+        // The same argument again (Brent re-evaluates its ends): compare bit patterns.
+        if let Some(&(_, y)) = self
+            .memo
+            .iter()
+            .rev()
+            .find(|(m, _)| m.to_bits() == x.to_bits())
+        {
             return y;
         }
         if self.error.is_some() {
@@ -237,6 +253,7 @@ impl<F: FnMut(f64) -> Result<f64>> Shot<F> {
         self.evaluations += 1;
         match (self.f)(x) {
             Ok(y) => {
+                self.obs.shot(self.method, self.evaluations, x, y);
                 if y < 0.0 && x > self.neg {
                     self.neg = x;
                 }
@@ -260,7 +277,7 @@ impl<F: FnMut(f64) -> Result<f64>> Shot<F> {
 /// Find a bracket [lo, hi] with f(lo) < 0 < f(hi) for an increasing f, growing geometrically
 /// from `x0` (×/÷ 2, at most 60 times each way; `floor` bounds lo from below).
 fn bracket<F: FnMut(f64) -> Result<f64>>(
-    shot: &mut Shot<F>,
+    shot: &mut Shot<'_, F>,
     x0: f64,
     floor: f64,
     method: &'static str,
@@ -284,7 +301,7 @@ fn bracket<F: FnMut(f64) -> Result<f64>>(
         if let Some(e) = shot.error.take() {
             return Err(e);
         }
-        if !tried.iter().any(|&(x, _)| x == hi) {
+        if !tried.iter().any(|&(x, _)| x.to_bits() == hi.to_bits()) {
             tried.push((hi, y));
         }
         if y >= 0.0 {
@@ -297,24 +314,16 @@ fn bracket<F: FnMut(f64) -> Result<f64>>(
     if ylo <= 0.0 && yhi >= 0.0 {
         Ok((lo, hi))
     } else {
-        let list: Vec<String> = tried
-            .iter()
-            .map(|(x, y)| format!("{x:.6e} -> {y:.3e}"))
-            .collect();
-        Err(Error::NoConvergence {
+        Err(Error::not_converged(
             method,
-            reached: format!(
-                "no sign change of the shooting function; tried {}",
-                list.join(", ")
-            ),
-            advice: "check g and the cut-off".into(),
-        })
+            Reached::NoSignChange { tried },
+        ))
     }
 }
 
 /// Brent on a bracketed increasing shooting function; the relative bracket width `tol`.
 fn solve_bracketed<F: FnMut(f64) -> Result<f64>>(
-    shot: &mut Shot<F>,
+    shot: &mut Shot<'_, F>,
     lo: f64,
     hi: f64,
     tol: f64,
@@ -331,17 +340,16 @@ fn solve_bracketed<F: FnMut(f64) -> Result<f64>>(
     }
     match r {
         Ok(x) => Ok(x),
-        Err(_) => Err(Error::NoConvergence {
+        Err(_) => Err(Error::not_converged(
             method,
-            reached: format!(
-                "bracket [{:.17e}, {:.17e}] (relative width {:.1e}) after {} evaluations",
-                shot.neg,
-                shot.pos,
-                (shot.pos - shot.neg).abs() / shot.pos.abs().max(1.0),
-                shot.evaluations
-            ),
-            advice: format!("a tolerance of {tol:e} is below what the shooting function resolves; use --tol >= {MIN_TOL:e}"),
-        }),
+            Reached::Bracket {
+                lo: shot.neg,
+                hi: shot.pos,
+                evals: shot.evaluations,
+                tol,
+                min_tol: MIN_TOL,
+            },
+        )),
     }
 }
 
@@ -370,10 +378,24 @@ impl System<f64, Vector3<f64>> for DownwardOde {
 /// the grid `qs` (ascending, within (0, Λ]); NaN below `params.q_stop`·Λ.
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] for bad tolerances; [`Error::NoConvergence`] when no bracket is
+/// [`Error::Invalid`] for bad tolerances; [`Error::NotConverged`] when no bracket is
 /// found (with the values tried), when Dop853 fails, or when `params.tol` < [`MIN_TOL`] (with
 /// the bracket reached).
 pub fn shoot_q(p: ContinuumParams, qs: &[f64], params: ShootingParams) -> Result<ShootingSolution> {
+    shoot_q_observed(p, qs, params, &Quiet)
+}
+
+/// [`shoot_q`], reporting each evaluation of the shooting function to `obs`
+/// ([`Observe::shot`]).
+///
+/// # Errors
+/// As [`shoot_q`].
+pub fn shoot_q_observed(
+    p: ContinuumParams,
+    qs: &[f64],
+    params: ShootingParams,
+    obs: &dyn Observe,
+) -> Result<ShootingSolution> {
     params.validate()?;
     let method = "shoot-q";
     let start = Instant::now();
@@ -406,7 +428,7 @@ pub fn shoot_q(p: ContinuumParams, qs: &[f64], params: ShootingParams) -> Result
     };
     // Start from the small-q form with "A alone" at q = Λ: √((3π/4)A), exact as g → ∞.
     let gamma0 = (0.75 * PI * crate::ab::a_alone(p.g)).sqrt();
-    let mut shot = Shot::new(&mut f);
+    let mut shot = Shot::new(&mut f, method, obs);
     let (lo, hi) = bracket(&mut shot, gamma0, 0.0, method)?;
     let gamma = solve_bracketed(&mut shot, lo, hi, rtol, params.max_evaluations, method)?;
     let bracket = (shot.neg, shot.pos);
@@ -467,17 +489,16 @@ fn finish(
     tol: f64,
 ) -> Result<ShootingSolution> {
     if tol < MIN_TOL {
-        return Err(Error::NoConvergence {
+        return Err(Error::not_converged(
             method,
-            reached: format!(
-                "Gamma(cutoff) = {gamma_at_cutoff:.17e} with the bracket [{:.17e}, {:.17e}] at \
-                 tolerance {MIN_TOL:e}",
-                bracket.0, bracket.1
-            ),
-            advice: format!(
-                "--tol {tol:e} is below what double precision allows; use --tol >= {MIN_TOL:e}"
-            ),
-        });
+            Reached::Precision {
+                gamma_at_cutoff,
+                lo: bracket.0,
+                hi: bracket.1,
+                tol,
+                min_tol: MIN_TOL,
+            },
+        ));
     }
     Ok(ShootingSolution {
         method,
@@ -537,6 +558,20 @@ pub fn shoot_log(
     qs: &[f64],
     params: ShootingParams,
 ) -> Result<ShootingSolution> {
+    shoot_log_observed(p, qs, params, &Quiet)
+}
+
+/// [`shoot_log`], reporting each evaluation of the shooting function to `obs`
+/// ([`Observe::shot`]).
+///
+/// # Errors
+/// As [`shoot_q`].
+pub fn shoot_log_observed(
+    p: ContinuumParams,
+    qs: &[f64],
+    params: ShootingParams,
+    obs: &dyn Observe,
+) -> Result<ShootingSolution> {
     params.validate()?;
     let method = "shoot-log";
     let start = Instant::now();
@@ -553,7 +588,7 @@ pub fn shoot_log(
         Ok(4.0 * u + du - 4.0 * p.g)
     };
     let a0 = crate::ab::a_alone(p.g);
-    let mut shot = Shot::new(&mut f);
+    let mut shot = Shot::new(&mut f, method, obs);
     // A − t₀ > 0 keeps the start real: A may go down toward t₀ but not past it.
     let (lo, hi) = bracket(&mut shot, a0, t0 + 1e-3, method)?;
     let a = solve_bracketed(&mut shot, lo, hi, rtol, params.max_evaluations, method)?;

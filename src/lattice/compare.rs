@@ -8,7 +8,7 @@
 
 use super::solve::LatticeSolution;
 use super::LatticeProblem;
-use crate::error::{Error, Result};
+use crate::error::{Error, Reached, Result};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use serde::Serialize;
@@ -86,7 +86,7 @@ impl CostFunction for FitProblem<'_> {
 /// Fit `eq:S_n` with A, B free to the points (n, S) with cut-off `n_max`, starting at (a0, b0).
 ///
 /// # Errors
-/// [`Error::NoConvergence`] if argmin fails (fewer than 3 points, say).
+/// [`Error::NotConverged`] if argmin fails (fewer than 3 points, say).
 pub fn fit_s_form(n: &[f64], s: &[f64], n_max: f64, a0: f64, b0: f64) -> Result<Fit> {
     fit_s_form_weighted(n, s, None, n_max, a0, b0)
 }
@@ -105,11 +105,10 @@ pub fn fit_s_form_weighted(
     b0: f64,
 ) -> Result<Fit> {
     if n.len() < 3 {
-        return Err(Error::NoConvergence {
-            method: "S_n fit",
-            reached: format!("{} points on the ray", n.len()),
-            advice: "use a larger --n".into(),
-        });
+        return Err(Error::not_converged(
+            "S_n fit",
+            Reached::TooFewPoints { points: n.len() },
+        ));
     }
     let x: Vec<f64> = n.iter().map(|v| v / n_max).collect();
     let ln_s: Vec<f64> = s.iter().map(|v| v.ln()).collect();
@@ -133,10 +132,13 @@ pub fn fit_s_form_weighted(
         w: &w,
     };
     let simplex = vec![vec![a0, b0], vec![a0 + 0.05, b0], vec![a0, b0 + 0.05]];
-    let err = |e: argmin::core::Error| Error::NoConvergence {
-        method: "S_n fit (Nelder-Mead)",
-        reached: e.to_string(),
-        advice: "check the data on the ray".into(),
+    let err = |e: argmin::core::Error| {
+        Error::not_converged(
+            "S_n fit (Nelder-Mead)",
+            Reached::Optimizer {
+                message: e.to_string(),
+            },
+        )
     };
     let solver = NelderMead::new(simplex)
         .with_sd_tolerance(1e-15)

@@ -20,21 +20,8 @@ use std::sync::Arc;
 
 type C = Complex<f64>;
 
-/// Smallest L ≥ `min` whose prime factors are 2, 3, 5, 7 (fast sizes for rustfft), preferring
-/// even L.
-pub fn fft_len(min: usize) -> usize {
-    let smooth = |mut x: usize| {
-        for p in [2, 3, 5, 7] {
-            while x.is_multiple_of(p) {
-                x /= p;
-            }
-        }
-        x == 1
-    };
-    (min..)
-        .find(|&x| x.is_multiple_of(2) && smooth(x))
-        .unwrap_or(min)
-}
+// transitional: langevin (cubic.rs still names lattice::fft::fft_len; it lives in fft2 now)
+pub use crate::fft2::fft_len;
 
 /// Bytes the operator allocates for half-width N: six L×L complex arrays.
 pub fn memory_bytes(n: usize) -> u128 {

@@ -13,7 +13,7 @@ pub mod fft;
 pub mod naive;
 pub mod solve;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use crate::modes::ModeSet;
 
 /// A lattice problem: coupling and mode set.
@@ -26,13 +26,16 @@ pub struct LatticeProblem {
 }
 
 impl LatticeProblem {
-    /// Validate g (finite, ≥ 0).
+    /// Validate g (finite, 0 ≤ g ≤ [`G_MAX`]).
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `g`.
+    /// [`Error::Invalid`] naming `g`.
     pub fn new(g: f64, modes: ModeSet) -> Result<Self> {
         if !(g.is_finite() && g >= 0.0) {
-            return Err(Error::invalid("g", g, "must be a finite number >= 0"));
+            return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
+        }
+        if g > G_MAX {
+            return Err(Error::bad(Param::G, g, Range::Representable { max: G_MAX }));
         }
         Ok(LatticeProblem { g, modes })
     }
@@ -51,6 +54,12 @@ impl LatticeProblem {
     }
 }
 
+/// The largest coupling the lattice solves. Its starting guess, the exact continuum Γ, needs
+/// z₁² = (4g/√(3π))² to be a double, i.e. g ≲ 1.03e154 (beyond, z₁² = ∞ and the guess is ∞,
+/// so the iteration sits at residual 1); 1e150 leaves room. There Γ ≈ g|n|⁴ ≤ 1e150·n_max⁴
+/// and F_l = |l|²/Γ_l ≥ 1e-150/n_max² stay normal doubles for every N ≤ 16384.
+pub const G_MAX: f64 = 1e150;
+
 /// The map T(Γ)_n = g|n|⁴ + ½ Σ …, the right-hand side of `eq:disc integ equ`.
 pub trait Operator {
     /// Write T(Γ) into `out` (both on the (2N+1)² grid, entries off the mode set ignored in
@@ -58,22 +67,7 @@ pub trait Operator {
     fn apply(&mut self, gamma: &[f64], out: &mut [f64]);
 }
 
-/// Physical memory of this machine in bytes (MemTotal of /proc/meminfo; 24 GiB if unreadable).
-pub fn machine_memory() -> u128 {
-    std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("MemTotal:"))
-                .and_then(|l| {
-                    l.split_whitespace()
-                        .nth(1)
-                        .and_then(|v| v.parse::<u128>().ok())
-                })
-        })
-        .map(|kib| kib * 1024)
-        .unwrap_or(24 << 30)
-}
+pub use crate::sysinfo::machine_memory;
 
 /// Bytes a solve of half-width N needs: the FFT operator's arrays plus the iteration's vectors
 /// (Anderson history of depth `depth`, Γ, T), all O(N²).
@@ -141,7 +135,7 @@ pub const PAPER_ANGLES: [f64; 4] = [0.0, 15.0, 30.0, 45.0];
 /// ```
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] for bad g, N, tol, or an N whose memory would exceed 80 % of the
+/// [`Error::Invalid`] for bad g, N, tol, or an N whose memory would exceed 80 % of the
 /// machine; solver errors.
 pub fn run(
     g: f64,
@@ -149,29 +143,43 @@ pub fn run(
     n: usize,
     params: solve::LatticeParams,
 ) -> Result<LatticeReport> {
+    run_observed(g, kind, n, params, &crate::observe::Quiet)
+}
+
+/// [`run`], reporting the iteration's sweeps to `obs`.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_observed(
+    g: f64,
+    kind: crate::modes::ModeKind,
+    n: usize,
+    params: solve::LatticeParams,
+    obs: &dyn crate::observe::Observe,
+) -> Result<LatticeReport> {
     let start = std::time::Instant::now();
     let modes = ModeSet::new(kind, n)?;
     let problem = LatticeProblem::new(g, modes)?;
     params.validate()?;
     let need = solve_memory_bytes(n, params.depth);
-    let have = machine_memory() * 8 / 10;
+    let have = crate::sysinfo::memory_budget();
     if need > have {
         let mut nmax = n;
         while nmax > 1 && solve_memory_bytes(nmax, params.depth) > have {
             nmax = nmax * 9 / 10;
         }
-        return Err(Error::invalid(
-            "n",
+        return Err(Error::bad(
+            Param::N,
             n,
-            format!(
-                "needs {:.1} GiB, more than 80% of this machine's {:.1} GiB; use n <= {nmax}",
-                need as f64 / (1u64 << 30) as f64,
-                machine_memory() as f64 / (1u64 << 30) as f64
-            ),
+            Range::Memory {
+                need_gib: crate::sysinfo::gib(need),
+                have_gib: crate::sysinfo::gib(crate::sysinfo::machine_memory()),
+                max: nmax,
+            },
         ));
     }
     let mut op = fft::FftOperator::new(&problem);
-    let sol = solve::solve(&problem, &mut op, params, start)?;
+    let sol = solve::solve_observed(&problem, &mut op, params, start, obs)?;
     let cmp = compare::compare(&problem, &sol, &PAPER_ANGLES)?;
     let side = problem.modes.side();
     Ok(LatticeReport {
@@ -228,7 +236,7 @@ pub fn ab_scan(gs: &[f64], kind: crate::modes::ModeKind, n: usize) -> Result<AbS
         for (k, ray) in r.angles.iter().enumerate() {
             let f = ray
                 .fit
-                .ok_or_else(|| Error::invalid("n", n, "must be >= 3 to fit rays"))?;
+                .ok_or_else(|| Error::bad(Param::N, n, Range::Fit { min: 3 }))?;
             a[k].push(f.a);
             b[k].push(f.b);
         }

@@ -3,7 +3,8 @@
 //! makes its F_l, hence T, small), the geometric mean halves that overshoot in log space.
 
 use super::{LatticeProblem, Operator};
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Reached, Result};
+use crate::observe::{Observe, Quiet};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 use std::time::Instant;
@@ -47,10 +48,14 @@ impl LatticeParams {
     /// Check 0 < tol < 1.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `tol`.
+    /// [`Error::Invalid`] naming `tol`.
     pub fn validate(&self) -> Result<()> {
         if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1.0) {
-            return Err(Error::invalid("tol", self.tol, "must satisfy 0 < tol < 1"));
+            return Err(Error::bad(
+                Param::Tol,
+                self.tol,
+                Range::Open { lo: 0.0, hi: 1.0 },
+            ));
         }
         Ok(())
     }
@@ -71,16 +76,37 @@ pub struct LatticeSolution {
     pub seconds: f64,
 }
 
+/// The name errors give the iteration.
+pub const METHOD: &str = "lattice iteration";
+
 /// Solve from the continuum starting guess with operator `op`.
 ///
 /// # Errors
-/// [`Error::NoConvergence`] when the residual stops improving above `tol` (a tolerance below
+/// [`Error::NotConverged`] when the residual stops improving above `tol` (a tolerance below
 /// rounding) or the sweep cap is hit, with the residual reached.
 pub fn solve<O: Operator>(
     problem: &LatticeProblem,
     op: &mut O,
     params: LatticeParams,
     start: Instant,
+) -> Result<LatticeSolution> {
+    solve_observed(problem, op, params, start, &Quiet)
+}
+
+/// Sweeps without halving the best residual after which the iteration gives up: rounding has
+/// won (Anderson's residual wanders within a factor ~2 once it has reached ~1e-15).
+const STALL_WINDOW: usize = 40;
+
+/// [`solve`], reporting each sweep's residual to `obs` ([`Observe::sweep`]).
+///
+/// # Errors
+/// As [`solve`].
+pub fn solve_observed<O: Operator>(
+    problem: &LatticeProblem,
+    op: &mut O,
+    params: LatticeParams,
+    start: Instant,
+    obs: &dyn Observe,
 ) -> Result<LatticeSolution> {
     params.validate()?;
     let ms = &problem.modes;
@@ -108,12 +134,9 @@ pub fn solve<O: Operator>(
             gx[j] = 0.5 * (x[j] + t[i].ln());
         }
         history.push(res);
+        obs.sweep(sweep, res);
         if !res.is_finite() {
-            return Err(Error::NoConvergence {
-                method: "lattice iteration",
-                reached: format!("a non-finite residual at sweep {sweep}"),
-                advice: "use --iteration baseline".into(),
-            });
+            return Err(Error::not_converged(METHOD, Reached::NonFinite { sweep }));
         }
         if res <= params.tol {
             return Ok(LatticeSolution {
@@ -127,19 +150,18 @@ pub fn solve<O: Operator>(
         if res < 0.5 * best {
             best = res;
             best_at = sweep;
-        } else if sweep - best_at > 40 {
-            return Err(Error::NoConvergence {
-                method: "lattice iteration",
-                reached: format!(
-                    "residual {:.3e} after {sweep} sweeps (no halving in the last 40; best {:.3e})",
-                    res, best
-                ),
-                advice: format!(
-                    "--tol {:e} is below what rounding allows here; use --tol >= {:.0e}",
-                    params.tol,
-                    (best * 10.0).max(1e-15)
-                ),
-            });
+        } else if sweep - best_at > STALL_WINDOW {
+            return Err(Error::not_converged(
+                METHOD,
+                Reached::Stalled {
+                    value: res,
+                    sweeps: sweep,
+                    best,
+                    window: STALL_WINDOW,
+                    tol: params.tol,
+                    min_tol: (best * 10.0).max(1e-15),
+                },
+            ));
         }
         let xv = DVector::from_vec(x.clone());
         let f = &gx - &xv;
@@ -184,13 +206,11 @@ pub fn solve<O: Operator>(
         };
         x = next.iter().copied().collect();
     }
-    Err(Error::NoConvergence {
-        method: "lattice iteration",
-        reached: format!(
-            "residual {:.3e} after {} sweeps",
-            history.last().copied().unwrap_or(f64::NAN),
-            params.max_sweeps
-        ),
-        advice: "raise the sweep cap or loosen --tol".into(),
-    })
+    Err(Error::not_converged(
+        METHOD,
+        Reached::Residual {
+            value: history.last().copied().unwrap_or(f64::NAN),
+            sweeps: params.max_sweeps,
+        },
+    ))
 }

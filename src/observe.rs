@@ -1,0 +1,24 @@
+//! Progress of the solvers, reported through one trait (argmin's `Observe`): every method has a
+//! no-op default, so an observer implements only what it shows. Solvers never print; the binary
+//! draws progress bars from these calls. `Sync`, because the simulator's runs advance in
+//! parallel and share one observer.
+
+/// Progress reports; all methods default to nothing.
+pub trait Observe: Sync {
+    /// The lattice iteration finished sweep `sweep` (1-based) with residual
+    /// max_n |T(Γ)_n/Γ_n − 1| = `residual`.
+    fn sweep(&self, _sweep: usize, _residual: f64) {}
+
+    /// A shooting solver (`method`) evaluated its shooting function for the `evaluation`-th
+    /// time (1-based) at `parameter`, giving `value` (its root is the solution).
+    fn shot(&self, _method: &'static str, _evaluation: usize, _parameter: f64, _value: f64) {}
+
+    /// The simulator did `steps` more steps (summed over runs).
+    fn advance(&self, _steps: u64) {}
+}
+
+/// An observer that ignores everything.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Quiet;
+
+impl Observe for Quiet {}

@@ -54,7 +54,7 @@ fn main() {
         },
     };
     if let Err(e) = app::run(cli) {
-        eprintln!("error: {e}");
+        eprintln!("error: {}", app::words::words(&e));
         std::process::exit(e.exit_code());
     }
 }

@@ -1,5 +1,9 @@
 //! Turns parsed arguments into validated parameters, calls the library, and hands results to the
-//! writers. No physics here.
+//! writers. No physics here. [`words`] turns library errors into command-line messages,
+//! [`tables`] prints results for people.
+
+pub mod tables;
+pub mod words;
 
 use crate::cli::{
     AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
@@ -8,7 +12,8 @@ use crate::cli::{
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
-use fvk_sce::output::table::{sig, Table};
+use fvk_sce::error::{Param, Range};
+use fvk_sce::output::table::sig;
 use fvk_sce::output::{plot, to_json, write_file};
 use fvk_sce::{report, Error, Result};
 use serde_json::json;
@@ -40,11 +45,11 @@ pub fn run(cli: Cli) -> Result<()> {
     }
 }
 
-fn finite(name: &'static str, x: f64) -> Result<f64> {
+fn finite(param: Param, x: f64) -> Result<f64> {
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(Error::invalid(name, x, "must be a finite number"))
+        Err(Error::bad(param, x, Range::Finite))
     }
 }
 
@@ -52,28 +57,31 @@ fn couplings(a: &AbArgs) -> Result<Vec<f64>> {
     let Some(from) = a.from else {
         return Ok(a.g.clone());
     };
-    let from = finite("from", from)?;
-    let to = finite("to", a.to.unwrap_or(f64::NAN))?;
-    let step = finite("step", a.step.unwrap_or(f64::NAN))?;
+    let from = finite(Param::From, from)?;
+    let to = finite(Param::To, a.to.unwrap_or(f64::NAN))?;
+    let step = finite(Param::Step, a.step.unwrap_or(f64::NAN))?;
     if step <= 0.0 {
-        return Err(Error::invalid("step", step, "must be > 0"));
+        return Err(Error::bad(Param::Step, step, Range::Above(0.0)));
     }
     if to < from {
-        return Err(Error::invalid(
-            "to",
+        return Err(Error::bad(
+            Param::To,
             to,
-            format!("must be >= --from = {from} (the range would be empty)"),
+            Range::NotBelow {
+                other: Param::From,
+                bound: from,
+            },
         ));
     }
     let n = (to - from) / step;
     if n + 1.0 > MAX_RANGE_POINTS as f64 {
-        return Err(Error::invalid(
-            "step",
+        return Err(Error::bad(
+            Param::Step,
             step,
-            format!(
-                "gives {:.0} points; at most {MAX_RANGE_POINTS} allowed",
-                n + 1.0
-            ),
+            Range::MaxPoints {
+                points: n + 1.0,
+                max: MAX_RANGE_POINTS,
+            },
         ));
     }
     Ok(report::grid(from, to, step))
@@ -83,7 +91,7 @@ fn ab(a: AbArgs) -> Result<()> {
     SeriesParams { order: a.order }.validate()?;
     let gs = couplings(&a)?;
     if gs.is_empty() {
-        return Err(Error::invalid("g", "(none)", "give at least one coupling"));
+        return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
     }
     let branch = Branch::new()?;
     let table = AbTable::compute(&branch, &gs, a.order)?;
@@ -94,28 +102,7 @@ fn ab(a: AbArgs) -> Result<()> {
         println!("{}", to_json(&table));
         return Ok(());
     }
-    let series_head = format!("A_series[{}]", a.order);
-    let series_head_b = format!("B_series[{}]", a.order);
-    let mut t = Table::new([
-        "g",
-        "A",
-        "B",
-        series_head.as_str(),
-        series_head_b.as_str(),
-        "A_alone",
-    ]);
-    for r in &table.points {
-        t.push([
-            sig(r.g, 6),
-            sig(r.a, 14),
-            sig(r.b, 14),
-            sig(r.a_series, 10),
-            sig(r.b_series, 10),
-            sig(r.a_alone, 10),
-        ]);
-    }
-    print!("{}", t.render());
-    println!("(branch ends at the fold g = {:.16})", table.g_fold);
+    tables::ab(&table, a.order);
     Ok(())
 }
 
@@ -130,17 +117,7 @@ fn fold(as_json: bool) -> Result<()> {
         println!("{}", to_json(&doc));
         return Ok(());
     }
-    let mut t = Table::new(["end", "g", "A", "B", "residual"]);
-    for (name, f) in [("upper fold", up), ("lower fold", lo)] {
-        t.push([
-            name.to_string(),
-            format!("{:.16}", f.g),
-            format!("{:.16}", f.a),
-            format!("{:.16}", f.b),
-            format!("{:.1e}", f.residual),
-        ]);
-    }
-    print!("{}", t.render());
+    tables::fold(up, lo);
     Ok(())
 }
 
@@ -162,27 +139,7 @@ fn series(a: SeriesArgs) -> Result<()> {
         println!("{}", to_json(&doc));
         return Ok(());
     }
-    let mut t = Table::new(["n", "A_n", "B_n"]);
-    for (n, (x, y)) in s.a.iter().zip(&s.b).enumerate() {
-        t.push([n.to_string(), format!("{x:.16e}"), format!("{y:.16e}")]);
-    }
-    print!("{}", t.render());
-    match s.radius {
-        Some(r) => println!(
-            "radius of convergence (Domb-Sykes on orders up to {}): {r:.6}",
-            s.radius_order
-        ),
-        None => println!(
-            "radius of convergence: not settled at order {}",
-            s.radius_order
-        ),
-    }
-    for tr in &trust {
-        println!(
-            "order {} within {:.0e} of the roots for {:.3} <= g <= {:.3}",
-            a.order, tr.tol, tr.g_min, tr.g_max
-        );
-    }
+    tables::series(&s, &trust, a.order);
     Ok(())
 }
 
@@ -194,10 +151,10 @@ fn coupling(a: CouplingArgs) -> Result<()> {
             damping_rate,
         },
         _ => {
-            return Err(Error::invalid(
-                "friction",
+            return Err(Error::bad(
+                Param::Friction,
                 "(missing)",
-                "give --friction ALPHA, or --density RHO with --damping-rate GAMMA",
+                Range::FrictionForm,
             ))
         }
     };
@@ -260,43 +217,23 @@ fn run_report(a: ReportArgs) -> Result<()> {
     if a.json {
         println!("{}", to_json(&summary));
     } else {
-        let mut t = Table::new(["scene", "seconds", "files", "status"]);
-        for s in &summary.scenes {
-            t.push([
-                s.name.clone(),
-                format!("{:.2}", s.seconds),
-                s.files.len().to_string(),
-                match &s.error {
-                    Some(_) => "FAILED".to_string(),
-                    None if s.cached => "ok (cached)".to_string(),
-                    None => "ok".to_string(),
-                },
-            ]);
-        }
-        print!("{}", t.render());
-        println!(
-            "wrote {}/report.md and {}/summary.json",
-            summary.out, summary.out
-        );
+        tables::report(&summary);
     }
     if let Some(f) = failed.first() {
-        return Err(Error::NoConvergence {
-            method: "report",
-            reached: format!(
-                "{} of {} scenes failed (first: {}: {})",
-                failed.len(),
-                summary.scenes.len(),
-                f.name,
-                f.error.clone().unwrap_or_default()
-            ),
-            advice: "the other scenes were written; see report.md".into(),
+        return Err(Error::ScenesFailed {
+            failed: failed.len(),
+            total: summary.scenes.len(),
+            first: f.name.clone(),
+            why: f.error.clone().unwrap_or_default(),
         });
     }
     Ok(())
 }
 
 fn continuum(a: ContinuumArgs) -> Result<()> {
-    use fvk_sce::continuum::{shooting::ShootingParams, Comparison, ContinuumParams, Methods};
+    use fvk_sce::continuum::{
+        shooting::ShootingParams, Comparison, ContinuumParams, Methods, OnFailure,
+    };
     let p = ContinuumParams::new(a.g, a.cutoff)?;
     let shooting = ShootingParams {
         tol: a.tol,
@@ -308,7 +245,14 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         shoot_log: matches!(a.method, MethodArg::ShootLog | MethodArg::All),
     };
     let branch = Branch::new()?;
-    let c = Comparison::compute(
+    // With --method all a solver that fails is reported as failed beside the others (at
+    // g = 1e300 both shots fail, the exact solution does not); a solver asked for alone fails
+    // the command.
+    let on_failure = match a.method {
+        MethodArg::All => OnFailure::Record,
+        _ => OnFailure::Stop,
+    };
+    let c = Comparison::compute_with(
         p,
         a.q_min,
         a.points,
@@ -316,6 +260,7 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         shooting,
         a.series_order,
         &branch,
+        on_failure,
     )?;
     if let Some(path) = &a.csv {
         write_file(path, &report::continuum_csv(&c))?;
@@ -324,53 +269,7 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         println!("{}", to_json(&c));
         return Ok(());
     }
-    let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| sig(v, 10));
-    let mut t = Table::new([
-        "q",
-        "exact",
-        "shoot_q",
-        "shoot_log",
-        "two_point",
-        "two_point_series",
-        "small_q",
-    ]);
-    // At most ~25 rows for people; --json or --csv give every point.
-    let stride = c.points.len().div_ceil(25).max(1);
-    for (i, r) in c.points.iter().enumerate() {
-        if i % stride != 0 && i + 1 != c.points.len() {
-            continue;
-        }
-        t.push([
-            sig(r.q, 6),
-            sig(r.exact, 12),
-            opt(r.shoot_q),
-            opt(r.shoot_log),
-            opt(r.two_point),
-            sig(r.two_point_series, 10),
-            sig(r.small_q, 10),
-        ]);
-    }
-    println!(
-        "g = {}, cutoff = {}, exact Gamma(cutoff) = {:.16}",
-        c.g, c.cutoff, c.gamma_at_cutoff
-    );
-    print!("{}", t.render());
-    let e = c.max_rel_err;
-    let oe = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2e}"));
-    println!(
-        "max relative error: shoot_q {}  shoot_log {}  two_point {}  two_point_series[{}] {:.2e}  small_q {:.2e}",
-        oe(e.shoot_q),
-        oe(e.shoot_log),
-        oe(e.two_point),
-        c.series_order,
-        e.two_point_series,
-        e.small_q
-    );
-    println!(
-        "seconds: shoot_q {}  shoot_log {}",
-        oe(c.seconds.shoot_q),
-        oe(c.seconds.shoot_log)
-    );
+    tables::continuum(&c);
     Ok(())
 }
 
@@ -423,39 +322,7 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         println!("{}", to_json(&r));
         return Ok(());
     }
-    println!(
-        "g = {}, N = {}, modes = {:?}, n_max = {:.6}: {} sweeps, residual {:.2e}, {:.3} s",
-        r.g, r.n, r.modes, r.n_max, r.sweeps, r.residual, r.seconds
-    );
-    let mut t = Table::new([
-        "angle",
-        "points",
-        "max |S/S_cont - 1|",
-        "A_fit",
-        "B_fit",
-        "f(theta)",
-        "rms ln S",
-    ]);
-    for ray in &r.angles {
-        let dev = ray.rel_dev.iter().fold(0.0f64, |m, d| m.max(d.abs()));
-        t.push([
-            format!("{}", ray.degrees),
-            ray.n.len().to_string(),
-            format!("{dev:.3e}"),
-            ray.fit.map_or("-".into(), |f| sig(f.a, 6)),
-            ray.fit.map_or("-".into(), |f| sig(f.b, 6)),
-            ray.f_theta.map_or("-".into(), |f| sig(f, 4)),
-            ray.fit.map_or("-".into(), |f| format!("{:.1e}", f.rms)),
-        ]);
-    }
-    print!("{}", t.render());
-    println!(
-        "max deviation from the continuum: {:.3e} on the rays, {:.3e} over all modes",
-        r.max_rel_dev, r.max_rel_dev_all_modes
-    );
-    println!(
-        "paper's simulation (footnote): f(0) = -0.40, f(15) = 1.35, f(30) = 2.75, f(45) = 3.40"
-    );
+    tables::lattice(&r);
     Ok(())
 }
 
@@ -484,11 +351,7 @@ fn plot_lattice(a: PlotLatticeArgs, heatmap: bool) -> Result<()> {
 
 fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
     if a.n < 3 {
-        return Err(Error::invalid(
-            "n",
-            a.n,
-            "must be >= 3 (a ray needs 3 points to fit)",
-        ));
+        return Err(Error::bad(Param::N, a.n, Range::Fit { min: 3 }));
     }
     let s = fvk_sce::lattice::ab_scan(&a.g, mode_kind(a.modes), a.n)?;
     let svg = plot::LineChart::render_panels(&plot::lattice_ab_panels(&s), 2)?;
@@ -542,16 +405,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     cfg.validate()?;
     let resume = match &a.resume {
         Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                Error::invalid("resume", path.display(), format!("cannot be read: {e}"))
-            })?;
-            let ck: Checkpoint = serde_json::from_str(&text).map_err(|e| {
-                Error::invalid(
-                    "resume",
-                    path.display(),
-                    format!("is not a valid checkpoint: {e}"),
-                )
-            })?;
+            let ck: Checkpoint = read_checkpoint(Param::Resume, path)?;
             Some(ck)
         }
         None => None,
@@ -585,16 +439,25 @@ fn simulate(a: SimulateArgs) -> Result<()> {
 }
 
 fn read_checkpoint(
-    name: &'static str,
+    param: Param,
     path: &std::path::Path,
 ) -> Result<fvk_sce::langevin::sim::Checkpoint> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::invalid(name, path.display(), format!("cannot be read: {e}")))?;
-    serde_json::from_str(&text).map_err(|e| {
-        Error::invalid(
-            name,
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        Error::bad(
+            param,
             path.display(),
-            format!("is not a valid checkpoint: {e}"),
+            Range::Readable {
+                reason: e.to_string(),
+            },
+        )
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        Error::bad(
+            param,
+            path.display(),
+            Range::Checkpoint {
+                reason: e.to_string(),
+            },
         )
     })
 }
@@ -604,7 +467,7 @@ fn merge(a: MergeArgs) -> Result<()> {
     let parts = a
         .inputs
         .iter()
-        .map(|p| read_checkpoint("inputs", p))
+        .map(|p| read_checkpoint(Param::Inputs, p))
         .collect::<Result<Vec<_>>>()?;
     let ck = sim::merge(parts)?;
     write_file(
@@ -621,60 +484,16 @@ fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
         println!("{}", to_json(r));
         return;
     }
-    println!(
-        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}: {:.0} steps/s",
-        r.g,
-        r.n,
-        r.modes,
-        r.dt,
-        r.steps,
-        r.burn_in,
-        r.runs,
-        r.integrator.name(),
-        if r.linear { ", linear" } else { "" },
-        r.steps_per_second
-    );
-    let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce"]);
-    for ray in &r.angles {
-        for i in 0..ray.n.len() {
-            t.push([
-                if i == 0 {
-                    format!("{}", ray.degrees)
-                } else {
-                    String::new()
-                },
-                sig(ray.n[i], 5),
-                sig(ray.s[i], 6),
-                sig(ray.s_err[i], 2),
-                sig(ray.s_sce[i], 6),
-            ]);
-        }
-    }
-    print!("{}", t.render());
-    for ray in &r.angles {
-        if let Some(f) = ray.fit {
-            println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
-        }
-    }
-    if let Some(z) = r.stationarity_z {
-        println!(
-            "stationarity: S of the first and second half differ by {z:.1} standard errors{}",
-            if z > 4.0 { " (burn-in too short?)" } else { "" }
-        );
-    }
+    tables::simulation(r);
 }
 
 fn plot_simulation(a: PlotSimArgs) -> Result<()> {
     use fvk_sce::langevin::sim::SimResult;
     let mut results = Vec::new();
     for p in &a.inputs {
-        let ck = read_checkpoint("inputs", p)?;
+        let ck = read_checkpoint(Param::Inputs, p)?;
         if ck.runs.iter().any(|r| r.step < ck.config.steps) {
-            return Err(Error::invalid(
-                "inputs",
-                p.display(),
-                "holds an unfinished run: resume it first",
-            ));
+            return Err(Error::bad(Param::Inputs, p.display(), Range::Finished));
         }
         results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
     }

@@ -1,0 +1,237 @@
+//! The tables `fvk-sce` prints for people (`--json` prints the result structs instead). They
+//! only read results; the column widths come from [`Table`].
+
+use fvk_sce::ab::{AbSeries, AbTable, Fold, SeriesTrust};
+use fvk_sce::continuum::Comparison;
+use fvk_sce::langevin::sim::SimResult;
+use fvk_sce::lattice::LatticeReport;
+use fvk_sce::output::table::{sig, Table};
+use fvk_sce::report::ReportSummary;
+
+/// `ab`: roots, series and "A alone" per g.
+pub fn ab(table: &AbTable, order: usize) {
+    let series_head = format!("A_series[{}]", order);
+    let series_head_b = format!("B_series[{}]", order);
+    let mut t = Table::new([
+        "g",
+        "A",
+        "B",
+        series_head.as_str(),
+        series_head_b.as_str(),
+        "A_alone",
+    ]);
+    for r in &table.points {
+        t.push([
+            sig(r.g, 6),
+            sig(r.a, 14),
+            sig(r.b, 14),
+            sig(r.a_series, 10),
+            sig(r.b_series, 10),
+            sig(r.a_alone, 10),
+        ]);
+    }
+    print!("{}", t.render());
+    println!("(branch ends at the fold g = {:.16})", table.g_fold);
+}
+
+/// `fold`: both ends of the branch.
+pub fn fold(up: Fold, lo: Fold) {
+    let mut t = Table::new(["end", "g", "A", "B", "residual"]);
+    for (name, f) in [("upper fold", up), ("lower fold", lo)] {
+        t.push([
+            name.to_string(),
+            format!("{:.16}", f.g),
+            format!("{:.16}", f.a),
+            format!("{:.16}", f.b),
+            format!("{:.1e}", f.residual),
+        ]);
+    }
+    print!("{}", t.render());
+}
+
+/// `series`: the coefficients, the radius and where order `order` can be trusted.
+pub fn series(s: &AbSeries, trust: &[SeriesTrust], order: usize) {
+    let mut t = Table::new(["n", "A_n", "B_n"]);
+    for (n, (x, y)) in s.a.iter().zip(&s.b).enumerate() {
+        t.push([n.to_string(), format!("{x:.16e}"), format!("{y:.16e}")]);
+    }
+    print!("{}", t.render());
+    match s.radius {
+        Some(r) => println!(
+            "radius of convergence (Domb-Sykes on orders up to {}): {r:.6}",
+            s.radius_order
+        ),
+        None => println!(
+            "radius of convergence: not settled at order {}",
+            s.radius_order
+        ),
+    }
+    for tr in trust {
+        println!(
+            "order {} within {:.0e} of the roots for {:.3} <= g <= {:.3}",
+            order, tr.tol, tr.g_min, tr.g_max
+        );
+    }
+}
+
+/// `report`: one row per scene.
+pub fn report(summary: &ReportSummary) {
+    let mut t = Table::new(["scene", "seconds", "files", "status"]);
+    for s in &summary.scenes {
+        t.push([
+            s.name.clone(),
+            format!("{:.2}", s.seconds),
+            s.files.len().to_string(),
+            match &s.error {
+                Some(_) => "FAILED".to_string(),
+                None if s.cached => "ok (cached)".to_string(),
+                None => "ok".to_string(),
+            },
+        ]);
+    }
+    print!("{}", t.render());
+    println!(
+        "wrote {}/report.md and {}/summary.json",
+        summary.out, summary.out
+    );
+}
+
+/// `continuum`: at most ~25 rows of Γ(q) by every route, the errors and the run times.
+pub fn continuum(c: &Comparison) {
+    let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| sig(v, 10));
+    let mut t = Table::new([
+        "q",
+        "exact",
+        "shoot_q",
+        "shoot_log",
+        "two_point",
+        "two_point_series",
+        "small_q",
+    ]);
+    // At most ~25 rows for people; --json or --csv give every point.
+    let stride = c.points.len().div_ceil(25).max(1);
+    for (i, r) in c.points.iter().enumerate() {
+        if i % stride != 0 && i + 1 != c.points.len() {
+            continue;
+        }
+        t.push([
+            sig(r.q, 6),
+            sig(r.exact, 12),
+            opt(r.shoot_q),
+            opt(r.shoot_log),
+            opt(r.two_point),
+            sig(r.two_point_series, 10),
+            sig(r.small_q, 10),
+        ]);
+    }
+    println!(
+        "g = {}, cutoff = {}, exact Gamma(cutoff) = {:.16}",
+        c.g, c.cutoff, c.gamma_at_cutoff
+    );
+    print!("{}", t.render());
+    let e = c.max_rel_err;
+    let oe = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2e}"));
+    println!(
+        "max relative error: shoot_q {}  shoot_log {}  two_point {}  two_point_series[{}] {:.2e}  small_q {:.2e}",
+        oe(e.shoot_q),
+        oe(e.shoot_log),
+        oe(e.two_point),
+        c.series_order,
+        e.two_point_series,
+        e.small_q
+    );
+    println!(
+        "seconds: shoot_q {}  shoot_log {}",
+        oe(c.seconds.shoot_q),
+        oe(c.seconds.shoot_log)
+    );
+    for f in &c.failed {
+        println!(
+            "{} failed: {}",
+            f.method.replace('-', "_"),
+            super::words::words(&fvk_sce::Error::not_converged(f.method, f.reached.clone()))
+        );
+    }
+}
+
+/// `lattice`: the rays' deviations from the continuum and their fits.
+pub fn lattice(r: &LatticeReport) {
+    println!(
+        "g = {}, N = {}, modes = {:?}, n_max = {:.6}: {} sweeps, residual {:.2e}, {:.3} s",
+        r.g, r.n, r.modes, r.n_max, r.sweeps, r.residual, r.seconds
+    );
+    let mut t = Table::new([
+        "angle",
+        "points",
+        "max |S/S_cont - 1|",
+        "A_fit",
+        "B_fit",
+        "f(theta)",
+        "rms ln S",
+    ]);
+    for ray in &r.angles {
+        let dev = ray.rel_dev.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        t.push([
+            format!("{}", ray.degrees),
+            ray.n.len().to_string(),
+            format!("{dev:.3e}"),
+            ray.fit.map_or("-".into(), |f| sig(f.a, 6)),
+            ray.fit.map_or("-".into(), |f| sig(f.b, 6)),
+            ray.f_theta.map_or("-".into(), |f| sig(f, 4)),
+            ray.fit.map_or("-".into(), |f| format!("{:.1e}", f.rms)),
+        ]);
+    }
+    print!("{}", t.render());
+    println!(
+        "max deviation from the continuum: {:.3e} on the rays, {:.3e} over all modes",
+        r.max_rel_dev, r.max_rel_dev_all_modes
+    );
+    println!(
+        "paper's simulation (footnote): f(0) = -0.40, f(15) = 1.35, f(30) = 2.75, f(45) = 3.40"
+    );
+}
+
+/// `simulate` and `merge`: S_n on the rays with errors and the SCE, the fits, stationarity.
+pub fn simulation(r: &SimResult) {
+    println!(
+        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}: {:.0} steps/s",
+        r.g,
+        r.n,
+        r.modes,
+        r.dt,
+        r.steps,
+        r.burn_in,
+        r.runs,
+        r.integrator.name(),
+        if r.linear { ", linear" } else { "" },
+        r.steps_per_second
+    );
+    let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce"]);
+    for ray in &r.angles {
+        for i in 0..ray.n.len() {
+            t.push([
+                if i == 0 {
+                    format!("{}", ray.degrees)
+                } else {
+                    String::new()
+                },
+                sig(ray.n[i], 5),
+                sig(ray.s[i], 6),
+                sig(ray.s_err[i], 2),
+                sig(ray.s_sce[i], 6),
+            ]);
+        }
+    }
+    print!("{}", t.render());
+    for ray in &r.angles {
+        if let Some(f) = ray.fit {
+            println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
+        }
+    }
+    if let Some(z) = r.stationarity_z {
+        println!(
+            "stationarity: S of the first and second half differ by {z:.1} standard errors{}",
+            if z > 4.0 { " (burn-in too short?)" } else { "" }
+        );
+    }
+}

@@ -20,7 +20,7 @@ pub enum Command {
     /// series, and "A alone" (eq:A,B 1, eq:A,B 2, eq:A alone).
     Ab(AbArgs),
     /// Both ends of the physical (A, B) branch: the fold at positive g and the one at negative g.
-    Fold(JsonArg),
+    Fold(OutputArgs),
     /// Exact Taylor coefficients A_n, B_n at g = 0 and the radius of convergence.
     #[command(long_about = SERIES_HELP)]
     Series(SeriesArgs),
@@ -67,12 +67,26 @@ fn parse_count(s: &str) -> Result<usize, String> {
         .map_err(|_| format!("'{s}' is not a non-negative integer"))
 }
 
-/// `--json` alone.
+/// How a result is printed: shared by every subcommand.
 #[derive(Debug, Args)]
-pub struct JsonArg {
-    /// Print one JSON document on stdout instead of a table.
+pub struct OutputArgs {
+    /// Print one JSON document on stdout instead of a table (for figures: the data behind it).
     #[arg(long)]
     pub json: bool,
+}
+
+/// Which lattice: the coupling, the half-width and the mode set (`lattice`, `simulate`).
+#[derive(Debug, Args)]
+pub struct LatticeSelect {
+    /// Coupling g (>= 0; `simulate --linear` needs > 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Half-width N of the mode set (>= 1).
+    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
+    pub n: usize,
+    /// Mode set.
+    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
+    pub modes: ModesArg,
 }
 
 /// Arguments of `ab`.
@@ -97,9 +111,9 @@ pub struct AbArgs {
     /// Also write the table as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Print one JSON document on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `series`.
@@ -108,9 +122,9 @@ pub struct SeriesArgs {
     /// Highest order K (1 ≤ K ≤ 1000).
     #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub order: usize,
-    /// Print one JSON document on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `g`.
@@ -138,9 +152,9 @@ pub struct CouplingArgs {
     /// Noise strength D (N²/Hz).
     #[arg(long, allow_negative_numbers = true)]
     pub noise: f64,
-    /// Print one JSON document on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Which continuum solvers to run.
@@ -183,9 +197,9 @@ pub struct ContinuumArgs {
     /// Also write the table as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Print one JSON document on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Mode set of the lattice.
@@ -209,15 +223,9 @@ pub enum IterationArg {
 /// Arguments of `lattice`.
 #[derive(Debug, Args)]
 pub struct LatticeArgs {
-    /// Coupling g (>= 0).
-    #[arg(long, allow_negative_numbers = true)]
-    pub g: f64,
-    /// Half-width N of the mode set (>= 1).
-    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
-    pub n: usize,
-    /// Mode set.
-    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
-    pub modes: ModesArg,
+    /// g, N, mode set.
+    #[command(flatten)]
+    pub lattice: LatticeSelect,
     /// Stop when max |T(Gamma)/Gamma - 1| <= tol (0 < tol < 1).
     #[arg(long, default_value_t = 1e-12, allow_negative_numbers = true)]
     pub tol: f64,
@@ -227,9 +235,9 @@ pub struct LatticeArgs {
     /// Also write every mode (nx, ny, |n|, Gamma, continuum, S) as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Print one JSON document on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Integrator of `simulate`.
@@ -255,12 +263,9 @@ pub enum IntegratorArg {
 /// Arguments of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
-    /// Coupling g (>= 0; > 0 with --linear).
-    #[arg(long, allow_negative_numbers = true)]
-    pub g: f64,
-    /// Half-width N of the mode set (>= 1).
-    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
-    pub n: usize,
+    /// g, N, mode set.
+    #[command(flatten)]
+    pub lattice: LatticeSelect,
     /// Time step (> 0).
     #[arg(long, allow_negative_numbers = true)]
     pub dt: f64,
@@ -280,9 +285,6 @@ pub struct SimulateArgs {
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorArg::Euler)]
     pub integrator: IntegratorArg,
-    /// Mode set.
-    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
-    pub modes: ModesArg,
     /// Drop the cubic term (then S_n = 1/(2 g |n|^2)).
     #[arg(long)]
     pub linear: bool,
@@ -301,9 +303,9 @@ pub struct SimulateArgs {
     /// Steps between checkpoints (default: steps/20, at least 1000).
     #[arg(long, value_parser = parse_steps)]
     pub checkpoint_every: Option<u64>,
-    /// Print one JSON document on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `merge`.
@@ -315,9 +317,9 @@ pub struct MergeArgs {
     /// Where to write the combined checkpoint.
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
-    /// Print the combined statistics as one JSON document.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// A step count: accepts 1000000 or 1e6.
@@ -369,9 +371,9 @@ pub struct PlotSimArgs {
     /// Directory for sim_structure.svg and sim_ab.svg.
     #[arg(long, default_value = ".")]
     pub out_dir: PathBuf,
-    /// Print the statistics behind the figures as one JSON document.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `plot lattice-heatmap` and `plot lattice-rays`.
@@ -389,9 +391,9 @@ pub struct PlotLatticeArgs {
     /// Mode set.
     #[arg(long, value_enum, default_value_t = ModesArg::Square)]
     pub modes: ModesArg,
-    /// Print the lattice solution behind the figure as one JSON document.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `plot lattice-ab`.
@@ -409,9 +411,9 @@ pub struct PlotLatticeAbArgs {
     /// Mode set.
     #[arg(long, value_enum, default_value_t = ModesArg::Square)]
     pub modes: ModesArg,
-    /// Print one JSON document (the fitted values) on stdout.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `plot ode`.
@@ -426,9 +428,9 @@ pub struct PlotOdeArgs {
     /// Points on q/Λ in (0, 1] (>= 2).
     #[arg(long, default_value_t = 200, value_parser = parse_count, allow_negative_numbers = true)]
     pub points: usize,
-    /// Print one JSON document (the curves) on stdout.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `plot continuum-error`.
@@ -443,9 +445,9 @@ pub struct PlotErrArgs {
     /// Smallest q/Λ (0 < q-min < 1).
     #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     pub q_min: f64,
-    /// Print one JSON document (the comparisons) on stdout.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `plot ab`.
@@ -460,9 +462,9 @@ pub struct PlotAbArgs {
     /// Order of the high-order series curve (1 ≤ order ≤ 1000).
     #[arg(long, default_value_t = 60, value_parser = parse_count)]
     pub high_order: usize,
-    /// Print one JSON document (the curves) on stdout.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `report`.
@@ -478,9 +480,9 @@ pub struct ReportArgs {
     /// Small simulations (the whole report in well under 2 minutes).
     #[arg(long)]
     pub quick: bool,
-    /// Print the summary as one JSON document.
-    #[arg(long)]
-    pub json: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 #[cfg(test)]

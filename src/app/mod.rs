@@ -98,7 +98,7 @@ fn ab(a: AbArgs) -> Result<()> {
     if let Some(path) = &a.csv {
         write_file(path, &report::ab_csv(&table))?;
     }
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&table));
         return Ok(());
     }
@@ -131,7 +131,7 @@ fn series(a: SeriesArgs) -> Result<()> {
         .into_iter()
         .map(|tol| SeriesTrust::measure(&branch, &s, a.order, tol))
         .collect::<Result<Vec<_>>>()?;
-    if a.json {
+    if a.output.json {
         let doc = json!({
             "A": s.a, "B": s.b, "radius": s.radius, "radius_from_order": s.radius_order,
             "trusted": trust,
@@ -166,7 +166,7 @@ fn coupling(a: CouplingArgs) -> Result<()> {
         noise: a.noise,
     };
     let c = m.coupling()?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&c));
     } else {
         println!(
@@ -186,7 +186,7 @@ fn plot_ab(a: PlotAbArgs) -> Result<()> {
     let branch = Branch::new()?;
     let fig = AbFigure::compute(&branch, a.points, 4, a.high_order)?;
     plot::ab_figure(&fig).write(&a.out)?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&fig));
     } else {
         println!("wrote {}", a.out.display());
@@ -214,7 +214,7 @@ fn run_report(a: ReportArgs) -> Result<()> {
         .iter()
         .filter(|s| s.error.is_some())
         .collect();
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&summary));
     } else {
         tables::report(&summary);
@@ -265,7 +265,7 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
     if let Some(path) = &a.csv {
         write_file(path, &report::continuum_csv(&c))?;
     }
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&c));
         return Ok(());
     }
@@ -279,7 +279,7 @@ fn plot_ode(a: PlotOdeArgs) -> Result<()> {
     }
     let fig = fvk_sce::continuum::OdeFigure::compute(&a.g, a.points, 4)?;
     plot::ode_figure(&fig).write(&a.out)?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&fig));
     } else {
         println!("wrote {}", a.out.display());
@@ -291,7 +291,7 @@ fn plot_err(a: PlotErrArgs) -> Result<()> {
     let cs = report::continuum_errors(&a.g, a.q_min)?;
     let svg = plot::LineChart::render_panels(&plot::continuum_error_panels(&cs), 2)?;
     write_file(&a.out, &svg)?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&cs));
     } else {
         println!("wrote {}", a.out.display());
@@ -302,7 +302,7 @@ fn plot_err(a: PlotErrArgs) -> Result<()> {
 fn lattice(a: LatticeArgs) -> Result<()> {
     use fvk_sce::lattice::solve::{Iteration, LatticeParams};
     use fvk_sce::modes::ModeKind;
-    let kind = match a.modes {
+    let kind = match a.lattice.modes {
         ModesArg::Square => ModeKind::Square,
         ModesArg::Disk => ModeKind::Disk,
     };
@@ -314,11 +314,11 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         },
         ..LatticeParams::default()
     };
-    let r = fvk_sce::lattice::run(a.g, kind, a.n, params)?;
+    let r = fvk_sce::lattice::run(a.lattice.g, kind, a.lattice.n, params)?;
     if let Some(path) = &a.csv {
         write_file(path, &report::lattice_csv(&r))?;
     }
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&r));
         return Ok(());
     }
@@ -341,7 +341,7 @@ fn plot_lattice(a: PlotLatticeArgs, heatmap: bool) -> Result<()> {
         plot::lattice_rays(&r).render()?
     };
     write_file(&a.out, &svg)?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&r));
     } else {
         println!("wrote {}", a.out.display());
@@ -356,7 +356,7 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
     let s = fvk_sce::lattice::ab_scan(&a.g, mode_kind(a.modes), a.n)?;
     let svg = plot::LineChart::render_panels(&plot::lattice_ab_panels(&s), 2)?;
     write_file(&a.out, &svg)?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&s));
     } else {
         println!("wrote {}", a.out.display());
@@ -375,7 +375,7 @@ impl fvk_sce::langevin::sim::Observe for Bar {
 
 fn simulate(a: SimulateArgs) -> Result<()> {
     use fvk_sce::langevin::sim::{self, Checkpoint, Integrator, SimConfig, SimResult};
-    let kind = mode_kind(a.modes);
+    let (g, n, kind) = (a.lattice.g, a.lattice.n, mode_kind(a.lattice.modes));
     let integrator = match a.integrator {
         IntegratorArg::Euler => Integrator::Euler,
         IntegratorArg::Exp => Integrator::Exp,
@@ -384,8 +384,8 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     };
     // Validate the cheap fields before the burn-in default solves the lattice SCE.
     let mut cfg = SimConfig {
-        g: a.g,
-        n: a.n,
+        g,
+        n,
         modes: kind,
         dt: a.dt,
         steps: a.steps,
@@ -400,7 +400,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     cfg.validate()?;
     cfg.burn_in = match a.burn_in {
         Some(b) => b,
-        None => sim::default_burn_in(a.g, kind, a.n, a.dt, a.steps)?,
+        None => sim::default_burn_in(g, kind, n, a.dt, a.steps)?,
     };
     cfg.validate()?;
     let resume = match &a.resume {
@@ -434,7 +434,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     let (ck, rate) = sim::simulate(&cfg, resume, every, &obs, &mut save)?;
     obs.0.finish_and_clear();
     let r = SimResult::from_checkpoint(&ck, rate)?;
-    print_sim(&r, a.json);
+    print_sim(&r, a.output.json);
     Ok(())
 }
 
@@ -475,7 +475,7 @@ fn merge(a: MergeArgs) -> Result<()> {
         &serde_json::to_string(&ck).expect("checkpoints serialise"),
     )?;
     let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
-    print_sim(&r, a.json);
+    print_sim(&r, a.output.json);
     Ok(())
 }
 
@@ -512,7 +512,7 @@ fn plot_simulation(a: PlotSimArgs) -> Result<()> {
         &f2,
         &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref()), 2)?,
     )?;
-    if a.json {
+    if a.output.json {
         println!("{}", to_json(&json!({"results": results, "sce": sce})));
     } else {
         println!("wrote {}\nwrote {}", f1.display(), f2.display());

@@ -2,6 +2,7 @@
 //! ranges happens in the library's parameter types so that the messages name the valid range.
 
 use clap::{Args, Parser, Subcommand};
+use std::num::FpCategory;
 use std::path::PathBuf;
 
 /// fvk-sce: numerics for the self-consistent expansion of fluctuating thin sheets.
@@ -328,7 +329,9 @@ fn parse_steps(s: &str) -> Result<u64, String> {
         return Ok(v);
     }
     match s.parse::<f64>() {
-        Ok(v) if v >= 0.0 && v.fract() == 0.0 && v <= u64::MAX as f64 => Ok(v as u64),
+        Ok(v) if v >= 0.0 && v.fract().classify() == FpCategory::Zero && v <= u64::MAX as f64 => {
+            Ok(v as u64)
+        }
         _ => Err(format!("'{s}' is not a non-negative whole number")),
     }
 }

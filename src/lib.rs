@@ -23,6 +23,7 @@
 //! assert!((branch.upper_fold().g - 0.912).abs() < 1e-3);
 //! ```
 #![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
 
 pub mod ab;
 pub mod continuum;

@@ -13,7 +13,7 @@ use clap::Parser;
 fn normalise_negative_numbers(args: impl Iterator<Item = String>) -> Vec<String> {
     args.map(|t| match t.parse::<f64>() {
         Ok(x) if t.starts_with('-') && x.is_finite() => format!("{x}"),
-        Ok(x) if t.starts_with('-') && x == f64::NEG_INFINITY => "-1e999".to_string(),
+        Ok(x) if t.starts_with('-') && x.is_infinite() && x < 0.0 => "-1e999".to_string(),
         _ => t,
     })
     .collect()

@@ -83,7 +83,8 @@ mod dd {
         /// √x for a double x ≥ 0: s + (x − s²)/(2s), with x − s² exact by FMA.
         pub fn sqrt_of(x: f64) -> Dd {
             let s = x.sqrt();
-            if s == 0.0 {
+            // s = √x ≥ 0: s <= 0 is s = 0.
+            if s <= 0.0 {
                 return Dd::from(0.0);
             }
             let r = -s.mul_add(s, -x);
@@ -204,10 +205,12 @@ pub fn explicit_branch_point(a: f64) -> Option<AbPoint> {
     let bq = 2.0 + 20.0 * a - 20.0 * a * a;
     let cq = 1.0 + 12.0 * a - 20.0 * a * a;
     let disc = bq * bq - 4.0 * cq;
-    if disc < 0.0 || bq + disc.sqrt() == 0.0 {
+    let denom = bq + disc.sqrt();
+    // A zero (or subnormal) denominator gives no finite B.
+    if disc < 0.0 || denom.abs() < f64::MIN_POSITIVE {
         return None;
     }
-    let b = -2.0 / (bq + disc.sqrt());
+    let b = -2.0 / denom;
     let g = ((8.0 * a - 1.0) + (10.0 * a - 1.0) * b) / (C1 * a.sqrt());
     Some(AbPoint { g, a, b })
 }

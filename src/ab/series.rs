@@ -223,7 +223,8 @@ fn domb_sykes(c: &[f64]) -> Option<f64> {
                 w * pts[i].1
             })
             .sum();
-        (inv.is_finite() && inv != 0.0).then(|| 1.0 / inv.abs())
+        // A normal double: finite and not zero (1/subnormal would overflow anyway).
+        inv.is_normal().then(|| 1.0 / inv.abs())
     };
     let k = c.len() - 1;
     let r = at(k)?;

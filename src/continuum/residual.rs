@@ -45,15 +45,16 @@ fn gauss(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     s * h
 }
 
-/// ∫_a^b f with panels: geometric [a_k/2, a_k] below b/64 down to 1e-30·b... (f must be
-/// integrable at 0 when a = 0), uniform 32 panels above.
+/// ∫_a^b f (0 ≤ a < b) on Gauss–Legendre panels: 32 uniform ones on [s, b] with
+/// s = max(a, b/64) (s = b/64 when a = 0), then geometric ones [h/2, h] from h = s down to a,
+/// at most 200 halvings (to b/64·2⁻²⁰⁰ ≈ 2.5e-62·b). When a = 0 (f must be integrable there)
+/// the halvings stop once h < 1e-60, after about 194 of them for b = 1.
 fn integrate(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     if b <= a {
         return 0.0;
     }
     let mut total = 0.0;
-    // Geometric panels from b down toward a (or 0): [b/2^{j+1}, b/2^j] until the panel is
-    // below a or negligible (k⁻¹ integrands times u⁻¹ ~ 1/√ln: 120 halvings reach 1e-36 b).
+    // Uniform panels on [split, b]; below split, geometric panels (see the doc above).
     let split = if a > 0.0 { a.max(b / 64.0) } else { b / 64.0 };
     let n = 32;
     let h = (b - split) / n as f64;
@@ -68,7 +69,9 @@ fn integrate(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
         }
         total += gauss(f, lo, hi);
         hi = lo;
-        if a == 0.0 && hi < 1e-60 {
+        // a ≥ 0, so a <= 0 means a = 0: the integral starts at the origin. Below 1e-60 the
+        // integrand k³/u(k) of ∫₀^q contributes ~1e-240 relative.
+        if a <= 0.0 && hi < 1e-60 {
             break;
         }
     }

@@ -200,7 +200,8 @@ struct Width {
 
 impl Convergency<f64> for Width {
     fn is_root_found(&mut self, y: f64) -> bool {
-        y == 0.0
+        // An exact root (±0) ends Brent early.
+        y.classify() == std::num::FpCategory::Zero
     }
     fn is_converged(&mut self, x1: f64, x2: f64) -> bool {
         (x1 - x2).abs() <= self.tol * x1.abs().max(x2.abs()).max(1.0)

@@ -581,6 +581,10 @@ fn lattice_refuses_bad_input() {
     );
     refuses(&["lattice", "--g", "0.1", "--n", "12000"], &["--n", "GiB"]);
     refuses(
+        &["lattice", "--g", "1e300", "--n", "10"],
+        &["--g", "0 <= g <= 1e150"],
+    );
+    refuses(
         &["lattice", "--g", "0.1", "--n", "4", "--modes", "hexagon"],
         &["hexagon"],
     );
@@ -885,4 +889,30 @@ fn a_failing_scene_is_reported_and_the_others_are_still_written() {
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("This scene failed") && md.contains("ode.svg"));
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn continuum_at_a_huge_coupling_reports_the_failed_solvers_and_prints_the_rest() {
+    let v = json_of(&["continuum", "--g", "1e300", "--points", "5", "--json"]);
+    let failed = v["failed"].as_array().unwrap();
+    assert_eq!(failed.len(), 2);
+    assert_eq!(failed[0]["method"], "shoot-q");
+    assert!(failed[0]["why"]
+        .as_str()
+        .unwrap()
+        .contains("no sign change"));
+    assert!(v["gamma_at_cutoff"].as_f64().unwrap() > 9e299);
+    let out = fvk()
+        .args(["continuum", "--g", "1e300", "--points", "5"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("shoot_q failed") && text.contains("shoot_log failed"));
+    // Asked for alone, the failing solver fails the command.
+    let out = fvk()
+        .args(["continuum", "--g", "1e300", "--method", "shoot-q"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
 }

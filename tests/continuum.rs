@@ -289,3 +289,49 @@ fn small_q_form_improves_toward_q_0_and_with_growing_g() {
     };
     assert!(worst(10.0) < worst(0.9) && worst(0.9) < worst(0.1));
 }
+
+#[test]
+fn the_exact_solution_survives_a_coupling_whose_square_overflows() {
+    // z1 = 4g/sqrt(3 pi) squared overflows above g ~ 1.03e154; there Gamma = g x^4 to rounding.
+    for g in [1e160, 1e300] {
+        let ex = ExactGamma::new(g, 1.0);
+        for q in [1e-6, 1e-3, 0.5, 1.0] {
+            let want = g * q * q * q * q;
+            assert!(
+                rel(ex.gamma(q), want) < 1e-12,
+                "g = {g}, q = {q}: {}",
+                ex.gamma(q)
+            );
+        }
+    }
+}
+
+#[test]
+fn a_failing_shooting_solver_is_recorded_and_the_others_compared() {
+    use fvk_sce::continuum::OnFailure;
+    let branch = Branch::new().unwrap();
+    let p = ContinuumParams::new(1e300, 1.0).unwrap();
+    let m = Methods {
+        shoot_q: true,
+        shoot_log: true,
+    };
+    let c = Comparison::compute_with(
+        p,
+        1e-6,
+        5,
+        m,
+        ShootingParams::default(),
+        4,
+        &branch,
+        OnFailure::Record,
+    )
+    .unwrap();
+    let names: Vec<&str> = c.failed.iter().map(|f| f.method).collect();
+    assert_eq!(names, ["shoot-q", "shoot-log"]);
+    assert!(c.failed.iter().all(|f| f.why.contains("no sign change")));
+    assert!(c
+        .points
+        .iter()
+        .all(|r| r.exact.is_finite() && r.shoot_q.is_none()));
+    assert!(Comparison::compute(p, 1e-6, 5, m, ShootingParams::default(), 4, &branch).is_err());
+}

@@ -187,3 +187,20 @@ fn the_fit_recovers_known_a_and_b() {
     assert!((f.a - a).abs() < 1e-7 && (f.b - b).abs() < 1e-7, "{f:?}");
     assert!(f.rms < 1e-8);
 }
+
+#[test]
+fn a_coupling_beyond_the_representable_range_is_refused_with_the_range() {
+    let ms = ModeSet::new(ModeKind::Square, 10).unwrap();
+    let e = LatticeProblem::new(1e300, ms.clone()).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert!(e.to_string().contains("1e150"), "{e}");
+    // The largest accepted g solves.
+    let r = run(
+        fvk_sce::lattice::G_MAX,
+        ModeKind::Square,
+        10,
+        LatticeParams::default(),
+    )
+    .unwrap();
+    assert!(r.residual <= 1e-12);
+}

@@ -161,8 +161,13 @@ impl ExactGamma {
             erf_inv_polished(w)
         } else if y >= 1e-300 {
             erfc_inv_polished(y)
-        } else {
+        } else if self.ln_e.is_finite() {
             erfc_inv_log(self.ln_e + 4.0 * x.ln())
+        } else {
+            // z₁² overflows (g ≳ 1.03e154), so ln E = −∞. From z² − ln erfcx(z) = z₁² −
+            // ln erfcx(z₁) − 4 ln x: z = z₁ − 2 ln x / z₁ + O(z₁⁻³), which is z₁ to rounding
+            // (the correction is below 1e-150 against z₁ > 1e154). Then Γ = g x⁴ to rounding.
+            self.z1 - 2.0 * x.ln() / self.z1
         }
     }
 

@@ -54,10 +54,11 @@ impl LatticeProblem {
     }
 }
 
-/// The largest coupling the lattice solves. Its starting guess, the exact continuum Γ, needs
-/// z₁² = (4g/√(3π))² to be a double, i.e. g ≲ 1.03e154 (beyond, z₁² = ∞ and the guess is ∞,
-/// so the iteration sits at residual 1); 1e150 leaves room. There Γ ≈ g|n|⁴ ≤ 1e150·n_max⁴
-/// and F_l = |l|²/Γ_l ≥ 1e-150/n_max² stay normal doubles for every N ≤ 16384.
+/// The largest coupling the lattice solves, for every N ≤ 16384 alike. At large g,
+/// Γ_n ≈ g|n|⁴ ≤ g·n_max⁴ with n_max⁴ ≤ 2.9e17, and the sum's F_l = |l|²/Γ_l ≈ 1/(g|l|²) must
+/// stay a normal double (≥ 2.2e-308): g ≤ 1e150 keeps both with a wide margin, while at
+/// g = 1e300 Γ overflows from N ≈ 60 on. (Until the exact Γ handled z₁² overflow, its
+/// starting guess was ∞ above g ≈ 1.03e154 and the iteration sat at residual 1.)
 pub const G_MAX: f64 = 1e150;
 
 /// The map T(Γ)_n = g|n|⁴ + ½ Σ …, the right-hand side of `eq:disc integ equ`.

@@ -1,5 +1,6 @@
 //! Speed of the lattice SCE: one operator application (FFT and direct), full solves at N = 20
-//! and 128. The N-scaling up to 512 is in examples/lattice_scaling.rs (too slow for criterion's
+//! and 128 with the operator planned outside the timing, and the planning on its own. The
+//! N-scaling up to 512 is in examples/lattice_scaling.rs (too slow for criterion's
 //! repetitions). Summarised in docs/benchmarks.md.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -38,12 +39,21 @@ fn bench(c: &mut Criterion) {
         (128, ModeKind::Square),
     ] {
         let p = LatticeProblem::new(0.1, ModeSet::new(kind, n).unwrap()).unwrap();
+        // Plan once outside the timing (habit 2): the solve reuses the operator's plans and
+        // kernel spectra; `solve` overwrites all of its scratch, so repeats are independent.
+        let mut op = FftOperator::new(&p);
         group.bench_with_input(BenchmarkId::new(format!("{kind:?}"), n), &n, |b, _| {
-            b.iter(|| {
-                let t0 = Instant::now();
-                let mut op = FftOperator::new(&p);
-                solve(&p, &mut op, LatticeParams::default(), t0).unwrap()
-            })
+            b.iter(|| solve(&p, &mut op, LatticeParams::default(), Instant::now()).unwrap())
+        });
+    }
+    group.finish();
+
+    // The planning itself, timed on its own.
+    let mut group = c.benchmark_group("lattice/fft_operator_new");
+    for n in [20usize, 128] {
+        let p = LatticeProblem::new(0.1, ModeSet::new(ModeKind::Square, n).unwrap()).unwrap();
+        group.bench_with_input(BenchmarkId::new("square", n), &n, |b, _| {
+            b.iter(|| FftOperator::new(black_box(&p)))
         });
     }
     group.finish();

@@ -63,6 +63,12 @@ pub enum Param {
     Inputs,
     /// A selection of report scenes.
     Only,
+    /// Correlator lags per level.
+    CorrLags,
+    /// A given SCE Γ_n for the simulator.
+    Sce,
+    /// Measured time correlations in a checkpoint.
+    Correlations,
 }
 
 impl Param {
@@ -94,46 +100,10 @@ impl Param {
             Param::Resume => "resume",
             Param::Inputs => "inputs",
             Param::Only => "only",
+            Param::CorrLags => "corr_lags",
+            Param::Sce => "sce",
+            Param::Correlations => "correlations",
         }
-    }
-
-    /// The parameter a flag-style name (`burn-in`) or neutral name (`burn_in`) stands for.
-    ///
-    /// # Panics
-    /// For a name that is no parameter (a programming error at the call site).
-    // transitional: langevin (its sites still pass names; remove once they pass a Param)
-    pub fn from_flag(name: &str) -> Param {
-        const ALL: [Param; 25] = [
-            Param::G,
-            Param::N,
-            Param::Dt,
-            Param::Steps,
-            Param::BurnIn,
-            Param::Runs,
-            Param::Tol,
-            Param::Order,
-            Param::Cutoff,
-            Param::QMin,
-            Param::QStop,
-            Param::Points,
-            Param::Thickness,
-            Param::Young,
-            Param::Poisson,
-            Param::Friction,
-            Param::Density,
-            Param::DampingRate,
-            Param::Noise,
-            Param::From,
-            Param::To,
-            Param::Step,
-            Param::Resume,
-            Param::Inputs,
-            Param::Only,
-        ];
-        let neutral = name.replace('-', "_");
-        ALL.into_iter()
-            .find(|p| p.name() == neutral)
-            .unwrap_or_else(|| panic!("no parameter is called {name:?}"))
     }
 }
 
@@ -245,6 +215,43 @@ pub enum Range {
     NonEmpty,
     /// Friction given directly, or as density and damping rate.
     FrictionForm,
+    /// An even whole number `lo <= x <= hi`.
+    EvenBetween {
+        /// Inclusive lower end.
+        lo: usize,
+        /// Inclusive upper end.
+        hi: usize,
+    },
+    /// One value per mode of the (2N+1)² box.
+    PerMode {
+        /// (2N+1)².
+        len: usize,
+    },
+    /// A checkpoint of this very configuration.
+    SameConfig,
+    /// A checkpoint with the same correlator setting (`file`: its lags per level, `asked`:
+    /// the configuration's; `None` for none).
+    SameCorrelations {
+        /// The checkpoint's.
+        file: Option<usize>,
+        /// The configuration's.
+        asked: Option<usize>,
+    },
+    /// A checkpoint whose runs and modes match its configuration.
+    Consistent,
+    /// Checkpoints of one configuration (runs and first run aside).
+    Mergeable,
+    /// Checkpoints with disjoint run ranges (they overlap at `run`).
+    Disjoint {
+        /// The first run in two of them.
+        run: usize,
+    },
+    /// Checkpoints whose runs are all finished.
+    AllFinished,
+    /// A checkpoint with time correlations measured.
+    Measured,
+    /// Runs whose correlators share one lag grid.
+    SameLags,
     /// A readable checkpoint file (`reason` is what reading or parsing said).
     Readable {
         /// The I/O or parse error.
@@ -257,10 +264,6 @@ pub enum Range {
     },
     /// A checkpoint whose runs have all reached their last step.
     Finished,
-    /// Free text from a module not yet converted to typed ranges.
-    // transitional: langevin
-    #[doc(hidden)]
-    Text(String),
 }
 
 impl Range {
@@ -314,10 +317,35 @@ impl Range {
                 flag(Param::Density),
                 flag(Param::DampingRate)
             ),
+            Range::EvenBetween { lo, hi } => {
+                format!("must be an even number with {lo} <= {name} <= {hi}")
+            }
+            Range::PerMode { len } => format!("must hold one Gamma per mode of the box, {len}"),
+            Range::SameConfig => "was written by a different configuration (g, n, modes, dt, \
+                 steps, burn-in, runs, seed, integrator, linear must all match)"
+                .into(),
+            Range::SameCorrelations { file, asked } => match (file, asked) {
+                (None, _) => "was made without correlations: resume it without them, or start \
+                     a new run with them"
+                    .into(),
+                (Some(p), None) => {
+                    format!("was made with correlations (p = {p}): resume it with them")
+                }
+                (Some(p), Some(q)) => {
+                    format!("was made with {p} correlator lags per level, not {q}")
+                }
+            },
+            Range::Consistent => "is corrupt: wrong number of runs or modes".into(),
+            Range::Mergeable => "must share g, n, modes, dt, steps, burn-in, seed, integrator, \
+                 linear and correlations"
+                .into(),
+            Range::Disjoint { run } => format!("have overlapping run ranges at run {run}"),
+            Range::AllFinished => "contain unfinished runs: resume them first".into(),
+            Range::Measured => "were not measured in this run".into(),
+            Range::SameLags => "differ in their lags between runs: finish every run first".into(),
             Range::Readable { reason } => format!("cannot be read: {reason}"),
             Range::Checkpoint { reason } => format!("is not a valid checkpoint: {reason}"),
             Range::Finished => "must hold finished runs only".into(),
-            Range::Text(s) => s.clone(),
         }
     }
 }
@@ -447,15 +475,22 @@ pub enum Reached {
         /// Points given.
         points: usize,
     },
+    /// The simulation blew up (an amplitude non-finite or above 1e6).
+    BlowUp {
+        /// At this step (1-based).
+        step: u64,
+        /// With this time step.
+        dt: f64,
+        /// The integrator (its name: Euler, exp, lm, exp-lm).
+        integrator: &'static str,
+        /// Where the integrator's step limit lies here, and the step to try.
+        limit: crate::langevin::advice::StepLimit,
+    },
     /// An optimiser failed (its own message).
     Optimizer {
         /// What it said.
         message: String,
     },
-    /// Free text from a module not yet converted to typed variants.
-    // transitional: langevin
-    #[doc(hidden)]
-    Text(String),
 }
 
 impl fmt::Display for Reached {
@@ -535,8 +570,15 @@ impl fmt::Display for Reached {
                 "start A0 = {a0}, B0 = {b0} has residual {residual:?}, det J {det}"
             ),
             Reached::TooFewPoints { points } => write!(f, "{points} points on the ray"),
+            Reached::BlowUp {
+                step, dt, limit, ..
+            } => write!(
+                f,
+                "blow-up (an amplitude non-finite or above 1e6) at step {step} with dt = {dt} \
+                 (suggested dt = {:.1e})",
+                limit.suggested_dt(*dt)
+            ),
             Reached::Optimizer { message } => f.write_str(message),
-            Reached::Text(s) => f.write_str(s),
         }
     }
 }
@@ -609,18 +651,6 @@ pub enum Error {
         /// What the backend said.
         message: String,
     },
-    /// Today's untyped convergence failure, kept while the simulator is rewritten.
-    // transitional: langevin
-    #[doc(hidden)]
-    #[error("{method} did not converge: {reached}; {advice}")]
-    NoConvergence {
-        /// Which solver.
-        method: &'static str,
-        /// What was reached.
-        reached: String,
-        /// What to change (may name flags: langevin has not been converted yet).
-        advice: String,
-    },
 }
 
 impl Error {
@@ -639,13 +669,6 @@ impl Error {
             value: value.to_string(),
             valid,
         }
-    }
-
-    /// Today's shorthand: a flag-style name and a free-text range.
-    // transitional: langevin
-    #[doc(hidden)]
-    pub fn invalid(name: &'static str, value: impl ToString, range: impl Into<String>) -> Self {
-        Error::bad(Param::from_flag(name), value, Range::Text(range.into()))
     }
 
     /// [`Error::NotConverged`] from its two parts.

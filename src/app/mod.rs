@@ -367,7 +367,7 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
 /// Progress on stderr through indicatif (it draws nothing when stderr is not a terminal).
 struct Bar(indicatif::ProgressBar);
 
-impl fvk_sce::langevin::sim::Observe for Bar {
+impl fvk_sce::observe::Observe for Bar {
     fn advance(&self, steps: u64) {
         self.0.inc(steps);
     }
@@ -396,6 +396,8 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         linear: a.linear,
         first_run: a.first_run,
         sce_start: a.sce_start,
+        // 16 lags per level: Ramírez et al.'s default, 8 points per octave of lag.
+        corr_lags: a.corr_lags.or(a.correlations.then_some(16)),
     };
     cfg.validate()?;
     cfg.burn_in = match a.burn_in {

@@ -2,6 +2,7 @@
 //! only read results; the column widths come from [`Table`].
 
 use fvk_sce::ab::{AbSeries, AbTable, Fold, SeriesTrust};
+use fvk_sce::analysis::dynamics::Correlations;
 use fvk_sce::continuum::Comparison;
 use fvk_sce::langevin::sim::SimResult;
 use fvk_sce::lattice::LatticeReport;
@@ -228,10 +229,53 @@ pub fn simulation(r: &SimResult) {
             println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
         }
     }
+    if let Some(c) = &r.correlations {
+        correlations(c);
+    }
     if let Some(z) = r.stationarity_z {
         println!(
             "stationarity: S of the first and second half differ by {z:.1} standard errors{}",
             if z > 4.0 { " (burn-in too short?)" } else { "" }
         );
     }
+}
+
+/// One line per ray mode: the SCE's rate against the three measured ones.
+fn correlations(c: &Correlations) {
+    let opt = |v: Option<f64>, e: Option<f64>| match (v, e) {
+        (Some(v), Some(e)) => format!("{} ± {}", sig(v, 5), sig(e, 2)),
+        (Some(v), None) => sig(v, 5),
+        _ => "-".to_string(),
+    };
+    let mut t = Table::new([
+        "angle",
+        "n",
+        "|n|",
+        "Gamma_sce",
+        "Gamma_initial",
+        "Gamma_half",
+        "1/tau",
+        "nonexp",
+    ]);
+    for m in &c.modes {
+        let inv_tau = m.tau.map(|t| 1.0 / t);
+        let inv_tau_err = m.tau.zip(m.tau_err).map(|(t, e)| e / (t * t));
+        t.push([
+            format!("{}", m.angle),
+            format!("({}, {})", m.n[0], m.n[1]),
+            sig(m.abs_n, 5),
+            sig(m.gamma_sce, 5),
+            opt(Some(m.gamma_initial), m.gamma_initial_err),
+            opt(m.gamma_half, m.gamma_half_err),
+            opt(inv_tau, inv_tau_err),
+            opt(m.nonexp, m.nonexp_err),
+        ]);
+    }
+    println!(
+        "time correlations ({} lags from {:.3e} to {:.3e}; - : the run is too short for that decay, see --json):",
+        c.lags.len(),
+        c.lags.get(1).copied().unwrap_or(0.0),
+        c.lags.last().copied().unwrap_or(0.0)
+    );
+    print!("{}", t.render());
 }

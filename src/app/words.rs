@@ -3,6 +3,7 @@
 //! messages carry the same numbers without either (src/error.rs).
 
 use fvk_sce::error::{Param, Range, Reached};
+use fvk_sce::langevin::advice::StepLimit;
 use fvk_sce::Error;
 
 /// The flag that sets `p`.
@@ -32,6 +33,35 @@ pub fn words(e: &Error) -> String {
             "invalid {} = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
              valid range {g_min} <= g <= {g_max}",
             flag(Param::G)
+        ),
+        Error::NotConverged {
+            method,
+            reached:
+                Reached::BlowUp {
+                    step,
+                    dt,
+                    integrator,
+                    limit,
+                },
+        } => format!(
+            "{method} did not converge: blow-up (an amplitude non-finite or above 1e6) at step \
+             {step} with dt = {dt}; {}",
+            blow_up(integrator, limit)
+        ),
+        Error::NotConverged {
+            method,
+            reached:
+                Reached::Precision {
+                    gamma_at_cutoff,
+                    lo,
+                    hi,
+                    tol,
+                    min_tol,
+                },
+        } => format!(
+            "{method} did not converge: Gamma(cutoff) = {gamma_at_cutoff:.17e} with the bracket \
+             [{lo:.17e}, {hi:.17e}] at tolerance {min_tol:e}; --tol {tol:e} is below what double \
+             precision allows; use --tol >= {min_tol:e}"
         ),
         Error::NotConverged { method, reached } => match advice(reached) {
             Some(a) => format!("{method} did not converge: {reached}; {a}"),
@@ -70,6 +100,40 @@ fn range(param: Param, valid: &Range) -> String {
     }
 }
 
+/// After a blow-up: the step limit and what to try, with the flags.
+fn blow_up(name: &str, limit: &StepLimit) -> String {
+    match *limit {
+        StepLimit::LinearExplicit {
+            limit,
+            suggested_dt,
+        } => format!(
+            "{name} is stable below 2/max(g|n|^4) = {limit:.2e} here: try --dt \
+             {suggested_dt:.1e}, or --integrator exp (exact for any dt)"
+        ),
+        StepLimit::LinearExact { g } => format!(
+            "{name} is exact for the linear model at any dt, so the amplitude itself passed the \
+             1e6 guard (g = {g} is very small): increase g"
+        ),
+        StepLimit::Cubic {
+            limit,
+            gamma_max,
+            suggested_dt,
+            exp_lm_dt,
+        } => {
+            let (bound, tail) = match exp_lm_dt {
+                None => ("0.8", String::new()),
+                Some(e) => ("0.55", format!(", or --integrator exp-lm --dt {e:.1e}")),
+            };
+            format!(
+                "{name} is stable below about {bound}/max(Gamma_n) = {limit:.1e} here (max \
+                 Gamma_n = {gamma_max:.3e}; the cubic term stiffens the drift to ~3.7 max \
+                 Gamma_n): try --dt {suggested_dt:.1e}{tail}"
+            )
+        }
+        StepLimit::Unknown { suggested_dt } => format!("try --dt {suggested_dt:.1e}"),
+    }
+}
+
 /// What a user of the binary can change after `reached`.
 fn advice(reached: &Reached) -> Option<String> {
     Some(match reached {
@@ -82,7 +146,6 @@ fn advice(reached: &Reached) -> Option<String> {
             "a tolerance of {tol:e} is below what the shooting function resolves; \
              use --tol >= {min_tol:e}"
         ),
-        Reached::Precision { min_tol, .. } => format!("use --tol >= {min_tol:e}"),
         Reached::NoSignChange { .. } => "check g and the cut-off".into(),
         Reached::Integrator { .. } => "loosen --tol".into(),
         Reached::Newton {

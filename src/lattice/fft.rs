@@ -20,8 +20,7 @@ use std::sync::Arc;
 
 type C = Complex<f64>;
 
-// transitional: langevin (cubic.rs still names lattice::fft::fft_len; it lives in fft2 now)
-pub use crate::fft2::fft_len;
+use crate::fft2::fft_len;
 
 /// Bytes the operator allocates for half-width N: six L×L complex arrays.
 pub fn memory_bytes(n: usize) -> u128 {

@@ -1,0 +1,264 @@
+//! The multiple-tau correlator of X_n(t) = Re⟨a_n(s + t) conj b_n(s)⟩ (Ramírez, Sukumaran,
+//! Vorselaars, Likhtman, J. Chem. Phys. 133, 154103 (2010); THEORY.md §7), and its naive
+//! all-pairs oracle. For C_n(t) = Re⟨ξ_n(s + t) conj ξ_n(s)⟩ both signals are the sample; the
+//! split-noise integrators correlate their sample x_k with their state y_k (see
+//! [`super::stepper::Stepper::observed_pair`]).
+//!
+//! Level 0 keeps the last p values of b and correlates each new a with them: lags 0 … p − 1
+//! steps. Level l ≥ 1 is fed the mean of each two consecutive values of level l − 1 (so its
+//! values are means over 2^l steps) and correlates lags p/2 … p − 1 in its units of 2^l steps.
+//! The lag grid therefore runs from one step to the run length with p/2 points per octave, for
+//! ≈ 1.5 p multiply-adds per mode and step, and O(p · log₂(steps) · modes) memory. Block means
+//! smooth C at lag t over a window of 2^l ≤ 2t/p steps: a relative bias of order (2/p)² C''/C
+//! times t², negligible against the statistics for p ≥ 16.
+//!
+//! Every accumulator is stored as f64 bit patterns so a checkpoint resumes bit for bit; the
+//! counts are the same for every mode and stored once per level.
+
+use rustfft::num_complex::Complex;
+use serde::{Deserialize, Serialize};
+
+type C = Complex<f64>;
+
+/// The deepest level: 2^60 steps is beyond any run.
+const MAX_LEVELS: usize = 60;
+
+/// `Vec<f64>` as bit patterns: serde_json's float parsing is not guaranteed to round-trip.
+mod bits {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+        v.iter()
+            .map(|x| x.to_bits())
+            .collect::<Vec<u64>>()
+            .serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        Ok(Vec::<u64>::deserialize(d)?
+            .into_iter()
+            .map(f64::from_bits)
+            .collect())
+    }
+}
+
+/// One level of the correlator, for every mode at once.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Level {
+    /// The last p values of b per mode (real and imaginary parts), ring buffers of length p
+    /// laid end to end: mode m's slot s is at m·p + s.
+    #[serde(with = "bits")]
+    re: Vec<f64>,
+    #[serde(with = "bits")]
+    im: Vec<f64>,
+    /// Slot of the newest value.
+    head: usize,
+    /// Values stored so far (≤ p).
+    filled: usize,
+    /// Σ Re(a(t) conj b(t − j)) per mode and lag index j, at m·p + j.
+    #[serde(with = "bits")]
+    sums: Vec<f64>,
+    /// Pairs accumulated per lag index (the same for every mode).
+    counts: Vec<u64>,
+    /// The value of a and of b (re, im, interleaved per mode: a.re, a.im, b.re, b.im) waiting
+    /// for its partner before the pair mean is passed on to the next level.
+    #[serde(with = "bits")]
+    acc: Vec<f64>,
+    /// How many values are in `acc` (0 or 1).
+    acc_n: u32,
+}
+
+impl Level {
+    fn new(p: usize, modes: usize) -> Self {
+        Level {
+            re: vec![0.0; modes * p],
+            im: vec![0.0; modes * p],
+            head: p - 1,
+            filled: 0,
+            sums: vec![0.0; modes * p],
+            counts: vec![0; p],
+            acc: vec![0.0; 4 * modes],
+            acc_n: 0,
+        }
+    }
+}
+
+/// A multiple-tau correlator over `modes` complex signals sampled at the same times.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MultiTau {
+    p: usize,
+    modes: usize,
+    levels: Vec<Level>,
+    /// Scratch for the pair means passed down (not state: always empty between pushes).
+    #[serde(skip)]
+    carry_a: Vec<C>,
+    #[serde(skip)]
+    carry_b: Vec<C>,
+}
+
+impl MultiTau {
+    /// A correlator with `p` lags per level (even, ≥ 4) for `modes` signals.
+    ///
+    /// # Panics
+    /// If `p` is odd or below 4 (validated earlier by [`super::SimConfig::validate`]).
+    pub fn new(p: usize, modes: usize) -> Self {
+        assert!(p >= 4 && p.is_multiple_of(2), "p must be even and >= 4");
+        MultiTau {
+            p,
+            modes,
+            levels: vec![Level::new(p, modes)],
+            carry_a: Vec::new(),
+            carry_b: Vec::new(),
+        }
+    }
+
+    /// Lags per level.
+    pub fn lags_per_level(&self) -> usize {
+        self.p
+    }
+
+    /// Number of signals.
+    pub fn modes(&self) -> usize {
+        self.modes
+    }
+
+    /// Add one sample of every signal's pair (a, b) (`a.len() == b.len() == modes`); for an
+    /// autocorrelation pass the same slice twice.
+    pub fn push(&mut self, a: &[C], b: &[C]) {
+        debug_assert!(a.len() == self.modes && b.len() == self.modes);
+        self.carry_a.clear();
+        self.carry_a.extend_from_slice(a);
+        self.carry_b.clear();
+        self.carry_b.extend_from_slice(b);
+        let mut l = 0;
+        loop {
+            let lo = if l == 0 { 0 } else { self.p / 2 };
+            let passed = add_to_level(
+                &mut self.levels[l],
+                self.p,
+                lo,
+                &mut self.carry_a,
+                &mut self.carry_b,
+            );
+            if !passed || l + 1 >= MAX_LEVELS {
+                // Scratch, not state: a resumed correlator must compare equal.
+                self.carry_a.clear();
+                self.carry_b.clear();
+                break;
+            }
+            l += 1;
+            if l == self.levels.len() {
+                self.levels.push(Level::new(self.p, self.modes));
+            }
+        }
+    }
+
+    /// The lag grid in steps, and for each lag its (level, index).
+    fn grid(&self) -> Vec<(u64, usize, usize)> {
+        let mut out = Vec::new();
+        for (l, lev) in self.levels.iter().enumerate() {
+            let lo = if l == 0 { 0 } else { self.p / 2 };
+            for j in lo..self.p {
+                if lev.counts[j] > 0 {
+                    out.push(((j as u64) << l, l, j));
+                }
+            }
+        }
+        out
+    }
+
+    /// The lags (in steps) at which [`MultiTau::correlation`] has values, increasing.
+    pub fn lags(&self) -> Vec<u64> {
+        self.grid().into_iter().map(|g| g.0).collect()
+    }
+
+    /// X at each lag of [`MultiTau::lags`] for every signal: `out[m][k]`.
+    pub fn correlation(&self) -> Vec<Vec<f64>> {
+        let grid = self.grid();
+        (0..self.modes)
+            .map(|m| {
+                grid.iter()
+                    .map(|&(_, l, j)| {
+                        let lev = &self.levels[l];
+                        lev.sums[m * self.p + j] / lev.counts[j] as f64
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+/// Push (a, b) into one level; if a pair mean is completed, leave it in (a, b) and return true.
+fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) -> bool {
+    lev.head = (lev.head + 1) % p;
+    let head = lev.head;
+    lev.filled = (lev.filled + 1).min(p);
+    let filled = lev.filled;
+    for j in lo..filled {
+        lev.counts[j] += 1;
+    }
+    for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {
+        let base = m * p;
+        let (re, im) = (&mut lev.re[base..base + p], &mut lev.im[base..base + p]);
+        re[head] = v.re;
+        im[head] = v.im;
+        let sums = &mut lev.sums[base..base + p];
+        // Lag j pairs the new a with b's slot head − j (mod p).
+        for (j, sum) in sums.iter_mut().enumerate().take(filled).skip(lo) {
+            let s = if j <= head { head - j } else { head + p - j };
+            *sum += u.re * re[s] + u.im * im[s];
+        }
+    }
+    if lev.acc_n == 0 {
+        for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {
+            lev.acc[4 * m..4 * m + 4].copy_from_slice(&[u.re, u.im, v.re, v.im]);
+        }
+        lev.acc_n = 1;
+        false
+    } else {
+        for (m, (u, v)) in a.iter_mut().zip(b.iter_mut()).enumerate() {
+            let w = &lev.acc[4 * m..4 * m + 4];
+            *u = C::new((w[0] + u.re) * 0.5, (w[1] + u.im) * 0.5);
+            *v = C::new((w[2] + v.re) * 0.5, (w[3] + v.im) * 0.5);
+        }
+        lev.acc_n = 0;
+        true
+    }
+}
+
+/// The oracle: C at lag k (in samples) of one complex series by all pairs,
+/// Σ_{s} Re(x[s + k] conj x[s]) / (len − k), for k < `max_lag`.
+pub fn naive_correlation(x: &[C], max_lag: usize) -> Vec<f64> {
+    (0..max_lag.min(x.len()))
+        .map(|k| {
+            let n = x.len() - k;
+            (0..n).map(|s| (x[s + k] * x[s].conj()).re).sum::<f64>() / n as f64
+        })
+        .collect()
+}
+
+/// The oracle for the multiple-tau scheme itself: the block means of level l (means over 2^l
+/// consecutive samples, aligned at the start) of a and b, correlated at lag j by all pairs,
+/// Σ_s Re(ā[s + j] conj b̄[s]) / (len − j), as the fast kernel computes them. Returns
+/// (lag in samples, X) for the same grid as [`MultiTau::lags`].
+pub fn naive_multi_tau(a: &[C], b: &[C], p: usize) -> Vec<(u64, f64)> {
+    let mut out = Vec::new();
+    let (mut la, mut lb): (Vec<C>, Vec<C>) = (a.to_vec(), b.to_vec());
+    let mut l = 0;
+    while !la.is_empty() {
+        let lo = if l == 0 { 0 } else { p / 2 };
+        for j in lo..p {
+            if j < la.len() {
+                let n = la.len() - j;
+                let c = (0..n).map(|s| (la[s + j] * lb[s].conj()).re).sum::<f64>() / n as f64;
+                out.push(((j as u64) << l, c));
+            }
+        }
+        let halve =
+            |v: &[C]| -> Vec<C> { v.chunks_exact(2).map(|w| (w[0] + w[1]) * 0.5).collect() };
+        la = halve(&la);
+        lb = halve(&lb);
+        l += 1;
+    }
+    out
+}

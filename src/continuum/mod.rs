@@ -227,23 +227,7 @@ impl Comparison {
         branch: &crate::ab::Branch,
         on_failure: OnFailure,
     ) -> Result<Self> {
-        if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
-            return Err(Error::bad(
-                Param::QMin,
-                q_min,
-                Range::OpenBelow {
-                    other: Param::Cutoff,
-                    bound: p.cutoff,
-                },
-            ));
-        }
-        if points < 2 {
-            return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
-        }
-        crate::ab::SeriesParams {
-            order: series_order,
-        }
-        .validate()?;
+        check_grid(p, q_min, points, series_order)?;
         let qs = log_grid(q_min, p.cutoff, points);
         let ex = ExactGamma::new(p.g, p.cutoff);
         let ab_roots = branch.solve(p.g).ok().map(|r| (r.a, r.b));
@@ -257,29 +241,7 @@ impl Comparison {
         )?;
         let ab_series = series.eval(p.g);
         let a_alone = crate::ab::a_alone(p.g);
-        let mut failed = Vec::new();
-        let mut keep = |r: Result<shooting::ShootingSolution>| match (r, on_failure) {
-            (Ok(s), _) => Ok(Some(s)),
-            (Err(Error::NotConverged { method, reached }), OnFailure::Record) => {
-                failed.push(Failed {
-                    method,
-                    why: reached.to_string(),
-                    reached,
-                });
-                Ok(None)
-            }
-            (Err(e), _) => Err(e),
-        };
-        let sq = if methods.shoot_q {
-            keep(shooting::shoot_q(p, &qs, shooting))?
-        } else {
-            None
-        };
-        let sl = if methods.shoot_log {
-            keep(shooting::shoot_log(p, &qs, shooting))?
-        } else {
-            None
-        };
+        let (sq, sl, failed) = run_shooting(p, &qs, methods, shooting, on_failure)?;
         let mut pts = Vec::with_capacity(points);
         let mut errs: Vec<[Option<f64>; 5]> = Vec::with_capacity(points);
         for (i, &q) in qs.iter().enumerate() {
@@ -336,6 +298,68 @@ impl Comparison {
             failed,
         })
     }
+}
+
+/// q_min in (0, Λ), at least 2 points, a valid series order.
+fn check_grid(p: ContinuumParams, q_min: f64, points: usize, series_order: usize) -> Result<()> {
+    if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
+        return Err(Error::bad(
+            Param::QMin,
+            q_min,
+            Range::OpenBelow {
+                other: Param::Cutoff,
+                bound: p.cutoff,
+            },
+        ));
+    }
+    if points < 2 {
+        return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
+    }
+    crate::ab::SeriesParams {
+        order: series_order,
+    }
+    .validate()
+}
+
+/// The shooting solvers `methods` asks for, each `None` when not asked for or (with
+/// [`OnFailure::Record`]) failed, the failures listed.
+type Shots = (
+    Option<shooting::ShootingSolution>,
+    Option<shooting::ShootingSolution>,
+    Vec<Failed>,
+);
+
+fn run_shooting(
+    p: ContinuumParams,
+    qs: &[f64],
+    methods: Methods,
+    shooting: shooting::ShootingParams,
+    on_failure: OnFailure,
+) -> Result<Shots> {
+    let mut failed = Vec::new();
+    let mut keep = |r: Result<shooting::ShootingSolution>| match (r, on_failure) {
+        (Ok(s), _) => Ok(Some(s)),
+        (Err(Error::NotConverged { method, reached }), OnFailure::Record) => {
+            failed.push(Failed {
+                method,
+                why: reached.to_string(),
+                reached,
+            });
+            Ok(None)
+        }
+        (Err(e), _) => Err(e),
+    };
+    let sq = if methods.shoot_q {
+        keep(shooting::shoot_q(p, qs, shooting))?
+    } else {
+        None
+    };
+    let sl = if methods.shoot_log {
+        keep(shooting::shoot_log(p, qs, shooting))?
+    } else {
+        None
+    };
+    Ok((sq, sl, failed))
 }
 
 /// One curve of [`OdeFigure`].

@@ -118,8 +118,7 @@ pub fn solve_observed<O: Operator>(
     // x = ln Γ on the modes; G(x) = ½(x + ln T(eˣ)).
     let mut x: Vec<f64> = idx.iter().map(|&i| gamma[i].ln()).collect();
     let mut history = Vec::new();
-    let (mut dfs, mut dgs): (Vec<DVector<f64>>, Vec<DVector<f64>>) = (Vec::new(), Vec::new());
-    let mut prev: Option<(DVector<f64>, DVector<f64>)> = None;
+    let mut anderson = Anderson::new(params.depth);
     let mut best = f64::INFINITY;
     let mut best_at = 0;
     for sweep in 1..=params.max_sweeps {
@@ -167,42 +166,7 @@ pub fn solve_observed<O: Operator>(
         let f = &gx - &xv;
         let next = match params.iteration {
             Iteration::Baseline => gx.clone(),
-            Iteration::Anderson => {
-                if let Some((pf, pg)) = &prev {
-                    dfs.push(&f - pf);
-                    dgs.push(&gx - pg);
-                    if dfs.len() > params.depth {
-                        dfs.remove(0);
-                        dgs.remove(0);
-                    }
-                }
-                prev = Some((f.clone(), gx.clone()));
-                if dfs.is_empty() {
-                    gx.clone()
-                } else {
-                    let m = dfs.len();
-                    let df = DMatrix::from_columns(&dfs);
-                    // min ‖f − ΔF γ‖ by the normal equations with a tiny Tikhonov term.
-                    let mut a = df.transpose() * &df;
-                    let scale = (0..m).map(|i| a[(i, i)]).fold(0.0, f64::max);
-                    for i in 0..m {
-                        a[(i, i)] += 1e-14 * scale;
-                    }
-                    let rhs = df.transpose() * &f;
-                    match a.cholesky() {
-                        Some(ch) => {
-                            let gam = ch.solve(&rhs);
-                            let dg = DMatrix::from_columns(&dgs);
-                            &gx - dg * gam
-                        }
-                        None => {
-                            dfs.clear();
-                            dgs.clear();
-                            gx.clone()
-                        }
-                    }
-                }
-            }
+            Iteration::Anderson => anderson.next(&f, &gx),
         };
         x = next.iter().copied().collect();
     }
@@ -213,4 +177,63 @@ pub fn solve_observed<O: Operator>(
             sweeps: params.max_sweeps,
         },
     ))
+}
+
+/// Anderson(m) mixing of the fixed-point map x ↦ G(x): the history of differences ΔF of the
+/// residuals f = G(x) − x and ΔG of the images, at most `depth` deep.
+struct Anderson {
+    depth: usize,
+    dfs: Vec<DVector<f64>>,
+    dgs: Vec<DVector<f64>>,
+    prev: Option<(DVector<f64>, DVector<f64>)>,
+}
+
+impl Anderson {
+    fn new(depth: usize) -> Self {
+        Anderson {
+            depth,
+            dfs: Vec::new(),
+            dgs: Vec::new(),
+            prev: None,
+        }
+    }
+
+    /// The next iterate from the residual `f` and the image `gx` of the current one:
+    /// gx − ΔG γ with γ = argmin ‖f − ΔF γ‖ (plain gx while the history is empty, and after a
+    /// failed factorisation, which also clears the history).
+    fn next(&mut self, f: &DVector<f64>, gx: &DVector<f64>) -> DVector<f64> {
+        if let Some((pf, pg)) = &self.prev {
+            self.dfs.push(f - pf);
+            self.dgs.push(gx - pg);
+            if self.dfs.len() > self.depth {
+                self.dfs.remove(0);
+                self.dgs.remove(0);
+            }
+        }
+        self.prev = Some((f.clone(), gx.clone()));
+        if self.dfs.is_empty() {
+            return gx.clone();
+        }
+        let m = self.dfs.len();
+        let df = DMatrix::from_columns(&self.dfs);
+        // min ‖f − ΔF γ‖ by the normal equations with a tiny Tikhonov term.
+        let mut a = df.transpose() * &df;
+        let scale = (0..m).map(|i| a[(i, i)]).fold(0.0, f64::max);
+        for i in 0..m {
+            a[(i, i)] += 1e-14 * scale;
+        }
+        let rhs = df.transpose() * f;
+        match a.cholesky() {
+            Some(ch) => {
+                let gam = ch.solve(&rhs);
+                let dg = DMatrix::from_columns(&self.dgs);
+                gx - dg * gam
+            }
+            None => {
+                self.dfs.clear();
+                self.dgs.clear();
+                gx.clone()
+            }
+        }
+    }
 }

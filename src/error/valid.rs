@@ -1,0 +1,344 @@
+//! What a user supplied ([`Param`]) and what would have been valid ([`Range`]).
+
+use std::fmt;
+
+/// A parameter a user supplies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Param {
+    /// The coupling g.
+    G,
+    /// The half-width N of the mode set.
+    N,
+    /// The time step.
+    Dt,
+    /// Steps per run.
+    Steps,
+    /// Steps discarded before statistics are accumulated.
+    BurnIn,
+    /// Independent runs.
+    Runs,
+    /// A relative tolerance.
+    Tol,
+    /// Order of the (A, B) Taylor series.
+    Order,
+    /// The cut-off Λ.
+    Cutoff,
+    /// Smallest q of a grid.
+    QMin,
+    /// Where the downward shooting stops, as a fraction of Λ.
+    QStop,
+    /// Number of grid points or samples.
+    Points,
+    /// Sheet thickness h.
+    Thickness,
+    /// Young's modulus E.
+    Young,
+    /// Poisson ratio ν.
+    Poisson,
+    /// Friction coefficient α.
+    Friction,
+    /// Density ρ.
+    Density,
+    /// Damping rate γ.
+    DampingRate,
+    /// Noise strength D.
+    Noise,
+    /// First g of a range.
+    From,
+    /// Last g of a range.
+    To,
+    /// Step of a range.
+    Step,
+    /// A checkpoint to continue.
+    Resume,
+    /// Checkpoints to combine or plot.
+    Inputs,
+    /// A selection of report scenes.
+    Only,
+    /// Correlator lags per level.
+    CorrLags,
+    /// A given SCE Γ_n for the simulator.
+    Sce,
+    /// Measured time correlations in a checkpoint.
+    Correlations,
+}
+
+impl Param {
+    /// The neutral name, as a Python user would write the keyword argument.
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::G => "g",
+            Param::N => "n",
+            Param::Dt => "dt",
+            Param::Steps => "steps",
+            Param::BurnIn => "burn_in",
+            Param::Runs => "runs",
+            Param::Tol => "tol",
+            Param::Order => "order",
+            Param::Cutoff => "cutoff",
+            Param::QMin => "q_min",
+            Param::QStop => "q_stop",
+            Param::Points => "points",
+            Param::Thickness => "thickness",
+            Param::Young => "young",
+            Param::Poisson => "poisson",
+            Param::Friction => "friction",
+            Param::Density => "density",
+            Param::DampingRate => "damping_rate",
+            Param::Noise => "noise",
+            Param::From => "from",
+            Param::To => "to",
+            Param::Step => "step",
+            Param::Resume => "resume",
+            Param::Inputs => "inputs",
+            Param::Only => "only",
+            Param::CorrLags => "corr_lags",
+            Param::Sce => "sce",
+            Param::Correlations => "correlations",
+        }
+    }
+}
+
+impl fmt::Display for Param {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What a valid value of a [`Param`] looks like. Numbers only; [`Range::describe`] words it.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Range {
+    /// Any finite number.
+    Finite,
+    /// A finite number ≥ `min`.
+    FiniteAtLeast(f64),
+    /// A finite number > `min`.
+    FiniteAbove(f64),
+    /// A finite positive number in `unit`.
+    Positive {
+        /// The SI unit, for the reader.
+        unit: &'static str,
+    },
+    /// A number > `min` (a range step).
+    Above(f64),
+    /// A whole number ≥ `min`.
+    AtLeast(u64),
+    /// `lo < x < hi`.
+    Open {
+        /// Exclusive lower end.
+        lo: f64,
+        /// Exclusive upper end.
+        hi: f64,
+    },
+    /// `lo < x <= hi`.
+    LeftOpen {
+        /// Exclusive lower end.
+        lo: f64,
+        /// Inclusive upper end.
+        hi: f64,
+    },
+    /// `lo <= x <= hi` for a whole number.
+    Between {
+        /// Inclusive lower end.
+        lo: u64,
+        /// Inclusive upper end.
+        hi: u64,
+    },
+    /// `0 < x < other = bound` (a grid's q_min below the cut-off).
+    OpenBelow {
+        /// The other parameter.
+        other: Param,
+        /// Its value.
+        bound: f64,
+    },
+    /// `x < other = bound` for a whole number (burn-in below the steps).
+    Below {
+        /// The other parameter.
+        other: Param,
+        /// Its value.
+        bound: u64,
+    },
+    /// `x >= other = bound`, else a range would be empty.
+    NotBelow {
+        /// The other parameter.
+        other: Param,
+        /// Its value.
+        bound: f64,
+    },
+    /// A finite number on the physical (A, B) branch, `lo <= g <= hi`.
+    OnBranch {
+        /// The lower fold.
+        lo: f64,
+        /// The upper fold.
+        hi: f64,
+    },
+    /// > 0 for the linear model, which has no stationary state at g = 0.
+    PositiveForLinear,
+    /// At most `max` points in a range (it would give `points`).
+    MaxPoints {
+        /// Points the range would give.
+        points: f64,
+        /// The cap.
+        max: usize,
+    },
+    /// A size whose memory fits the machine.
+    Memory {
+        /// GiB the size needs.
+        need_gib: f64,
+        /// GiB of this machine.
+        have_gib: f64,
+        /// The largest size that fits in 80 % of it.
+        max: usize,
+    },
+    /// At least `min` points on a ray, so that a fit is possible.
+    Fit {
+        /// Points a fit needs.
+        min: usize,
+    },
+    /// A finite g whose lattice solution Γ ∝ √g·n_max⁴ stays representable: `0 <= g <= max`.
+    Representable {
+        /// The largest g.
+        max: f64,
+    },
+    /// One of these names.
+    OneOf(&'static [&'static str]),
+    /// At least one value.
+    NonEmpty,
+    /// Friction given directly, or as density and damping rate.
+    FrictionForm,
+    /// An even whole number `lo <= x <= hi`.
+    EvenBetween {
+        /// Inclusive lower end.
+        lo: usize,
+        /// Inclusive upper end.
+        hi: usize,
+    },
+    /// One value per mode of the (2N+1)² box.
+    PerMode {
+        /// (2N+1)².
+        len: usize,
+    },
+    /// A checkpoint of this very configuration.
+    SameConfig,
+    /// A checkpoint with the same correlator setting (`file`: its lags per level, `asked`:
+    /// the configuration's; `None` for none).
+    SameCorrelations {
+        /// The checkpoint's.
+        file: Option<usize>,
+        /// The configuration's.
+        asked: Option<usize>,
+    },
+    /// A checkpoint whose runs and modes match its configuration.
+    Consistent,
+    /// Checkpoints of one configuration (runs and first run aside).
+    Mergeable,
+    /// Checkpoints with disjoint run ranges (they overlap at `run`).
+    Disjoint {
+        /// The first run in two of them.
+        run: usize,
+    },
+    /// Checkpoints whose runs are all finished.
+    AllFinished,
+    /// A checkpoint with time correlations measured.
+    Measured,
+    /// Runs whose correlators share one lag grid.
+    SameLags,
+    /// A readable checkpoint file (`reason` is what reading or parsing said).
+    Readable {
+        /// The I/O or parse error.
+        reason: String,
+    },
+    /// A file that parses as a checkpoint (`reason` is what the parser said).
+    Checkpoint {
+        /// The parse error.
+        reason: String,
+    },
+    /// A checkpoint whose runs have all reached their last step.
+    Finished,
+}
+
+impl Range {
+    /// Word the range for a parameter spelled `name` (the library passes [`Param::name`], the
+    /// binary its flag). `flag` turns another parameter into the same spelling.
+    pub fn describe(&self, name: &str, flag: &dyn Fn(Param) -> String) -> String {
+        match self {
+            Range::Finite => "must be a finite number".into(),
+            Range::FiniteAtLeast(m) => format!("must be a finite number >= {m}"),
+            Range::FiniteAbove(m) => format!("must be a finite number > {m}"),
+            Range::Positive { unit } => format!("must be a finite positive number ({unit})"),
+            Range::Above(m) => format!("must be > {m}"),
+            Range::AtLeast(m) => format!("must be at least {m}"),
+            Range::Open { lo, hi } => format!("must satisfy {lo} < {name} < {hi}"),
+            Range::LeftOpen { lo, hi } => format!("must satisfy {lo} < {name} <= {hi}"),
+            Range::Between { lo, hi } => format!("must satisfy {lo} <= {name} <= {hi}"),
+            Range::OpenBelow { other, bound } => {
+                format!("must satisfy 0 < {name} < {} = {bound}", other.name())
+            }
+            Range::Below { other, bound } => format!("must be < {} = {bound}", flag(*other)),
+            Range::NotBelow { other, bound } => format!(
+                "must be >= {} = {bound} (the range would be empty)",
+                flag(*other)
+            ),
+            Range::OnBranch { lo, hi } => format!("must be a finite number in [{lo}, {hi}]"),
+            Range::PositiveForLinear => {
+                "must be > 0 for the linear model (it has no stationary state at g = 0)".into()
+            }
+            Range::MaxPoints { points, max } => {
+                format!("gives {points:.0} points; at most {max} allowed")
+            }
+            Range::Memory {
+                need_gib,
+                have_gib,
+                max,
+            } => format!(
+                "needs {need_gib:.1} GiB, more than 80% of this machine's {have_gib:.1} GiB; \
+                 {name} <= {max} fits"
+            ),
+            Range::Fit { min } => format!("must be >= {min} (a ray needs {min} points to fit)"),
+            Range::Representable { max } => format!(
+                "must satisfy 0 <= {name} <= {max:e} (beyond, the iteration leaves the range of a double)"
+            ),
+            Range::OneOf(names) => {
+                format!("must be a comma-separated list of: {}", names.join(", "))
+            }
+            Range::NonEmpty => "give at least one value".into(),
+            Range::FrictionForm => format!(
+                "give {}, or {} with {}",
+                flag(Param::Friction),
+                flag(Param::Density),
+                flag(Param::DampingRate)
+            ),
+            Range::EvenBetween { lo, hi } => {
+                format!("must be an even number with {lo} <= {name} <= {hi}")
+            }
+            Range::PerMode { len } => format!("must hold one Gamma per mode of the box, {len}"),
+            Range::SameConfig => "was written by a different configuration (g, n, modes, dt, \
+                 steps, burn-in, runs, seed, integrator, linear must all match)"
+                .into(),
+            Range::SameCorrelations { file, asked } => match (file, asked) {
+                (None, _) => "was made without correlations: resume it without them, or start \
+                     a new run with them"
+                    .into(),
+                (Some(p), None) => {
+                    format!("was made with correlations (p = {p}): resume it with them")
+                }
+                (Some(p), Some(q)) => {
+                    format!("was made with {p} correlator lags per level, not {q}")
+                }
+            },
+            Range::Consistent => "is corrupt: wrong number of runs or modes".into(),
+            Range::Mergeable => "must share g, n, modes, dt, steps, burn-in, seed, integrator, \
+                 linear and correlations"
+                .into(),
+            Range::Disjoint { run } => format!("have overlapping run ranges at run {run}"),
+            Range::AllFinished => "contain unfinished runs: resume them first".into(),
+            Range::Measured => "were not measured in this run".into(),
+            Range::SameLags => "differ in their lags between runs: finish every run first".into(),
+            Range::Readable { reason } => format!("cannot be read: {reason}"),
+            Range::Checkpoint { reason } => format!("is not a valid checkpoint: {reason}"),
+            Range::Finished => "must hold finished runs only".into(),
+        }
+    }
+}

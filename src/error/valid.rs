@@ -208,7 +208,7 @@ pub enum Range {
     NonEmpty,
     /// Friction given directly, or as density and damping rate.
     FrictionForm,
-    /// An even whole number `lo <= x <= hi`.
+    /// An even whole number `lo <= p <= hi` (p: lags per level of a correlator).
     EvenBetween {
         /// Inclusive lower end.
         lo: usize,
@@ -310,8 +310,9 @@ impl Range {
                 flag(Param::Density),
                 flag(Param::DampingRate)
             ),
+            // p: the correlator's lags per level, as the literature (Ramírez et al.) names it.
             Range::EvenBetween { lo, hi } => {
-                format!("must be an even number with {lo} <= {name} <= {hi}")
+                format!("must be an even number with {lo} <= p <= {hi}")
             }
             Range::PerMode { len } => format!("must hold one Gamma per mode of the box, {len}"),
             Range::SameConfig => "was written by a different configuration (g, n, modes, dt, \

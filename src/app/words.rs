@@ -8,7 +8,12 @@ use fvk_sce::Error;
 
 /// The flag that sets `p`.
 pub fn flag(p: Param) -> String {
-    format!("--{}", p.name().replace('_', "-"))
+    match p {
+        // The range form of `ab`: --from/--to/--step (the library says start/stop).
+        Param::From => "--from".into(),
+        Param::To => "--to".into(),
+        _ => format!("--{}", p.name().replace('_', "-")),
+    }
 }
 
 /// One line for stderr (without the leading "error: ").
@@ -175,6 +180,8 @@ mod tests {
         assert_eq!(flag(Param::BurnIn), "--burn-in");
         assert_eq!(flag(Param::QMin), "--q-min");
         assert_eq!(flag(Param::G), "--g");
+        assert_eq!(flag(Param::From), "--from");
+        assert_eq!(Param::From.name(), "start");
     }
 
     #[test]

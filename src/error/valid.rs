@@ -44,9 +44,9 @@ pub enum Param {
     DampingRate,
     /// Noise strength D.
     Noise,
-    /// First g of a range.
+    /// First g of a range (`start`).
     From,
-    /// Last g of a range.
+    /// Last g of a range (`stop`).
     To,
     /// Step of a range.
     Step,
@@ -87,8 +87,9 @@ impl Param {
             Param::Density => "density",
             Param::DampingRate => "damping_rate",
             Param::Noise => "noise",
-            Param::From => "from",
-            Param::To => "to",
+            // `from` is a Python keyword; numpy's arange says start/stop/step.
+            Param::From => "start",
+            Param::To => "stop",
             Param::Step => "step",
             Param::Resume => "resume",
             Param::Inputs => "inputs",

@@ -16,7 +16,7 @@
 //! | THEORY.md §3 | the exact continuum solution | [`continuum::ExactGamma`] |
 //! | `eq:ODE sol`, `eq:Gamma small q expnsn` | the two-point and small-q forms of Γ(q) | [`continuum::two_point_u`], [`continuum::Comparison`] |
 //! | `eq:disc integ equ` | the SCE on the integer lattice | [`lattice::LatticeProblem`], [`lattice::fft::FftOperator`] (fast), [`lattice::naive::NaiveOperator`] (oracle), [`lattice::solve`] |
-//! | `eq:2pt 0 order`, `eq:S_n` | the structure factor S_n = \|n\|²/(2Γ_n) and the paper's S_n form fitted per ray | `lattice::compare` (`s_form`, `fit_s_form`) |
+//! | `eq:2pt 0 order`, `eq:S_n` | the structure factor S_n = \|n\|²/(2Γ_n) and the paper's S_n form fitted per ray | [`fit`] ([`fit::s_form`], [`fit::fit_s_form`]), [`analysis::rays`] |
 //! | `eq:fvk fourier dmnless` | the Langevin equation, simulated pseudo-spectrally | [`langevin`] ([`langevin::cubic`], [`langevin::LangevinSim`]) |
 //!
 //! Errors carry numbers, not command-line advice ([`error`]: [`error::Param`], [`error::Range`],
@@ -41,6 +41,7 @@ pub mod continuum;
 pub mod coupling;
 pub mod error;
 pub mod fft2;
+pub mod fit;
 pub mod langevin;
 pub mod lattice;
 pub mod modes;
@@ -48,5 +49,7 @@ pub mod observe;
 pub mod output;
 pub mod report;
 pub mod sysinfo;
+pub mod theory;
+pub mod zero_d;
 
 pub use error::{Error, Result};

@@ -62,6 +62,10 @@ pub enum Param {
     Sce,
     /// Measured time correlations in a checkpoint.
     Correlations,
+    /// The 0-D model's quadratic coefficient a.
+    A,
+    /// The 0-D model's quartic coefficient b.
+    B,
 }
 
 impl Param {
@@ -97,6 +101,8 @@ impl Param {
             Param::CorrLags => "corr_lags",
             Param::Sce => "sce",
             Param::Correlations => "correlations",
+            Param::A => "a",
+            Param::B => "b",
         }
     }
 }
@@ -209,6 +215,11 @@ pub enum Range {
     NonEmpty,
     /// Friction given directly, or as density and damping rate.
     FrictionForm,
+    /// x ≥ 0 and other ≥ 0, not both 0.
+    NotBothZero {
+        /// The other parameter.
+        other: Param,
+    },
     /// An even whole number `lo <= p <= hi` (p: lags per level of a correlator).
     EvenBetween {
         /// Inclusive lower end.
@@ -337,6 +348,9 @@ impl Range {
             Range::Disjoint { run } => format!("have overlapping run ranges at run {run}"),
             Range::AllFinished => "contain unfinished runs: resume them first".into(),
             Range::Measured => "were not measured in this run".into(),
+            Range::NotBothZero { other } => {
+                format!("{name}, {} >= 0, not both 0", other.name())
+            }
             Range::SameLags => "differ in their lags between runs: finish every run first".into(),
             Range::Readable { reason } => format!("cannot be read: {reason}"),
             Range::Checkpoint { reason } => format!("is not a valid checkpoint: {reason}"),

@@ -15,7 +15,7 @@
 //! = 1.1708 and the complex one 2/√π = 1.1284; for b → 0 both go to 1 (the closure is exact to
 //! first order in b, so the excess is O(φ²)).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use crate::langevin::rng::Rng;
 use serde::Serialize;
 
@@ -168,7 +168,7 @@ pub fn curve(field: Field, points: usize) -> Vec<ZeroDPoint> {
 /// error between runs).
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] for a ≤ 0 with b ≤ 0, dt ≤ 0, or fewer than 2 runs.
+/// [`Error::Invalid`] for a ≤ 0 with b ≤ 0, dt ≤ 0, or fewer than 2 runs.
 pub fn langevin_moment(
     field: Field,
     (a, b): (f64, f64),
@@ -177,13 +177,17 @@ pub fn langevin_moment(
     seed: u64,
 ) -> Result<(f64, f64)> {
     if !(a >= 0.0 && b >= 0.0 && a + b > 0.0) {
-        return Err(Error::invalid("a", a, "a, b >= 0, not both 0"));
+        return Err(Error::bad(
+            Param::A,
+            a,
+            Range::NotBothZero { other: Param::B },
+        ));
     }
     if !(dt > 0.0 && dt.is_finite()) {
-        return Err(Error::invalid("dt", dt, "must be a finite number > 0"));
+        return Err(Error::bad(Param::Dt, dt, Range::FiniteAbove(0.0)));
     }
     if runs < 2 {
-        return Err(Error::invalid("runs", runs, "must be >= 2"));
+        return Err(Error::bad(Param::Runs, runs, Range::AtLeast(2)));
     }
     let means: Vec<f64> = (0..runs)
         .map(|k| {

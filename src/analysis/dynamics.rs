@@ -15,7 +15,7 @@
 //! and `nonexp` = gamma_initial·tau − 1, zero exactly when C_n is one exponential (positive when
 //! the decay slows down later). Errors of the derived quantities are jackknife errors over runs.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use crate::langevin::stats::{independent_modes, orbit_mean, orbit_positions};
 use crate::langevin::Checkpoint;
 use crate::modes::ModeSet;
@@ -91,19 +91,19 @@ pub fn per_run(ck: &Checkpoint) -> Result<(Vec<u64>, PerRun)> {
     let mut out = Vec::new();
     for r in &ck.runs {
         let Some(c) = &r.corr else {
-            return Err(Error::invalid(
-                "correlations",
+            return Err(Error::bad(
+                Param::Correlations,
                 "(checkpoint)",
-                "were not measured in this run",
+                Range::Measured,
             ));
         };
         let l = c.lags();
         match &lags {
             Some(prev) if prev != &l => {
-                return Err(Error::invalid(
-                    "correlations",
+                return Err(Error::bad(
+                    Param::Correlations,
                     "(checkpoint)",
-                    "differ in their lags between runs: finish every run first",
+                    Range::SameLags,
                 ))
             }
             _ => lags = Some(l),

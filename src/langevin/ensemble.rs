@@ -4,7 +4,7 @@
 //! Run k uses the seed's generator jumped k times, so results do not depend on the thread
 //! count, and a resumed run continues bit for bit.
 
-use super::advice::{blow_up_advice, step_limit};
+use super::advice::step_limit;
 use super::checkpoint::{check_resume, Checkpoint, RunState};
 use super::config::SimConfig;
 use super::correlator::MultiTau;
@@ -12,7 +12,7 @@ use super::cubic::Cubic;
 use super::rng::Rng;
 use super::stats::BATCHES;
 use super::stepper::Stepper;
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Reached, Result};
 use crate::modes::{ModeKind, ModeSet};
 use rayon::prelude::*;
 use rustfft::num_complex::Complex;
@@ -20,15 +20,9 @@ use std::time::Instant;
 
 type C = Complex<f64>;
 
-/// Progress reports; all methods default to nothing.
-pub trait Observe: Sync {
-    /// `steps` more steps done (summed over runs).
-    fn advance(&self, _steps: u64) {}
-}
-
-/// An observer that ignores everything.
-pub struct Quiet;
-impl Observe for Quiet {}
+/// The crate's one observer trait ([`Observe::advance`] is the simulator's report), here under
+/// its old path `langevin::Observe`.
+pub use crate::observe::{Observe, Quiet};
 
 /// A simulation planned once: its configuration (validated), mode set, independent modes, the
 /// SCE Γ_n of the mode set where the run needs it, and the integrator's linear part.
@@ -58,10 +52,12 @@ impl LangevinSim {
         let needs_sce = !cfg.linear && (cfg.integrator.exponential() || cfg.sce_start);
         let sce = match sce {
             Some(s) if s.len() != ms.side() * ms.side() => {
-                return Err(Error::invalid(
-                    "sce",
+                return Err(Error::bad(
+                    Param::Sce,
                     s.len(),
-                    format!("must hold one Γ per mode of the box, {}", ms.side().pow(2)),
+                    Range::PerMode {
+                        len: ms.side().pow(2),
+                    },
                 ))
             }
             Some(s) => Some(s),
@@ -222,14 +218,19 @@ impl LangevinSim {
             (None, true) => None,
         };
         let limit = step_limit(&self.cfg, sce);
-        Error::NoConvergence {
-            method: "Langevin integration",
-            reached: format!(
-                "blow-up (an amplitude non-finite or above 1e6) at step {step} with dt = {}",
-                self.cfg.dt
-            ),
-            advice: blow_up_advice(&self.cfg, &limit),
-        }
+        let integrator = match self.cfg.integrator {
+            super::config::Integrator::Euler => "Euler",
+            other => other.name(),
+        };
+        Error::not_converged(
+            "Langevin integration",
+            Reached::BlowUp {
+                step,
+                dt: self.cfg.dt,
+                integrator,
+                limit,
+            },
+        )
     }
 
     /// Advance one run by up to `chunk` steps.

@@ -43,7 +43,11 @@ impl Scene for Dynamics {
         }
         let corr = |r: &SimResult| {
             r.correlations.clone().ok_or_else(|| {
-                Error::invalid("correlations", r.g, "were not measured in this simulation")
+                Error::bad(
+                    crate::error::Param::Correlations,
+                    r.g,
+                    crate::error::Range::Measured,
+                )
             })
         };
         let (kind, n) = (results[0].modes, results[0].n);

@@ -43,6 +43,50 @@ pub enum Command {
     Plot(PlotArgs),
     /// Write every table and figure into a directory (the main job).
     Report(ReportArgs),
+    /// Where the first-order SCE holds: simulations over a grid of (g, N, mode set), the excess
+    /// S/S_SCE − 1 by bands of |n| with the nonlinear fraction φ, beside the exactly solvable 0-D
+    /// analogue of the same closure.
+    Validity(ValidityArgs),
+}
+
+/// Arguments of `validity`.
+#[derive(Debug, Args)]
+pub struct ValidityArgs {
+    /// Couplings g >= 0, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0,0.01,0.1,0.3,1,3,10",
+        allow_negative_numbers = true
+    )]
+    pub g: Vec<f64>,
+    /// Half-widths N (2..=64), comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "4,8,12")]
+    pub n: Vec<usize>,
+    /// Mode sets, comma-separated.
+    #[arg(long, value_delimiter = ',', value_enum, default_value = "square,disk")]
+    pub modes: Vec<ModesArg>,
+    /// Wall time of one cell at N = 12 on two cores, seconds (other N scale by their cost).
+    #[arg(long, default_value_t = 40.0)]
+    pub budget: f64,
+    /// Independent runs per cell (>= 2).
+    #[arg(long, default_value_t = 4)]
+    pub runs: usize,
+    /// Seed of every cell.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Directory for the cache of cells (a killed sweep resumes from it) and the figures.
+    #[arg(long, default_value = "validity")]
+    pub out: PathBuf,
+    /// Also write one CSV row per band to this file.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print only the 0-D curves (no simulation).
+    #[arg(long)]
+    pub zero_d: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 const SERIES_HELP: &str = "\
@@ -370,6 +414,9 @@ pub enum Figure {
     /// rays with fits (one panel per file) and the fitted A, B against g with theory and the
     /// square-box SCE.
     Simulation(PlotSimArgs),
+    /// Time correlations from finished `simulate --correlations --out` checkpoints: C_n(t)/S_n
+    /// against Γ_n t beside e^(−Γ_n t), and the measured decay rates over Γ_n against |n|.
+    Dynamics(PlotSimArgs),
 }
 
 /// Arguments of `plot simulation`.

@@ -12,7 +12,7 @@
 //! are simulated through [`crate::report::cache`], so a killed sweep resumes where it stopped.
 
 use crate::analysis::validity::{bands, Band};
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use crate::langevin::{moments, Checkpoint, Integrator, Observe, SimConfig};
 use crate::modes::{ModeKind, ModeSet};
 use crate::zero_d::{self, Field, ZeroDPoint};
@@ -56,36 +56,34 @@ impl ValidityParams {
     /// # Errors
     /// [`Error::InvalidArgument`] naming the list and its range.
     pub fn validate(&self) -> Result<()> {
-        if self.gs.is_empty() || self.gs.iter().any(|g| !(g.is_finite() && *g >= 0.0)) {
-            return Err(Error::invalid(
-                "g",
-                format!("{:?}", self.gs),
-                "must be a non-empty list of finite numbers >= 0",
-            ));
+        if self.gs.is_empty() {
+            return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
         }
-        if self.ns.is_empty() || self.ns.iter().any(|&n| !(2..=64).contains(&n)) {
-            return Err(Error::invalid(
-                "n",
-                format!("{:?}", self.ns),
-                "must be a non-empty list of whole numbers with 2 <= N <= 64",
-            ));
+        if let Some(g) = self.gs.iter().find(|g| !(g.is_finite() && **g >= 0.0)) {
+            return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
+        }
+        if self.ns.is_empty() {
+            return Err(Error::bad(Param::N, "(none)", Range::NonEmpty));
+        }
+        if let Some(n) = self.ns.iter().find(|n| !(2..=64).contains(*n)) {
+            return Err(Error::bad(Param::N, n, Range::Between { lo: 2, hi: 64 }));
         }
         if self.modes.is_empty() {
-            return Err(Error::invalid(
-                "modes",
+            return Err(Error::bad(
+                Param::Modes,
                 "(none)",
-                "give square, disk or both",
+                Range::OneOf(&["square", "disk"]),
             ));
         }
         if !(self.seconds_at_12.is_finite() && self.seconds_at_12 > 0.0) {
-            return Err(Error::invalid(
-                "budget",
+            return Err(Error::bad(
+                Param::Budget,
                 self.seconds_at_12,
-                "must be a number of seconds > 0",
+                Range::FiniteAbove(0.0),
             ));
         }
         if self.runs < 2 {
-            return Err(Error::invalid("runs", self.runs, "must be >= 2"));
+            return Err(Error::bad(Param::Runs, self.runs, Range::AtLeast(2)));
         }
         Ok(())
     }
@@ -108,7 +106,7 @@ impl ValidityParams {
 /// exp-lm, docs/benchmarks.md), scaled by the cubic term's M² log M (M the FFT grid).
 pub fn steps_per_second(n: usize) -> f64 {
     let cost = |n: usize| {
-        let m = crate::lattice::fft::fft_len(4 * n + 1) as f64;
+        let m = crate::fft2::fft_len(4 * n + 1) as f64;
         m * m * m.ln()
     };
     8_000.0 * cost(12) / cost(n)

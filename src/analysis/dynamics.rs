@@ -512,9 +512,11 @@ fn rate_shape(c: &Correlations, n_lo: f64, n_hi: f64) -> RateShape {
     RateShape {
         n_lo,
         n_hi,
-        initial_over_sce: weighted(modes.iter().filter_map(|m| {
-            ratio(Some(m.gamma_initial), m.gamma_initial_err, m.gamma_sce)
-        })),
+        initial_over_sce: weighted(
+            modes
+                .iter()
+                .filter_map(|m| ratio(Some(m.gamma_initial), m.gamma_initial_err, m.gamma_sce)),
+        ),
         half_over_sce: weighted(
             modes
                 .iter()

@@ -2,6 +2,7 @@
 //! writers. No physics here. [`words`] turns library errors into command-line messages,
 //! [`tables`] prints results for people.
 
+mod study;
 pub mod tables;
 pub mod words;
 
@@ -40,8 +41,10 @@ pub fn run(cli: Cli) -> Result<()> {
             Figure::LatticeRays(a) => plot_lattice(a, false),
             Figure::LatticeAb(a) => plot_lattice_ab(a),
             Figure::Simulation(a) => plot_simulation(a),
+            Figure::Dynamics(a) => study::plot_dynamics(a),
         },
         Command::Report(a) => run_report(a),
+        Command::Validity(a) => study::validity(a),
     }
 }
 
@@ -331,7 +334,7 @@ fn lattice(a: LatticeArgs) -> Result<()> {
     Ok(())
 }
 
-fn mode_kind(m: ModesArg) -> fvk_sce::modes::ModeKind {
+pub(crate) fn mode_kind(m: ModesArg) -> fvk_sce::modes::ModeKind {
     match m {
         ModesArg::Square => fvk_sce::modes::ModeKind::Square,
         ModesArg::Disk => fvk_sce::modes::ModeKind::Disk,
@@ -371,7 +374,7 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
 }
 
 /// Progress on stderr through indicatif (it draws nothing when stderr is not a terminal).
-struct Bar(indicatif::ProgressBar);
+pub(crate) struct Bar(pub(crate) indicatif::ProgressBar);
 
 impl fvk_sce::observe::Observe for Bar {
     fn advance(&self, steps: u64) {
@@ -380,7 +383,8 @@ impl fvk_sce::observe::Observe for Bar {
 }
 
 fn simulate(a: SimulateArgs) -> Result<()> {
-    use fvk_sce::langevin::sim::{self, Checkpoint, Integrator, SimConfig, SimResult};
+    use fvk_sce::analysis::simulation::SimResult;
+    use fvk_sce::langevin::{self as sim, Checkpoint, Integrator, SimConfig};
     let (g, n, kind) = (a.lattice.g, a.lattice.n, mode_kind(a.lattice.modes));
     let integrator = match a.integrator {
         IntegratorArg::Euler => Integrator::Euler,
@@ -406,9 +410,13 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         corr_lags: a.corr_lags.or(a.correlations.then_some(16)),
     };
     cfg.validate()?;
+    // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
+    // integrators' linear part, the SCE start and the analysis all read it.
+    let ms = fvk_sce::modes::ModeSet::new(kind, n)?;
+    let sce = fvk_sce::lattice::sce_gamma(g, &ms)?;
     cfg.burn_in = match a.burn_in {
         Some(b) => b,
-        None => sim::default_burn_in(g, kind, n, a.dt, a.steps)?,
+        None => sim::burn_in_for(sce[ms.index(1, 0)], a.dt, a.steps),
     };
     cfg.validate()?;
     let resume = match &a.resume {
@@ -439,14 +447,17 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         }
         Ok(())
     };
-    let (ck, rate) = sim::simulate(&cfg, resume, every, &obs, &mut save)?;
+    let plan = fvk_sce::langevin::LangevinSim::new(&cfg, Some(sce))?;
+    let (ck, rate) = plan.run(resume, every, &obs, &mut save)?;
     obs.0.finish_and_clear();
-    let r = SimResult::from_checkpoint(&ck, rate)?;
+    let start = fvk_sce::theory::Theory::new()?.fit_start(g);
+    let sce = plan.sce().expect("the plan holds the SCE it was given");
+    let r = SimResult::from_parts(&ck, rate, sce, start)?;
     print_sim(&r, a.output.json);
     Ok(())
 }
 
-fn read_checkpoint(
+pub(crate) fn read_checkpoint(
     param: Param,
     path: &std::path::Path,
 ) -> Result<fvk_sce::langevin::sim::Checkpoint> {

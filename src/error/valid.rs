@@ -66,6 +66,10 @@ pub enum Param {
     A,
     /// The 0-D model's quartic coefficient b.
     B,
+    /// A selection of mode sets.
+    Modes,
+    /// A wall-time budget, seconds.
+    Budget,
 }
 
 impl Param {
@@ -103,6 +107,8 @@ impl Param {
             Param::Correlations => "correlations",
             Param::A => "a",
             Param::B => "b",
+            Param::Modes => "modes",
+            Param::Budget => "budget",
         }
     }
 }

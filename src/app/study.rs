@@ -1,0 +1,202 @@
+//! The studies built on the simulator: `validity` (the map of the SCE's error with the 0-D
+//! analogue) and `plot dynamics` (time correlations of finished runs). Arguments in, library
+//! calls, results out: no physics here.
+
+use super::{mode_kind, read_checkpoint, Bar};
+use crate::cli::{PlotSimArgs, ValidityArgs};
+use fvk_sce::analysis::dynamics::{decay_panel, rate_or_shape, rate_panel};
+use fvk_sce::analysis::simulation::SimResult;
+use fvk_sce::error::{Param, Range};
+use fvk_sce::modes::ModeSet;
+use fvk_sce::output::table::{sig, Table};
+use fvk_sce::output::{plot, to_json, write_file};
+use fvk_sce::validity::{zero_d_curves, Plan, ValidityParams, ValidityResult};
+use fvk_sce::{Error, Result};
+use serde_json::json;
+
+/// `fvk-sce validity`.
+pub fn validity(a: ValidityArgs) -> Result<()> {
+    if a.zero_d {
+        let z = zero_d_curves();
+        if a.output.json {
+            println!("{}", to_json(&json!({ "zero_d": z })));
+        } else {
+            let mut t = Table::new(["phi", "real exact/closure-1", "complex exact/closure-1"]);
+            for (r, c) in z.real.iter().zip(&z.complex) {
+                t.push([sig(r.phi, 3), sig(r.excess, 5), sig(c.excess, 5)]);
+            }
+            print!("{}", t.render());
+        }
+        return Ok(());
+    }
+    let p = ValidityParams {
+        gs: a.g.clone(),
+        ns: a.n.clone(),
+        modes: a.modes.iter().map(|&m| mode_kind(m)).collect(),
+        seconds_at_12: a.budget,
+        runs: a.runs,
+        seed: a.seed,
+    };
+    let plan = Plan::new(&p)?;
+    let (steps, secs) = plan.budget();
+    let remaining: u64 = plan
+        .cells
+        .iter()
+        .map(|(c, _)| fvk_sce::report::cache::remaining_steps(&a.out, c))
+        .sum();
+    eprintln!(
+        "validity: {} cells, {} steps ({} still to run; cached cells are read from {}), about {:.1} min on 2 cores",
+        plan.cells.len(),
+        steps,
+        remaining,
+        a.out.join("cache").display(),
+        secs * remaining as f64 / steps.max(1) as f64 / 60.0
+    );
+    let bar = indicatif::ProgressBar::new(remaining);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "validity {bar:40} {pos}/{len} steps  {msg}  eta {eta}",
+        )
+        .expect("static template"),
+    );
+    let obs = Bar(bar);
+    let total = plan.cells.len();
+    let r = plan.sweep(&a.out, &obs, &mut |k, c| {
+        obs.0.set_message(format!(
+            "cell {}/{total} done (g = {}, N = {})",
+            k + 1,
+            c.g,
+            c.n
+        ));
+    })?;
+    obs.0.finish_and_clear();
+    write_outputs(&a, &r)?;
+    if a.output.json {
+        println!("{}", to_json(&r));
+    } else {
+        print_cells(&r);
+    }
+    Ok(())
+}
+
+/// validity.json, the two figures and the CSV.
+fn write_outputs(a: &ValidityArgs, r: &ValidityResult) -> Result<()> {
+    write_file(&a.out.join("validity.json"), &to_json(r))?;
+    write_file(
+        &a.out.join("validity_excess.svg"),
+        &plot::excess_vs_g(r).render()?,
+    )?;
+    write_file(
+        &a.out.join("validity_collapse.svg"),
+        &plot::collapse(r).render()?,
+    )?;
+    let csv = fvk_sce::output::csv::validity_csv(r);
+    write_file(&a.out.join("validity.csv"), &csv)?;
+    if let Some(path) = &a.csv {
+        write_file(path, &csv)?;
+    }
+    Ok(())
+}
+
+/// One line per cell, then the bands of each.
+fn print_cells(r: &ValidityResult) {
+    let mut t = Table::new([
+        "g",
+        "N",
+        "modes",
+        "dt",
+        "runs",
+        "T/run",
+        "excess(|n|>=2)",
+        "bands: [lo, hi) excess ± err (phi)",
+    ]);
+    for c in &r.cells {
+        let all = match (c.excess_all, c.excess_all_err, &c.error) {
+            (Some(e), Some(s), _) => format!("{:+.2} % ± {:.2} %", 100.0 * e, 100.0 * s),
+            (_, _, Some(_)) => "failed".into(),
+            _ => "-".into(),
+        };
+        let bands: Vec<String> = c
+            .bands
+            .iter()
+            .map(|b| {
+                format!(
+                    "[{:.1},{:.1}) {:+.1}±{:.1} ({:.2})",
+                    b.n_lo,
+                    b.n_hi,
+                    100.0 * b.excess,
+                    100.0 * b.excess_err,
+                    b.phi
+                )
+            })
+            .collect();
+        t.push([
+            format!("{}", c.g),
+            c.n.to_string(),
+            format!("{:?}", c.modes).to_lowercase(),
+            format!("{:.2e}", c.dt),
+            c.runs.to_string(),
+            sig(c.time_units, 3),
+            format!("{all}{}", if c.retried { " (dt/2)" } else { "" }),
+            bands.join("  "),
+        ]);
+    }
+    print!("{}", t.render());
+    for c in r.cells.iter().filter(|c| c.error.is_some()) {
+        println!(
+            "g = {}, N = {}: {}",
+            c.g,
+            c.n,
+            c.error.as_deref().unwrap_or("")
+        );
+    }
+}
+
+/// `fvk-sce plot dynamics`.
+pub fn plot_dynamics(a: PlotSimArgs) -> Result<()> {
+    let mut results = Vec::new();
+    for p in &a.inputs {
+        let ck = read_checkpoint(Param::Inputs, p)?;
+        if !ck.finished() {
+            return Err(Error::bad(Param::Inputs, p.display(), Range::Finished));
+        }
+        if ck.config.corr_lags.is_none() {
+            return Err(Error::bad(
+                Param::Correlations,
+                p.display(),
+                Range::Measured,
+            ));
+        }
+        results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
+    }
+    let (kind, n) = (results[0].modes, results[0].n);
+    let n_max = ModeSet { kind, n }.n_max();
+    let mut decays = Vec::new();
+    let mut rates = Vec::new();
+    let mut verdicts = Vec::new();
+    for r in &results {
+        let c = r.correlations.as_ref().expect("checked above");
+        decays.push(decay_panel(r.g, c, &[1.0, 2.0, 4.0, 8.0], 6.0));
+        rates.push(rate_panel(r.g, c));
+        verdicts.push(rate_or_shape(r.g, c, n_max));
+    }
+    let f1 = a.out_dir.join("dynamics_decay.svg");
+    write_file(
+        &f1,
+        &plot::LineChart::render_panels(&plot::decay_panels(&decays, n), 2)?,
+    )?;
+    let f2 = a.out_dir.join("dynamics_rates.svg");
+    write_file(
+        &f2,
+        &plot::LineChart::render_panels(&plot::rate_panels(&rates, n_max), 2)?,
+    )?;
+    if a.output.json {
+        println!(
+            "{}",
+            to_json(&json!({"rate_or_shape": verdicts, "rates": rates, "decays": decays}))
+        );
+    } else {
+        println!("wrote {}\nwrote {}", f1.display(), f2.display());
+    }
+    Ok(())
+}

@@ -43,7 +43,7 @@ impl Default for ValidityParams {
             gs: vec![0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0],
             ns: vec![4, 8, 12],
             modes: vec![ModeKind::Square, ModeKind::Disk],
-            seconds_at_12: 40.0,
+            seconds_at_12: 36.0,
             runs: 4,
             seed: 1,
         }

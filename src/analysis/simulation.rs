@@ -86,10 +86,22 @@ impl SimResult {
     /// # Errors
     /// Lattice or fit errors.
     pub fn from_checkpoint(ck: &Checkpoint, steps_per_second: f64) -> Result<Self> {
+        Self::with_theory(ck, steps_per_second, &crate::theory::Theory::new()?)
+    }
+
+    /// As [`SimResult::from_checkpoint`] with the command's [`crate::theory::Theory`]: solves
+    /// only the lattice SCE of the run's mode set.
+    ///
+    /// # Errors
+    /// Lattice or fit errors.
+    pub fn with_theory(
+        ck: &Checkpoint,
+        steps_per_second: f64,
+        theory: &crate::theory::Theory,
+    ) -> Result<Self> {
         let cfg = &ck.config;
         let ms = ModeSet::new(cfg.modes, cfg.n)?;
         let sce = crate::lattice::sce_gamma(cfg.g, &ms)?;
-        let theory = crate::theory::Theory::new()?;
         Self::from_parts(ck, steps_per_second, &sce, theory.fit_start(cfg.g))
     }
 

@@ -507,6 +507,7 @@ fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
 }
 
 fn plot_simulation(a: PlotSimArgs) -> Result<()> {
+    let theory = fvk_sce::theory::Theory::new()?;
     use fvk_sce::langevin::sim::SimResult;
     let mut results = Vec::new();
     for p in &a.inputs {
@@ -514,7 +515,7 @@ fn plot_simulation(a: PlotSimArgs) -> Result<()> {
         if ck.runs.iter().any(|r| r.step < ck.config.steps) {
             return Err(Error::bad(Param::Inputs, p.display(), Range::Finished));
         }
-        results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
+        results.push(SimResult::with_theory(&ck, f64::NAN, &theory)?);
     }
     let (kind, n) = (results[0].modes, results[0].n);
     let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
@@ -523,7 +524,7 @@ fn plot_simulation(a: PlotSimArgs) -> Result<()> {
         .transpose()?;
     use fvk_sce::analysis::sim_vs_sce::{ab_theory_curve, fit_curves};
     let fits: Vec<_> = results.iter().map(fit_curves).collect();
-    let ab = ab_theory_curve(&results, &fvk_sce::theory::Theory::new()?);
+    let ab = ab_theory_curve(&results, &theory);
     let f1 = a.out_dir.join("sim_structure.svg");
     write_file(
         &f1,

@@ -154,6 +154,7 @@ fn print_cells(r: &ValidityResult) {
 
 /// `fvk-sce plot dynamics`.
 pub fn plot_dynamics(a: PlotSimArgs) -> Result<()> {
+    let theory = fvk_sce::theory::Theory::new()?;
     let mut results = Vec::new();
     for p in &a.inputs {
         let ck = read_checkpoint(Param::Inputs, p)?;
@@ -167,7 +168,7 @@ pub fn plot_dynamics(a: PlotSimArgs) -> Result<()> {
                 Range::Measured,
             ));
         }
-        results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
+        results.push(SimResult::with_theory(&ck, f64::NAN, &theory)?);
     }
     let (kind, n) = (results[0].modes, results[0].n);
     let n_max = ModeSet { kind, n }.n_max();

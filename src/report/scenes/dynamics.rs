@@ -39,7 +39,7 @@ impl Scene for Dynamics {
         for cfg in simulation_configs(ctx.quick) {
             let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
             o.cached &= cached;
-            results.push(SimResult::from_checkpoint(&ck, f64::NAN)?);
+            results.push(SimResult::with_theory(&ck, f64::NAN, ctx.theory)?);
         }
         let corr = |r: &SimResult| {
             r.correlations.clone().ok_or_else(|| {

@@ -70,7 +70,7 @@ impl Scene for Simulation {
         for cfg in simulation_configs(ctx.quick) {
             let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
             o.cached &= cached;
-            let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
+            let r = SimResult::with_theory(&ck, f64::NAN, ctx.theory)?;
             o.save(ctx.out, &format!("sim_g{}.json", cfg.g), &to_json(&r))?;
             results.push(r);
         }

@@ -1,0 +1,222 @@
+//! The dynamics and validity commands as a user drives them: `simulate --correlations`,
+//! `plot dynamics`, `validity` (a tiny grid) and `validity --zero-d`, their JSON keys, files,
+//! and one-line errors with exit code 2 for bad input.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn fvk() -> Command {
+    Command::cargo_bin("fvk-sce").unwrap()
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = fvk().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
+}
+
+/// Exit code 2 and exactly one stderr line containing every needle.
+fn refuses(args: &[&str], needles: &[&str]) {
+    let out = fvk().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?} exit code");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
+    }
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    std::env::temp_dir().join(format!("fvk-cli-studies-{}-{name}", std::process::id()))
+}
+
+const SIM: [&str; 14] = [
+    "simulate",
+    "--g",
+    "0.1",
+    "--n",
+    "3",
+    "--dt",
+    "1e-3",
+    "--steps",
+    "6000",
+    "--runs",
+    "2",
+    "--integrator",
+    "exp-lm",
+    "--sce-start",
+];
+
+#[test]
+fn simulate_with_correlations_reports_every_documented_key_per_ray_mode() {
+    let mut args = SIM.to_vec();
+    args.extend(["--correlations", "--json"]);
+    let v = json_of(&args);
+    let c = &v["correlations"];
+    assert!(c["lags"].as_array().unwrap().len() > 20);
+    let modes = c["modes"].as_array().unwrap();
+    assert!(!modes.is_empty());
+    for m in modes {
+        for k in [
+            "n",
+            "abs_n",
+            "angle",
+            "C",
+            "C_err",
+            "gamma_sce",
+            "gamma_initial",
+            "gamma_half",
+            "gamma_half_err",
+            "tau",
+            "tau_err",
+            "nonexp",
+            "nonexp_err",
+        ] {
+            assert!(m.get(k).is_some(), "mode lacks {k}: {m}");
+        }
+        assert_eq!(
+            m["C"].as_array().unwrap().len(),
+            c["lags"].as_array().unwrap().len()
+        );
+    }
+    // Without the flag the key is absent.
+    let mut plain = SIM.to_vec();
+    plain.push("--json");
+    assert!(json_of(&plain).get("correlations").is_none());
+}
+
+#[test]
+fn correlations_are_refused_with_bad_lags_or_a_checkpoint_made_without_them() {
+    let mut args = SIM.to_vec();
+    args.extend(["--corr-lags", "0"]);
+    refuses(&args, &["--corr-lags", "4 <= p <= 256"]);
+    let ck = tmp("nocorr.json");
+    let mut args = SIM.to_vec();
+    args.extend(["--out", ck.to_str().unwrap()]);
+    fvk().args(&args).assert().success();
+    args.extend(["--resume", ck.to_str().unwrap(), "--correlations"]);
+    refuses(&args, &["--resume", "without correlations"]);
+    // plot dynamics needs correlations too.
+    refuses(
+        &[
+            "plot",
+            "dynamics",
+            ck.to_str().unwrap(),
+            "--out-dir",
+            "/tmp",
+        ],
+        &["correlations", "not measured"],
+    );
+    std::fs::remove_file(&ck).ok();
+}
+
+#[test]
+fn plot_dynamics_writes_both_figures_from_a_checkpoint() {
+    let ck = tmp("corr.json");
+    let dir = tmp("figs");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut args = SIM.to_vec();
+    args.extend(["--correlations", "--out", ck.to_str().unwrap()]);
+    fvk().args(&args).assert().success();
+    let v = json_of(&[
+        "plot",
+        "dynamics",
+        ck.to_str().unwrap(),
+        "--out-dir",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(v["rate_or_shape"][0]["bulk"].is_object());
+    for f in ["dynamics_decay.svg", "dynamics_rates.svg"] {
+        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("Γ_n"), "{f}");
+    }
+    std::fs::remove_file(&ck).ok();
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
+    let dir = tmp("validity");
+    let csv = tmp("validity.csv");
+    let v = json_of(&[
+        "validity",
+        "--g",
+        "0,1",
+        "--n",
+        "2",
+        "--modes",
+        "square",
+        "--budget",
+        "0.5",
+        "--runs",
+        "2",
+        "--out",
+        dir.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+    ]);
+    let cells = v["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 2);
+    for c in cells {
+        for k in [
+            "g",
+            "n",
+            "modes",
+            "dt",
+            "runs",
+            "time_units",
+            "bands",
+            "excess_all",
+            "excess_all_err",
+        ] {
+            assert!(c.get(k).is_some(), "cell lacks {k}");
+        }
+        for b in c["bands"].as_array().unwrap() {
+            for k in ["n_lo", "n_hi", "excess", "excess_err", "phi"] {
+                assert!(b.get(k).is_some(), "band lacks {k}");
+            }
+        }
+    }
+    for k in ["a", "b", "phi", "exact", "closure", "excess"] {
+        assert!(
+            v["zero_d"]["real"][0].get(k).is_some() && v["zero_d"]["complex"][0].get(k).is_some()
+        );
+    }
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("g,n,modes,dt,runs,time_units,n_lo,n_hi,excess,excess_err,phi"));
+    for f in [
+        "validity_excess.svg",
+        "validity_collapse.svg",
+        "validity.json",
+    ] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    std::fs::remove_file(&csv).ok();
+}
+
+#[test]
+fn validity_refuses_bad_lists_with_one_line() {
+    refuses(&["validity", "--g", "0,-1"], &["--g", ">= 0"]);
+    refuses(&["validity", "--g", "x"], &["--g"]);
+    refuses(&["validity", "--n", "1"], &["--n", "2 <= "]);
+    refuses(&["validity", "--modes", "cube"], &["--modes"]);
+    refuses(&["validity", "--runs", "1"], &["--runs"]);
+    refuses(&["validity", "--budget", "0"], &["--budget"]);
+}
+
+#[test]
+fn validity_zero_d_prints_the_closure_curves() {
+    let v = json_of(&["validity", "--zero-d", "--json"]);
+    let real = v["zero_d"]["real"].as_array().unwrap();
+    let last = real.last().unwrap();
+    // φ = 1 (a = 0): √12·Γ(3/4)/Γ(1/4) − 1 = +17.08 % (THEORY.md §8).
+    assert!((last["phi"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    assert!((last["excess"].as_f64().unwrap() - 0.1708).abs() < 5e-4);
+}

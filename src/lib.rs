@@ -50,6 +50,7 @@ pub mod output;
 pub mod report;
 pub mod sysinfo;
 pub mod theory;
+pub mod validity;
 pub mod zero_d;
 
 pub use error::{Error, Result};

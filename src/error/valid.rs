@@ -62,6 +62,10 @@ pub enum Param {
     Sce,
     /// Measured time correlations in a checkpoint.
     Correlations,
+    /// A set of mode sets.
+    Modes,
+    /// A time budget in seconds.
+    Budget,
     /// The 0-D model's quadratic coefficient a.
     A,
     /// The 0-D model's quartic coefficient b.
@@ -101,6 +105,8 @@ impl Param {
             Param::CorrLags => "corr_lags",
             Param::Sce => "sce",
             Param::Correlations => "correlations",
+            Param::Modes => "modes",
+            Param::Budget => "budget",
             Param::A => "a",
             Param::B => "b",
         }
@@ -215,6 +221,15 @@ pub enum Range {
     NonEmpty,
     /// Friction given directly, or as density and damping rate.
     FrictionForm,
+    /// A non-empty list of finite numbers ≥ `min`.
+    ListFiniteAtLeast(f64),
+    /// A non-empty list of whole numbers `lo <= N <= hi`.
+    ListBetween {
+        /// Inclusive lower end.
+        lo: u64,
+        /// Inclusive upper end.
+        hi: u64,
+    },
     /// x ≥ 0 and other ≥ 0, not both 0.
     NotBothZero {
         /// The other parameter.
@@ -348,6 +363,12 @@ impl Range {
             Range::Disjoint { run } => format!("have overlapping run ranges at run {run}"),
             Range::AllFinished => "contain unfinished runs: resume them first".into(),
             Range::Measured => "were not measured in this run".into(),
+            Range::ListFiniteAtLeast(m) => {
+                format!("must be a non-empty list of finite numbers >= {m}")
+            }
+            Range::ListBetween { lo, hi } => {
+                format!("must be a non-empty list of whole numbers with {lo} <= N <= {hi}")
+            }
             Range::NotBothZero { other } => {
                 format!("{name}, {} >= 0, not both 0", other.name())
             }

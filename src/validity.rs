@@ -43,7 +43,7 @@ impl Default for ValidityParams {
             gs: vec![0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0],
             ns: vec![4, 8, 12],
             modes: vec![ModeKind::Square, ModeKind::Disk],
-            seconds_at_12: 40.0,
+            seconds_at_12: 36.0,
             runs: 4,
             seed: 1,
         }
@@ -54,30 +54,32 @@ impl ValidityParams {
     /// Validate every list.
     ///
     /// # Errors
-    /// [`Error::Invalid`] naming the list and its range.
+    /// [`Error::InvalidArgument`] naming the list and its range.
     pub fn validate(&self) -> Result<()> {
-        if self.gs.is_empty() || self.gs.iter().any(|g| !(g.is_finite() && *g >= 0.0)) {
-            return Err(Error::bad(
-                Param::G,
-                format!("{:?}", self.gs),
-                Range::ListFiniteAtLeast(0.0),
-            ));
+        if self.gs.is_empty() {
+            return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
         }
-        if self.ns.is_empty() || self.ns.iter().any(|&n| !(2..=64).contains(&n)) {
-            return Err(Error::bad(
-                Param::N,
-                format!("{:?}", self.ns),
-                Range::ListBetween { lo: 2, hi: 64 },
-            ));
+        if let Some(g) = self.gs.iter().find(|g| !(g.is_finite() && **g >= 0.0)) {
+            return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
+        }
+        if self.ns.is_empty() {
+            return Err(Error::bad(Param::N, "(none)", Range::NonEmpty));
+        }
+        if let Some(n) = self.ns.iter().find(|n| !(2..=64).contains(*n)) {
+            return Err(Error::bad(Param::N, n, Range::Between { lo: 2, hi: 64 }));
         }
         if self.modes.is_empty() {
-            return Err(Error::bad(Param::Modes, "(none)", Range::NonEmpty));
+            return Err(Error::bad(
+                Param::Modes,
+                "(none)",
+                Range::OneOf(&["square", "disk"]),
+            ));
         }
         if !(self.seconds_at_12.is_finite() && self.seconds_at_12 > 0.0) {
             return Err(Error::bad(
                 Param::Budget,
                 self.seconds_at_12,
-                Range::Positive { unit: "seconds" },
+                Range::FiniteAbove(0.0),
             ));
         }
         if self.runs < 2 {

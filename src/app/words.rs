@@ -97,7 +97,6 @@ fn range(param: Param, valid: &Range) -> String {
         }
         Range::NonEmpty if param == Param::G => "give at least one coupling".into(),
         Range::NonEmpty if param == Param::Inputs => "give at least one checkpoint".into(),
-        Range::NonEmpty if param == Param::Modes => "give square, disk or both".into(),
         Range::FrictionForm => {
             "give --friction ALPHA, or --density RHO with --damping-rate GAMMA".into()
         }

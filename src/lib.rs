@@ -18,6 +18,14 @@
 //! | `eq:disc integ equ` | the SCE on the integer lattice | [`lattice::LatticeProblem`], [`lattice::fft::FftOperator`] (fast), [`lattice::naive::NaiveOperator`] (oracle), [`lattice::solve`] |
 //! | `eq:2pt 0 order`, `eq:S_n` | the structure factor S_n = \|n\|²/(2Γ_n) and the paper's S_n form fitted per ray | [`fit`] ([`fit::s_form`], [`fit::fit_s_form`]), [`analysis::rays`] |
 //! | `eq:fvk fourier dmnless` | the Langevin equation, simulated pseudo-spectrally | [`langevin`] ([`langevin::cubic`], [`langevin::LangevinSim`]) |
+//! | `eq:A theory`, `eq:B theory` | the paper's A and B to order g³ | [`theory::Theory`] |
+//! | `fig:A B plot`, `fig:ODE Sol`, `fig:S_n theory` | the paper's theory figures | [`output::plot`] (`ab_figure`, `ode_figure`, `structure_theory`) |
+//! | `fig:S_n Experimental`, `fig:A B comparisons` | the paper's simulation figures | [`analysis::simulation::SimResult`], [`output::plot`] (`sim_structure_panels`, `sim_ab_panels`) |
+//! | f(θ) (the paper's footnote) | B_fit/B_theory per ray | [`theory::PAPER_F_THETA`] |
+//! | THEORY.md §7 | the time correlation C_n(t) and its rates | [`langevin::correlator::MultiTau`], [`analysis::dynamics`] |
+//! | THEORY.md §8 | the 0-D analogue of the SCE's closure | [`zero_d`]; the validity map [`validity`], [`analysis::validity`] |
+//! | `eq:FP SCE`, `eq:FP moments`, `eq:FP operator` | the Fokker–Planck derivation of the SCE (appendix) | not computed: the SCE it derives is `eq:disc integ equ` |
+//! | `eq:fvk dynamic`, `eq:fvk airy`, `eq:fvk fourier`, `eq:cont integ equ dif` | the dimensional model and intermediate forms | not computed: [`coupling`] maps the constants onto g |
 //!
 //! Errors carry numbers, not command-line advice ([`error`]: [`error::Param`], [`error::Range`],
 //! [`error::Reached`]); progress goes through one observer trait ([`observe::Observe`]).

@@ -54,7 +54,7 @@ impl ValidityParams {
     /// Validate every list.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming the list and its range.
+    /// [`Error::Invalid`] naming the list and its range.
     pub fn validate(&self) -> Result<()> {
         if self.gs.is_empty() {
             return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));

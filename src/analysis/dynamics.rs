@@ -128,7 +128,7 @@ pub fn per_run(ck: &Checkpoint) -> Result<(Vec<u64>, PerRun)> {
     Ok((lags.unwrap_or_default(), out))
 }
 
-/// ln 2 / t½ of a curve `c` on lags `t` (c[0] at t = 0).
+/// ln 2 / t½ of a curve `c` on lags `t` (`c[0]` at t = 0).
 ///
 /// # Errors
 /// The reason in words when C/S does not fall below ½ within the lags.
@@ -158,7 +158,7 @@ pub fn half_rate(t: &[f64], c: &[f64]) -> std::result::Result<f64, String> {
 }
 
 /// ∫₀^∞ C dt / C(0) of a curve `c` on lags `t`: piecewise-exponential quadrature up to the
-/// first lag with C/S < [`TAU_CUT`], and an exponential tail fitted to the last decade of lags
+/// first lag with C/S < 0.05, and an exponential tail fitted to the last decade of lags
 /// before it.
 ///
 /// # Errors

@@ -235,7 +235,7 @@ fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) 
 }
 
 /// The oracle: C at lag k (in samples) of one complex series by all pairs,
-/// Σ_{s} Re(x[s + k] conj x[s]) / (len − k), for k < `max_lag`.
+/// Σ_s Re(x(s + k) conj x(s)) / (len − k), for k < `max_lag`.
 pub fn naive_correlation(x: &[C], max_lag: usize) -> Vec<f64> {
     (0..max_lag.min(x.len()))
         .map(|k| {
@@ -247,7 +247,7 @@ pub fn naive_correlation(x: &[C], max_lag: usize) -> Vec<f64> {
 
 /// The oracle for the multiple-tau scheme itself: the block means of level l (means over 2^l
 /// consecutive samples, aligned at the start) of a and b, correlated at lag j by all pairs,
-/// Σ_s Re(ā[s + j] conj b̄[s]) / (len − j), as the fast kernel computes them. Returns
+/// Σ_s Re(ā(s + j) conj b̄(s)) / (len − j), as the fast kernel computes them. Returns
 /// (lag in samples, X) for the same grid as [`MultiTau::lags`].
 pub fn naive_multi_tau(a: &[C], b: &[C], p: usize) -> Vec<(u64, f64)> {
     let mut out = Vec::new();

@@ -6,6 +6,7 @@ pub mod exact;
 
 pub use exact::ExactGamma;
 pub mod residual;
+mod shoot_core;
 pub mod shooting;
 
 use crate::error::{Error, Param, Range, Reached, Result};

@@ -29,13 +29,17 @@ pub fn excess_vs_g(r: &ValidityResult) -> LineChart {
     let mut series = Vec::new();
     let mut bars = Vec::new();
     let (mut lo, mut hi) = (0.0f64, 0.0f64);
-    let styles = [
-        Style::LineCircles,
-        Style::Dashed,
-        Style::Solid,
-        Style::Dotted,
-    ];
-    for (k, (n, modes)) in keys.iter().enumerate() {
+    // Colour by N, line style by mode set, so every (N, mode set) pair is distinct.
+    let mut ns: Vec<usize> = keys.iter().map(|k| k.0).collect();
+    ns.sort_unstable();
+    ns.dedup();
+    for (n, modes) in keys.iter() {
+        let color = 1 + ns.iter().position(|m| m == n).unwrap_or(0) % 5;
+        let style = if modes == "Square" {
+            Style::LineCircles
+        } else {
+            Style::Dashed
+        };
         let mut pts: Vec<(f64, f64, f64)> = r
             .cells
             .iter()
@@ -53,10 +57,10 @@ pub fn excess_vs_g(r: &ValidityResult) -> LineChart {
         series.push(Series {
             label: format!("{modes} N = {n}"),
             points: pts.iter().map(|p| (p.0, p.1)).collect(),
-            style: styles[k % 4],
-            color: 1 + k % 5,
+            style,
+            color,
         });
-        bars.push((1 + k % 5, pts));
+        bars.push((color, pts));
     }
     let g_max = r.cells.iter().map(|c| c.g).fold(1.0, f64::max);
     series.push(Series {

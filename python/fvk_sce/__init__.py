@@ -1,0 +1,219 @@
+"""fvk_sce: the numerics of the self-consistent expansion (SCE) of fluctuating thin sheets under
+random forcing (overdamped dynamic Föppl-von Kármán), from Python.
+
+The same Rust library as the ``fvk-sce`` command-line tool, called in-process: numpy arrays in
+and out, no second implementation. Functions:
+
+    ab(g)                    (A, B) of the two-point approximation (eq:A,B 1, eq:A,B 2)
+    fold()                   the ends of the physical (A, B) branch (g = 0.91197, -0.55931)
+    series(order)            Taylor coefficients of A(g), B(g) and their radius
+    coupling(...)            g from a sheet's material constants (SI)
+    gamma_exact(q, g)        the exact continuum Γ(q) (eq:cont integ equ, eq:ODE)
+    continuum(g, ...)        Γ(q) from every route (exact, shooting, eq:ODE sol) with errors
+    lattice(g, n, ...)       the discrete self-consistency equation (eq:disc integ equ)
+    simulate(g, n, dt, ...)  Langevin simulation of eq:fvk fourier dmnless, S_n with errors
+    zero_d(field, points)    the 0-D analogue of the SCE closure (THEORY.md §8)
+
+Bad input raises ValueError naming the keyword and its valid range; a numerical failure raises
+ConvergenceError (a RuntimeError) with ``.message``.
+"""
+
+import numpy as np
+
+from . import _native
+from ._native import (
+    ConvergenceError,
+    ab,
+    coupling,
+    fold,
+    gamma_exact,
+    lattice,
+    series,
+)
+
+__version__ = _native.__version__
+
+__all__ = [
+    "ConvergenceError",
+    "ab",
+    "continuum",
+    "coupling",
+    "fold",
+    "gamma_exact",
+    "lattice",
+    "series",
+    "simulate",
+    "zero_d",
+]
+
+
+def _is_number(v):
+    return v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
+
+
+def _arrays(x):
+    """Nested lists of numbers → ndarrays (None → nan); dicts and other lists recursively."""
+    if isinstance(x, dict):
+        return {k: _arrays(v) for k, v in x.items()}
+    if isinstance(x, list):
+        if x and all(_is_number(v) for v in x) and any(v is not None for v in x):
+            if all(isinstance(v, int) for v in x):
+                return np.array(x, dtype=np.int64)
+            return np.array([np.nan if v is None else v for v in x], dtype=np.float64)
+        items = [_arrays(v) for v in x]
+        if (
+            items
+            and all(isinstance(v, np.ndarray) and v.ndim == 1 for v in items)
+            and len({(len(v), v.dtype) for v in items}) == 1
+        ):
+            return np.stack(items)
+        return items
+    return x
+
+
+def _columns(records):
+    """A list of flat dicts with the same keys → one ndarray per key (None → nan)."""
+    keys = []
+    for r in records:
+        for k in r:
+            if k not in keys:
+                keys.append(k)
+    return {
+        k: np.array([np.nan if r.get(k) is None else r[k] for r in records], dtype=np.float64)
+        for k in keys
+    }
+
+
+def continuum(g, *, cutoff=1.0, points=200, q_min=1e-6, method="all", tol=1e-10, series_order=4):
+    """Γ(q) of the continuum self-consistency equation (eq:cont integ equ, eq:ODE) on a log grid
+    of q from every route: the exact solution, the paper's shooting in q ("shoot-q"), the stable
+    shooting in ln q ("shoot-log"), the two-point form eq:ODE sol with (A, B) from the roots and
+    from the Taylor series, and the small-q form eq:Gamma small q expnsn with eq:A alone.
+
+    Parameters
+    ----------
+    g : float
+        Coupling, finite and >= 0.
+    cutoff : float
+        Cut-off Λ, finite and > 0; the grid ends at q = Λ.
+    points : int
+        Grid points, log-spaced from q_min to Λ, >= 2.
+    q_min : float
+        Smallest q, 0 < q_min < cutoff.
+    method : {"all", "exact", "shoot-q", "shoot-log"}
+        Which shooting solvers to run beside the exact solution.
+    tol : float
+        Relative tolerance of the shooting solvers, 1e-14 <= tol < 1.
+    series_order : int
+        Order of the (A, B) Taylor series of the two-point-series column, 1 <= order <= 1000.
+
+    Returns
+    -------
+    dict
+        The keys of ``fvk-sce continuum --json`` with the grid as columns: ``q``, ``exact``,
+        ``two_point`` (nan beyond the fold), ``two_point_series``, ``small_q`` and, when run,
+        ``shoot_q`` (nan below its stop) and ``shoot_log``, each an ndarray of length
+        ``points``; scalars ``g``, ``cutoff``, ``gamma_at_cutoff``, ``AB_roots`` (tuple or
+        None), ``AB_series``, ``series_order``, ``A_alone``; dicts ``max_rel_err``,
+        ``shooting_gamma_at_cutoff``, ``seconds``.
+    """
+    raw = _native._continuum(g, cutoff, points, q_min, method, tol, series_order)
+    pts = raw.pop("points")
+    out = dict(raw)
+    out.update(_columns(pts))
+    return out
+
+
+def simulate(
+    g,
+    n,
+    dt,
+    steps,
+    *,
+    runs=10,
+    integrator="exp-lm",
+    modes="square",
+    burn_in=None,
+    seed=1,
+    linear=False,
+    sce_start=False,
+    first_run=0,
+    correlations=False,
+    corr_lags=None,
+    progress=True,
+):
+    """Langevin simulation of the nondimensional overdamped FvK equation (eq:fvk fourier dmnless),
+    dξ_n/dt = -g|n|⁴ξ_n - N_n(ξ) + η_n with conserved noise <η_n η_n'> = |n|² δ δ(t - t'),
+    pseudo-spectrally on a mode set, `runs` independent runs in parallel on all cores; S_n with
+    error bars, the first-order SCE |n|²/(2Γ_n) beside it and eq:S_n fitted per ray.
+
+    The GIL is released while it runs; Ctrl-C stops it within a fraction of a second and raises
+    KeyboardInterrupt. The result equals ``fvk-sce simulate --json`` with the same arguments
+    bit for bit (the CLI's default integrator is "euler", this function's "exp-lm").
+
+    Parameters
+    ----------
+    g : float
+        Coupling, finite and >= 0 (> 0 with linear=True).
+    n : int
+        Half-width N of the mode set, >= 1.
+    dt : float
+        Time step, > 0 (dimensionless time). For N = 20, g = 0.1, exp-lm is stable below ~5e-6.
+    steps : int
+        Steps per run, >= 1 (1e6 is accepted).
+    runs : int
+        Independent runs, >= 1; run k uses the seed's stream jumped k times.
+    integrator : {"exp-lm", "exp", "lm", "euler"}
+        Exponential integrator around the SCE Γ_n with Leimkuhler-Matthews noise (most accurate
+        per step), exponential, Leimkuhler-Matthews, or Euler-Maruyama (the paper's).
+    modes : {"square", "disk"}
+        The square box [-N, N]² (the paper's) or the disk |n| <= N.
+    burn_in : int, optional
+        Steps discarded before S is accumulated, < steps. Default 20/(Γ_1 dt), at most steps/2.
+    seed : int
+        Seed, >= 0.
+    linear : bool
+        Drop the cubic term (then S_n = 1/(2g|n|²)).
+    sce_start : bool
+        Start from the SCE's stationary Gaussian field instead of ξ = 0.
+    first_run : int
+        Index of the first run among the seed's streams (for jobs merged later).
+    correlations : bool
+        Measure the time correlations C_n(t) (multiple-tau correlator, 16 lags per level).
+    corr_lags : int, optional
+        Correlator lags per level, even, 4 <= p <= 256; implies correlations=True.
+    progress : bool
+        Print a progress line on stderr.
+
+    Returns
+    -------
+    dict
+        The keys of ``fvk-sce simulate --json``: ``S``, ``S_err``, ``S_mode``, ``S_mode_err``
+        as (2N+1, 2N+1) ndarrays indexed [N+nx, N+ny] (0 off the mode set); ``angles``, a list
+        of one dict per ray (``degrees``, ``n``, ``S``, ``S_err``, ``S_sce`` ndarrays, ``fit``
+        with A, B, rms or None); ``stationarity_z``; the configuration (g, n, dt, steps,
+        burn_in, runs, seed, integrator, linear, modes) and ``steps_per_second``; with
+        correlations, ``correlations`` (``lags`` in time units, ``lag_steps``, and per ray mode
+        ``c``, ``c_err`` and the SCE and measured decay rates).
+    """
+    if corr_lags is None and correlations:
+        corr_lags = 16
+    raw = _native._simulate(
+        g, n, dt, steps, runs, integrator, modes, burn_in, seed,
+        bool(linear), bool(sce_start), first_run, corr_lags, bool(progress),
+    )
+    return _arrays(raw)
+
+
+def zero_d(field="real", points=101):
+    """The 0-D analogue of the SCE closure (THEORY.md §8): one mode dx = -(a x + b x³) dt + dW
+    (field="real") or its complex form (field="complex"), the exact stationary <x²> by
+    Gauss-Legendre quadrature against the closure's 1/(2Γ), on ``points`` values of the
+    closure's nonlinear fraction φ = 1 - a/Γ from 0 to 1 (b = 1).
+
+    Returns
+    -------
+    dict of ndarrays ``a``, ``b``, ``phi``, ``exact``, ``closure``, ``excess`` (exact/closure - 1).
+    """
+    return _columns(_native._zero_d(field, points))
+

@@ -18,6 +18,8 @@ Bad input raises ValueError naming the keyword and its valid range; a numerical 
 ConvergenceError (a RuntimeError) with ``.message``.
 """
 
+import functools
+
 import numpy as np
 
 from . import _native
@@ -27,7 +29,6 @@ from ._native import (
     coupling,
     fold,
     gamma_exact,
-    lattice,
     series,
 )
 
@@ -82,6 +83,12 @@ def _columns(records):
         k: np.array([np.nan if r.get(k) is None else r[k] for r in records], dtype=np.float64)
         for k in keys
     }
+
+
+@functools.wraps(_native.lattice)
+def lattice(g, n, **kwargs):
+    gamma, info = _native.lattice(g, n, **kwargs)
+    return gamma, _arrays(info)
 
 
 def continuum(g, *, cutoff=1.0, points=200, q_min=1e-6, method="all", tol=1e-10, series_order=4):

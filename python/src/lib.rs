@@ -86,6 +86,20 @@ fn to_pyerr(e: fvk_sce::Error) -> PyErr {
     })
 }
 
+/// [`to_pyerr`] for a library check whose message names the argument `from` where the Python
+/// keyword is `to` (the library says "order" for the continuum's series order).
+fn to_pyerr_as(e: fvk_sce::Error, from: &str, to: &str) -> PyErr {
+    if e.exit_code() == 2 {
+        let msg = python_words(&e.to_string());
+        let head = format!("invalid {from} = ");
+        if let Some(rest) = msg.strip_prefix(&head) {
+            return PyValueError::new_err(format!("invalid {to} = {rest}"));
+        }
+        return PyValueError::new_err(msg);
+    }
+    to_pyerr(e)
+}
+
 fn invalid(name: &str, value: impl std::fmt::Display, range: &str) -> PyErr {
     PyValueError::new_err(format!("invalid {name} = {value}: {range}"))
 }
@@ -418,6 +432,11 @@ fn _continuum(
     let p = ContinuumParams::new(g, cutoff).map_err(to_pyerr)?;
     let points = count_usize("points", points)?;
     let series_order = count_usize("series_order", series_order)?;
+    SeriesParams {
+        order: series_order,
+    }
+    .validate()
+    .map_err(|e| to_pyerr_as(e, "order", "series_order"))?;
     let (shoot_q, shoot_log) = choice(
         "method",
         method,

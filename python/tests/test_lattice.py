@@ -1,0 +1,53 @@
+import numpy as np
+import pytest
+
+import fvk_sce
+from conftest import cli_json
+
+
+@pytest.mark.parametrize("g,n,kw", [
+    (0.1, 8, {}),
+    (0.5, 6, dict(modes="disk", tol=1e-10, iteration="baseline")),
+])
+def test_lattice_matches_cli(g, n, kw):
+    gamma, info = fvk_sce.lattice(g, n, **kw)
+    args = ["lattice", "--g", g, "--n", n]
+    for k, v in kw.items():
+        args += ["--" + k, v]
+    doc = cli_json(*args)
+    assert gamma.shape == (2 * n + 1, 2 * n + 1)
+    np.testing.assert_array_equal(gamma, np.array(doc["gamma"]))
+    for k in ["g", "n", "modes", "n_max", "sweeps", "residual", "max_rel_dev",
+              "max_rel_dev_all_modes", "iteration"]:
+        assert info[k] == doc[k], k
+    assert "gamma" not in info
+    for ray, cray in zip(info["angles"], doc["angles"]):
+        assert ray["degrees"] == cray["degrees"]
+        assert list(ray["S"]) == cray["S"] and list(ray["n"]) == cray["n"]
+        assert ray["fit"] == cray["fit"]
+
+
+def test_lattice_layout_and_continuum():
+    n = 8
+    gamma, info = fvk_sce.lattice(0.1, n, modes="disk")
+    # gamma[N+nx, N+ny]: symmetric under n -> -n and the square's symmetries; 0 at n = 0.
+    assert gamma[n, n] == 0.0
+    g10 = gamma[n + 1, n]
+    assert g10 > 0
+    assert gamma[n - 1, n] == pytest.approx(g10, rel=1e-14)
+    assert gamma[n, n + 1] == pytest.approx(g10, rel=1e-14)
+    # Off the disk, 0.
+    assert gamma[0, 0] == 0.0
+    # src/lattice/mod.rs doc test: close to the continuum.
+    assert info["residual"] <= 1e-12 and info["max_rel_dev_all_modes"] < 0.05
+
+
+@pytest.mark.parametrize("kw,value", [
+    ("g", -0.1), ("n", 0), ("n", -3), ("modes", "hexagon"), ("tol", 0.0), ("tol", 1.5),
+    ("iteration", "newton"),
+])
+def test_lattice_bad_input(kw, value):
+    args = dict(g=0.1, n=4)
+    args[kw] = value
+    with pytest.raises(ValueError, match=rf"^invalid {kw} = "):
+        fvk_sce.lattice(**args)

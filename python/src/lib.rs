@@ -127,8 +127,13 @@ fn count_usize(name: &str, x: &Bound<'_, PyAny>) -> PyResult<usize> {
 }
 
 fn real(name: &str, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-    x.extract::<f64>()
-        .map_err(|_| invalid(name, x.repr().map(|r| r.to_string()).unwrap_or_default(), "must be a real number"))
+    x.extract::<f64>().map_err(|_| {
+        invalid(
+            name,
+            x.repr().map(|r| r.to_string()).unwrap_or_default(),
+            "must be a real number",
+        )
+    })
 }
 
 fn choice<T: Copy>(name: &str, s: &str, options: &[(&str, T)]) -> PyResult<T> {
@@ -139,12 +144,20 @@ fn choice<T: Copy>(name: &str, s: &str, options: &[(&str, T)]) -> PyResult<T> {
         .map(|(_, v)| *v)
         .ok_or_else(|| {
             let names: Vec<&str> = options.iter().map(|(k, _)| *k).collect();
-            invalid(name, format!("{s:?}"), &format!("must be one of {}", names.join(", ")))
+            invalid(
+                name,
+                format!("{s:?}"),
+                &format!("must be one of {}", names.join(", ")),
+            )
         })
 }
 
 fn mode_kind(s: &str) -> PyResult<ModeKind> {
-    choice("modes", s, &[("square", ModeKind::Square), ("disk", ModeKind::Disk)])
+    choice(
+        "modes",
+        s,
+        &[("square", ModeKind::Square), ("disk", ModeKind::Disk)],
+    )
 }
 
 fn to_py<T: serde::Serialize>(py: Python<'_>, v: &T) -> PyResult<PyObject> {
@@ -206,9 +219,13 @@ fn ab(py: Python<'_>, g: &Bound<'_, PyAny>) -> PyResult<PyObject> {
         let p = br.solve(x).map_err(to_pyerr)?;
         return (p.a, p.b).into_py_any(py);
     }
-    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = g
-        .extract()
-        .map_err(|_| invalid("g", g.repr().map(|r| r.to_string()).unwrap_or_default(), "must be a real number or an array of them"))?;
+    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = g.extract().map_err(|_| {
+        invalid(
+            "g",
+            g.repr().map(|r| r.to_string()).unwrap_or_default(),
+            "must be a real number or an array of them",
+        )
+    })?;
     let view = arr.as_array();
     let shape = view.raw_dim();
     let res: fvk_sce::Result<(Vec<f64>, Vec<f64>)> = py.allow_threads(|| {
@@ -222,8 +239,12 @@ fn ab(py: Python<'_>, g: &Bound<'_, PyAny>) -> PyResult<PyObject> {
         Ok((a, b))
     });
     let (a, b) = res.map_err(to_pyerr)?;
-    let a = ArrayD::from_shape_vec(shape.clone(), a).expect("shape").into_pyarray(py);
-    let b = ArrayD::from_shape_vec(shape, b).expect("shape").into_pyarray(py);
+    let a = ArrayD::from_shape_vec(shape.clone(), a)
+        .expect("shape")
+        .into_pyarray(py);
+    let b = ArrayD::from_shape_vec(shape, b)
+        .expect("shape")
+        .into_pyarray(py);
     (a, b).into_py_any(py)
 }
 
@@ -331,10 +352,18 @@ fn coupling(
             ))
         }
         (None, Some(_), None) => {
-            return Err(invalid("damping_rate", "(missing)", "give damping_rate with density"))
+            return Err(invalid(
+                "damping_rate",
+                "(missing)",
+                "give damping_rate with density",
+            ))
         }
         (None, None, Some(_)) => {
-            return Err(invalid("density", "(missing)", "give density with damping_rate"))
+            return Err(invalid(
+                "density",
+                "(missing)",
+                "give density with damping_rate",
+            ))
         }
         (None, None, None) => {
             return Err(invalid(
@@ -361,7 +390,11 @@ fn check_q(q: f64, cutoff: f64) -> PyResult<()> {
     if q.is_finite() && (0.0..=cutoff).contains(&q) {
         Ok(())
     } else {
-        Err(invalid("q", q, &format!("must satisfy 0 <= q <= cutoff = {cutoff}")))
+        Err(invalid(
+            "q",
+            q,
+            &format!("must satisfy 0 <= q <= cutoff = {cutoff}"),
+        ))
     }
 }
 
@@ -391,9 +424,13 @@ fn gamma_exact(py: Python<'_>, q: &Bound<'_, PyAny>, g: f64, cutoff: f64) -> PyR
         check_q(x, cutoff)?;
         return ex.gamma(x).into_py_any(py);
     }
-    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = q
-        .extract()
-        .map_err(|_| invalid("q", q.repr().map(|r| r.to_string()).unwrap_or_default(), "must be a real number or an array of them"))?;
+    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = q.extract().map_err(|_| {
+        invalid(
+            "q",
+            q.repr().map(|r| r.to_string()).unwrap_or_default(),
+            "must be a real number or an array of them",
+        )
+    })?;
     let view = arr.as_array();
     let shape = view.raw_dim();
     let out: Result<Vec<f64>, f64> = py.allow_threads(|| {
@@ -405,8 +442,7 @@ fn gamma_exact(py: Python<'_>, q: &Bound<'_, PyAny>, g: f64, cutoff: f64) -> PyR
             out.push(ex.gamma(x));
         }
         Ok(out)
-    })
-    ;
+    });
     let out = out.map_err(|x| check_q(x, cutoff).unwrap_err())?;
     ArrayD::from_shape_vec(shape, out)
         .expect("shape")
@@ -459,10 +495,7 @@ fn _continuum(
                 p,
                 q_min,
                 points,
-                Methods {
-                    shoot_q,
-                    shoot_log,
-                },
+                Methods { shoot_q, shoot_log },
                 shooting,
                 series_order,
                 br,
@@ -513,7 +546,10 @@ fn lattice(
     let iteration = choice(
         "iteration",
         iteration,
-        &[("anderson", Iteration::Anderson), ("baseline", Iteration::Baseline)],
+        &[
+            ("anderson", Iteration::Anderson),
+            ("baseline", Iteration::Baseline),
+        ],
     )?;
     let params = LatticeParams {
         tol,
@@ -618,7 +654,11 @@ fn _simulate(
             Python::with_gil(|py| {
                 if let Err(e) = py.check_signals() {
                     interrupted = Some(e);
-                    return Err(fvk_sce::Error::invalid("interrupt", "signal", "run stopped"));
+                    return Err(fvk_sce::Error::invalid(
+                        "interrupt",
+                        "signal",
+                        "run stopped",
+                    ));
                 }
                 if progress && last_print.elapsed().as_secs_f64() > 0.5 {
                     last_print = Instant::now();
@@ -661,7 +701,11 @@ fn _simulate(
 #[pyo3(signature = (field, points))]
 fn _zero_d(py: Python<'_>, field: &str, points: &Bound<'_, PyAny>) -> PyResult<PyObject> {
     use fvk_sce::zero_d::{curve, Field};
-    let field = choice("field", field, &[("real", Field::Real), ("complex", Field::Complex)])?;
+    let field = choice(
+        "field",
+        field,
+        &[("real", Field::Real), ("complex", Field::Complex)],
+    )?;
     let points = count_usize("points", points)?;
     if points < 2 {
         return Err(invalid("points", points, "must be at least 2"));
@@ -701,9 +745,7 @@ fn _bench_gamma_exact(q: Vec<f64>, g: f64, cutoff: f64) -> f64 {
 fn _bench_lattice(py: Python<'_>, g: f64, n: usize) -> PyResult<f64> {
     let t = Instant::now();
     let r = py
-        .allow_threads(|| {
-            fvk_sce::lattice::run(g, ModeKind::Square, n, Default::default())
-        })
+        .allow_threads(|| fvk_sce::lattice::run(g, ModeKind::Square, n, Default::default()))
         .map_err(to_pyerr)?;
     std::hint::black_box(r);
     Ok(t.elapsed().as_secs_f64())

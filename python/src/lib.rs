@@ -11,7 +11,6 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt};
 use pyo3::IntoPyObjectExt;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::OnceLock;
 use std::time::Instant;
 
@@ -568,15 +567,6 @@ fn lattice(
 // ---------------------------------------------------------------------------------------------
 // Langevin
 
-/// Counts steps for the progress line (the library's observer is called from the workers).
-struct Count(AtomicU64);
-
-impl fvk_sce::langevin::Observe for Count {
-    fn advance(&self, steps: u64) {
-        self.0.fetch_add(steps, Ordering::Relaxed);
-    }
-}
-
 /// Steps per chunk such that one chunk (the runs spread over the pool's threads) takes about
 /// 0.1 s: a step costs about 16 ns per point of the FFT grid. Only the responsiveness to
 /// Ctrl-C depends on it, not the result (a chunked run continues bit for bit).
@@ -639,8 +629,8 @@ fn _simulate(
     cfg.validate().map_err(to_pyerr)?;
     let every = chunk_steps(cfg.n, cfg.runs, cfg.steps);
     let total = cfg.steps * cfg.runs as u64;
-    let obs = Count(AtomicU64::new(0));
     let mut interrupted: Option<PyErr> = None;
+    let mut printed = false;
     let started = Instant::now();
     let result = py.allow_threads(|| {
         cfg.burn_in = match burn_in {
@@ -662,6 +652,7 @@ fn _simulate(
                 }
                 if progress && last_print.elapsed().as_secs_f64() > 0.5 {
                     last_print = Instant::now();
+                    printed = true;
                     let done: u64 = ck.runs.iter().map(|r| r.step).sum();
                     let line = format!(
                         "\rsimulate: {:5.1}% of {} steps x {} runs, {:.0} s",
@@ -678,10 +669,10 @@ fn _simulate(
                 Ok(())
             })
         };
-        let (ck, rate) = sim.run(None, every, &obs, &mut save)?;
+        let (ck, rate) = sim.run(None, every, &fvk_sce::langevin::Quiet, &mut save)?;
         SimResult::from_checkpoint(&ck, rate)
     });
-    if progress && obs.0.load(Ordering::Relaxed) > 0 {
+    if printed {
         if let Ok(err) = py.import("sys").and_then(|s| s.getattr("stderr")) {
             let _ = err.call_method1("write", ("\r\x1b[K",));
         }

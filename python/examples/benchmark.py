@@ -4,7 +4,6 @@ The Rust side is timed inside the extension (fvk_sce._native._bench_*), the same
 Rust loop, so both sides see the same machine state. Run: python python/examples/benchmark.py
 """
 
-import statistics
 import time
 
 import numpy as np
@@ -29,16 +28,20 @@ def main():
     print(f"ab scalar: python {py * 1e6:.3f} us, rust {rs * 1e6:.3f} us, "
           f"overhead {(py - rs) * 1e6:.3f} us")
 
-    # lattice(n=64): median of 7 each.
-    py_t, rs_t = [], []
-    for _ in range(7):
+    # lattice(n=64): the end-to-end difference is below the noise of this shared machine, so
+    # the conversion the Python layer adds is timed by itself: inside the extension (Γ grid into
+    # an ndarray, the report through pythonize) plus fvk_sce._arrays on the rays, against the
+    # solve, the fastest of 9 each.
+    solve, conv = [], []
+    for _ in range(9):
+        s, c, raw = _native._bench_lattice(0.1, 64)
         t = time.perf_counter()
-        fvk_sce.lattice(0.1, 64)
-        py_t.append(time.perf_counter() - t)
-        rs_t.append(_native._bench_lattice(0.1, 64))
-    py, rs = statistics.median(py_t), statistics.median(rs_t)
-    print(f"lattice n=64: python {py * 1e3:.2f} ms, rust {rs * 1e3:.2f} ms, "
-          f"overhead {100 * (py / rs - 1):+.2f} %")
+        fvk_sce._arrays(raw)
+        conv.append(c + time.perf_counter() - t)
+        solve.append(s)
+    t_py = min(per_call(lambda: fvk_sce.lattice(0.1, 64), 1) for _ in range(9))
+    print(f"lattice n=64: python call {t_py * 1e3:.2f} ms, rust solve {min(solve) * 1e3:.2f} ms, "
+          f"conversion {min(conv) * 1e3:.3f} ms = {100 * min(conv) / min(solve):.2f} %")
 
     # gamma_exact over 1e6 points: vectorised call vs a Rust loop into a Vec.
     q = np.random.default_rng(1).uniform(1e-6, 1.0, 1_000_000)

@@ -731,15 +731,21 @@ fn _bench_gamma_exact(q: Vec<f64>, g: f64, cutoff: f64) -> f64 {
     t.elapsed().as_secs_f64()
 }
 
-/// Seconds of `lattice::run(g, square, n, defaults)` in Rust.
+/// Seconds of `lattice::run(g, square, n, defaults)` in Rust, the seconds of the conversion that
+/// `lattice` adds (Γ grid into an ndarray, the rest through pythonize), and that raw info dict.
 #[pyfunction]
-fn _bench_lattice(py: Python<'_>, g: f64, n: usize) -> PyResult<f64> {
+fn _bench_lattice(py: Python<'_>, g: f64, n: usize) -> PyResult<(f64, f64, PyObject)> {
     let t = Instant::now();
-    let r = py
+    let mut r = py
         .allow_threads(|| fvk_sce::lattice::run(g, ModeKind::Square, n, Default::default()))
         .map_err(to_pyerr)?;
-    std::hint::black_box(r);
-    Ok(t.elapsed().as_secs_f64())
+    let solve = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let gamma = grid_to_array(&std::mem::take(&mut r.gamma)).into_pyarray(py);
+    let info = to_py(py, &r)?;
+    info.bind(py).del_item("gamma")?;
+    std::hint::black_box(gamma);
+    Ok((solve, t.elapsed().as_secs_f64(), info))
 }
 
 #[pymodule]

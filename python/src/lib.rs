@@ -281,7 +281,7 @@ fn fold(py: Python<'_>) -> PyResult<PyObject> {
 /// (A_n, B_n, radius) : two ndarrays of length K + 1 and the radius of convergence estimated by
 ///     Domb-Sykes (float, or None when not settled).
 #[pyfunction]
-#[pyo3(signature = (order = None))]
+#[pyo3(signature = (order = None), text_signature = "(order=4)")]
 fn series(py: Python<'_>, order: Option<&Bound<'_, PyAny>>) -> PyResult<PyObject> {
     let order = match order {
         Some(o) => count_usize("order", o)?,

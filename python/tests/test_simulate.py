@@ -1,4 +1,5 @@
 import _thread
+import signal
 import threading
 import time
 
@@ -94,12 +95,18 @@ def test_blow_up_raises_convergence_error():
 
 
 def test_keyboard_interrupt_stops_the_run():
-    # A run of minutes; an interrupt (what Ctrl-C delivers) after 0.5 s must stop it promptly.
-    threading.Timer(0.5, _thread.interrupt_main).start()
-    t = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        fvk_sce.simulate(0.1, 16, 1e-6, 10**9, runs=2, burn_in=0, progress=False)
-    assert time.perf_counter() - t < 5.0
+    # A run of hours; an interrupt (what Ctrl-C delivers) after 0.5 s must stop it promptly.
+    # Python's own SIGINT handler is installed for the test: a process started in the background
+    # of a non-interactive shell inherits SIGINT ignored, and then interrupt_main does nothing.
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        threading.Timer(0.5, _thread.interrupt_main).start()
+        t = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            fvk_sce.simulate(0.1, 16, 1e-6, 10**9, runs=2, burn_in=0, progress=False)
+        assert time.perf_counter() - t < 5.0
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def test_gil_released_while_running():

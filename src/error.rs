@@ -1,25 +1,35 @@
-//! The crate's one error type. Every variant carries the numbers a user needs to act on it, and
-//! [`Error::exit_code`] maps it onto the CLI's contract: 2 for bad input, 1 for a numerical failure.
+//! The crate's one error type. Every variant carries numbers, not advice: the library is also
+//! what a Python user will call, where there are no command-line flags. Parameters are named by
+//! [`Param`] (its [`Param::name`] is the neutral spelling, `burn_in`, `q_min`), valid ranges by
+//! [`Range`], and how a solver stopped by [`Reached`] (diffsol's `TooManyErrorTestFailures
+//! { time, num_failures }` is the model). The binary words these for its flags and adds advice.
+//! [`Error::exit_code`] maps an error onto the CLI's contract: 2 for bad input, 1 for a numerical
+//! or I/O failure.
 
+mod reached;
+mod valid;
+
+pub use reached::Reached;
 use thiserror::Error;
+pub use valid::{Param, Range};
 
 /// Everything that can go wrong in fvk-sce.
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum Error {
     /// A user-supplied value is outside its valid range.
-    #[error("invalid --{name} = {value}: {range}")]
-    InvalidArgument {
-        /// Name of the argument as the CLI spells it (without the leading dashes).
-        name: &'static str,
+    #[error("invalid {param} = {value}: {}", valid.describe(param.name(), &|p| p.name().to_string()))]
+    Invalid {
+        /// Which parameter.
+        param: Param,
         /// The offending value, as text.
         value: String,
-        /// The valid range, stated for a person ("must satisfy 0 < x <= 1").
-        range: String,
+        /// What would have been valid.
+        valid: Range,
     },
     /// A coupling g outside the physical (A, B) branch, which exists only between its two folds.
     #[error(
-        "invalid --g = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
+        "invalid g = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
          valid range {g_min} <= g <= {g_max}"
     )]
     BeyondBranch {
@@ -35,14 +45,24 @@ pub enum Error {
         g_end: f64,
     },
     /// An iterative method stopped without meeting its tolerance.
-    #[error("{method} did not converge: {reached}; {advice}")]
-    NoConvergence {
+    #[error("{method} did not converge: {reached}")]
+    NotConverged {
         /// Which solver.
         method: &'static str,
-        /// What was reached (residual, iterations, parameter values).
-        reached: String,
-        /// What to change.
-        advice: String,
+        /// How far it got.
+        reached: Reached,
+    },
+    /// Some scenes of a report failed; the others were written.
+    #[error("{failed} of {total} scenes failed (first: {first}: {why})")]
+    ScenesFailed {
+        /// Scenes that failed.
+        failed: usize,
+        /// Scenes run.
+        total: usize,
+        /// The first that failed.
+        first: String,
+        /// Why it failed.
+        why: String,
     },
     /// Writing a file failed.
     #[error("cannot write {path}: {source}")]
@@ -67,18 +87,23 @@ impl Error {
     /// Process exit code for this error: 2 for bad input, 1 for numerical or I/O failure.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::InvalidArgument { .. } | Error::BeyondBranch { .. } => 2,
+            Error::Invalid { .. } | Error::BeyondBranch { .. } => 2,
             _ => 1,
         }
     }
 
-    /// Shorthand for [`Error::InvalidArgument`].
-    pub fn invalid(name: &'static str, value: impl ToString, range: impl Into<String>) -> Self {
-        Error::InvalidArgument {
-            name,
+    /// [`Error::Invalid`] from its three parts.
+    pub fn bad(param: Param, value: impl ToString, valid: Range) -> Self {
+        Error::Invalid {
+            param,
             value: value.to_string(),
-            range: range.into(),
+            valid,
         }
+    }
+
+    /// [`Error::NotConverged`] from its two parts.
+    pub fn not_converged(method: &'static str, reached: Reached) -> Self {
+        Error::NotConverged { method, reached }
     }
 }
 

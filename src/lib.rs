@@ -11,6 +11,16 @@
 //! | `eq:A power series`, `eq:B power series` | Taylor series of A(g), B(g) | [`ab::AbSeries`] |
 //! | `eq:A alone` | the small-q constant | [`ab::a_alone`] |
 //! | g = 2π/(12(1−ν²))·√(αh⁵E/D) | the coupling from material constants | [`coupling::Material`] |
+//! | `eq:cont integ equ` | the continuum integral equation for Γ(q) | [`continuum::residual`] (its residual) |
+//! | `eq:ODE`, `eq:small q BC`, `eq:large q BC` | the equivalent ODE and its boundary conditions | [`continuum::shooting`] |
+//! | THEORY.md §3 | the exact continuum solution | [`continuum::ExactGamma`] |
+//! | `eq:ODE sol`, `eq:Gamma small q expnsn` | the two-point and small-q forms of Γ(q) | [`continuum::two_point_u`], [`continuum::Comparison`] |
+//! | `eq:disc integ equ` | the SCE on the integer lattice | [`lattice::LatticeProblem`], [`lattice::fft::FftOperator`] (fast), [`lattice::naive::NaiveOperator`] (oracle), [`lattice::solve`] |
+//! | `eq:2pt 0 order`, `eq:S_n` | the structure factor S_n = \|n\|²/(2Γ_n) and the paper's S_n form fitted per ray | [`fit`] ([`fit::s_form`], [`fit::fit_s_form`]), [`analysis::rays`] |
+//! | `eq:fvk fourier dmnless` | the Langevin equation, simulated pseudo-spectrally | [`langevin`] ([`langevin::cubic`], [`langevin::LangevinSim`]) |
+//!
+//! Errors carry numbers, not command-line advice ([`error`]: [`error::Param`], [`error::Range`],
+//! [`error::Reached`]); progress goes through one observer trait ([`observe::Observe`]).
 //!
 //! Data flows one way: parameters → solver → result struct → [`output`] (table, JSON, SVG).
 //! Solvers never print.
@@ -23,18 +33,22 @@
 //! assert!((branch.upper_fold().g - 0.912).abs() < 1e-3);
 //! ```
 #![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
 
 pub mod ab;
 pub mod analysis;
 pub mod continuum;
 pub mod coupling;
 pub mod error;
+pub mod fft2;
 pub mod fit;
 pub mod langevin;
 pub mod lattice;
 pub mod modes;
+pub mod observe;
 pub mod output;
 pub mod report;
+pub mod sysinfo;
 pub mod theory;
 pub mod validity;
 pub mod zero_d;

@@ -289,7 +289,10 @@ fn resume_merge_and_thread_count_leave_the_correlations_exact() {
     let _ = simulate(&c, None, 1_000, &Quiet, &mut |ck| {
         if first.is_none() {
             first = Some(ck.clone());
-            return Err(fvk_sce::Error::invalid("test", "stop", "simulated kill"));
+            return Err(fvk_sce::Error::Io {
+                path: "(test)".into(),
+                source: std::io::Error::other("simulated kill"),
+            });
         }
         Ok(())
     });

@@ -80,6 +80,40 @@ fn pseudo_spectral_cubic_term_equals_the_triple_sum() {
     }
 }
 
+/// The error `fvk-sce simulate` prints for `c`, from its stderr: the library's errors carry
+/// numbers only, the command line adds the flags to try (`--dt …`).
+fn cli_error(c: &SimConfig) -> String {
+    let mut args: Vec<String> = vec![
+        "simulate".into(),
+        "--g".into(),
+        c.g.to_string(),
+        "--n".into(),
+        c.n.to_string(),
+        "--dt".into(),
+        c.dt.to_string(),
+        "--steps".into(),
+        c.steps.to_string(),
+        "--burn-in".into(),
+        c.burn_in.to_string(),
+        "--runs".into(),
+        c.runs.to_string(),
+        "--seed".into(),
+        c.seed.to_string(),
+        "--integrator".into(),
+        c.integrator.name().into(),
+    ];
+    if c.linear {
+        args.push("--linear".into());
+    }
+    let out = assert_cmd::Command::cargo_bin("fvk-sce")
+        .unwrap()
+        .args(&args)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{args:?}");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
 #[allow(clippy::too_many_arguments)]
 fn cfg(
     g: f64,
@@ -246,7 +280,10 @@ fn resume_matches(c: SimConfig) {
     let _ = simulate(&c, None, 1_000, &Quiet, &mut |ck| {
         if first.is_none() {
             first = Some(ck.clone());
-            return Err(fvk_sce::Error::invalid("test", "stop", "simulated kill"));
+            return Err(fvk_sce::Error::Io {
+                path: "(test)".into(),
+                source: std::io::Error::other("simulated kill"),
+            });
         }
         Ok(())
     });
@@ -292,7 +329,8 @@ fn a_resume_file_from_another_configuration_is_refused() {
 fn blow_up_is_detected_and_reported_with_a_step() {
     let c = cfg(1.0, 4, 0.5, 1_000, 10, 1, false, Integrator::Euler);
     let e = simulate(&c, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap_err();
-    let m = e.to_string();
+    assert_eq!(e.exit_code(), 1);
+    let m = cli_error(&c);
     assert!(
         m.contains("blow-up") && m.contains("step") && m.contains("--dt"),
         "{m}"
@@ -447,9 +485,8 @@ fn suggested_dts(msg: &str) -> Vec<f64> {
 fn suggestions_hold(n: usize, integrators: &[Integrator]) {
     for &integ in integrators {
         let mut c = cfg(0.1, n, 1e-2, 20_000, 10, 1, false, integ);
-        let msg = simulate(&c, None, 20_000, &Quiet, &mut |_| Ok(()))
-            .unwrap_err()
-            .to_string();
+        assert!(simulate(&c, None, 20_000, &Quiet, &mut |_| Ok(())).is_err());
+        let msg = cli_error(&c);
         // Euler's (and lm's) message suggests a step for it, then one for exp-lm; exp's (and
         // exp-lm's) one for itself.
         let tried = suggested_dts(&msg);

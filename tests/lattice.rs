@@ -146,7 +146,7 @@ fn a_tolerance_below_rounding_reports_the_residual_reached() {
         ..Default::default()
     };
     let e = solve(&p, &mut op, prm, Instant::now()).unwrap_err();
-    assert!(matches!(e, Error::NoConvergence { .. }));
+    assert!(matches!(e, Error::NotConverged { .. }));
     assert!(e.to_string().contains("residual"), "{e}");
     assert_eq!(e.exit_code(), 1);
 }
@@ -186,4 +186,21 @@ fn the_fit_recovers_known_a_and_b() {
     let f = fit_s_form(&n, &s, nm, 0.1, -0.2).unwrap();
     assert!((f.a - a).abs() < 1e-7 && (f.b - b).abs() < 1e-7, "{f:?}");
     assert!(f.rms < 1e-8);
+}
+
+#[test]
+fn a_coupling_beyond_the_representable_range_is_refused_with_the_range() {
+    let ms = ModeSet::new(ModeKind::Square, 10).unwrap();
+    let e = LatticeProblem::new(1e300, ms.clone()).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert!(e.to_string().contains("1e150"), "{e}");
+    // The largest accepted g solves.
+    let r = run(
+        fvk_sce::lattice::G_MAX,
+        ModeKind::Square,
+        10,
+        LatticeParams::default(),
+    )
+    .unwrap();
+    assert!(r.residual <= 1e-12);
 }

@@ -15,7 +15,7 @@ and out, no second implementation. Functions:
     zero_d(field, points)    the 0-D analogue of the SCE closure (THEORY.md §8)
 
 Bad input raises ValueError naming the keyword and its valid range; a numerical failure raises
-ConvergenceError (a RuntimeError) with ``.message``.
+ConvergenceError (a RuntimeError) with ``.message``, ``.method`` and ``.reached``.
 """
 
 import functools

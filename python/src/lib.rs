@@ -19,8 +19,8 @@ pyo3::create_exception!(
     ConvergenceError,
     PyRuntimeError,
     "A numerical method of fvk-sce failed (no convergence, a blow-up of a Langevin run, an I/O \
-     failure). `.message` holds the library's whole message (what was reached and what to \
-     change); `.exit_code` the CLI's exit code for it (1)."
+     failure). `.message` holds the library's whole message; `.method` the solver and \
+     `.reached` how far it got (None for I/O failures); `.exit_code` the CLI's exit code (1)."
 );
 
 // ---------------------------------------------------------------------------------------------
@@ -75,12 +75,20 @@ fn to_pyerr(e: fvk_sce::Error) -> PyErr {
     if code == 2 {
         return PyValueError::new_err(msg);
     }
+    let (method, reached) = match &e {
+        fvk_sce::Error::NotConverged { method, reached } => {
+            (Some(*method), Some(reached.to_string()))
+        }
+        _ => (None, None),
+    };
     Python::with_gil(|py| {
         let err = ConvergenceError::new_err(msg.clone());
         let v = err.value(py);
         // Setting attributes on a fresh exception instance cannot fail in practice.
         let _ = v.setattr("message", msg);
         let _ = v.setattr("exit_code", code);
+        let _ = v.setattr("method", method);
+        let _ = v.setattr("reached", reached);
         err
     })
 }
@@ -92,6 +100,7 @@ fn to_pyerr_as(e: fvk_sce::Error, from: &str, to: &str) -> PyErr {
         let msg = python_words(&e.to_string());
         let head = format!("invalid {from} = ");
         if let Some(rest) = msg.strip_prefix(&head) {
+            let rest = rest.replace(&format!(" {from} "), &format!(" {to} "));
             return PyValueError::new_err(format!("invalid {to} = {rest}"));
         }
         return PyValueError::new_err(msg);
@@ -571,7 +580,7 @@ fn lattice(
 /// 0.1 s: a step costs about 16 ns per point of the FFT grid. Only the responsiveness to
 /// Ctrl-C depends on it, not the result (a chunked run continues bit for bit).
 fn chunk_steps(n: usize, runs: usize, steps: u64) -> u64 {
-    let side = fvk_sce::lattice::fft::fft_len(4 * n + 1) as f64;
+    let side = fvk_sce::fft2::fft_len(4 * n + 1) as f64;
     let per_thread = runs.div_ceil(rayon::current_num_threads().max(1)) as f64;
     let per_step = 16e-9 * side * side * per_thread;
     ((0.1 / per_step) as u64).clamp(1, steps.max(1))
@@ -644,10 +653,11 @@ fn _simulate(
             Python::with_gil(|py| {
                 if let Err(e) = py.check_signals() {
                     interrupted = Some(e);
-                    return Err(fvk_sce::Error::invalid(
-                        "interrupt",
-                        "signal",
-                        "run stopped",
+                    return Err(fvk_sce::Error::not_converged(
+                        "Langevin integration",
+                        fvk_sce::error::Reached::Integrator {
+                            message: "interrupted".into(),
+                        },
                     ));
                 }
                 if progress && last_print.elapsed().as_secs_f64() > 0.5 {

@@ -81,5 +81,8 @@ def test_continuum_matches_cli(g, kw):
 def test_continuum_bad_input(kw, value):
     args = dict(g=0.1, points=10)
     args[kw] = value
-    with pytest.raises(ValueError, match=rf"^invalid {kw} = "):
+    with pytest.raises(ValueError, match=rf"^invalid {kw} = ") as e:
         fvk_sce.continuum(**args)
+    assert "--" not in str(e.value)
+    if kw == "series_order":
+        assert "1 <= series_order <= 1000" in str(e.value)

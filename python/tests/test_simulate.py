@@ -92,6 +92,7 @@ def test_blow_up_raises_convergence_error():
                          progress=False)
     assert isinstance(e.value, RuntimeError)
     assert "blow-up" in e.value.message and e.value.exit_code == 1
+    assert e.value.method == "Langevin integration" and "blow-up" in e.value.reached
 
 
 def test_keyboard_interrupt_stops_the_run():

@@ -3,7 +3,7 @@
 use super::config::SimConfig;
 use super::correlator::MultiTau;
 use super::rng::Rng;
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use serde::{Deserialize, Serialize};
 
 /// One run's complete state: enough to continue it bit for bit.
@@ -46,26 +46,24 @@ impl Checkpoint {
 /// Check that a checkpoint can continue `cfg` with `modes` independent modes.
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] (named `resume`) for another configuration, a checkpoint without
+/// [`Error::Invalid`] (named `resume`) for another configuration, a checkpoint without
 /// the correlations `cfg` asks for (or with correlations it does not ask for), or a corrupt file.
 pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Result<()> {
     if &c.config != cfg {
         let mut other = c.config.clone();
         other.corr_lags = cfg.corr_lags;
         if &other == cfg {
-            let what = match (c.config.corr_lags, cfg.corr_lags) {
-                (None, Some(_)) => "was made without correlations: resume it without them, or start a new run with them".to_string(),
-                (Some(p), None) => format!("was made with correlations (p = {p}): resume it with them"),
-                (Some(p), Some(q)) => format!("was made with {p} correlator lags per level, not {q}"),
-                (None, None) => unreachable!("configurations differ only in corr_lags"),
-            };
-            return Err(Error::invalid("resume", "(file)", what));
+            // The configurations differ only in corr_lags.
+            return Err(Error::bad(
+                Param::Resume,
+                "(file)",
+                Range::SameCorrelations {
+                    file: c.config.corr_lags,
+                    asked: cfg.corr_lags,
+                },
+            ));
         }
-        return Err(Error::invalid(
-            "resume",
-            "(file)",
-            "was written by a different configuration (g, n, modes, dt, steps, burn-in, runs, seed, integrator, linear must all match)",
-        ));
+        return Err(Error::bad(Param::Resume, "(file)", Range::SameConfig));
     }
     let corr_ok = |r: &RunState| match (&r.corr, cfg.corr_lags) {
         (None, None) => true,
@@ -73,11 +71,7 @@ pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Res
         _ => false,
     };
     if c.runs.len() != cfg.runs || c.runs.iter().any(|r| r.xi.len() != modes || !corr_ok(r)) {
-        return Err(Error::invalid(
-            "resume",
-            "(file)",
-            "is corrupt: wrong number of runs or modes",
-        ));
+        return Err(Error::bad(Param::Resume, "(file)", Range::Consistent));
     }
     Ok(())
 }
@@ -88,15 +82,11 @@ pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Res
 /// correlator travels with its run, so correlations merge exactly too).
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] (named `inputs`) for an empty list, differing configurations,
+/// [`Error::Invalid`] (named `inputs`) for an empty list, differing configurations,
 /// overlapping run ranges, or unfinished runs.
 pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
     if parts.is_empty() {
-        return Err(Error::invalid(
-            "inputs",
-            "(none)",
-            "give at least one checkpoint",
-        ));
+        return Err(Error::bad(Param::Inputs, "(none)", Range::NonEmpty));
     }
     parts.sort_by_key(|c| c.config.first_run);
     let base = parts[0].config.clone();
@@ -109,25 +99,19 @@ pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
     let mut next = base.first_run;
     for p in &parts {
         if !same(&p.config) {
-            return Err(Error::invalid(
-                "inputs",
-                "(files)",
-                "must share g, n, modes, dt, steps, burn-in, seed, integrator, linear and correlations",
-            ));
+            return Err(Error::bad(Param::Inputs, "(files)", Range::Mergeable));
         }
         if p.config.first_run < next {
-            return Err(Error::invalid(
-                "inputs",
+            return Err(Error::bad(
+                Param::Inputs,
                 "(files)",
-                format!("have overlapping run ranges at run {}", p.config.first_run),
+                Range::Disjoint {
+                    run: p.config.first_run,
+                },
             ));
         }
         if p.runs.len() != p.config.runs || p.runs.iter().any(|r| r.step != p.config.steps) {
-            return Err(Error::invalid(
-                "inputs",
-                "(files)",
-                "contain unfinished runs: resume them first",
-            ));
+            return Err(Error::bad(Param::Inputs, "(files)", Range::AllFinished));
         }
         next = p.config.first_run + p.config.runs;
     }

@@ -1,6 +1,6 @@
 //! What determines a simulation: the integrator and the configuration, validated once.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Range, Result};
 use crate::modes::{ModeKind, ModeSet};
 use serde::{Deserialize, Serialize};
 
@@ -89,42 +89,41 @@ impl SimConfig {
     /// Validate every field; the message names the argument and its range.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`].
+    /// [`Error::Invalid`].
     pub fn validate(&self) -> Result<()> {
         ModeSet::new(self.modes, self.n)?;
         if !(self.g.is_finite() && self.g >= 0.0) {
-            return Err(Error::invalid("g", self.g, "must be a finite number >= 0"));
+            return Err(Error::bad(Param::G, self.g, Range::FiniteAtLeast(0.0)));
         }
         if self.linear && self.g <= 0.0 {
-            return Err(Error::invalid(
-                "g",
-                self.g,
-                "must be > 0 with --linear (the linear model has no stationary state at g = 0)",
-            ));
+            return Err(Error::bad(Param::G, self.g, Range::PositiveForLinear));
         }
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            return Err(Error::invalid("dt", self.dt, "must be a finite number > 0"));
+            return Err(Error::bad(Param::Dt, self.dt, Range::FiniteAbove(0.0)));
         }
         if self.steps == 0 {
-            return Err(Error::invalid("steps", 0, "must be >= 1"));
+            return Err(Error::bad(Param::Steps, 0, Range::AtLeast(1)));
         }
         if self.burn_in >= self.steps {
-            return Err(Error::invalid(
-                "burn-in",
+            return Err(Error::bad(
+                Param::BurnIn,
                 self.burn_in,
-                format!("must be < --steps = {}", self.steps),
+                Range::Below {
+                    other: Param::Steps,
+                    bound: self.steps,
+                },
             ));
         }
         if self.runs == 0 {
-            return Err(Error::invalid("runs", 0, "must be >= 1"));
+            return Err(Error::bad(Param::Runs, 0, Range::AtLeast(1)));
         }
         if let Some(p) = self.corr_lags {
             let (lo, hi) = CORR_LAGS_RANGE;
             if p < lo || p > hi || !p.is_multiple_of(2) {
-                return Err(Error::invalid(
-                    "corr-lags",
+                return Err(Error::bad(
+                    Param::CorrLags,
                     p,
-                    format!("must be an even number with {lo} <= p <= {hi}"),
+                    Range::EvenBetween { lo, hi },
                 ));
             }
         }

@@ -60,7 +60,7 @@ impl Cubic {
     /// Plans for the mode set `modes` on the smallest even 2·3·5·7-smooth grid ≥ 4N + 1.
     pub fn new(modes: &ModeSet) -> Self {
         let n = modes.n as i64;
-        let m = crate::lattice::fft::fft_len(4 * modes.n + 1);
+        let m = crate::fft2::fft_len(4 * modes.n + 1);
         let half = m / 2 + 1;
         let mut rp = RealFftPlanner::<f64>::new();
         let r2c = rp.plan_fft_forward(m);

@@ -57,15 +57,15 @@ impl ReportOptions {
     /// Check the scene names.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] naming `only` and listing the valid scenes.
+    /// [`Error::Invalid`] naming `only` and listing the valid scenes.
     pub fn validate(&self) -> Result<()> {
         if let Some(list) = &self.only {
             for name in list {
                 if !SCENES.contains(&name.as_str()) {
-                    return Err(Error::invalid(
-                        "only",
+                    return Err(Error::bad(
+                        crate::error::Param::Only,
                         name,
-                        format!("must be a comma-separated list of: {}", SCENES.join(", ")),
+                        crate::error::Range::OneOf(&SCENES),
                     ));
                 }
             }
@@ -129,7 +129,7 @@ pub struct ReportSummary {
 /// `summary.json` and `report.md`.
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] for unknown scene names; the theory's errors; [`Error::Io`] if the
+/// [`Error::Invalid`] for unknown scene names; the theory's errors; [`Error::Io`] if the
 /// summary cannot be written. Scene failures are recorded in the summary, not returned.
 pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSummary> {
     opts.validate()?;

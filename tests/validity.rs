@@ -148,6 +148,17 @@ fn a_cell_is_planned_from_its_sce_and_a_tiny_sweep_resumes_from_its_cache() {
         .sweep(&dir, &fvk_sce::langevin::Quiet, &mut |_, _| {})
         .unwrap();
     assert_eq!(a, b, "the cached sweep differs");
+    // And it was read, not rerun: a planned dt such as 0.25/max Γ must survive the JSON round
+    // trip of the cache exactly (serde_json's float_roundtrip), or the configuration would not
+    // match and every cell would be simulated again.
+    for (cfg, _) in &plan.cells {
+        assert_eq!(
+            fvk_sce::report::cache::remaining_steps(&dir, cfg),
+            0,
+            "cell g = {} was not found in the cache",
+            cfg.g
+        );
+    }
     // Bad input names the list.
     let mut bad = p.clone();
     bad.ns = vec![1];

@@ -64,6 +64,10 @@ pub enum Error {
         /// Why it failed.
         why: String,
     },
+    /// The caller asked a long run to stop (a Python KeyboardInterrupt between chunks); what
+    /// was finished is in the cache or the checkpoint.
+    #[error("interrupted; finished work is kept")]
+    Interrupted,
     /// Writing a file failed.
     #[error("cannot write {path}: {source}")]
     Io {
@@ -84,10 +88,13 @@ pub enum Error {
 }
 
 impl Error {
-    /// Process exit code for this error: 2 for bad input, 1 for numerical or I/O failure.
+    /// Process exit code for this error: 2 for bad input, 130 when interrupted, 1 for numerical
+    /// or I/O failure.
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Invalid { .. } | Error::BeyondBranch { .. } => 2,
+            // 128 + SIGINT, the shell's convention for a run stopped by Ctrl-C.
+            Error::Interrupted => 130,
             _ => 1,
         }
     }

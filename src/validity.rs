@@ -280,18 +280,34 @@ impl Plan {
         obs: &dyn Observe,
         each: &mut dyn FnMut(usize, &Cell),
     ) -> Result<ValidityResult> {
+        self.sweep_hooked(out, obs, each, &mut || Ok(()))
+    }
+
+    /// [`Plan::sweep`] with `hook` called after every saved chunk of every cell: an error from
+    /// it (e.g. [`Error::Interrupted`]) stops the sweep at once, finished chunks cached.
+    ///
+    /// # Errors
+    /// As [`Plan::sweep`], and whatever `hook` returns.
+    pub fn sweep_hooked(
+        &self,
+        out: &Path,
+        obs: &dyn Observe,
+        each: &mut dyn FnMut(usize, &Cell),
+        hook: &mut dyn FnMut() -> Result<()>,
+    ) -> Result<ValidityResult> {
+        use crate::report::cache::simulation_hooked;
         let mut cells = Vec::new();
         for (k, (cfg, sce)) in self.cells.iter().enumerate() {
-            let cell = match crate::report::cache::simulation(out, cfg, obs) {
+            let cell = match simulation_hooked(out, cfg, obs, hook) {
                 Ok((ck, _)) => read_cell(&ck, sce, false)?,
                 Err(first) if first.exit_code() == 1 => {
                     let mut half = cfg.clone();
                     half.dt = cfg.dt / 2.0;
                     half.steps = cfg.steps * 2;
                     half.burn_in = cfg.burn_in * 2;
-                    match crate::report::cache::simulation(out, &half, obs) {
+                    match simulation_hooked(out, &half, obs, hook) {
                         Ok((ck, _)) => read_cell(&ck, sce, true)?,
-                        Err(second) => Cell {
+                        Err(second) if second.exit_code() == 1 => Cell {
                             g: cfg.g,
                             n: cfg.n,
                             modes: cfg.modes,
@@ -304,6 +320,7 @@ impl Plan {
                             retried: true,
                             error: Some(format!("{first}; at half the step: {second}")),
                         },
+                        Err(e) => return Err(e),
                     }
                 }
                 Err(e) => return Err(e),

@@ -44,6 +44,7 @@ __all__ = [
     "lattice",
     "series",
     "simulate",
+    "validity",
     "zero_d",
 ]
 
@@ -224,3 +225,55 @@ def zero_d(field="real", points=101):
     """
     return _columns(_native._zero_d(field, points))
 
+
+
+def validity(
+    g=(0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0),
+    n=(4, 8, 12),
+    modes=("square", "disk"),
+    *,
+    budget=36.0,
+    runs=4,
+    seed=1,
+    out="validity",
+    progress=True,
+):
+    """Where the first-order SCE holds: the validity map of ``fvk-sce validity``, the same Rust
+    underneath (docs/usage.md, docs/benchmarks.md).
+
+    For every cell (g, N, mode set) a simulation (exp-lm, SCE start, a step from the cell's own
+    lattice SCE, ``runs`` runs for ``budget`` seconds at N = 12, other N scaled by cost), read by
+    bands of |n| against the SCE of the same mode set: the excess S/S_SCE - 1 with its standard
+    error and the band's nonlinear fraction φ = 1 - g|n|⁴/Γ_n; beside it the exact 0-D analogue
+    of the same closure. Cells are cached under ``out``/cache, so a call interrupted with Ctrl-C
+    (a KeyboardInterrupt, seen between saved chunks) resumes where it stopped when called again.
+
+    Parameters
+    ----------
+    g : sequence of float, each >= 0.
+    n : sequence of int, each 2 <= N <= 64.
+    modes : sequence of "square", "disk".
+    budget : float > 0, seconds per cell at N = 12 on two cores.
+    runs : int >= 2.
+    seed : int >= 0.
+    out : str or path, the cache directory.
+
+    Returns
+    -------
+    dict with ``cells`` (a list of dicts: g, n, modes, dt, runs, time_units, ``bands`` — a list of
+    dicts n_lo, n_hi, excess, excess_err, phi, orbits — excess_all, excess_all_err, retried,
+    error) and ``zero_d`` (``real`` and ``complex``: dicts of ndarrays a, b, phi, exact, closure,
+    excess).
+    """
+    raw = _native._validity(
+        [float(x) for x in g],
+        [int(x) for x in n],
+        [str(m) for m in modes],
+        float(budget),
+        int(runs),
+        int(seed),
+        str(out),
+        bool(progress),
+    )
+    raw["zero_d"] = {k: _columns(v) for k, v in raw["zero_d"].items()}
+    return raw

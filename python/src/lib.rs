@@ -716,6 +716,82 @@ fn _zero_d(py: Python<'_>, field: &str, points: &Bound<'_, PyAny>) -> PyResult<P
 }
 
 // ---------------------------------------------------------------------------------------------
+// The validity map
+
+/// Raw form of `fvk_sce.validity`: the library's `ValidityResult` as nested dicts and lists.
+#[pyfunction]
+#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress))]
+#[allow(clippy::too_many_arguments)]
+fn _validity(
+    py: Python<'_>,
+    g: Vec<f64>,
+    n: Vec<usize>,
+    modes: Vec<String>,
+    budget: f64,
+    runs: usize,
+    seed: u64,
+    out: std::path::PathBuf,
+    progress: bool,
+) -> PyResult<PyObject> {
+    use fvk_sce::validity::{Plan, ValidityParams};
+    let modes = modes
+        .iter()
+        .map(|m| mode_kind(m))
+        .collect::<PyResult<Vec<_>>>()?;
+    let p = ValidityParams {
+        gs: g,
+        ns: n,
+        modes,
+        seconds_at_12: budget,
+        runs,
+        seed,
+    };
+    let mut interrupted: Option<PyErr> = None;
+    let result = py.allow_threads(|| {
+        let plan = Plan::new(&p)?;
+        let total = plan.cells.len();
+        let mut each = |k: usize, c: &fvk_sce::validity::Cell| {
+            if progress {
+                Python::with_gil(|py| {
+                    let line = format!(
+                        "\rvalidity: cell {}/{total} done (g = {}, N = {})",
+                        k + 1,
+                        c.g,
+                        c.n
+                    );
+                    if let Ok(err) = py.import("sys").and_then(|s| s.getattr("stderr")) {
+                        let _ = err.call_method1("write", (line,));
+                        let _ = err.call_method0("flush");
+                    }
+                });
+            }
+        };
+        // Ctrl-C is seen between saved chunks (a tenth of a cell): the run stops with every
+        // finished chunk in the cache, so calling again resumes.
+        let mut hook = || -> fvk_sce::Result<()> {
+            Python::with_gil(|py| match py.check_signals() {
+                Err(e) => {
+                    interrupted = Some(e);
+                    Err(fvk_sce::Error::Interrupted)
+                }
+                Ok(()) => Ok(()),
+            })
+        };
+        plan.sweep_hooked(&out, &fvk_sce::langevin::Quiet, &mut each, &mut hook)
+    });
+    if progress {
+        if let Ok(err) = py.import("sys").and_then(|s| s.getattr("stderr")) {
+            let _ = err.call_method1("write", ("\r\x1b[K",));
+        }
+    }
+    if let Some(e) = interrupted {
+        return Err(e);
+    }
+    let r = result.map_err(to_pyerr)?;
+    to_py(py, &r)
+}
+
+// ---------------------------------------------------------------------------------------------
 // Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py)
 
 /// Seconds per call of `Branch::solve(g)`, over `reps` calls in Rust.
@@ -770,6 +846,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lattice, m)?)?;
     m.add_function(wrap_pyfunction!(_simulate, m)?)?;
     m.add_function(wrap_pyfunction!(_zero_d, m)?)?;
+    m.add_function(wrap_pyfunction!(_validity, m)?)?;
     m.add_function(wrap_pyfunction!(_bench_ab, m)?)?;
     m.add_function(wrap_pyfunction!(_bench_gamma_exact, m)?)?;
     m.add_function(wrap_pyfunction!(_bench_lattice, m)?)?;

@@ -51,13 +51,42 @@ pub fn remaining_steps(out: &Path, cfg: &SimConfig) -> u64 {
 /// # Errors
 /// Simulation errors; [`crate::Error::Io`] if the cache cannot be written.
 pub fn simulation(out: &Path, cfg: &SimConfig, obs: &dyn Observe) -> Result<(Checkpoint, bool)> {
+    run(out, cfg, obs, (cfg.steps / 10).max(1000), &mut || Ok(()))
+}
+
+/// [`simulation`] with `hook` called after every saved chunk, a hundredth of the run (at least
+/// 1000 steps), so that it is asked often: an error from it (e.g.
+/// [`crate::Error::Interrupted`]) stops the run with the chunk already in the cache. Chunks do
+/// not change the result (a resumed run continues bit for bit).
+///
+/// # Errors
+/// As [`simulation`], and whatever `hook` returns.
+pub fn simulation_hooked(
+    out: &Path,
+    cfg: &SimConfig,
+    obs: &dyn Observe,
+    hook: &mut dyn FnMut() -> Result<()>,
+) -> Result<(Checkpoint, bool)> {
+    run(out, cfg, obs, (cfg.steps / 100).max(1000), hook)
+}
+
+/// The cached checkpoint of `cfg`, or its simulation saved every `every` steps.
+fn run(
+    out: &Path,
+    cfg: &SimConfig,
+    obs: &dyn Observe,
+    every: u64,
+    hook: &mut dyn FnMut() -> Result<()>,
+) -> Result<(Checkpoint, bool)> {
     let path = path(out, cfg);
     let resume = match read(&path, cfg) {
         Some(ck) if ck.runs.iter().all(|r| r.step == cfg.steps) => return Ok((ck, true)),
         partial => partial,
     };
-    let mut saver =
-        |ck: &Checkpoint| write_file(&path, &serde_json::to_string(ck).unwrap_or_default());
-    let (ck, _) = simulate(cfg, resume, (cfg.steps / 10).max(1000), obs, &mut saver)?;
+    let mut saver = |ck: &Checkpoint| {
+        write_file(&path, &serde_json::to_string(ck).unwrap_or_default())?;
+        hook()
+    };
+    let (ck, _) = simulate(cfg, resume, every, obs, &mut saver)?;
     Ok((ck, false))
 }

@@ -1,0 +1,67 @@
+"""fvk_sce.validity against the CLI's `validity --json` for the same grid (bit for bit, the same
+Rust underneath), its cache (a second call reads every cell), bad input per keyword, and Ctrl-C
+(a KeyboardInterrupt between saved chunks, finished work kept)."""
+
+import _thread
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import fvk_sce
+from conftest import cli_json
+
+GRID = dict(g=[0.0, 1.0], n=[2], modes=["square"], budget=0.5, runs=2, seed=3)
+
+
+def test_validity_matches_the_cli_bit_for_bit(tmp_path):
+    py = fvk_sce.validity(**GRID, out=tmp_path / "py", progress=False)
+    cli = cli_json(
+        "validity", "--g", "0,1", "--n", "2", "--modes", "square", "--budget", "0.5",
+        "--runs", "2", "--seed", "3", "--out", tmp_path / "cli",
+    )
+    assert py["cells"] == cli["cells"]
+    for field in ("real", "complex"):
+        z = py["zero_d"][field]
+        want = cli["zero_d"][field]
+        np.testing.assert_array_equal(z["excess"], [p["excess"] for p in want])
+        np.testing.assert_array_equal(z["phi"], [p["phi"] for p in want])
+    # The excess of the linear-dominated cell is small, the g = 0 one is not.
+    e0, e1 = (c["excess_all"] for c in py["cells"])
+    assert e0 > 0.05 and abs(e1) < 0.05
+
+
+def test_a_second_call_reads_the_cache(tmp_path):
+    a = fvk_sce.validity(**GRID, out=tmp_path, progress=False)
+    t = time.perf_counter()
+    b = fvk_sce.validity(**GRID, out=tmp_path, progress=False)
+    assert a["cells"] == b["cells"]
+    assert time.perf_counter() - t < 5.0
+
+
+@pytest.mark.parametrize(
+    "kw,value",
+    [("g", [-1.0]), ("g", []), ("n", [1]), ("n", [65]), ("modes", ["cube"]), ("budget", 0.0),
+     ("runs", 1)],
+)
+def test_validity_bad_input(tmp_path, kw, value):
+    args = dict(GRID, out=tmp_path, progress=False)
+    args[kw] = value
+    with pytest.raises(ValueError, match=rf"^invalid {kw} = "):
+        fvk_sce.validity(**args)
+
+
+def test_keyboard_interrupt_stops_the_sweep_and_keeps_the_cache(tmp_path):
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        threading.Timer(1.0, _thread.interrupt_main).start()
+        t = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            fvk_sce.validity(g=[0.0], n=[12], modes=["square"], budget=100.0, runs=2,
+                             out=tmp_path, progress=False)
+        assert time.perf_counter() - t < 30.0
+        assert any((tmp_path / "cache").iterdir()), "the finished chunk was not kept"
+    finally:
+        signal.signal(signal.SIGINT, old)

@@ -543,3 +543,38 @@ pub fn rate_or_shape(g: f64, c: &Correlations, n_max: f64) -> RateOrShape {
         outer: rate_shape(c, n_max / 2.0, n_max + 1.0),
     }
 }
+
+/// What the dynamics figures and the rate-or-shape verdict read, for several runs of one mode
+/// set (largest |n| `n_max`): a decay panel for each run whose g is in `decay_g` (modes |n| in
+/// `decay_n` on the 0° ray), a rate panel and a [`RateOrShape`] for every run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DynamicsFigures {
+    /// C_n(t)/S_n against Γ_n t.
+    pub decays: Vec<DecayPanel>,
+    /// The measured rates over Γ_n.
+    pub rates: Vec<RatePanel>,
+    /// Rate or shape, per run.
+    pub rate_or_shape: Vec<RateOrShape>,
+}
+
+/// [`DynamicsFigures`] of `(g, correlations)` pairs; `decay_g = None` draws every run's decay.
+pub fn figures(
+    runs: &[(f64, &Correlations)],
+    n_max: f64,
+    decay_g: Option<&[f64]>,
+    decay_n: &[f64],
+) -> DynamicsFigures {
+    let mut f = DynamicsFigures {
+        decays: vec![],
+        rates: vec![],
+        rate_or_shape: vec![],
+    };
+    for &(g, c) in runs {
+        if decay_g.is_none_or(|gs| gs.iter().any(|x| (x - g).abs() < 1e-12)) {
+            f.decays.push(decay_panel(g, c, decay_n, 6.0));
+        }
+        f.rates.push(rate_panel(g, c));
+        f.rate_or_shape.push(rate_or_shape(g, c, n_max));
+    }
+    f
+}

@@ -4,7 +4,7 @@
 
 use super::{mode_kind, read_checkpoint, Bar};
 use crate::cli::{PlotSimArgs, ValidityArgs};
-use fvk_sce::analysis::dynamics::{decay_panel, rate_or_shape, rate_panel};
+use fvk_sce::analysis::dynamics::{figures, Correlations, DynamicsFigures};
 use fvk_sce::analysis::simulation::SimResult;
 use fvk_sce::error::{Param, Range};
 use fvk_sce::modes::ModeSet;
@@ -172,15 +172,15 @@ pub fn plot_dynamics(a: PlotSimArgs) -> Result<()> {
     }
     let (kind, n) = (results[0].modes, results[0].n);
     let n_max = ModeSet { kind, n }.n_max();
-    let mut decays = Vec::new();
-    let mut rates = Vec::new();
-    let mut verdicts = Vec::new();
-    for r in &results {
-        let c = r.correlations.as_ref().expect("checked above");
-        decays.push(decay_panel(r.g, c, &[1.0, 2.0, 4.0, 8.0], 6.0));
-        rates.push(rate_panel(r.g, c));
-        verdicts.push(rate_or_shape(r.g, c, n_max));
-    }
+    let pairs: Vec<(f64, &Correlations)> = results
+        .iter()
+        .map(|r| (r.g, r.correlations.as_ref().expect("checked above")))
+        .collect();
+    let DynamicsFigures {
+        decays,
+        rates,
+        rate_or_shape: verdicts,
+    } = figures(&pairs, n_max, None, &[1.0, 2.0, 4.0, 8.0]);
     let f1 = a.out_dir.join("dynamics_decay.svg");
     write_file(
         &f1,

@@ -5,13 +5,12 @@
 use super::simulation::simulation_configs;
 use super::{Context, Scene, SceneOutput};
 use crate::analysis::dynamics::{
-    decay_panel, rate_or_shape, rate_panel, Mean, RateOrShape, RateShape,
+    figures, Correlations, DynamicsFigures, Mean, RateOrShape, RateShape,
 };
 use crate::analysis::simulation::SimResult;
 use crate::error::{Error, Result};
 use crate::modes::ModeSet;
 use crate::output::plot;
-use crate::report::cache;
 use serde_json::json;
 
 /// The `dynamics` scene.
@@ -35,12 +34,8 @@ impl Scene for Dynamics {
             cached: true,
             ..Default::default()
         };
-        let mut results = Vec::new();
-        for cfg in simulation_configs(ctx.quick) {
-            let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
-            o.cached &= cached;
-            results.push(SimResult::with_theory(&ck, f64::NAN, ctx.theory)?);
-        }
+        let (results, cached) = super::simulation::results(ctx)?;
+        o.cached = cached;
         let corr = |r: &SimResult| {
             r.correlations.clone().ok_or_else(|| {
                 Error::bad(
@@ -52,17 +47,16 @@ impl Scene for Dynamics {
         };
         let (kind, n) = (results[0].modes, results[0].n);
         let n_max = ModeSet { kind, n }.n_max();
-        let mut decays = Vec::new();
-        let mut rates = Vec::new();
-        let mut verdicts = Vec::new();
-        for r in &results {
-            let c = corr(r)?;
-            if DECAY_G.iter().any(|g| (g - r.g).abs() < 1e-12) {
-                decays.push(decay_panel(r.g, &c, &DECAY_N, 6.0));
-            }
-            rates.push(rate_panel(r.g, &c));
-            verdicts.push(rate_or_shape(r.g, &c, n_max));
-        }
+        let corrs = results
+            .iter()
+            .map(|r| corr(r).map(|c| (r.g, c)))
+            .collect::<Result<Vec<_>>>()?;
+        let pairs: Vec<(f64, &Correlations)> = corrs.iter().map(|(g, c)| (*g, c)).collect();
+        let DynamicsFigures {
+            decays,
+            rates,
+            rate_or_shape: verdicts,
+        } = figures(&pairs, n_max, Some(&DECAY_G), &DECAY_N);
         o.save(
             ctx.out,
             "dynamics_decay.svg",

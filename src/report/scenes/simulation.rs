@@ -66,13 +66,10 @@ impl Scene for Simulation {
             cached: true,
             ..Default::default()
         };
-        let mut results = Vec::new();
-        for cfg in simulation_configs(ctx.quick) {
-            let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
-            o.cached &= cached;
-            let r = SimResult::with_theory(&ck, f64::NAN, ctx.theory)?;
-            o.save(ctx.out, &format!("sim_g{}.json", cfg.g), &to_json(&r))?;
-            results.push(r);
+        let (results, cached) = results(ctx)?;
+        o.cached = cached;
+        for r in &results {
+            o.save(ctx.out, &format!("sim_g{}.json", r.g), &to_json(r))?;
         }
         let (kind, n) = (results[0].modes, results[0].n);
         let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
@@ -96,6 +93,22 @@ impl Scene for Simulation {
         o.text = text(&results, ctx.quick);
         Ok(o)
     }
+}
+
+/// The scene's simulations, read against the SCE (from the cache when finished), and whether
+/// they all came from the cache: what the `simulation` and `dynamics` scenes read.
+///
+/// # Errors
+/// Simulation, cache or analysis errors.
+pub fn results(ctx: &Context<'_>) -> Result<(Vec<SimResult>, bool)> {
+    let mut all_cached = true;
+    let mut out = Vec::new();
+    for cfg in simulation_configs(ctx.quick) {
+        let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
+        all_cached &= cached;
+        out.push(SimResult::with_theory(&ck, f64::NAN, ctx.theory)?);
+    }
+    Ok((out, all_cached))
 }
 
 /// Per simulation: stationarity, the comparison with the SCE and the fits per ray.

@@ -45,6 +45,10 @@ impl Scene for Validity {
             ..Default::default()
         };
         let plan = Plan::new(&small_grid(ctx.quick))?;
+        o.cached = plan
+            .cells
+            .iter()
+            .all(|(c, _)| cache::remaining_steps(ctx.out, c) == 0);
         let mut res = plan.sweep(ctx.out, ctx.obs, &mut |_, _| {})?;
         for cfg in simulation_configs(ctx.quick) {
             let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;

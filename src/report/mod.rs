@@ -81,16 +81,28 @@ impl ReportOptions {
     }
 
     /// Simulation steps (summed over runs) the report still has to run, given the cache: the
-    /// total of a progress bar over the `simulation` and `dynamics` scenes.
+    /// total of a progress bar over the `simulation`, `dynamics` and `validity` scenes.
     pub fn planned_steps(&self) -> u64 {
-        // The dynamics scene reads the simulation scene's runs: the same steps, run once.
-        if !self.wants("simulation") && !self.wants("dynamics") && !self.wants("validity") {
-            return 0;
+        // The dynamics and validity scenes read the simulation scene's runs: the same steps,
+        // run once; validity adds its small cells.
+        let mut steps = 0;
+        if self.wants("simulation") || self.wants("dynamics") || self.wants("validity") {
+            steps += simulation_configs(self.quick)
+                .iter()
+                .map(|c| cache::remaining_steps(&self.out, c))
+                .sum::<u64>();
         }
-        simulation_configs(self.quick)
-            .iter()
-            .map(|c| cache::remaining_steps(&self.out, c))
-            .sum()
+        if self.wants("validity") {
+            if let Ok(plan) = crate::validity::Plan::new(&scenes::validity::small_grid(self.quick))
+            {
+                steps += plan
+                    .cells
+                    .iter()
+                    .map(|(c, _)| cache::remaining_steps(&self.out, c))
+                    .sum::<u64>();
+            }
+        }
+        steps
     }
 }
 

@@ -17,7 +17,7 @@ use serde_json::json;
 pub struct Validity;
 
 /// The small cells beside the simulation scene's runs.
-fn small_grid(quick: bool) -> ValidityParams {
+pub fn small_grid(quick: bool) -> ValidityParams {
     ValidityParams {
         gs: vec![0.0, 0.1, 1.0],
         ns: if quick { vec![4] } else { vec![4, 8] },

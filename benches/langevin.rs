@@ -1,14 +1,17 @@
-//! Speed of the Langevin simulator's kernels: one pseudo-spectral cubic-term evaluation, one
-//! whole step per integrator, and one correlator push, per N ∈ {8, 12, 20}, each on a
-//! stationary-looking field (the SCE Gaussian start). Plans and fields are built outside
-//! `b.iter`. Summarised in docs/benchmarks.md.
+//! Speed of the Langevin simulator's kernels per N ∈ {8, 12, 20, 32}, each on a
+//! stationary-looking field (the SCE Gaussian start): (a) the eight pruned transforms of the
+//! cubic term alone, the floor; (b) the whole cubic term; (c) one whole step per integrator;
+//! (d) the noise of one step (two normals per independent mode); and one correlator push. (a),
+//! (b) and (c) in f64 and in f32. Plans and fields are built outside `b.iter`. Summarised in
+//! docs/benchmarks.md, where step / transforms is the ratio the simulator's speed work drives
+//! down.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use fvk_sce::langevin::correlator::MultiTau;
 use fvk_sce::langevin::cubic::Cubic;
 use fvk_sce::langevin::rng::Rng;
 use fvk_sce::langevin::stepper::Stepper;
-use fvk_sce::langevin::{Integrator, LangevinSim, SimConfig};
+use fvk_sce::langevin::{Integrator, LangevinSim, Precision, SimConfig};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use rustfft::num_complex::Complex;
 use std::hint::black_box;
@@ -16,7 +19,7 @@ use std::hint::black_box;
 type C = Complex<f64>;
 
 /// The report's configuration at size `n` (exp-lm, SCE start).
-fn config(n: usize, integrator: Integrator) -> SimConfig {
+fn config(n: usize, integrator: Integrator, precision: Precision) -> SimConfig {
     SimConfig {
         g: 0.1,
         n,
@@ -31,22 +34,28 @@ fn config(n: usize, integrator: Integrator) -> SimConfig {
         first_run: 0,
         sce_start: true,
         corr_lags: None,
+        precision,
     }
 }
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("langevin");
-    for n in [8usize, 12, 20] {
+    for n in [8usize, 12, 20, 32] {
         // The SCE is solved once per size and shared by every integrator's plan.
         let ms = ModeSet::new(ModeKind::Square, n).unwrap();
         let sce = fvk_sce::lattice::sce_gamma(0.1, &ms).unwrap();
-        let sim = LangevinSim::new(&config(n, Integrator::ExpLm), Some(sce.clone())).unwrap();
+        let sim = LangevinSim::new(
+            &config(n, Integrator::ExpLm, Precision::F64),
+            Some(sce.clone()),
+        )
+        .unwrap();
         let start = sim.start();
         let mut sp = Stepper::new(&sim);
         sp.load(&start.runs[0]);
 
-        // The cubic term on the start field's half spectrum.
+        // The cubic term on the start field's half spectrum, and its transforms alone.
         let mut cubic = Cubic::new(&ms);
+        let mut cubic32 = Cubic::<f32>::with_precision(&ms);
         let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
         for (j, &(x, y)) in sim.modes().iter().enumerate() {
             xi[cubic.index(x, y)] = sp.state(j);
@@ -55,22 +64,47 @@ fn bench(c: &mut Criterion) {
             }
         }
         let mut out = vec![C::new(0.0, 0.0); xi.len()];
-        group.bench_with_input(BenchmarkId::new("cubic", n), &n, |b, _| {
+        cubic.eval(&xi, &mut out);
+        cubic32.eval(&xi, &mut out);
+        group.bench_with_input(BenchmarkId::new("transforms/f64", n), &n, |b, _| {
+            b.iter(|| cubic.transforms_only())
+        });
+        group.bench_with_input(BenchmarkId::new("transforms/f32", n), &n, |b, _| {
+            b.iter(|| cubic32.transforms_only())
+        });
+        group.bench_with_input(BenchmarkId::new("cubic/f64", n), &n, |b, _| {
             b.iter(|| cubic.eval(black_box(&xi), &mut out))
         });
+        group.bench_with_input(BenchmarkId::new("cubic/f32", n), &n, |b, _| {
+            b.iter(|| cubic32.eval(black_box(&xi), &mut out))
+        });
 
-        for integ in [
-            Integrator::Euler,
-            Integrator::Exp,
-            Integrator::Lm,
-            Integrator::ExpLm,
+        let normals = 2 * sim.modes().len();
+        let mut rng = Rng::new(3);
+        group.bench_with_input(BenchmarkId::new("noise", n), &n, |b, _| {
+            b.iter(|| {
+                let mut s = 0.0;
+                for _ in 0..normals {
+                    s += rng.normal();
+                }
+                black_box(s)
+            })
+        });
+
+        for (integ, precision) in [
+            (Integrator::Euler, Precision::F64),
+            (Integrator::Exp, Precision::F64),
+            (Integrator::Lm, Precision::F64),
+            (Integrator::ExpLm, Precision::F64),
+            (Integrator::Euler, Precision::F32),
+            (Integrator::ExpLm, Precision::F32),
         ] {
-            let sim = LangevinSim::new(&config(n, integ), Some(sce.clone())).unwrap();
+            let sim = LangevinSim::new(&config(n, integ, precision), Some(sce.clone())).unwrap();
             let mut sp = Stepper::new(&sim);
             sp.load(&start.runs[0]);
             let mut rng = Rng::new(3);
             group.bench_with_input(
-                BenchmarkId::new(format!("step/{}", integ.name()), n),
+                BenchmarkId::new(format!("step/{}/{}", integ.name(), precision.name()), n),
                 &n,
                 |b, _| b.iter(|| black_box(sp.step(&mut rng))),
             );

@@ -187,6 +187,7 @@ fn main() {
             first_run: 0,
             sce_start: true,
             corr_lags: None,
+            precision: Default::default(),
         };
         let (ck, _) = simulate(&cfg, None, u64::MAX, &Quiet, &mut |_| Ok(())).expect("run");
         eprintln!(

@@ -35,13 +35,14 @@ fn config(modes: ModeKind, dt: f64, t_total: f64, runs: usize, integ: Integrator
         first_run: 0,
         sce_start: false,
         corr_lags: None,
+        precision: Default::default(),
     }
 }
 
 /// Run k of a finished ensemble as an ensemble of its own (its statistics alone).
 fn single_run(c: &SimConfig, ck: &Checkpoint, k: usize) -> Checkpoint {
     Checkpoint {
-        version: 1,
+        version: fvk_sce::langevin::checkpoint::CHECKPOINT_VERSION,
         config: SimConfig {
             runs: 1,
             ..c.clone()
@@ -209,6 +210,7 @@ fn bands() {
             first_run: 0,
             sce_start: true,
             corr_lags: None,
+            precision: Default::default(),
         };
         let t = Instant::now();
         let out = simulate(&c, None, u64::MAX, &Quiet, &mut |_| Ok(()))

@@ -306,6 +306,17 @@ pub enum IntegratorArg {
     ExpLm,
 }
 
+/// Precision of the simulator's cubic term.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PrecisionArg {
+    /// Double precision throughout.
+    F64,
+    /// The cubic term's transforms and products in single precision; the field, the linear
+    /// part, the noise and the statistics stay f64 (docs/benchmarks.md: S_n band by band
+    /// against f64).
+    F32,
+}
+
 /// Arguments of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -356,6 +367,10 @@ pub struct SimulateArgs {
     /// Correlator lags per level (p, even, 4..=256; implies --correlations).
     #[arg(long, value_name = "P", value_parser = parse_count)]
     pub corr_lags: Option<usize>,
+    /// Precision of the cubic term's transforms and products (default: f32, which reproduces
+    /// f64's S_n and decay rates to far below their errors, 1.4x faster; docs/benchmarks.md).
+    #[arg(long, value_enum)]
+    pub precision: Option<PrecisionArg>,
     /// `--json`.
     #[command(flatten)]
     pub output: OutputArgs,

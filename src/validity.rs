@@ -103,7 +103,9 @@ impl ValidityParams {
 }
 
 /// Steps per second of one run on one core at half-width `n`: 8,000 at N = 12 (measured,
-/// exp-lm, docs/benchmarks.md), scaled by the cubic term's M² log M (M the FFT grid).
+/// exp-lm, docs/benchmarks.md), scaled by M² log M with M = `fft_len(4N + 1)`, the cubic term's
+/// grid when the map was designed. The cells' step counts are planned from this model, so it
+/// stays fixed when the simulator gets faster (the sweep then just finishes sooner).
 pub fn steps_per_second(n: usize) -> f64 {
     let cost = |n: usize| {
         let m = crate::fft2::fft_len(4 * n + 1) as f64;
@@ -150,6 +152,7 @@ pub fn plan_cell(g: f64, n: usize, kind: ModeKind, sce: &[f64], p: &ValidityPara
         first_run: 0,
         sce_start: true,
         corr_lags: None,
+        precision: crate::langevin::config::DEFAULT_PRECISION,
     }
 }
 

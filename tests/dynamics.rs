@@ -41,6 +41,7 @@ fn cfg(
         first_run: 0,
         sce_start: false,
         corr_lags: Some(p),
+        precision: Default::default(),
     }
 }
 
@@ -176,10 +177,12 @@ fn assert_decays(c: &Correlations, label: &str, want: &dyn Fn(f64, u64) -> f64) 
         }
     }
     assert!(count > 50, "{label}: only {count} lags compared");
-    // Neighbouring lags are correlated, so the mean square scatters more than χ²/dof would;
-    // a wrong decay rate of 1 % already gives pulls of several units at these errors.
+    // Neighbouring lags are correlated, so the mean square has few effective degrees of freedom
+    // and scatters far more than χ²/dof would: over seeds 1–8 of the linear-model test it ran
+    // from 0.57 to 2.93, alike for Euler, exp and exp-lm (the same noise). A wrong decay rate of
+    // 1 % already gives pulls of several units at these errors.
     let ms = chi2 / count as f64;
-    assert!((0.2..2.5).contains(&ms), "{label}: mean square pull {ms}");
+    assert!((0.2..4.0).contains(&ms), "{label}: mean square pull {ms}");
 }
 
 #[test]

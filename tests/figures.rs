@@ -107,6 +107,7 @@ fn simulation_figures_carry_their_labels_series_and_error_bars() {
         first_run: 0,
         sce_start: false,
         corr_lags: None,
+        precision: Default::default(),
     };
     let (ck, _) = simulate(&cfg, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
     let r = SimResult::from_checkpoint(&ck, f64::NAN).unwrap();

@@ -139,13 +139,16 @@ fn cfg(
         first_run: 0,
         sce_start: false,
         corr_lags: None,
+        precision: Default::default(),
     }
 }
 
 #[test]
 fn linear_limit_gives_one_over_2_g_n_squared_within_error_bars() {
     // Exact OU update: any dt is exact, so a modest run gives tight statistics.
-    let c = cfg(0.5, 3, 0.05, 40_000, 2_000, 4, true, Integrator::Exp);
+    // 16 runs, so each pull is t-distributed with 15 degrees of freedom: 4 runs (3 dof) gave a
+    // 5σ pull somewhere among 24 modes in about a third of the seeds.
+    let c = cfg(0.5, 3, 0.05, 10_000, 500, 16, true, Integrator::Exp);
     let (ck, _) = simulate(&c, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
     let m = moments(&ck).unwrap();
     let mut worst: f64 = 0.0;
@@ -166,7 +169,7 @@ fn linear_limit_gives_one_over_2_g_n_squared_within_error_bars() {
         }
     }
     assert!(axis_seen >= 3);
-    // 24 modes: a 5σ excursion has probability ~1e-5.
+    // 24 modes: P(|t₁₅| > 5) = 1.6e-4 each, 0.4 % for the worst of them.
     assert!(worst < 5.0, "largest deviation {worst:.2} standard errors");
 }
 
@@ -522,4 +525,39 @@ fn the_step_suggested_after_a_blow_up_is_stable_at_n_8() {
 #[test]
 fn the_step_suggested_after_a_blow_up_is_stable_at_n_20() {
     suggestions_hold(20, &[Integrator::Euler, Integrator::Exp]);
+}
+
+#[test]
+fn the_cubic_term_in_f32_is_the_triple_sum_to_single_precision() {
+    use fvk_sce::langevin::cubic::Cubic as CubicT;
+    for kind in [ModeKind::Square, ModeKind::Disk] {
+        for n in [2usize, 4, 6] {
+            let ms = ModeSet::new(kind, n).unwrap();
+            let f = random_field(&ms, 31 + n as u64);
+            let mut cubic = CubicT::<f32>::with_precision(&ms);
+            let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+            for (x, y) in ms.modes() {
+                if y >= 0 {
+                    xi[cubic.index(x, y)] = f(x, y);
+                }
+            }
+            let mut out = vec![C::new(0.0, 0.0); xi.len()];
+            cubic.eval(&xi, &mut out);
+            let reference = triple_sum(&ms, &f);
+            let scale = reference.iter().map(|(_, v)| v.norm()).fold(0.0, f64::max);
+            let mut worst = 0.0f64;
+            for ((x, y), v) in reference {
+                if y >= 0 {
+                    worst = worst.max((out[cubic.index(x, y)] - v).norm() / scale);
+                }
+            }
+            // Single precision: far above f64 rounding (so it is f32), within a few hundred
+            // ulps of f32 (ε = 6e-8) relative to the largest mode.
+            assert!(worst < 3e-5, "{kind:?} N={n}: relative error {worst}");
+            assert!(
+                worst > 1e-10,
+                "{kind:?} N={n}: {worst} is f64 rounding, not f32"
+            );
+        }
+    }
 }

@@ -148,6 +148,7 @@ def simulate(
     first_run=0,
     correlations=False,
     corr_lags=None,
+    precision=None,
     progress=True,
 ):
     """Langevin simulation of the nondimensional overdamped FvK equation (eq:fvk fourier dmnless),
@@ -190,6 +191,10 @@ def simulate(
         Measure the time correlations C_n(t) (multiple-tau correlator, 16 lags per level).
     corr_lags : int, optional
         Correlator lags per level, even, 4 <= p <= 256; implies correlations=True.
+    precision : {"f64", "f32"}, optional
+        Precision of the cubic term's transforms and products (the field, noise and statistics
+        are f64 either way). Default: the CLI's, "f32" (it reproduces f64's S_n and decay
+        rates far within their errors, 1.4x faster; docs/benchmarks.md).
     progress : bool
         Print a progress line on stderr.
 
@@ -208,7 +213,7 @@ def simulate(
         corr_lags = 16
     raw = _native._simulate(
         g, n, dt, steps, runs, integrator, modes, burn_in, seed,
-        bool(linear), bool(sce_start), first_run, corr_lags, bool(progress),
+        bool(linear), bool(sce_start), first_run, corr_lags, precision, bool(progress),
     )
     return _arrays(raw)
 

@@ -588,7 +588,7 @@ fn chunk_steps(n: usize, runs: usize, steps: u64) -> u64 {
 
 /// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays.
 #[pyfunction]
-#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, progress))]
+#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, progress))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate(
     py: Python<'_>,
@@ -605,10 +605,22 @@ fn _simulate(
     sce_start: bool,
     first_run: &Bound<'_, PyAny>,
     corr_lags: Option<&Bound<'_, PyAny>>,
+    precision: Option<&str>,
     progress: bool,
 ) -> PyResult<PyObject> {
     use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::{default_burn_in, Checkpoint, Integrator, LangevinSim, SimConfig};
+    use fvk_sce::langevin::config::DEFAULT_PRECISION;
+    use fvk_sce::langevin::{
+        default_burn_in, Checkpoint, Integrator, LangevinSim, Precision, SimConfig,
+    };
+    let precision = match precision {
+        None => DEFAULT_PRECISION,
+        Some(p) => choice(
+            "precision",
+            p,
+            &[("f64", Precision::F64), ("f32", Precision::F32)],
+        )?,
+    };
     let integrator = choice(
         "integrator",
         integrator,
@@ -633,6 +645,7 @@ fn _simulate(
         first_run: count_usize("first_run", first_run)?,
         sce_start,
         corr_lags: corr_lags.map(|p| count_usize("corr_lags", p)).transpose()?,
+        precision,
     };
     let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
     cfg.validate().map_err(to_pyerr)?;

@@ -41,6 +41,24 @@ def test_simulate_matches_cli_bit_for_bit(integrator):
     assert "correlations" not in r
 
 
+@pytest.mark.parametrize("precision", ["f32", "f64"])
+def test_simulate_precision_matches_cli_bit_for_bit(precision):
+    r = fvk_sce.simulate(**SHORT, precision=precision, progress=False)
+    doc = cli_sim(**SHORT, integrator="exp-lm", precision=precision)
+    for k in ["S", "S_err", "S_mode", "S_mode_err"]:
+        np.testing.assert_array_equal(r[k], np.array(doc[k]), err_msg=k)
+
+
+def test_simulate_f32_differs_from_f64_only_within_errors():
+    # Same seed: the f32 cubic term perturbs each trajectory by rounding, so S moves, but by far
+    # less than its standard error.
+    a = fvk_sce.simulate(**SHORT, precision="f64", progress=False)
+    b = fvk_sce.simulate(**SHORT, precision="f32", progress=False)
+    on = a["S_err"] > 0
+    assert not np.array_equal(a["S"][on], b["S"][on])
+    assert np.all(np.abs(a["S"][on] - b["S"][on]) < a["S_err"][on])
+
+
 def test_simulate_correlations_match_cli():
     kw = dict(g=0.2, n=3, dt=2e-3, steps=4000, runs=2, seed=3, integrator="exp-lm")
     r = fvk_sce.simulate(**kw, correlations=True, progress=False)
@@ -73,6 +91,7 @@ def test_simulate_accepts_float_counts():
     ("g", -0.1), ("n", 0), ("dt", 0.0), ("dt", float("nan")), ("steps", 0), ("steps", 1.5),
     ("runs", 0), ("integrator", "rk4"), ("modes", "hexagon"), ("burn_in", 3000),
     ("seed", -1), ("first_run", -1), ("corr_lags", 3), ("corr_lags", 512),
+    ("precision", "f16"),
 ])
 def test_simulate_bad_input(kw, value):
     args = dict(SHORT, progress=False)

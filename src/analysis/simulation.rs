@@ -5,7 +5,7 @@
 use super::dynamics::{correlations, Correlations};
 use crate::error::Result;
 use crate::langevin::stats::{moments, stationarity, BATCHES};
-use crate::langevin::{Checkpoint, Integrator};
+use crate::langevin::{Checkpoint, Integrator, Precision};
 use crate::modes::{ModeKind, ModeSet};
 use serde::Serialize;
 
@@ -52,6 +52,8 @@ pub struct SimResult {
     pub integrator: Integrator,
     /// Cubic term dropped.
     pub linear: bool,
+    /// Precision of the cubic term.
+    pub precision: Precision,
     /// Steps per second summed over the runs in flight (this invocation only).
     pub steps_per_second: f64,
     /// S_n as `S[N+nx][N+ny]` (0 off the mode set), averaged over the mode's symmetry orbit
@@ -183,6 +185,7 @@ impl SimResult {
             runs: cfg.runs,
             seed: cfg.seed,
             integrator: cfg.integrator,
+            precision: cfg.precision,
             linear: cfg.linear,
             steps_per_second,
             s,

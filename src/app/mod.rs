@@ -9,7 +9,7 @@ pub mod words;
 use crate::cli::{
     AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
     LatticeArgs, MergeArgs, MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs,
-    PlotLatticeArgs, PlotOdeArgs, PlotSimArgs, ReportArgs, SeriesArgs, SimulateArgs,
+    PlotLatticeArgs, PlotOdeArgs, PlotSimArgs, PrecisionArg, ReportArgs, SeriesArgs, SimulateArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -408,6 +408,11 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         sce_start: a.sce_start,
         // 16 lags per level: Ramírez et al.'s default, 8 points per octave of lag.
         corr_lags: a.corr_lags.or(a.correlations.then_some(16)),
+        precision: match a.precision {
+            None => sim::config::DEFAULT_PRECISION,
+            Some(PrecisionArg::F64) => sim::Precision::F64,
+            Some(PrecisionArg::F32) => sim::Precision::F32,
+        },
     };
     cfg.validate()?;
     // The lattice SCE of the mode set, solved once: the burn-in default, the exponential

@@ -195,7 +195,7 @@ pub fn lattice(r: &LatticeReport) {
 /// `simulate` and `merge`: S_n on the rays with errors and the SCE, the fits, stationarity.
 pub fn simulation(r: &SimResult) {
     println!(
-        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}: {:.0} steps/s",
+        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}{}: {:.0} steps/s",
         r.g,
         r.n,
         r.modes,
@@ -205,6 +205,11 @@ pub fn simulation(r: &SimResult) {
         r.runs,
         r.integrator.name(),
         if r.linear { ", linear" } else { "" },
+        if r.precision.is_f64() {
+            ""
+        } else {
+            ", cubic term in f32"
+        },
         r.steps_per_second
     );
     let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce"]);

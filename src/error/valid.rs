@@ -250,6 +250,13 @@ pub enum Range {
     },
     /// A checkpoint whose runs and modes match its configuration.
     Consistent,
+    /// A checkpoint of the current format (`file`: its version).
+    FormatVersion {
+        /// The file's format version.
+        file: u32,
+        /// The version this build writes.
+        current: u32,
+    },
     /// Checkpoints of one configuration (runs and first run aside).
     Mergeable,
     /// Checkpoints with disjoint run ranges (they overlap at `run`).
@@ -348,6 +355,10 @@ impl Range {
                 }
             },
             Range::Consistent => "is corrupt: wrong number of runs or modes".into(),
+            Range::FormatVersion { file, current } => format!(
+                "is checkpoint format {file}, this build continues only format {current} \
+                 (format 1 used Box-Muller normals): rerun it from the start"
+            ),
             Range::Mergeable => "must share g, n, modes, dt, steps, burn-in, seed, integrator, \
                  linear and correlations"
                 .into(),

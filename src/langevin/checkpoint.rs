@@ -25,6 +25,11 @@ pub struct RunState {
     pub corr: Option<MultiTau>,
 }
 
+/// The checkpoint format written now. Version 2: the normals are the ziggurat's (version 1 was
+/// Box–Muller with a spare normal in the generator state), so a version-1 file cannot continue
+/// its stream and is refused.
+pub const CHECKPOINT_VERSION: u32 = 2;
+
 /// A checkpoint: configuration and every run's state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
@@ -46,9 +51,20 @@ impl Checkpoint {
 /// Check that a checkpoint can continue `cfg` with `modes` independent modes.
 ///
 /// # Errors
-/// [`Error::Invalid`] (named `resume`) for another configuration, a checkpoint without
+/// [`Error::Invalid`] (named `resume`) for another format version, another configuration, a
+/// checkpoint without
 /// the correlations `cfg` asks for (or with correlations it does not ask for), or a corrupt file.
 pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Result<()> {
+    if c.version != CHECKPOINT_VERSION {
+        return Err(Error::bad(
+            Param::Resume,
+            "(file)",
+            Range::FormatVersion {
+                file: c.version,
+                current: CHECKPOINT_VERSION,
+            },
+        ));
+    }
     if &c.config != cfg {
         let mut other = c.config.clone();
         other.corr_lags = cfg.corr_lags;
@@ -98,6 +114,16 @@ pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
     };
     let mut next = base.first_run;
     for p in &parts {
+        if p.version != CHECKPOINT_VERSION {
+            return Err(Error::bad(
+                Param::Inputs,
+                "(files)",
+                Range::FormatVersion {
+                    file: p.version,
+                    current: CHECKPOINT_VERSION,
+                },
+            ));
+        }
         if !same(&p.config) {
             return Err(Error::bad(Param::Inputs, "(files)", Range::Mergeable));
         }
@@ -118,7 +144,7 @@ pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
     let mut config = base;
     config.runs = parts.iter().map(|p| p.config.runs).sum();
     Ok(Checkpoint {
-        version: 1,
+        version: CHECKPOINT_VERSION,
         config,
         runs: parts.into_iter().flat_map(|p| p.runs).collect(),
     })

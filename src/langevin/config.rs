@@ -43,6 +43,47 @@ impl Integrator {
     }
 }
 
+/// The precision of the cubic term's transforms and products. The field, the linear part, the
+/// noise and every accumulator are f64 in both; f32 rounds ξ once on the way into the
+/// transforms and evaluates N(ξ) to ~1e-6 of its largest mode (tests/langevin.rs), far below
+/// the noise a step adds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Precision {
+    /// Double precision throughout.
+    #[default]
+    F64,
+    /// The cubic term in single precision (rustfft's f32 transforms do twice the lanes per
+    /// AVX instruction).
+    F32,
+}
+
+impl Precision {
+    /// "f64" or "f32", as serialised.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F64 => "f64",
+            Precision::F32 => "f32",
+        }
+    }
+
+    /// Whether this is f64 (which configurations leave out of their JSON, so that those made
+    /// before the choice existed keep their serialised form).
+    pub fn is_f64(&self) -> bool {
+        *self == Precision::F64
+    }
+}
+
+/// The precision a simulation uses unless told otherwise (`simulate --precision`, the report,
+/// the validity map, Python): f32, decided by the comparison in docs/benchmarks.md (N = 20,
+/// g = 0.1, exp-lm at 4e-6, 8 runs × 1 time unit): on the same seed f32 reproduces f64's S_n
+/// band by band and the 82 ray modes' Γ_half to 0.00 standard errors (S per mode within
+/// 1e-6 relative: the noise keeps the two trajectories together), on independent seeds it
+/// differs from f64 exactly as much as f64 does from itself, and it is 1.4× faster.
+/// [`Precision::default`] is something else: what a configuration without the field means (f64,
+/// as every configuration before the choice existed).
+pub const DEFAULT_PRECISION: Precision = Precision::F32;
+
 /// The valid range of the correlator's lags per level (p of the multiple-tau scheme).
 pub const CORR_LAGS_RANGE: (usize, usize) = (4, 256);
 
@@ -83,6 +124,9 @@ pub struct SimConfig {
     /// when `None`, so configurations without correlations keep their serialised form.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corr_lags: Option<usize>,
+    /// The precision of the cubic term ([`Precision`]); absent from the JSON when f64.
+    #[serde(default, skip_serializing_if = "Precision::is_f64")]
+    pub precision: Precision,
 }
 
 impl SimConfig {

@@ -4,14 +4,27 @@
 //! With [a, b] = a_xx b_yy + a_yy b_xx − 2a_xy b_xy, P = [ξ, ξ], Φ_m = P_m/|m|⁴ (Φ₀ = 0), the term
 //! is N = ½[ξ, Φ] restricted to the mode set. On a real grid of M ≥ 4N + 1 points per axis the
 //! products alias nothing into the modes that are kept, so the result equals the truncated
-//! triple sum to rounding. Eight real 2-D transforms a call; each is pruned to the spectral
-//! columns that can be nonzero (|k_y| ≤ N for ξ and N, ≤ 2N for P and Φ), which is about half of
-//! the column transforms.
+//! triple sum to rounding. Eight real 2-D transforms a call, each pruned to the spectral
+//! columns that can be nonzero (|k_y| ≤ N for ξ and N, ≤ 2N for P and Φ).
+//!
+//! How the work is laid out, because it sets the speed: spectra live column-major
+//! ([k_y][k_x], only the columns that can be nonzero), so the complex transforms along k_x run
+//! on contiguous memory with no transposes between passes, and the three derivatives of a pass
+//! are transformed in one rustfft call. Along k_y two real grid rows travel as one complex row
+//! (row x in the real part, row x + 1 in the imaginary part; their half spectra A, B enter as
+//! z_k = A_k + iB_k and z_{M−k} = conj A_k + i conj B_k), so every transform is a complex one
+//! that rustfft's AVX code does, with no real-to-complex pre- and post-processing: realfft's
+//! scalar twiddle passes were a third of the f32 time. The real-space work is fused into that
+//! row pass: for each pair of rows the three derivatives are brought to real space, the product
+//! (P, or the bracket [ξ, Φ]) is formed while the rows are in L1 and transformed back at once,
+//! so no real-space field but ξ's three derivatives is ever stored.
+//!
+//! The transforms and products run in the precision `T` (f64, or f32 where rustfft's AVX code
+//! does twice the lanes per instruction); the field and the result are f64 either way.
 
 use crate::modes::{cross, ModeSet};
-use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use rustfft::num_complex::Complex;
-use rustfft::{Fft, FftPlanner};
+use rustfft::{Fft, FftNum, FftPlanner};
 use std::sync::Arc;
 
 type C = Complex<f64>;
@@ -19,81 +32,175 @@ type C = Complex<f64>;
 /// A spectral field on the half spectrum: index kx_mod_M · (M/2 + 1) + ky, ky ∈ [0, M/2].
 pub type Spectrum = Vec<C>;
 
-/// The pseudo-spectral evaluator with its plans and scratch.
-pub struct Cubic {
+/// The floating-point types the cubic term can be evaluated in (f64 and f32).
+pub trait SpectralFloat: FftNum {
+    /// From f64 (rounded for f32).
+    fn of(x: f64) -> Self;
+    /// To f64 (exact).
+    fn wide(self) -> f64;
+}
+
+impl SpectralFloat for f64 {
+    #[inline]
+    fn of(x: f64) -> Self {
+        x
+    }
+    #[inline]
+    fn wide(self) -> f64 {
+        self
+    }
+}
+
+impl SpectralFloat for f32 {
+    #[inline]
+    fn of(x: f64) -> Self {
+        x as f32
+    }
+    #[inline]
+    fn wide(self) -> f64 {
+        self as f64
+    }
+}
+
+/// The grid of the cubic term at half-width `n`: the smallest even M ≥ 4N + 2 whose factors are
+/// 2s and 3s and at most one 7. Any M ≥ 4N + 1 gives the same N(ξ) to rounding; the rule is
+/// speed, measured here (rustfft 6.4, AVX2; docs/benchmarks.md): the smallest 2·3·5·7-smooth
+/// size, which the lattice solver uses, made the cubic term 26 % slower at N = 12 (M = 50
+/// against 54) and 25 % at N = 32 (140 against 144), in f64 and f32 alike; at N = 20, 84 beat 90
+/// and 96 in both.
+pub fn grid_for(n: usize) -> usize {
+    let fits = |m: usize| {
+        let mut x = m;
+        for p in [2, 3] {
+            while x.is_multiple_of(p) {
+                x /= p;
+            }
+        }
+        x == 1 || x == 7
+    };
+    (4 * n + 2..)
+        .step_by(2)
+        .find(|&m| fits(m))
+        .expect("2^k is always reached")
+}
+
+/// The pseudo-spectral evaluator with its plans and scratch, in precision `T`.
+pub struct Cubic<T: SpectralFloat = f64> {
     n: i64,
     m: usize,
     half: usize,
     /// Half-spectrum indices and wave vectors of the mode set's modes with ky > 0 or
     /// (ky = 0, kx > 0): the independent half.
     pub(crate) half_modes: Vec<(usize, i64, i64)>,
-    /// Whether each half-spectrum index is in the mode set (either half).
-    in_set: Vec<bool>,
-    r2c: Arc<dyn RealToComplex<f64>>,
-    c2r: Arc<dyn ComplexToReal<f64>>,
-    cf: Arc<dyn Fft<f64>>,
-    ci: Arc<dyn Fft<f64>>,
-    /// ξ_xx, ξ_yy, ξ_xy and one Φ derivative on the real grid.
-    real: [Vec<f64>; 4],
-    phi: Spectrum,
-    /// −k_x², −k_y², −k_x k_y and 1/|k|⁴ (0 at k = 0) per half-spectrum index.
-    dxx: Vec<f64>,
-    dyy: Vec<f64>,
-    dxy: Vec<f64>,
-    inv_k4: Vec<f64>,
-    work: Vec<f64>,
-    spec: Spectrum,
-    cols: Vec<C>,
-    row_c: Vec<C>,
-    row_r: Vec<f64>,
-    scratch_r: Vec<C>,
-    scratch_c: Vec<C>,
+    /// (half-spectrum index, column-layout index) of every mode of the set on the half spectrum
+    /// (both k_y = 0 halves): where the result is written.
+    in_set: Vec<(usize, usize)>,
+    /// (half-spectrum index, column-layout index) of the box |k_x|, k_y ≤ N: what is read of ξ.
+    inputs: Vec<(usize, usize)>,
+    cf: Arc<dyn Fft<T>>,
+    ci: Arc<dyn Fft<T>>,
+    /// −k_x², −k_y², −k_x k_y in column layout ([k_y][k_x mod M], k_y ≤ 2N).
+    fac: [Vec<T>; 3],
+    /// 1/(2M²|k|⁴) on |k_x|, k_y ≤ 2N (0 at k = 0 and outside), column layout; the 2 undoes
+    /// the factor 2 that unpacking a row pair leaves.
+    inv_k4: Vec<T>,
+    /// ξ in column layout (k_y ≤ N; zero off the box).
+    xs: Vec<Complex<T>>,
+    /// Φ in column layout (k_y ≤ 2N).
+    phi: Vec<Complex<T>>,
+    /// Three derivative spectra side by side, each `cols_len` long.
+    cols: Vec<Complex<T>>,
+    /// The product's spectrum being assembled column by column.
+    acc: Vec<Complex<T>>,
+    /// ξ_xx, ξ_yy, ξ_xy on the real grid, rows paired (row 2p + 1 in the imaginary parts of
+    /// complex row p).
+    real: [Vec<Complex<T>>; 3],
+    /// Three packed rows (Φ's derivatives in pass 2; the product in slot 0).
+    rows: [Vec<Complex<T>>; 3],
+    scratch_c: Vec<Complex<T>>,
 }
 
-impl std::fmt::Debug for Cubic {
+impl<T: SpectralFloat> std::fmt::Debug for Cubic<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Cubic {{ n: {}, m: {} }}", self.n, self.m)
+        write!(
+            f,
+            "Cubic {{ n: {}, m: {}, {} }}",
+            self.n,
+            self.m,
+            std::any::type_name::<T>()
+        )
     }
 }
 
-impl Cubic {
-    /// Plans for the mode set `modes` on the smallest even 2·3·5·7-smooth grid ≥ 4N + 1.
+impl Cubic<f64> {
+    /// Plans for the mode set `modes` in f64 on the grid of [`grid_for`].
     pub fn new(modes: &ModeSet) -> Self {
+        Self::with_precision(modes)
+    }
+}
+
+impl<T: SpectralFloat> Cubic<T> {
+    /// Plans for the mode set `modes` in precision `T` on the grid of [`grid_for`].
+    pub fn with_precision(modes: &ModeSet) -> Self {
+        Self::with_grid(modes, grid_for(modes.n))
+    }
+
+    /// Plans on an M × M grid, M even and ≥ 4N + 1 (raised to that if smaller): any such grid
+    /// gives the same N(ξ) to rounding; the choice is speed only (benches/langevin.rs).
+    pub fn with_grid(modes: &ModeSet, m: usize) -> Self {
         let n = modes.n as i64;
-        let m = crate::fft2::fft_len(4 * modes.n + 1);
+        let m = m.max(4 * modes.n + 2).next_multiple_of(2);
         let half = m / 2 + 1;
-        let mut rp = RealFftPlanner::<f64>::new();
-        let r2c = rp.plan_fft_forward(m);
-        let c2r = rp.plan_fft_inverse(m);
-        let mut cp = FftPlanner::new();
-        let cf = cp.plan_fft_forward(m);
-        let ci = cp.plan_fft_inverse(m);
-        let zero = C::new(0.0, 0.0);
-        let mut in_set = vec![false; m * half];
+        let col = |kx: i64, ky: i64| ky as usize * m + kx.rem_euclid(m as i64) as usize;
+        let hidx = |kx: i64, ky: i64| kx.rem_euclid(m as i64) as usize * half + ky as usize;
+        let mut in_set = Vec::new();
+        let mut inputs = Vec::new();
         let mut half_modes = Vec::new();
         for kx in -n..=n {
             for ky in 0..=n {
+                inputs.push((hidx(kx, ky), col(kx, ky)));
                 if modes.contains(kx, ky) {
-                    let i = (kx.rem_euclid(m as i64) as usize) * half + ky as usize;
-                    in_set[i] = true;
+                    in_set.push((hidx(kx, ky), col(kx, ky)));
                     if ky > 0 || kx > 0 {
-                        half_modes.push((i, kx, ky));
+                        half_modes.push((hidx(kx, ky), kx, ky));
                     }
                 }
             }
         }
-        let sr = r2c.get_scratch_len().max(c2r.get_scratch_len());
-        let waves: Vec<(f64, f64)> = (0..m * half)
-            .map(|i| {
-                let (ix, ky) = (i / half, i % half);
-                let kx = if ix > m / 2 {
-                    ix as i64 - m as i64
-                } else {
-                    ix as i64
-                };
-                (kx as f64, ky as f64)
-            })
-            .collect();
+        let mut cp = FftPlanner::<T>::new();
+        let cf = cp.plan_fft_forward(m);
+        let ci = cp.plan_fft_inverse(m);
+        // Columns k_y ≤ 2N hold everything that can be nonzero (2N < M/2).
+        let kc = (2 * n as usize + 1).min(half);
+        let len = kc * m;
+        let wave = |e: usize| {
+            let (ky, ix) = (e / m, e % m);
+            let kx = if ix > m / 2 {
+                ix as i64 - m as i64
+            } else {
+                ix as i64
+            };
+            (kx, ky as i64)
+        };
+        let mut fac = [
+            vec![T::zero(); len],
+            vec![T::zero(); len],
+            vec![T::zero(); len],
+        ];
+        let mut inv_k4 = vec![T::zero(); len];
+        let norm = 0.5 / (m * m) as f64;
+        for e in 0..len {
+            let (kx, ky) = wave(e);
+            let (x, y) = (kx as f64, ky as f64);
+            fac[0][e] = T::of(-x * x);
+            fac[1][e] = T::of(-y * y);
+            fac[2][e] = T::of(-x * y);
+            let k2 = x * x + y * y;
+            if k2 > 0.0 && kx.abs() <= 2 * n && ky <= 2 * n {
+                inv_k4[e] = T::of(norm / (k2 * k2));
+            }
+        }
+        let zero = Complex::new(T::zero(), T::zero());
         let sc = cf
             .get_inplace_scratch_len()
             .max(ci.get_inplace_scratch_len());
@@ -103,48 +210,23 @@ impl Cubic {
             half,
             half_modes,
             in_set,
-            r2c,
-            c2r,
+            inputs,
             cf,
             ci,
+            fac,
+            inv_k4,
+            xs: vec![zero; (n as usize + 1) * m],
+            phi: vec![zero; len],
+            cols: vec![zero; 3 * len],
+            acc: vec![zero; len],
             real: [
-                vec![0.0; m * m],
-                vec![0.0; m * m],
-                vec![0.0; m * m],
-                vec![0.0; m * m],
+                vec![zero; m / 2 * m],
+                vec![zero; m / 2 * m],
+                vec![zero; m / 2 * m],
             ],
-            phi: vec![zero; m * half],
-            dxx: Vec::new(),
-            dyy: Vec::new(),
-            dxy: Vec::new(),
-            inv_k4: Vec::new(),
-            work: vec![0.0; m * m],
-            spec: vec![zero; m * half],
-            cols: vec![zero; m * half],
-            row_c: vec![zero; half],
-            row_r: vec![0.0; m],
-            scratch_r: vec![zero; sr],
+            rows: [vec![zero; m], vec![zero; m], vec![zero; m]],
             scratch_c: vec![zero; sc],
         }
-        .with_waves(&waves)
-    }
-
-    fn with_waves(mut self, waves: &[(f64, f64)]) -> Self {
-        self.dxx = waves.iter().map(|w| -w.0 * w.0).collect();
-        self.dyy = waves.iter().map(|w| -w.1 * w.1).collect();
-        self.dxy = waves.iter().map(|w| -w.0 * w.1).collect();
-        self.inv_k4 = waves
-            .iter()
-            .map(|w| {
-                let k2 = w.0 * w.0 + w.1 * w.1;
-                if k2 > 0.0 {
-                    1.0 / (k2 * k2)
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        self
     }
 
     /// Grid points per axis.
@@ -168,75 +250,104 @@ impl Cubic {
         (kx.rem_euclid(self.m as i64) as usize) * self.half + ky as usize
     }
 
-    /// Real field from the spectrum `self.spec` whose columns ky > kmax are zero:
-    /// f(x, y) = Σ_k s_k e^{ik·r} (unnormalised inverse).
-    fn inverse(&mut self, kmax: usize, dst: usize) {
-        let (m, half) = (self.m, self.half);
-        let kc = kmax.min(half - 1) + 1;
-        for ky in 0..kc {
-            for x in 0..m {
-                self.cols[ky * m + x] = self.spec[x * half + ky];
+    /// The three derivatives −k_a k_b·`src` of a column-layout spectrum with `kc` columns into
+    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call.
+    fn derivatives_along_x(&mut self, from_phi: bool, kc: usize) {
+        let len = self.fac[0].len();
+        let k = kc * self.m;
+        for d in 0..3 {
+            let src = if from_phi {
+                &self.phi[..k]
+            } else {
+                &self.xs[..k]
+            };
+            let dst = &mut self.cols[d * len..d * len + k];
+            for ((o, s), f) in dst.iter_mut().zip(src).zip(&self.fac[d][..k]) {
+                *o = s * *f;
             }
         }
-        // One call over all needed columns: rustfft transforms each length-M chunk.
-        self.ci
-            .process_with_scratch(&mut self.cols[..kc * m], &mut self.scratch_c);
-        let zero = C::new(0.0, 0.0);
-        for x in 0..m {
-            for ky in 0..half {
-                self.row_c[ky] = if ky <= kmax {
-                    self.cols[ky * m + x]
-                } else {
-                    zero
-                };
-            }
-            // realfft rejects a nonzero imaginary DC (and Nyquist) part, even from rounding.
-            self.row_c[0].im = 0.0;
-            self.row_c[half - 1].im = 0.0;
-            let out = &mut self.real[dst][x * m..(x + 1) * m];
-            self.c2r
-                .process_with_scratch(&mut self.row_c, out, &mut self.scratch_r)
-                .expect("lengths fixed at construction");
-        }
-    }
-
-    /// Spectrum of the real field in `self.work`, normalised (1/M²), kept for |kx|, ky ≤ kmax and
-    /// written to `self.spec` (other entries zero).
-    fn forward(&mut self, kmax: usize) {
-        let (m, half) = (self.m, self.half);
-        for x in 0..m {
-            self.row_r.copy_from_slice(&self.work[x * m..(x + 1) * m]);
-            self.r2c
-                .process_with_scratch(&mut self.row_r, &mut self.row_c, &mut self.scratch_r)
-                .expect("lengths fixed at construction");
-            for ky in 0..=kmax.min(half - 1) {
-                self.cols[ky * m + x] = self.row_c[ky];
-            }
-        }
-        let zero = C::new(0.0, 0.0);
-        self.spec.iter_mut().for_each(|s| *s = zero);
-        let norm = 1.0 / (m * m) as f64;
-        let k = kmax as i64;
-        let kc = kmax.min(half - 1) + 1;
-        self.cf
-            .process_with_scratch(&mut self.cols[..kc * m], &mut self.scratch_c);
-        for ky in 0..kc {
-            for kx in -k..=k {
-                let ix = kx.rem_euclid(m as i64) as usize;
-                self.spec[ix * half + ky] = self.cols[ky * m + ix] * norm;
+        // rustfft transforms each length-M chunk: one call when the three parts are contiguous.
+        if k == len {
+            self.ci
+                .process_with_scratch(&mut self.cols[..3 * len], &mut self.scratch_c);
+        } else {
+            for d in 0..3 {
+                self.ci.process_with_scratch(
+                    &mut self.cols[d * len..d * len + k],
+                    &mut self.scratch_c,
+                );
             }
         }
     }
 
-    /// Put −k_a k_b · `xi` into `self.spec` for the derivative ∂_a∂_b (a, b ∈ {x, y}).
-    fn derivative(&mut self, xi: &[C], which: usize) {
-        let f = match which {
-            0 => &self.dxx,
-            1 => &self.dyy,
-            _ => &self.dxy,
+    /// Rows 2p and 2p + 1 of derivative `d` to real space, as one complex row (into row p of
+    /// `self.real[d]` if `keep`, else into `self.rows[d]`), from the k_x-transformed columns
+    /// 0..kc of `self.cols`.
+    #[inline]
+    fn pair_to_real(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
+        let (m, len) = (self.m, self.fac[0].len());
+        let x = 2 * p;
+        let base = &self.cols[d * len..];
+        let dst = if keep {
+            &mut self.real[d][p * m..(p + 1) * m]
+        } else {
+            &mut self.rows[d][..]
         };
-        for ((s, x), f) in self.spec.iter_mut().zip(xi).zip(f) {
-            *s = x * f;
+        // The row's imaginary DC part is rounding (the k_y = 0 column is Hermitian in k_x): the
+        // real transform's input convention drops it.
+        dst[0] = Complex::new(base[x].re, base[x + 1].re);
+        for k in 1..kc {
+            let (a, b) = (base[k * m + x], base[k * m + x + 1]);
+            dst[k] = Complex::new(a.re - b.im, a.im + b.re);
+            dst[m - k] = Complex::new(a.re + b.im, b.re - a.im);
+        }
+        dst[kc..=m - kc].fill(Complex::new(T::zero(), T::zero()));
+        self.ci.process_with_scratch(dst, &mut self.scratch_c);
+    }
+
+    /// Real rows 2p, 2p + 1 packed in `self.rows[0]` to their spectra along k_y, columns 0..kc,
+    /// into `self.acc` (each times 2: A_k = (Z_k + conj Z_{M−k})/2, B_k = (Z_k − conj
+    /// Z_{M−k})/2i; the normalisations absorb the ½).
+    #[inline]
+    fn pair_to_spectrum(&mut self, p: usize, kc: usize) {
+        let m = self.m;
+        let x = 2 * p;
+        self.cf
+            .process_with_scratch(&mut self.rows[0], &mut self.scratch_c);
+        let z = &self.rows[0];
+        for k in 0..kc {
+            let (zk, zm) = (z[k], z[(m - k) % m].conj());
+            let (s, d) = (zk + zm, zk - zm);
+            self.acc[k * m + x] = s;
+            self.acc[k * m + x + 1] = Complex::new(d.im, -d.re);
+        }
+    }
+
+    /// The eight pruned transforms of one [`Self::eval`] and nothing else (no derivatives, no
+    /// products, no conversions) on whatever the buffers hold: the floor the cubic term and a
+    /// step are measured against in benches/langevin.rs.
+    pub fn transforms_only(&mut self) {
+        let n = self.n as usize;
+        let m = self.m;
+        let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
+        let len = self.fac[0].len();
+        for (kc, kout) in [(k1, k2), (k2, k1)] {
+            for d in 0..3 {
+                self.ci.process_with_scratch(
+                    &mut self.cols[d * len..d * len + kc * m],
+                    &mut self.scratch_c,
+                );
+            }
+            for _ in 0..m / 2 {
+                for d in 0..3 {
+                    self.ci
+                        .process_with_scratch(&mut self.rows[d], &mut self.scratch_c);
+                }
+                self.cf
+                    .process_with_scratch(&mut self.rows[0], &mut self.scratch_c);
+            }
+            self.cf
+                .process_with_scratch(&mut self.acc[..kout * m], &mut self.scratch_c);
         }
     }
 
@@ -244,35 +355,70 @@ impl Cubic {
     /// mode set).
     pub fn eval(&mut self, xi: &[C], out: &mut [C]) {
         let n = self.n as usize;
-        let m2 = self.m * self.m;
-        for d in 0..3 {
-            self.derivative(xi, d);
-            self.inverse(n, d);
+        let m = self.m;
+        let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
+        for &(h, c) in &self.inputs {
+            self.xs[c] = Complex::new(T::of(xi[h].re), T::of(xi[h].im));
         }
-        // P = [ξ, ξ] = 2(ξ_xx ξ_yy − ξ_xy²).
-        for i in 0..m2 {
-            let (a, b, c) = (self.real[0][i], self.real[1][i], self.real[2][i]);
-            self.work[i] = 2.0 * (a * b - c * c);
-        }
-        self.forward(2 * n);
-        for (s, w) in self.spec.iter_mut().zip(&self.inv_k4) {
-            *s *= w;
-        }
-        self.phi.copy_from_slice(&self.spec);
-        // Q = [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx − 2 ξ_xy Φ_xy, one Φ derivative at a time in slot 3.
-        self.work.iter_mut().for_each(|w| *w = 0.0);
-        for (d, partner, factor) in [(1usize, 0usize, 1.0), (0, 1, 1.0), (2, 2, -2.0)] {
-            let phi = std::mem::take(&mut self.phi);
-            self.derivative(&phi, d);
-            self.phi = phi;
-            self.inverse(2 * n, 3);
-            for i in 0..m2 {
-                self.work[i] += factor * self.real[partner][i] * self.real[3][i];
+        let two = T::of(2.0);
+        // Pass 1: ξ_xx, ξ_yy, ξ_xy to real space two rows at a time, kept; P = 2(ξ_xx ξ_yy −
+        // ξ_xy²) of the rows formed and transformed along k_y at once.
+        self.derivatives_along_x(false, k1);
+        for p in 0..m / 2 {
+            for d in 0..3 {
+                self.pair_to_real(d, p, k1, true);
             }
+            let row = p * m..(p + 1) * m;
+            let (a, b, c) = (
+                &self.real[0][row.clone()],
+                &self.real[1][row.clone()],
+                &self.real[2][row],
+            );
+            for (((o, a), b), c) in self.rows[0].iter_mut().zip(a).zip(b).zip(c) {
+                *o = Complex::new(
+                    two * (a.re * b.re - c.re * c.re),
+                    two * (a.im * b.im - c.im * c.im),
+                );
+            }
+            self.pair_to_spectrum(p, k2);
         }
-        self.forward(n);
-        for ((o, s), &keep) in out.iter_mut().zip(&self.spec).zip(&self.in_set) {
-            *o = if keep { s * 0.5 } else { C::new(0.0, 0.0) };
+        // Φ = P̂/(M²|k|⁴) on |k_x|, k_y ≤ 2N.
+        self.cf
+            .process_with_scratch(&mut self.acc[..k2 * m], &mut self.scratch_c);
+        for ((p, a), w) in self.phi.iter_mut().zip(&self.acc).zip(&self.inv_k4) {
+            *p = a * *w;
+        }
+        // Pass 2: Φ's derivatives two rows at a time, the bracket [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx
+        // − 2 ξ_xy Φ_xy of the rows, transformed along k_y at once.
+        self.derivatives_along_x(true, k2);
+        for p in 0..m / 2 {
+            for d in 0..3 {
+                self.pair_to_real(d, p, k2, false);
+            }
+            let row = p * m..(p + 1) * m;
+            let (xx, yy, xy) = (
+                &self.real[0][row.clone()],
+                &self.real[1][row.clone()],
+                &self.real[2][row],
+            );
+            let [pxx, pyy, pxy] = &mut self.rows;
+            for i in 0..m {
+                let (a, b, c) = (pxx[i], pyy[i], pxy[i]);
+                pxx[i] = Complex::new(
+                    xx[i].re * b.re + yy[i].re * a.re - two * xy[i].re * c.re,
+                    xx[i].im * b.im + yy[i].im * a.im - two * xy[i].im * c.im,
+                );
+            }
+            self.pair_to_spectrum(p, k1);
+        }
+        self.cf
+            .process_with_scratch(&mut self.acc[..k1 * m], &mut self.scratch_c);
+        // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
+        let norm = 0.25 / (m * m) as f64;
+        out.iter_mut().for_each(|o| *o = C::new(0.0, 0.0));
+        for &(h, c) in &self.in_set {
+            let v = self.acc[c];
+            out[h] = C::new(v.re.wide(), v.im.wide()) * norm;
         }
     }
 }
@@ -303,4 +449,22 @@ pub fn triple_sum(modes: &ModeSet, xi: &dyn Fn(i64, i64) -> C) -> Vec<((i64, i64
         out.push((n, s * 0.5));
     }
     out
+}
+
+#[cfg(test)]
+mod grid_tests {
+    use super::grid_for;
+
+    #[test]
+    fn grids_dealias_and_follow_the_rule() {
+        // 4N + 2 itself when it fits; the next fitting size otherwise.
+        assert_eq!(grid_for(4), 18);
+        assert_eq!(grid_for(12), 54);
+        assert_eq!(grid_for(20), 84);
+        assert_eq!(grid_for(32), 144);
+        for n in 1..200 {
+            let m = grid_for(n);
+            assert!(m > 4 * n && m.is_multiple_of(2), "N = {n}: {m}");
+        }
+    }
 }

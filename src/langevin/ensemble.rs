@@ -154,7 +154,7 @@ impl LangevinSim {
     pub fn start(&self) -> Checkpoint {
         let var = self.start_variance();
         Checkpoint {
-            version: 1,
+            version: super::checkpoint::CHECKPOINT_VERSION,
             config: self.cfg.clone(),
             runs: (0..self.cfg.runs)
                 .map(|k| self.fresh_state(k, &var))
@@ -304,7 +304,8 @@ fn batch_of(cfg: &SimConfig, step: u64) -> usize {
 /// use fvk_sce::langevin::{moments, simulate, Integrator, Quiet, SimConfig};
 /// let cfg = SimConfig { g: 0.5, n: 2, modes: fvk_sce::modes::ModeKind::Square, dt: 0.05,
 ///     steps: 20_000, burn_in: 1_000, runs: 2, seed: 1, integrator: Integrator::Exp,
-///     linear: true, first_run: 0, sce_start: false, corr_lags: None };
+///     linear: true, first_run: 0, sce_start: false, corr_lags: None,
+///     precision: Default::default() };
 /// let (ck, _) = simulate(&cfg, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
 /// let m = moments(&ck).unwrap();
 /// // Linear limit: S_n = 1/(2g|n|²) = 1 at |n| = 1.

@@ -4,7 +4,7 @@
 //!
 //! | file | owns |
 //! |---|---|
-//! | [`config`] | [`Integrator`], [`SimConfig`] and its validation |
+//! | [`config`] | [`Integrator`], [`Precision`], [`SimConfig`] and its validation |
 //! | [`cubic`] | the pseudo-spectral cubic term N_n and its triple-sum oracle |
 //! | [`rng`] | xoshiro256++ streams and normals |
 //! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm) |
@@ -28,7 +28,7 @@ pub mod stats;
 pub mod stepper;
 
 pub use checkpoint::{merge, Checkpoint, RunState};
-pub use config::{Integrator, SimConfig};
+pub use config::{Integrator, Precision, SimConfig};
 pub use ensemble::{burn_in_for, default_burn_in, simulate, LangevinSim, Observe, Quiet};
 pub use stats::{moments, orbit, stationarity, Moments};
 
@@ -36,7 +36,7 @@ pub use stats::{moments, orbit, stationarity, Moments};
 /// against them still build.
 pub mod sim {
     pub use super::checkpoint::{merge, Checkpoint, RunState};
-    pub use super::config::{Integrator, SimConfig};
+    pub use super::config::{Integrator, Precision, SimConfig};
     pub use super::ensemble::{default_burn_in, simulate, Observe, Quiet};
     pub use super::stats::{moments, orbit, Moments};
     pub use crate::analysis::simulation::{SimRay, SimResult};

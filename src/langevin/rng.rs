@@ -1,14 +1,58 @@
-//! xoshiro256++ (Blackman & Vigna) with its jump, and Box–Muller normals: small enough to own,
-//! so the generator's whole state is four u64 that a checkpoint stores exactly.
+//! xoshiro256++ (Blackman & Vigna) with its jump, and ziggurat normals (Marsaglia & Tsang 2000,
+//! 256 layers as in rand_distr): small enough to own, so the generator's whole state is four u64
+//! that a checkpoint stores exactly, and the normals need nothing else (no spare value).
+//!
+//! The ziggurat draws one u64 per normal in 98.5 % of the calls (8 bits pick the layer, 52 give
+//! the abscissa), against Box–Muller's two uniforms, a logarithm, a square root and a sine and
+//! cosine per pair; at N = 20 the noise of a step is 1,680 normals. The tables are built once
+//! with `libm`, whose exp and ln are the same on every platform, so a seed gives the same stream
+//! everywhere.
 
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
 
 /// The generator state.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Rng {
     s: [u64; 4],
-    /// A second normal from the last Box–Muller pair, as bits (None if used).
-    spare: Option<u64>,
+}
+
+/// The start of the normal's tail, r, and the area v of each of the 256 layers (the base layer
+/// includes the tail beyond r) for the unnormalised density e^{−x²/2}: Marsaglia & Tsang's
+/// constants for 256 layers.
+const ZIG_R: f64 = 3.654_152_885_361_009;
+const ZIG_V: f64 = 0.004_928_673_233_99;
+
+/// The layers' right edges x_i (x_0 = v/f(r) is the base layer's pseudo-width, x_1 = r, x_256 =
+/// 0) and f(x_i) = e^{−x_i²/2}.
+struct Ziggurat {
+    x: [f64; 257],
+    f: [f64; 257],
+}
+
+fn ziggurat() -> &'static Ziggurat {
+    static Z: OnceLock<Ziggurat> = OnceLock::new();
+    Z.get_or_init(|| {
+        let pdf = |x: f64| libm::exp(-0.5 * x * x);
+        let mut x = [0.0; 257];
+        x[0] = ZIG_V / pdf(ZIG_R);
+        x[1] = ZIG_R;
+        // Each layer [x_{i+1}, x_i] × [f(x_i), f(x_{i+1})] has area v: x_i (f(x_{i+1}) − f(x_i)) = v.
+        for i in 1..256 {
+            let y = ZIG_V / x[i] + pdf(x[i]);
+            x[i + 1] = if y < 1.0 {
+                libm::sqrt(-2.0 * libm::log(y))
+            } else {
+                0.0
+            };
+        }
+        x[256] = 0.0;
+        let mut f = [0.0; 257];
+        for (fi, xi) in f.iter_mut().zip(&x) {
+            *fi = pdf(*xi);
+        }
+        Ziggurat { x, f }
+    })
 }
 
 fn splitmix(x: &mut u64) -> u64 {
@@ -30,7 +74,6 @@ impl Rng {
                 splitmix(&mut x),
                 splitmix(&mut x),
             ],
-            spare: None,
         }
     }
 
@@ -63,16 +106,40 @@ impl Rng {
         ((self.next_u64() >> 11) as f64 + 1.0) * (1.0 / (1u64 << 53) as f64)
     }
 
-    /// Standard normal (Box–Muller, both values used).
+    /// Standard normal (ziggurat).
+    #[inline]
     pub fn normal(&mut self) -> f64 {
-        if let Some(b) = self.spare.take() {
-            return f64::from_bits(b);
+        let z = ziggurat();
+        loop {
+            let bits = self.next_u64();
+            let i = (bits & 0xff) as usize;
+            // The 52 high bits, independent of the layer's 8 low ones: u uniform in [−1, 1).
+            let u = (bits >> 12) as f64 * (2.0 / (1u64 << 52) as f64) - 1.0;
+            let x = u * z.x[i];
+            if x.abs() < z.x[i + 1] {
+                return x;
+            }
+            if i == 0 {
+                return self.tail(u < 0.0);
+            }
+            // The wedge between the rectangle and the curve.
+            if z.f[i + 1] + (z.f[i] - z.f[i + 1]) * self.uniform() < libm::exp(-0.5 * x * x) {
+                return x;
+            }
         }
-        let (u1, u2) = (self.uniform(), self.uniform());
-        let r = (-2.0 * u1.ln()).sqrt();
-        let (s, c) = (2.0 * std::f64::consts::PI * u2).sin_cos();
-        self.spare = Some((r * s).to_bits());
-        r * c
+    }
+
+    /// A normal beyond ±r (Marsaglia 1964): r + e with e exponential of rate r, accepted with
+    /// probability e^{−e²/2}.
+    #[cold]
+    fn tail(&mut self, negative: bool) -> f64 {
+        loop {
+            let e = -libm::log(self.uniform()) / ZIG_R;
+            let y = -libm::log(self.uniform());
+            if 2.0 * y >= e * e {
+                return if negative { -ZIG_R - e } else { ZIG_R + e };
+            }
+        }
     }
 
     /// The xoshiro256 jump: equivalent to 2¹²⁸ calls of `next_u64`.
@@ -95,6 +162,103 @@ impl Rng {
             }
         }
         self.s = t;
-        self.spare = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Rng;
+
+    /// P(X > x) for a standard normal, from libm's erfc (an independent route to the CDF).
+    fn upper(x: f64) -> f64 {
+        0.5 * libm::erfc(x / std::f64::consts::SQRT_2)
+    }
+
+    #[test]
+    fn ziggurat_moments_are_the_normal_ones() {
+        let mut r = Rng::new(11);
+        let n = 2_000_000usize;
+        let (mut m1, mut m2, mut m4) = (0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let x = r.normal();
+            m1 += x;
+            m2 += x * x;
+            m4 += x.powi(4);
+        }
+        let nf = n as f64;
+        let (m1, m2, m4) = (m1 / nf, m2 / nf, m4 / nf);
+        // Standard errors: 1/√n, √(2/n), √(96/n).
+        assert!(m1.abs() < 5.0 / nf.sqrt(), "mean {m1}");
+        assert!((m2 - 1.0).abs() < 5.0 * (2.0 / nf).sqrt(), "variance {m2}");
+        assert!(
+            (m4 - 3.0).abs() < 5.0 * (96.0 / nf).sqrt(),
+            "fourth moment {m4}"
+        );
+    }
+
+    #[test]
+    fn ziggurat_histogram_and_tails_match_the_cdf() {
+        let mut r = Rng::new(5);
+        let n = 4_000_000usize;
+        // Bins of width 0.25 on [−4.5, 4.5] and the two tails beyond.
+        let edges: Vec<f64> = (0..=36).map(|k| -4.5 + 0.25 * k as f64).collect();
+        let mut counts = vec![0u64; edges.len() + 1];
+        let (mut beyond_r, mut beyond_45) = (0u64, 0u64);
+        for _ in 0..n {
+            let x = r.normal();
+            let k = edges.partition_point(|&e| e <= x);
+            counts[k] += 1;
+            beyond_r += u64::from(x.abs() > super::ZIG_R);
+            beyond_45 += u64::from(x.abs() > 4.5);
+        }
+        let nf = n as f64;
+        let mut chi2 = 0.0;
+        for (k, &c) in counts.iter().enumerate() {
+            let lo = if k == 0 {
+                f64::NEG_INFINITY
+            } else {
+                edges[k - 1]
+            };
+            let hi = if k == edges.len() {
+                f64::INFINITY
+            } else {
+                edges[k]
+            };
+            let p = upper(lo) - upper(hi);
+            let e = nf * p;
+            chi2 += (c as f64 - e).powi(2) / e;
+        }
+        let dof = (counts.len() - 1) as f64;
+        assert!(
+            chi2 < dof + 5.0 * (2.0 * dof).sqrt(),
+            "chi2 {chi2} on {dof} dof"
+        );
+        // The tail beyond r comes from the separate sampler: its mass must be 2 P(X > r).
+        let e = nf * 2.0 * upper(super::ZIG_R);
+        assert!(
+            (beyond_r as f64 - e).abs() < 5.0 * e.sqrt(),
+            "{beyond_r} beyond r, expected {e}"
+        );
+        let e = nf * 2.0 * upper(4.5);
+        assert!(
+            (beyond_45 as f64 - e).abs() < 5.0 * e.sqrt() + 1.0,
+            "{beyond_45} beyond 4.5"
+        );
+    }
+
+    #[test]
+    fn layers_have_equal_area() {
+        let z = super::ziggurat();
+        for i in 1..256 {
+            let area = z.x[i] * (z.f[i + 1] - z.f[i]);
+            assert!(
+                (area / super::ZIG_V - 1.0).abs() < 1e-6,
+                "layer {i}: {area}"
+            );
+        }
+        // The base layer: rectangle to r plus the tail, ∫_r^∞ e^{−x²/2} = √(2π) P(X > r).
+        let base =
+            super::ZIG_R * z.f[1] + (2.0 * std::f64::consts::PI).sqrt() * upper(super::ZIG_R);
+        assert!((base / super::ZIG_V - 1.0).abs() < 1e-9, "base {base}");
     }
 }

@@ -22,7 +22,7 @@
 //! step (copied, never averaged: averaging halves the noise variance there, THEORY.md §1).
 
 use super::checkpoint::RunState;
-use super::config::Integrator;
+use super::config::{Integrator, Precision};
 use super::cubic::Cubic;
 use super::ensemble::LangevinSim;
 use super::rng::Rng;
@@ -30,9 +30,54 @@ use rustfft::num_complex::Complex;
 
 type C = Complex<f64>;
 
+/// The cubic term in the configuration's precision.
+enum CubicTerm {
+    F64(Cubic<f64>),
+    F32(Cubic<f32>),
+}
+
+impl CubicTerm {
+    fn eval(&mut self, xi: &[C], out: &mut [C]) {
+        match self {
+            CubicTerm::F64(c) => c.eval(xi, out),
+            CubicTerm::F32(c) => c.eval(xi, out),
+        }
+    }
+
+    fn half_modes(&self) -> &[(usize, i64, i64)] {
+        match self {
+            CubicTerm::F64(c) => c.half_modes(),
+            CubicTerm::F32(c) => c.half_modes(),
+        }
+    }
+
+    fn index(&self, kx: i64, ky: i64) -> usize {
+        match self {
+            CubicTerm::F64(c) => c.index(kx, ky),
+            CubicTerm::F32(c) => c.index(kx, ky),
+        }
+    }
+
+    fn spectrum_len(&self) -> usize {
+        match self {
+            CubicTerm::F64(c) => c.spectrum_len(),
+            CubicTerm::F32(c) => c.spectrum_len(),
+        }
+    }
+}
+
+impl std::fmt::Debug for CubicTerm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CubicTerm::F64(c) => c.fmt(f),
+            CubicTerm::F32(c) => c.fmt(f),
+        }
+    }
+}
+
 /// An integrator for one run of a [`LangevinSim`], with its FFT plans and scratch.
 pub struct Stepper {
-    cubic: Cubic,
+    cubic: CubicTerm,
     /// Half-spectrum index of each independent mode.
     idx: Vec<usize>,
     /// Index of the conjugate partner for k_y = 0, k_x > 0 modes (else usize::MAX).
@@ -64,8 +109,11 @@ impl Stepper {
     pub fn new(sim: &LangevinSim) -> Self {
         let cfg = sim.config();
         let gamma = sim.linear_part();
-        let cubic = Cubic::new(sim.mode_set());
-        let modes = cubic.half_modes.clone();
+        let cubic = match cfg.precision {
+            Precision::F64 => CubicTerm::F64(Cubic::new(sim.mode_set())),
+            Precision::F32 => CubicTerm::F32(Cubic::with_precision(sim.mode_set())),
+        };
+        let modes = cubic.half_modes().to_vec();
         let dt = cfg.dt;
         let mut s = Stepper {
             idx: modes.iter().map(|m| m.0).collect(),

@@ -30,7 +30,9 @@ fn read(path: &Path, cfg: &SimConfig) -> Option<Checkpoint> {
     std::fs::read_to_string(path)
         .ok()
         .and_then(|t| serde_json::from_str::<Checkpoint>(&t).ok())
-        .filter(|c| &c.config == cfg)
+        .filter(|c| {
+            &c.config == cfg && c.version == crate::langevin::checkpoint::CHECKPOINT_VERSION
+        })
 }
 
 /// Steps still to run for `cfg` (summed over its runs), given what the cache holds: the total

@@ -47,6 +47,7 @@ pub fn simulation_configs(quick: bool) -> Vec<SimConfig> {
                 // The dynamics scene reads C_n(t) from these runs: the correlator draws no
                 // random numbers, so S_n is the same with it as without.
                 corr_lags: Some(16),
+                precision: crate::langevin::config::DEFAULT_PRECISION,
             }
         })
         .collect()

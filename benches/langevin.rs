@@ -10,7 +10,6 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use fvk_sce::langevin::correlator::MultiTau;
 use fvk_sce::langevin::cubic::Cubic;
 use fvk_sce::langevin::rng::Rng;
-use fvk_sce::langevin::stepper::Stepper;
 use fvk_sce::langevin::{Integrator, LangevinSim, Precision, SimConfig};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use rustfft::num_complex::Complex;
@@ -35,6 +34,7 @@ fn config(n: usize, integrator: Integrator, precision: Precision) -> SimConfig {
         sce_start: true,
         corr_lags: None,
         precision,
+        noise: Default::default(),
     }
 }
 
@@ -43,14 +43,16 @@ fn bench(c: &mut Criterion) {
     for n in [8usize, 12, 20, 32] {
         // The SCE is solved once per size and shared by every integrator's plan.
         let ms = ModeSet::new(ModeKind::Square, n).unwrap();
-        let sce = fvk_sce::lattice::sce_gamma(0.1, &ms).unwrap();
+        let sce =
+            fvk_sce::lattice::sce_gamma(&fvk_sce::model::Model::new(0.1, ms.clone()).unwrap())
+                .unwrap();
         let sim = LangevinSim::new(
             &config(n, Integrator::ExpLm, Precision::F64),
             Some(sce.clone()),
         )
         .unwrap();
         let start = sim.start();
-        let mut sp = Stepper::new(&sim);
+        let mut sp = sim.stepper();
         sp.load(&start.runs[0]);
 
         // The cubic term on the start field's half spectrum, and its transforms alone.
@@ -100,7 +102,7 @@ fn bench(c: &mut Criterion) {
             (Integrator::ExpLm, Precision::F32),
         ] {
             let sim = LangevinSim::new(&config(n, integ, precision), Some(sce.clone())).unwrap();
-            let mut sp = Stepper::new(&sim);
+            let mut sp = sim.stepper();
             sp.load(&start.runs[0]);
             let mut rng = Rng::new(3);
             group.bench_with_input(

@@ -188,6 +188,7 @@ fn main() {
             sce_start: true,
             corr_lags: None,
             precision: Default::default(),
+            noise: Default::default(),
         };
         let (ck, _) = simulate(&cfg, None, u64::MAX, &Quiet, &mut |_| Ok(())).expect("run");
         eprintln!(
@@ -223,7 +224,8 @@ fn main() {
     lam.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let mut diag: Vec<f64> = (0..dim).map(|i| -js[(i, i)]).collect();
     diag.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let gamma = fvk_sce::lattice::sce_gamma(g, &ms).expect("lattice SCE");
+    let gamma = fvk_sce::lattice::sce_gamma(&fvk_sce::model::Model::new(g, ms.clone()).unwrap())
+        .expect("lattice SCE");
     let mut sce: Vec<f64> = drift
         .modes
         .iter()

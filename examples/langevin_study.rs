@@ -36,6 +36,7 @@ fn config(modes: ModeKind, dt: f64, t_total: f64, runs: usize, integ: Integrator
         sce_start: false,
         corr_lags: None,
         precision: Default::default(),
+        noise: Default::default(),
     }
 }
 
@@ -145,7 +146,11 @@ fn square_vs_disk() {
         // Euler at 4e-5: stable at N = 8 and within ~0.1 % of the dt → 0 limit (part 1).
         let c = config(modes, 4e-5, 20.0, 10, Integrator::Euler);
         let (ck, _) = simulate(&c, None, u64::MAX, &Quiet, &mut |_| Ok(())).unwrap();
-        let lattice = fvk_sce::lattice::run(0.1, modes, 8, Default::default()).unwrap();
+        let lattice = fvk_sce::analysis::lattice_report::run(
+            &fvk_sce::model::Model::of(0.1, modes, 8).unwrap(),
+            Default::default(),
+        )
+        .unwrap();
         let fits: Vec<SimResult> = (0..c.runs)
             .map(|k| {
                 let one = single_run(&c, &ck, k);
@@ -211,6 +216,7 @@ fn bands() {
             sce_start: true,
             corr_lags: None,
             precision: Default::default(),
+            noise: Default::default(),
         };
         let t = Instant::now();
         let out = simulate(&c, None, u64::MAX, &Quiet, &mut |_| Ok(()))

@@ -37,6 +37,7 @@ fn config(seed: u64, precision: Precision) -> SimConfig {
         sce_start: true,
         corr_lags: Some(16),
         precision,
+        noise: Default::default(),
     }
 }
 
@@ -80,7 +81,8 @@ fn z(a: (f64, f64), b: (f64, f64)) -> f64 {
 
 fn main() {
     let ms = ModeSet::new(ModeKind::Square, 20).expect("N = 20 is valid");
-    let sce = fvk_sce::lattice::sce_gamma(0.1, &ms).expect("the lattice SCE converges at g = 0.1");
+    let sce = fvk_sce::lattice::sce_gamma(&fvk_sce::model::Model::new(0.1, ms.clone()).unwrap())
+        .expect("the lattice SCE converges at g = 0.1");
     let f64a = run(&config(7, Precision::F64), &ms, &sce);
     let f32a = run(&config(7, Precision::F32), &ms, &sce);
     let f32b = run(&config(8, Precision::F32), &ms, &sce);

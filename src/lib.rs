@@ -52,6 +52,7 @@ pub mod fft2;
 pub mod fit;
 pub mod langevin;
 pub mod lattice;
+pub mod model;
 pub mod modes;
 pub mod observe;
 pub mod output;

@@ -153,6 +153,7 @@ pub fn plan_cell(g: f64, n: usize, kind: ModeKind, sce: &[f64], p: &ValidityPara
         sce_start: true,
         corr_lags: None,
         precision: crate::langevin::config::DEFAULT_PRECISION,
+        noise: Default::default(),
     }
 }
 
@@ -251,7 +252,8 @@ impl Plan {
         p.validate()?;
         let mut cells = Vec::new();
         for (g, n, kind) in p.cells() {
-            let sce = crate::lattice::sce_gamma(g, &ModeSet::new(kind, n)?)?;
+            let sce =
+                crate::lattice::sce_gamma(&crate::model::Model::new(g, ModeSet::new(kind, n)?)?)?;
             cells.push((plan_cell(g, n, kind, &sce, p), sce));
         }
         Ok(Plan {

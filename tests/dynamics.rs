@@ -8,7 +8,6 @@ use fvk_sce::analysis::dynamics::{
 };
 use fvk_sce::langevin::correlator::{naive_correlation, naive_multi_tau, MultiTau};
 use fvk_sce::langevin::rng::Rng;
-use fvk_sce::langevin::stepper::Stepper;
 use fvk_sce::langevin::{merge, simulate, Checkpoint, Integrator, LangevinSim, Quiet, SimConfig};
 use fvk_sce::modes::ModeKind;
 use rustfft::num_complex::Complex;
@@ -42,6 +41,7 @@ fn cfg(
         sce_start: false,
         corr_lags: Some(p),
         precision: Default::default(),
+        noise: Default::default(),
     }
 }
 
@@ -236,7 +236,7 @@ fn the_euler_chain_satisfies_its_exact_lag_one_identity_mode_by_mode() {
         .runs
         .into_iter()
         .map(|mut st| {
-            let mut sp = Stepper::new(&sim);
+            let mut sp = sim.stepper();
             sp.load(&st);
             let mut mt = MultiTau::new(8, modes.len());
             let mut d2 = vec![0.0; modes.len()];

@@ -72,8 +72,11 @@ fn ab_and_continuum_figures_carry_their_labels_and_series() {
 
 #[test]
 fn lattice_figures_carry_their_labels_and_series() {
-    let r = fvk_sce::lattice::run(0.1, fvk_sce::modes::ModeKind::Square, 6, Default::default())
-        .unwrap();
+    let r = fvk_sce::analysis::lattice_report::run(
+        &fvk_sce::model::Model::of(0.1, fvk_sce::modes::ModeKind::Square, 6).unwrap(),
+        Default::default(),
+    )
+    .unwrap();
     let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
     let rays = plot::lattice_rays(&fig);
     assert_eq!(
@@ -84,7 +87,13 @@ fn lattice_figures_carry_their_labels_and_series() {
     check(&rays);
     let hm = plot::lattice_heatmap(&fig).unwrap();
     assert!(hm.contains("n_x") && hm.contains("n_y") && hm.contains("ratio"));
-    let scan = fvk_sce::lattice::ab_scan(&[0.0, 0.5], fvk_sce::modes::ModeKind::Square, 5).unwrap();
+    let scan = fvk_sce::analysis::lattice_report::ab_scan(
+        &[0.0, 0.5],
+        fvk_sce::modes::ModeKind::Square,
+        5,
+        &fvk_sce::theory::Theory::new().unwrap(),
+    )
+    .unwrap();
     for p in plot::lattice_ab_panels(&scan) {
         check(&p);
     }
@@ -108,6 +117,7 @@ fn simulation_figures_carry_their_labels_series_and_error_bars() {
         sce_start: false,
         corr_lags: None,
         precision: Default::default(),
+        noise: Default::default(),
     };
     let (ck, _) = simulate(&cfg, None, 1_000, &Quiet, &mut |_| Ok(())).unwrap();
     let r = SimResult::from_checkpoint(&ck, f64::NAN).unwrap();

@@ -76,6 +76,7 @@ fn linear_limit_at_n_12_within_error_bars() {
         sce_start: false,
         corr_lags: None,
         precision: Default::default(),
+        noise: Default::default(),
     };
     let (ck, _) = simulate(&c, None, 20_000, &Quiet, &mut |_| Ok(())).unwrap();
     let m = moments(&ck).unwrap();

@@ -140,6 +140,7 @@ fn cfg(
         sce_start: false,
         corr_lags: None,
         precision: Default::default(),
+        noise: Default::default(),
     }
 }
 

@@ -6,7 +6,17 @@ use fvk_sce::fit::fit_s_form;
 use fvk_sce::lattice::fft::FftOperator;
 use fvk_sce::lattice::naive::NaiveOperator;
 use fvk_sce::lattice::solve::{solve, Iteration, LatticeParams};
-use fvk_sce::lattice::{run, LatticeProblem, Operator};
+use fvk_sce::lattice::{LatticeProblem, Operator};
+
+/// The lattice command's report for (g, mode set, N): the model validated, then solved.
+fn run(
+    g: f64,
+    kind: ModeKind,
+    n: usize,
+    p: LatticeParams,
+) -> fvk_sce::Result<fvk_sce::analysis::lattice_report::LatticeReport> {
+    fvk_sce::analysis::lattice_report::run(&fvk_sce::model::Model::of(g, kind, n)?, p)
+}
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::Error;
 use std::time::Instant;

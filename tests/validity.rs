@@ -127,7 +127,8 @@ fn a_cell_is_planned_from_its_sce_and_a_tiny_sweep_resumes_from_its_cache() {
         seed: 4,
     };
     let ms = ModeSet::new(ModeKind::Square, 2).unwrap();
-    let sce = fvk_sce::lattice::sce_gamma(1.0, &ms).unwrap();
+    let sce =
+        fvk_sce::lattice::sce_gamma(&fvk_sce::model::Model::new(1.0, ms.clone()).unwrap()).unwrap();
     let c = plan_cell(1.0, 2, ModeKind::Square, &sce, &p);
     let g1 = sce[ms.index(1, 0)];
     assert!(c.dt <= 0.25 / g1 + 1e-15 && c.burn_in as f64 * c.dt >= 3.0 / g1 - c.dt);

@@ -565,7 +565,8 @@ fn lattice(
         ..LatticeParams::default()
     };
     let mut r = py
-        .allow_threads(|| fvk_sce::lattice::run(g, kind, n, params))
+        .allow_threads(|| fvk_sce::model::Model::of(g, kind, n)
+            .and_then(|m| fvk_sce::analysis::lattice_report::run(&m, params)))
         .map_err(to_pyerr)?;
     let gamma = grid_to_array(&std::mem::take(&mut r.gamma));
     let info = to_py(py, &r)?;
@@ -646,6 +647,7 @@ fn _simulate(
         sce_start,
         corr_lags: corr_lags.map(|p| count_usize("corr_lags", p)).transpose()?,
         precision,
+        noise: Default::default(),
     };
     let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
     cfg.validate().map_err(to_pyerr)?;
@@ -836,7 +838,8 @@ fn _bench_gamma_exact(q: Vec<f64>, g: f64, cutoff: f64) -> f64 {
 fn _bench_lattice(py: Python<'_>, g: f64, n: usize) -> PyResult<(f64, f64, PyObject)> {
     let t = Instant::now();
     let mut r = py
-        .allow_threads(|| fvk_sce::lattice::run(g, ModeKind::Square, n, Default::default()))
+        .allow_threads(|| fvk_sce::model::Model::of(g, ModeKind::Square, n)
+            .and_then(|m| fvk_sce::analysis::lattice_report::run(&m, Default::default())))
         .map_err(to_pyerr)?;
     let solve = t.elapsed().as_secs_f64();
     let t = Instant::now();

@@ -289,6 +289,7 @@ pub fn correlations(ck: &Checkpoint, sce: &[f64]) -> Result<Correlations> {
                 } else {
                     sce[ms.index(x, y)]
                 },
+                cfg.noise.weight((x * x + y * y) as f64),
                 runs,
             ));
         }
@@ -308,6 +309,7 @@ fn mode_correlation(
     lags: &[f64],
     samples: &[Vec<f64>],
     gamma_sce: f64,
+    weight: f64,
     runs: usize,
 ) -> ModeCorrelation {
     let n2 = (x * x + y * y) as f64;
@@ -327,7 +329,8 @@ fn mode_correlation(
             })
             .collect()
     });
-    let initial = |c: &[f64]| n2 / (2.0 * c[0]);
+    // Γ_initial = w(n)/(2S): dC/dt(0⁺) = −w(n)/2 for any nonlinearity (THEORY.md §7).
+    let initial = |c: &[f64]| weight / (2.0 * c[0]);
     let half = half_rate(lags, &mean);
     let tau = correlation_time(lags, &mean);
     let nonexp = |c: &[f64]| correlation_time(lags, c).ok().map(|t| initial(c) * t - 1.0);

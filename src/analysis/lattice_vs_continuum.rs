@@ -2,14 +2,14 @@
 //! n_max⁴ Γ(|n|/n_max) (THEORY.md §3, §6), the continuum's S along a ray and each ray's fitted
 //! S_n form as curves. The lattice figures, the heat map and the lattice CSV read these.
 
+use super::lattice_report::LatticeReport;
 use crate::continuum::ExactGamma;
 use crate::fit::s_form;
-use crate::lattice::LatticeReport;
 use crate::modes::ModeKind;
 
-/// The fitted (A, B) per ray over a range of g (a [`crate::lattice::ab_scan`] result), at the
+/// The fitted (A, B) per ray over a range of g (a [`super::lattice_report::ab_scan`] result), at the
 /// path the figures read it from.
-pub use crate::lattice::AbScan;
+pub use super::lattice_report::AbScan;
 
 /// One mode of the lattice solution beside the continuum.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,6 +1,6 @@
 //! Comparisons between solvers, and what finished runs mean physically, each producing a plain
-//! result struct that the output layer draws and the report summarises: the lattice against the
-//! continuum along rays ([`rays`]) and over every mode ([`lattice_vs_continuum`]), the paper's
+//! result struct that the output layer draws and the report summarises: the lattice SCE's report
+//! ([`lattice_report`]), the lattice against the continuum along rays ([`rays`]) and over every mode ([`lattice_vs_continuum`]), the paper's
 //! approximations against the exact continuum ([`continuum_errors`]), a finished simulation read
 //! against the SCE ([`simulation`], [`sim_vs_sce`]) and its time correlations ([`dynamics`]).
 
@@ -9,6 +9,7 @@ pub type Curve = Vec<(f64, f64)>;
 
 pub mod continuum_errors;
 pub mod dynamics;
+pub mod lattice_report;
 pub mod lattice_vs_continuum;
 pub mod rays;
 pub mod sim_vs_sce;

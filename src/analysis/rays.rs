@@ -84,7 +84,11 @@ pub fn compare_with(
         for &(x, y) in &modes {
             let n2 = (x * x + y * y) as f64;
             let i = ms.index(x, y);
-            let (si, sci) = (n2 / (2.0 * sol.gamma[i]), n2 / (2.0 * cont[i]));
+            let noise = problem.noise;
+            let (si, sci) = (
+                noise.s_of_gamma(n2, sol.gamma[i]),
+                noise.s_of_gamma(n2, cont[i]),
+            );
             n.push(n2.sqrt());
             s.push(si);
             sc.push(sci);

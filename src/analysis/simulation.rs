@@ -102,8 +102,7 @@ impl SimResult {
         theory: &crate::theory::Theory,
     ) -> Result<Self> {
         let cfg = &ck.config;
-        let ms = ModeSet::new(cfg.modes, cfg.n)?;
-        let sce = crate::lattice::sce_gamma(cfg.g, &ms)?;
+        let sce = crate::lattice::sce_gamma(&cfg.model()?)?;
         Self::from_parts(ck, steps_per_second, &sce, theory.fit_start(cfg.g))
     }
 
@@ -150,11 +149,11 @@ impl SimResult {
                 ray.n.push(n2.sqrt());
                 ray.s.push(s[(x + nn) as usize][(y + nn) as usize]);
                 ray.s_err.push(e[(x + nn) as usize][(y + nn) as usize]);
-                // In the linear model the prediction is the exact OU one, 1/(2g|n|²).
+                // In the linear model the prediction is the exact OU one, w(n)/(2g|n|⁴).
                 ray.s_sce.push(if cfg.linear {
-                    1.0 / (2.0 * cfg.g * n2)
+                    cfg.noise.s_of_gamma(n2, cfg.g * n2 * n2)
                 } else {
-                    n2 / (2.0 * sce[ms.index(x, y)])
+                    cfg.noise.s_of_gamma(n2, sce[ms.index(x, y)])
                 });
             }
             let usable = ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3;

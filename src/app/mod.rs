@@ -321,7 +321,12 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         },
         ..LatticeParams::default()
     };
-    let r = fvk_sce::lattice::run(a.lattice.g, kind, a.lattice.n, params)?;
+    let r = fvk_sce::analysis::lattice_report::run_with(
+        &fvk_sce::model::Model::of(a.lattice.g, kind, a.lattice.n)?,
+        params,
+        &fvk_sce::theory::Theory::new()?,
+        &fvk_sce::observe::Quiet,
+    )?;
     if let Some(path) = &a.csv {
         let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
         write_file(path, &fvk_sce::output::csv::lattice_csv(&fig))?;
@@ -342,7 +347,10 @@ pub(crate) fn mode_kind(m: ModesArg) -> fvk_sce::modes::ModeKind {
 }
 
 fn plot_lattice(a: PlotLatticeArgs, heatmap: bool) -> Result<()> {
-    let r = fvk_sce::lattice::run(a.g, mode_kind(a.modes), a.n, Default::default())?;
+    let r = fvk_sce::analysis::lattice_report::run(
+        &fvk_sce::model::Model::of(a.g, mode_kind(a.modes), a.n)?,
+        Default::default(),
+    )?;
     let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
     let svg = if heatmap {
         plot::lattice_heatmap(&fig)?
@@ -362,7 +370,12 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
     if a.n < 3 {
         return Err(Error::bad(Param::N, a.n, Range::Fit { min: 3 }));
     }
-    let s = fvk_sce::lattice::ab_scan(&a.g, mode_kind(a.modes), a.n)?;
+    let s = fvk_sce::analysis::lattice_report::ab_scan(
+        &a.g,
+        mode_kind(a.modes),
+        a.n,
+        &fvk_sce::theory::Theory::new()?,
+    )?;
     let svg = plot::LineChart::render_panels(&plot::lattice_ab_panels(&s), 2)?;
     write_file(&a.out, &svg)?;
     if a.output.json {
@@ -413,12 +426,13 @@ fn simulate(a: SimulateArgs) -> Result<()> {
             Some(PrecisionArg::F64) => sim::Precision::F64,
             Some(PrecisionArg::F32) => sim::Precision::F32,
         },
+        noise: Default::default(),
     };
     cfg.validate()?;
     // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
     // integrators' linear part, the SCE start and the analysis all read it.
     let ms = fvk_sce::modes::ModeSet::new(kind, n)?;
-    let sce = fvk_sce::lattice::sce_gamma(g, &ms)?;
+    let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
     cfg.burn_in = match a.burn_in {
         Some(b) => b,
         None => sim::burn_in_for(sce[ms.index(1, 0)], a.dt, a.steps),
@@ -525,7 +539,7 @@ fn plot_simulation(a: PlotSimArgs) -> Result<()> {
     let (kind, n) = (results[0].modes, results[0].n);
     let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
     let sce = (n >= 3)
-        .then(|| fvk_sce::lattice::ab_scan(&gs, kind, n))
+        .then(|| fvk_sce::analysis::lattice_report::ab_scan(&gs, kind, n, &theory))
         .transpose()?;
     use fvk_sce::analysis::sim_vs_sce::{ab_theory_curve, fit_curves};
     let fits: Vec<_> = results.iter().map(fit_curves).collect();

@@ -3,9 +3,9 @@
 
 use fvk_sce::ab::{AbSeries, AbTable, Fold, SeriesTrust};
 use fvk_sce::analysis::dynamics::Correlations;
+use fvk_sce::analysis::lattice_report::LatticeReport;
 use fvk_sce::continuum::Comparison;
 use fvk_sce::langevin::sim::SimResult;
-use fvk_sce::lattice::LatticeReport;
 use fvk_sce::output::table::{sig, Table};
 use fvk_sce::report::ReportSummary;
 

@@ -1,6 +1,7 @@
 //! What determines a simulation: the integrator and the configuration, validated once.
 
 use crate::error::{Error, Param, Range, Result};
+use crate::model::{Model, Noise};
 use crate::modes::{ModeKind, ModeSet};
 use serde::{Deserialize, Serialize};
 
@@ -127,9 +128,21 @@ pub struct SimConfig {
     /// The precision of the cubic term ([`Precision`]); absent from the JSON when f64.
     #[serde(default, skip_serializing_if = "Precision::is_f64")]
     pub precision: Precision,
+    /// The forcing ([`Noise`]): variance |n|² per mode (conserved, the paper's) or 1 (white);
+    /// absent from the JSON when conserved, so older configurations keep their form.
+    #[serde(default, skip_serializing_if = "Noise::is_conserved")]
+    pub noise: Noise,
 }
 
 impl SimConfig {
+    /// The model simulated: g, the mode set and the noise.
+    ///
+    /// # Errors
+    /// An invalid g or N.
+    pub fn model(&self) -> Result<Model> {
+        Model::with_noise(self.g, ModeSet::new(self.modes, self.n)?, self.noise)
+    }
+
     /// Validate every field; the message names the argument and its range.
     ///
     /// # Errors

@@ -61,7 +61,7 @@ impl LangevinSim {
                 ))
             }
             Some(s) => Some(s),
-            None if needs_sce => Some(crate::lattice::sce_gamma(cfg.g, &ms)?),
+            None if needs_sce => Some(crate::lattice::sce_gamma(&cfg.model()?)?),
             None => None,
         };
         let gamma = half_modes
@@ -100,13 +100,18 @@ impl LangevinSim {
         &self.gamma
     }
 
+    /// A run's integrator for this plan, with the field at zero.
+    pub fn stepper(&self) -> Stepper {
+        Stepper::new(&self.cfg, &self.ms, &self.gamma)
+    }
+
     /// The SCE Γ on the mode set's full index, if the plan holds it.
     pub fn sce(&self) -> Option<&[f64]> {
         self.sce.as_deref()
     }
 
-    /// ⟨|ξ_n|²⟩ of the start per independent mode: |n|²/(2Γ_n) with the SCE Γ (g|n|⁴ in the
-    /// linear model) for `sce_start`, else 0.
+    /// ⟨|ξ_n|²⟩ of the start per independent mode: w(n)/(2Γ_n) with the SCE Γ (g|n|⁴ in the
+    /// linear model) for `sce_start`, else 0 (w = |n|² conserved, 1 white).
     fn start_variance(&self) -> Vec<f64> {
         if !self.cfg.sce_start {
             return vec![0.0; self.half_modes.len()];
@@ -119,7 +124,7 @@ impl LangevinSim {
                     Some(s) if !self.cfg.linear => s[self.ms.index(x, y)],
                     _ => self.cfg.g * n2.powi(2),
                 };
-                n2 / (2.0 * rate)
+                self.cfg.noise.s_of_gamma(n2, rate)
             })
             .collect()
     }
@@ -183,7 +188,7 @@ impl LangevinSim {
             }
             None => self.start(),
         };
-        let mut steppers: Vec<Stepper> = (0..cfg.runs).map(|_| Stepper::new(self)).collect();
+        let mut steppers: Vec<Stepper> = (0..cfg.runs).map(|_| self.stepper()).collect();
         let start = Instant::now();
         let done0: u64 = ck.runs.iter().map(|r| r.step).sum();
         let every = every.max(1);
@@ -212,7 +217,11 @@ impl LangevinSim {
         let sce = match (&self.sce, self.cfg.linear) {
             (Some(s), _) => Some(s.as_slice()),
             (None, false) => {
-                solved = crate::lattice::sce_gamma(self.cfg.g, &self.ms).ok();
+                solved = self
+                    .cfg
+                    .model()
+                    .and_then(|m| crate::lattice::sce_gamma(&m))
+                    .ok();
                 solved.as_deref()
             }
             (None, true) => None,
@@ -305,7 +314,7 @@ fn batch_of(cfg: &SimConfig, step: u64) -> usize {
 /// let cfg = SimConfig { g: 0.5, n: 2, modes: fvk_sce::modes::ModeKind::Square, dt: 0.05,
 ///     steps: 20_000, burn_in: 1_000, runs: 2, seed: 1, integrator: Integrator::Exp,
 ///     linear: true, first_run: 0, sce_start: false, corr_lags: None,
-///     precision: Default::default() };
+///     precision: Default::default(), noise: Default::default() };
 /// let (ck, _) = simulate(&cfg, None, 10_000, &Quiet, &mut |_| Ok(())).unwrap();
 /// let m = moments(&ck).unwrap();
 /// // Linear limit: S_n = 1/(2g|n|²) = 1 at |n| = 1.
@@ -339,6 +348,6 @@ pub fn burn_in_for(gamma1: f64, dt: f64, steps: u64) -> u64 {
 /// Lattice solver errors.
 pub fn default_burn_in(g: f64, modes: ModeKind, n: usize, dt: f64, steps: u64) -> Result<u64> {
     let ms = ModeSet::new(modes, n)?;
-    let sol_gamma = crate::lattice::sce_gamma(g, &ms)?;
+    let sol_gamma = crate::lattice::sce_gamma(&crate::model::Model::new(g, ms.clone())?)?;
     Ok(burn_in_for(sol_gamma[ms.index(1, 0)], dt, steps))
 }

@@ -1,7 +1,8 @@
 //! One run's integrator: the per-mode constants of Euler, exp, lm and exp-lm, the noise on the
 //! independent half-modes, and the k_y = 0 mirror. Built once per run; a step allocates nothing.
 //!
-//! * Euler–Maruyama (the paper's): ξ += dt(−g|n|⁴ξ − N) + |n|√dt (a + ib)/√2.
+//! * Euler–Maruyama (the paper's): ξ += dt(−g|n|⁴ξ − N) + |n|√dt (a + ib)/√2 (with white noise
+//!   1 in place of |n|, and likewise |n|² → 1 in every amplitude below).
 //! * Exponential (`exp`): the linear part is the SCE Γ_n of the same mode set (from the lattice
 //!   solver; g|n|⁴ in the linear model), integrated exactly as an Ornstein–Uhlenbeck process, and
 //!   the remainder (Γ − g|n|⁴)ξ − N explicitly: ξ ← e^{−Γdt}ξ + ((1 − e^{−Γdt})/Γ)·R +
@@ -22,10 +23,10 @@
 //! step (copied, never averaged: averaging halves the noise variance there, THEORY.md §1).
 
 use super::checkpoint::RunState;
-use super::config::{Integrator, Precision};
+use super::config::{Integrator, Precision, SimConfig};
 use super::cubic::Cubic;
-use super::ensemble::LangevinSim;
 use super::rng::Rng;
+use crate::modes::ModeSet;
 use rustfft::num_complex::Complex;
 
 type C = Complex<f64>;
@@ -105,13 +106,14 @@ impl std::fmt::Debug for Stepper {
 }
 
 impl Stepper {
-    /// The integrator of `sim`'s configuration, with the field at zero.
-    pub fn new(sim: &LangevinSim) -> Self {
-        let cfg = sim.config();
-        let gamma = sim.linear_part();
+    /// The integrator of `cfg` on mode set `ms` (the configuration's), with the field at zero;
+    /// `gamma` is the linear part per independent mode (g|n|⁴, or the SCE Γ_n for exp and
+    /// exp-lm), as [`super::LangevinSim::linear_part`] plans it. The ensemble builds one per
+    /// run ([`super::LangevinSim::stepper`]); the stepper knows nothing of the ensemble.
+    pub fn new(cfg: &SimConfig, ms: &ModeSet, gamma: &[f64]) -> Self {
         let cubic = match cfg.precision {
-            Precision::F64 => CubicTerm::F64(Cubic::new(sim.mode_set())),
-            Precision::F32 => CubicTerm::F32(Cubic::with_precision(sim.mode_set())),
+            Precision::F64 => CubicTerm::F64(Cubic::new(ms)),
+            Precision::F32 => CubicTerm::F32(Cubic::with_precision(ms)),
         };
         let modes = cubic.half_modes().to_vec();
         let dt = cfg.dt;
@@ -145,7 +147,8 @@ impl Stepper {
             cubic,
         };
         for (j, &(_, x, y)) in modes.iter().enumerate() {
-            let n2 = (x * x + y * y) as f64;
+            // The noise's variance per step is w(n)·dt: w = |n|² conserved, 1 white.
+            let n2 = cfg.noise.weight((x * x + y * y) as f64);
             match cfg.integrator {
                 Integrator::Euler | Integrator::Lm => {
                     s.decay.push(1.0);

@@ -1,6 +1,7 @@
 //! `eq:disc integ equ` in O(N² log N) a sweep, exactly (to rounding), from THEORY.md §2.
 //!
-//! With m = n − l and F_l = |l|²/Γ_l (F = 0 off the mode set and at l = 0) the sum is
+//! With m = n − l and F_l = w_l/Γ_l (w_l = |l|² for conserved noise, 1 for white; F = 0 off the
+//! mode set and at l = 0) the sum is
 //! Σ_{m≠0} F_{n−m} (n×m)⁴/|m|⁴. Writing vectors as complex numbers, n×m = Im(n̄m) and
 //! (Im z)⁴ = (z⁴ − 4z³z̄ + 6z²z̄² − 4zz̄³ + z̄⁴)/16, so with e_k(m) = e^{ikθ_m}:
 //!
@@ -31,6 +32,7 @@ pub fn memory_bytes(n: usize) -> u128 {
 /// The FFT operator with its plans, kernel spectra and scratch.
 pub struct FftOperator {
     g: f64,
+    noise: crate::model::Noise,
     n: i64,
     l: usize,
     modes: Vec<(i64, i64)>,
@@ -80,6 +82,7 @@ impl FftOperator {
         let zero = C::new(0.0, 0.0);
         let mut op = FftOperator {
             g: problem.g,
+            noise: problem.noise,
             n,
             l,
             modes: problem.modes.modes(),
@@ -164,7 +167,7 @@ impl Operator for FftOperator {
         let mut total = 0.0;
         for i in 0..self.modes.len() {
             let (x, y) = self.modes[i];
-            let fl = (x * x + y * y) as f64 / gamma[idx(x, y)];
+            let fl = self.noise.weight((x * x + y * y) as f64) / gamma[idx(x, y)];
             total += fl;
             let w = self.wrap(x, y);
             self.f[w] = C::new(fl, 0.0);
@@ -196,7 +199,7 @@ impl Operator for FftOperator {
             let w = self.wrap(x, y);
             let nn = C::new(x as f64, y as f64);
             let n2 = nn.norm_sqr();
-            let fl = n2 / gamma[idx(x, y)];
+            let fl = self.noise.weight(n2) / gamma[idx(x, y)];
             let c0 = total - fl;
             let (c2, c4) = (self.f[w], self.tmp[w]);
             let nb = nn.conj();

@@ -1,4 +1,5 @@
-//! The O(N⁴) direct sum of `eq:disc integ equ`: the reference for [`super::fft`].
+//! The O(N⁴) direct sum of `eq:disc integ equ` (with the noise weight w_l in place of |l|²):
+//! the reference for [`super::fft`].
 
 use super::{LatticeProblem, Operator};
 use crate::modes::cross;
@@ -31,10 +32,10 @@ impl Operator for NaiveOperator {
                 if l == n {
                     continue;
                 }
-                let l2 = (l.0 * l.0 + l.1 * l.1) as f64;
+                let w = self.problem.weight(l.0, l.1);
                 let c = cross(n, l) as f64;
                 let d = ((n.0 - l.0).pow(2) + (n.1 - l.1).pow(2)) as f64;
-                sum += l2 * c.powi(4) / (gamma[ms.index(l.0, l.1)] * d * d);
+                sum += w * c.powi(4) / (gamma[ms.index(l.0, l.1)] * d * d);
             }
             out[ms.index(n.0, n.1)] = self.problem.g * n2 * n2 + 0.5 * sum;
         }

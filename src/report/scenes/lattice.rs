@@ -33,7 +33,12 @@ impl Scene for Lattice {
              n_max⁴Γ(|n|/n_max): ",
         );
         for kind in [ModeKind::Square, ModeKind::Disk] {
-            let r = crate::lattice::run(G, kind, N, Default::default())?;
+            let r = crate::analysis::lattice_report::run_with(
+                &crate::model::Model::of(G, kind, N)?,
+                Default::default(),
+                ctx.theory,
+                &crate::observe::Quiet,
+            )?;
             let fig = LatticeFigure::from_report(&r);
             let tag = format!("{kind:?}").to_lowercase();
             o.save(

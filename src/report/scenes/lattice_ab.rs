@@ -25,7 +25,7 @@ impl Scene for LatticeAb {
     }
 
     fn run(&self, ctx: &Context<'_>) -> Result<SceneOutput> {
-        let scan = crate::lattice::ab_scan(&GS, ModeKind::Square, N)?;
+        let scan = crate::analysis::lattice_report::ab_scan(&GS, ModeKind::Square, N, ctx.theory)?;
         let mut o = SceneOutput::default();
         o.save(
             ctx.out,

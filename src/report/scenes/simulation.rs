@@ -48,6 +48,7 @@ pub fn simulation_configs(quick: bool) -> Vec<SimConfig> {
                 // random numbers, so S_n is the same with it as without.
                 corr_lags: Some(16),
                 precision: crate::langevin::config::DEFAULT_PRECISION,
+                noise: Default::default(),
             }
         })
         .collect()
@@ -74,7 +75,7 @@ impl Scene for Simulation {
         }
         let (kind, n) = (results[0].modes, results[0].n);
         let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
-        let sce = crate::lattice::ab_scan(&gs, kind, n)?;
+        let sce = crate::analysis::lattice_report::ab_scan(&gs, kind, n, ctx.theory)?;
         let fits: Vec<_> = results.iter().map(fit_curves).collect();
         o.save(
             ctx.out,

@@ -7,7 +7,7 @@ use super::simulation::simulation_configs;
 use super::{Context, Scene, SceneOutput};
 use crate::analysis::validity::versus_zero_d;
 use crate::error::Result;
-use crate::modes::{ModeKind, ModeSet};
+use crate::modes::ModeKind;
 use crate::output::{plot, to_json};
 use crate::report::cache;
 use crate::validity::{read_cell, zero_d_curves, Plan, ValidityParams, ValidityResult};
@@ -53,7 +53,7 @@ impl Scene for Validity {
         for cfg in simulation_configs(ctx.quick) {
             let (ck, cached) = cache::simulation(ctx.out, &cfg, ctx.obs)?;
             o.cached &= cached;
-            let sce = crate::lattice::sce_gamma(cfg.g, &ModeSet::new(cfg.modes, cfg.n)?)?;
+            let sce = crate::lattice::sce_gamma(&cfg.model()?)?;
             res.cells.push(read_cell(&ck, &sce, false)?);
         }
         res.zero_d = zero_d_curves();

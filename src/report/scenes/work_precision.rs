@@ -107,7 +107,10 @@ fn shooting(tab: &mut Table) -> Result<Vec<(String, Curve)>> {
 fn lattice(tab: &mut Table) -> Result<Vec<(f64, f64)>> {
     let mut lat = Vec::new();
     for n in NS {
-        let r = crate::lattice::run(G, crate::modes::ModeKind::Square, n, Default::default())?;
+        let r = crate::analysis::lattice_report::run(
+            &crate::model::Model::of(G, crate::modes::ModeKind::Square, n)?,
+            Default::default(),
+        )?;
         tab.push([
             "lattice".into(),
             format!("N = {n}"),

@@ -1,0 +1,174 @@
+//! What `fvk-sce lattice` reports: the lattice SCE solved ([`crate::lattice`]) and read against
+//! the continuum along the paper's rays ([`super::rays`]), and the fitted (A, B) per ray over a
+//! range of g. The solver module stays below this one: it knows nothing of rays or fits.
+
+use crate::error::{Error, Param, Range, Result};
+use crate::lattice::{fft, solve, solve_memory_bytes, LatticeProblem, PAPER_ANGLES};
+use crate::modes::ModeSet;
+use crate::theory::Theory;
+
+/// Everything `fvk-sce lattice` reports.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LatticeReport {
+    /// Coupling.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: crate::modes::ModeKind,
+    /// The noise.
+    pub noise: crate::model::Noise,
+    /// n_max.
+    pub n_max: f64,
+    /// Operator applications.
+    pub sweeps: usize,
+    /// Final residual.
+    pub residual: f64,
+    /// Solve time, seconds.
+    pub seconds: f64,
+    /// Γ as `gamma[N+nx][N+ny]`, 0 off the mode set.
+    pub gamma: Vec<Vec<f64>>,
+    /// Rays.
+    pub angles: Vec<crate::analysis::rays::Ray>,
+    /// Largest |S/S_continuum − 1| on the rays.
+    pub max_rel_dev: f64,
+    /// Largest |Γ/continuum − 1| over all modes.
+    pub max_rel_dev_all_modes: f64,
+    /// The iteration used.
+    pub iteration: solve::Iteration,
+}
+
+/// Solve the lattice problem with the FFT operator and compare it with the continuum along the
+/// paper's rays. The memory need is checked before anything is allocated.
+///
+/// ```
+/// use fvk_sce::{analysis::lattice_report, model::Model, modes::{ModeKind, ModeSet}};
+/// let model = Model::new(0.1, ModeSet::new(ModeKind::Disk, 8).unwrap()).unwrap();
+/// let r = lattice_report::run(&model, Default::default()).unwrap();
+/// assert!(r.residual <= 1e-12 && r.max_rel_dev_all_modes < 0.05);
+/// ```
+///
+/// # Errors
+/// [`Error::Invalid`] for bad tol, or an N whose memory would exceed 80 % of the machine;
+/// solver errors.
+pub fn run(model: &LatticeProblem, params: solve::LatticeParams) -> Result<LatticeReport> {
+    run_with(model, params, &Theory::new()?, &crate::observe::Quiet)
+}
+
+/// [`run`] with the command's [`Theory`] (built once), reporting the iteration's sweeps to `obs`.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_with(
+    model: &LatticeProblem,
+    params: solve::LatticeParams,
+    theory: &Theory,
+    obs: &dyn crate::observe::Observe,
+) -> Result<LatticeReport> {
+    let start = std::time::Instant::now();
+    params.validate()?;
+    let n = model.modes.n;
+    let need = solve_memory_bytes(n, params.depth);
+    let have = crate::sysinfo::memory_budget();
+    if need > have {
+        let mut nmax = n;
+        while nmax > 1 && solve_memory_bytes(nmax, params.depth) > have {
+            nmax = nmax * 9 / 10;
+        }
+        return Err(Error::bad(
+            Param::N,
+            n,
+            Range::Memory {
+                need_gib: crate::sysinfo::gib(need),
+                have_gib: crate::sysinfo::gib(crate::sysinfo::machine_memory()),
+                max: nmax,
+            },
+        ));
+    }
+    let mut op = fft::FftOperator::new(model);
+    let sol = solve::solve_observed(model, &mut op, params, start, obs)?;
+    let cmp = super::rays::compare_with(model, &sol, &PAPER_ANGLES, theory)?;
+    let side = model.modes.side();
+    Ok(LatticeReport {
+        g: model.g,
+        n,
+        modes: model.modes.kind,
+        noise: model.noise,
+        n_max: model.modes.n_max(),
+        sweeps: sol.sweeps,
+        residual: sol.residual,
+        seconds: sol.seconds,
+        gamma: sol.gamma.chunks(side).map(|c| c.to_vec()).collect(),
+        angles: cmp.angles,
+        max_rel_dev: cmp.max_rel_dev,
+        max_rel_dev_all_modes: cmp.max_rel_dev_all_modes,
+        iteration: params.iteration,
+    })
+}
+
+/// The fitted (A, B) per ray over a range of g: the data of "A(θ), B(θ) against g".
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct AbScan {
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: crate::modes::ModeKind,
+    /// Couplings.
+    pub g: Vec<f64>,
+    /// Angles, degrees.
+    pub degrees: Vec<f64>,
+    /// `a[angle][g]`: fitted A.
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    /// `b[angle][g]`: fitted B.
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+    /// The branch's A(g) (NaN beyond the fold).
+    #[serde(rename = "A_theory")]
+    pub a_theory: Vec<f64>,
+    /// The branch's B(g).
+    #[serde(rename = "B_theory")]
+    pub b_theory: Vec<f64>,
+}
+
+/// Solve the lattice at every g and fit each of the paper's rays, with the command's `theory`.
+///
+/// # Errors
+/// As [`run`]; N ≤ 2 has too few points per ray to fit.
+pub fn ab_scan(
+    gs: &[f64],
+    kind: crate::modes::ModeKind,
+    n: usize,
+    theory: &Theory,
+) -> Result<AbScan> {
+    let ms = ModeSet::new(kind, n)?;
+    let mut a = vec![Vec::new(); PAPER_ANGLES.len()];
+    let mut b = vec![Vec::new(); PAPER_ANGLES.len()];
+    for &g in gs {
+        let model = LatticeProblem::new(g, ms.clone())?;
+        let r = run_with(
+            &model,
+            solve::LatticeParams::default(),
+            theory,
+            &crate::observe::Quiet,
+        )?;
+        for (k, ray) in r.angles.iter().enumerate() {
+            let f = ray
+                .fit
+                .ok_or_else(|| Error::bad(Param::N, n, Range::Fit { min: 3 }))?;
+            a[k].push(f.a);
+            b[k].push(f.b);
+        }
+    }
+    let ab: Vec<(f64, f64)> = gs.iter().map(|&g| theory.ab_or_nan(g)).collect();
+    Ok(AbScan {
+        n,
+        modes: kind,
+        g: gs.to_vec(),
+        degrees: PAPER_ANGLES.to_vec(),
+        a,
+        b,
+        a_theory: ab.iter().map(|t| t.0).collect(),
+        b_theory: ab.iter().map(|t| t.1).collect(),
+    })
+}

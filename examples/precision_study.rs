@@ -13,8 +13,9 @@
 //! docs/langevin_precision.csv and prints the table.
 
 use fvk_sce::analysis::dynamics::correlations;
-use fvk_sce::analysis::validity::bands;
-use fvk_sce::langevin::{moments, Integrator, LangevinSim, Precision, Quiet, SimConfig};
+use fvk_sce::analysis::validity::{bands, Prediction};
+use fvk_sce::langevin::stats::units;
+use fvk_sce::langevin::{Integrator, LangevinSim, Precision, Quiet, SimConfig};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::output::table::Table;
 use std::time::Instant;
@@ -55,8 +56,9 @@ fn run(c: &SimConfig, ms: &ModeSet, sce: &[f64]) -> Ensemble {
         .and_then(|sim| sim.run(None, u64::MAX, &Quiet, &mut |_| Ok(())))
         .expect("the configuration is stable (exp-lm is stable below ~5e-6 at N = 20)");
     let seconds = t.elapsed().as_secs_f64();
-    let m = moments(&ck).expect("finished runs");
-    let (b, _) = bands(&m, sce, ms, c.g);
+    let u = units(&ck).expect("finished runs");
+    let model = c.model().expect("a valid model");
+    let (b, _) = bands(&u, &Prediction::from_gamma(&model, &u.modes, sce), ms);
     let corr = correlations(&ck, sce).expect("the runs measured correlations");
     let rates = corr
         .modes

@@ -28,6 +28,15 @@ pub struct Fit {
     pub b: f64,
     /// RMS of ln S_fit − ln S over the ray.
     pub rms: f64,
+    /// The standard error of A between independent runs (jackknife, simulations only).
+    #[serde(rename = "A_err", skip_serializing_if = "Option::is_none")]
+    pub a_err: Option<f64>,
+    /// The standard error of B between independent runs (jackknife, simulations only).
+    #[serde(rename = "B_err", skip_serializing_if = "Option::is_none")]
+    pub b_err: Option<f64>,
+    /// Degrees of freedom of `A_err`, `B_err` (runs − 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dof: Option<usize>,
 }
 
 struct FitProblem<'a> {
@@ -77,15 +86,6 @@ pub fn fit_s_form_weighted(
     a0: f64,
     b0: f64,
 ) -> Result<Fit> {
-    if n.len() < 3 {
-        return Err(Error::not_converged(
-            "S_n fit",
-            Reached::TooFewPoints { points: n.len() },
-        ));
-    }
-    let x: Vec<f64> = n.iter().map(|v| v / n_max).collect();
-    let ln_s: Vec<f64> = s.iter().map(|v| v.ln()).collect();
-    let ln_n2: Vec<f64> = n.iter().map(|v| 2.0 * v.ln()).collect();
     let w: Vec<f64> = match err {
         Some(e) => {
             let raw: Vec<f64> = s
@@ -98,11 +98,35 @@ pub fn fit_s_form_weighted(
         }
         None => vec![1.0; n.len()],
     };
+    fit_s_form_with_weights(n, s, &w, n_max, a0, b0)
+}
+
+/// [`fit_s_form`] with given weights w_i of (ln S_fit − ln S_i)².
+///
+/// # Errors
+/// As [`fit_s_form`].
+pub fn fit_s_form_with_weights(
+    n: &[f64],
+    s: &[f64],
+    w: &[f64],
+    n_max: f64,
+    a0: f64,
+    b0: f64,
+) -> Result<Fit> {
+    if n.len() < 3 {
+        return Err(Error::not_converged(
+            "S_n fit",
+            Reached::TooFewPoints { points: n.len() },
+        ));
+    }
+    let x: Vec<f64> = n.iter().map(|v| v / n_max).collect();
+    let ln_s: Vec<f64> = s.iter().map(|v| v.ln()).collect();
+    let ln_n2: Vec<f64> = n.iter().map(|v| 2.0 * v.ln()).collect();
     let prob = FitProblem {
         x: &x,
         ln_s: &ln_s,
         ln_n2: &ln_n2,
-        w: &w,
+        w,
     };
     let simplex = vec![vec![a0, b0], vec![a0 + 0.05, b0], vec![a0, b0 + 0.05]];
     let err = |e: argmin::core::Error| {
@@ -130,5 +154,8 @@ pub fn fit_s_form_weighted(
         a: best[0],
         b: best[1],
         rms: (cost / w.iter().sum::<f64>()).sqrt(),
+        a_err: None,
+        b_err: None,
+        dof: None,
     })
 }

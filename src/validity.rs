@@ -11,9 +11,9 @@
 //! the step (same time span) and marked; a second failure is recorded, never fatal. Cells
 //! are simulated through [`crate::report::cache`], so a killed sweep resumes where it stopped.
 
-use crate::analysis::validity::{bands, Band};
+use crate::analysis::validity::{bands, Band, Prediction};
 use crate::error::{Error, Param, Range, Result};
-use crate::langevin::{moments, Checkpoint, Integrator, Observe, SimConfig};
+use crate::langevin::{stats::units, Checkpoint, Integrator, Observe, SimConfig};
 use crate::modes::{ModeKind, ModeSet};
 use crate::zero_d::{self, Field, ZeroDPoint};
 use serde::Serialize;
@@ -174,10 +174,12 @@ pub struct Cell {
     pub time_units: f64,
     /// S/S_SCE − 1 by bands of |n|.
     pub bands: Vec<Band>,
-    /// Inverse-variance mean of S/S_SCE − 1 over the orbits with |n| ≥ 2.
+    /// Mean of S/S_SCE − 1 over the independent modes with |n| ≥ 2.
     pub excess_all: Option<f64>,
-    /// Its standard error.
+    /// Its standard error between runs.
     pub excess_all_err: Option<f64>,
+    /// Degrees of freedom of the errors (runs − 1).
+    pub dof: usize,
     /// Whether the first attempt blew up and the cell was rerun at half the step.
     pub retried: bool,
     /// Why the cell has no result, if it failed twice.
@@ -216,9 +218,13 @@ pub fn zero_d_curves() -> ZeroD {
 /// An invalid mode set in the checkpoint.
 pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
     let c = &ck.config;
-    let ms = ModeSet::new(c.modes, c.n)?;
-    let m = moments(ck)?;
-    let (b, all) = bands(&m, sce, &ms, c.g);
+    let model = c.model()?;
+    let u = units(ck)?;
+    let (b, all) = bands(
+        &u,
+        &Prediction::from_gamma(&model, &u.modes, sce),
+        &model.modes,
+    );
     Ok(Cell {
         g: c.g,
         n: c.n,
@@ -227,8 +233,9 @@ pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
         runs: c.runs,
         time_units: (c.steps - c.burn_in) as f64 * c.dt,
         bands: b,
-        excess_all: all.map(|a| a.0),
-        excess_all_err: all.map(|a| a.1),
+        excess_all: all.map(|a| a.value),
+        excess_all_err: all.map(|a| a.err),
+        dof: u.dof(),
         retried,
         error: None,
     })
@@ -322,6 +329,7 @@ impl Plan {
                             bands: vec![],
                             excess_all: None,
                             excess_all_err: None,
+                            dof: half.runs - 1,
                             retried: true,
                             error: Some(format!("{first}; at half the step: {second}")),
                         },

@@ -1,9 +1,10 @@
-//! The validity map: its bands (the edges of docs/benchmarks.md scaled to N, the excess as an
-//! inverse-variance mean over orbits), the plan of a cell, and a tiny sweep that resumes from
+//! The validity map: its bands (the edges of docs/benchmarks.md scaled to N, the excess as the
+//! mean over the band's modes with its error between runs), the plan of a cell, and a tiny sweep that resumes from
 //! its cache to the same numbers.
 
-use fvk_sce::analysis::validity::{band_edges, bands, versus_zero_d, Band};
-use fvk_sce::langevin::Moments;
+use fvk_sce::analysis::validity::{band_edges, bands, versus_zero_d, Band, Prediction};
+use fvk_sce::langevin::stats::{UnitKind, Units};
+use fvk_sce::model::Model;
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::validity::{plan_cell, Plan, ValidityParams};
 
@@ -21,11 +22,14 @@ fn the_bands_are_the_benchmark_bands_scaled_to_n() {
 }
 
 #[test]
-fn a_band_s_excess_is_the_inverse_variance_mean_over_its_orbits() {
-    // A synthetic run on the square N = 2 with S = S_sce(1 + k/100) on the k-th orbit.
+fn a_band_s_excess_is_the_mean_over_its_modes_with_the_error_between_runs() {
+    // Synthetic units on the square N = 2: run r gives S = S_pred(1 + k/100 + δ_r) on the k-th
+    // orbit, with a run offset δ_r shared by every mode of the run (a slow mode). The band
+    // mean's error must be the scatter of the band means between runs, whatever the number of
+    // orbits: averaging over orbits does not reduce a fluctuation they share.
     let ms = ModeSet::new(ModeKind::Square, 2).unwrap();
-    let g = 0.5;
-    let sce: Vec<f64> = (0..ms.side() * ms.side()).map(|i| 1.0 + i as f64).collect();
+    let model = Model::new(0.5, ms.clone()).unwrap();
+    let gamma: Vec<f64> = (0..ms.side() * ms.side()).map(|i| 1.0 + i as f64).collect();
     let modes: Vec<(i64, i64)> = ms
         .modes()
         .into_iter()
@@ -36,67 +40,52 @@ fn a_band_s_excess_is_the_inverse_variance_mean_over_its_orbits() {
     reps.sort_unstable();
     reps.dedup();
     let k_of = |m: (i64, i64)| reps.iter().position(|r| *r == m).unwrap() as f64;
-    let s_sce = |x: i64, y: i64| ((x * x + y * y) as f64) / (2.0 * sce[ms.index(x, y)]);
-    let s: Vec<f64> = modes
+    let pred = Prediction::from_gamma(&model, &modes, &gamma);
+    let offsets = [0.03, -0.01, 0.02, -0.04, 0.0];
+    let values: Vec<Vec<f64>> = offsets
         .iter()
-        .map(|&(x, y)| {
-            let r = orbit_of(x, y);
-            s_sce(r.0, r.1) * (1.0 + k_of(r) / 100.0)
+        .map(|d| {
+            modes
+                .iter()
+                .enumerate()
+                .map(|(j, &(x, y))| pred.s[j] * (1.0 + k_of(orbit_of(x, y)) / 100.0 + d))
+                .collect()
         })
         .collect();
-    let s_err: Vec<f64> = modes
-        .iter()
-        .map(|&(x, y)| {
-            let r = orbit_of(x, y);
-            s_sce(r.0, r.1) * 0.01 * (1.0 + k_of(r))
-        })
-        .collect();
-    let m = Moments {
+    let u = Units {
         modes: modes.clone(),
-        s: s.clone(),
-        s_err: s_err.clone(),
-        s_mode: s,
-        s_mode_err: s_err,
-        orbit_size: vec![1; modes.len()],
+        values,
+        kind: UnitKind::Runs,
     };
-    let (b, all) = bands(&m, &sce, &ms, g);
+    let (b, all) = bands(&u, &pred, &ms);
     // Orbits at |n| = 1, √2, 2, √5, √8: bands 1–2 hold two, 2–3 hold three.
     assert_eq!(b.iter().map(|x| x.orbits).collect::<Vec<_>>(), vec![2, 3]);
+    // The offsets' own standard error: every band's and the |n| ≥ 2 mean's error.
+    let r = offsets.len() as f64;
+    let mean_d = offsets.iter().sum::<f64>() / r;
+    let se = (offsets.iter().map(|d| (d - mean_d).powi(2)).sum::<f64>() / (r - 1.0) / r).sqrt();
     for band in &b {
-        let inside: Vec<(i64, i64)> = reps
-            .iter()
-            .copied()
-            .filter(|&(x, y)| {
+        let inside: Vec<usize> = (0..modes.len())
+            .filter(|&j| {
+                let (x, y) = modes[j];
                 let n = ((x * x + y * y) as f64).sqrt();
-                // Upper edges are exclusive except n_max, which the last band holds.
                 n >= band.n_lo - 1e-9
                     && (n < band.n_hi - 1e-9 || (band.n_hi - ms.n_max()).abs() < 1e-9)
             })
             .collect();
-        let w: Vec<f64> = inside
-            .iter()
-            .map(|&r| (0.01 * (1.0 + k_of(r))).powi(-2))
-            .collect();
         let want = inside
             .iter()
-            .zip(&w)
-            .map(|(&r, w)| w * k_of(r) / 100.0)
-            .sum::<f64>()
-            / w.iter().sum::<f64>();
-        assert!((band.excess - want).abs() < 1e-12, "{band:?} vs {want}");
-        assert!((band.excess_err - w.iter().sum::<f64>().sqrt().recip()).abs() < 1e-12);
-        let phi = inside
-            .iter()
-            .map(|&(x, y)| {
-                let n2 = (x * x + y * y) as f64;
-                1.0 - g * n2 * n2 / sce[ms.index(x, y)]
-            })
+            .map(|&j| k_of(orbit_of(modes[j].0, modes[j].1)) / 100.0 + mean_d)
             .sum::<f64>()
             / inside.len() as f64;
+        assert!((band.excess - want).abs() < 1e-12, "{band:?} vs {want}");
+        assert!((band.excess_err - se).abs() < 1e-12, "{band:?} vs {se}");
+        assert_eq!(band.dof, 4);
+        let phi = inside.iter().map(|&j| pred.phi[j]).sum::<f64>() / inside.len() as f64;
         assert!((band.phi - phi).abs() < 1e-12);
     }
-    // |n| ≥ 2: three orbits.
-    assert!(all.is_some());
+    let all = all.unwrap();
+    assert!((all.err - se).abs() < 1e-12 && all.dof == 4);
 }
 
 #[test]
@@ -107,6 +96,7 @@ fn the_zero_d_comparison_counts_bands_on_each_side() {
         n_hi: 4.0,
         excess,
         excess_err: 0.001,
+        dof: 7,
         phi: 0.8,
         orbits: 3,
     };

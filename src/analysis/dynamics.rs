@@ -35,6 +35,8 @@ pub struct Correlations {
     pub lags_per_level: usize,
     /// One entry per mode on each of the paper's rays.
     pub modes: Vec<ModeCorrelation>,
+    /// Degrees of freedom of every error here (jackknife over runs: runs − 1).
+    pub dof: usize,
 }
 
 /// C_n(t) of one mode and the rates read off it.
@@ -213,27 +215,10 @@ pub fn correlation_time(t: &[f64], c: &[f64]) -> std::result::Result<f64, String
     Ok((integral + at_cut / rate) / c0)
 }
 
-/// Jackknife mean-of-estimates and error of `f` over leave-one-out means of the `samples`
-/// (each a curve); `None` with fewer than two samples or where `f` fails on a subsample.
+/// The jackknife error of `f` over leave-one-out means of the `samples` (each a curve, one per
+/// run): [`super::jackknife::jackknife_error`].
 fn jackknife(samples: &[Vec<f64>], f: &dyn Fn(&[f64]) -> Option<f64>) -> Option<f64> {
-    let r = samples.len();
-    if r < 2 {
-        return None;
-    }
-    let len = samples[0].len();
-    let total: Vec<f64> = (0..len)
-        .map(|k| samples.iter().map(|s| s[k]).sum())
-        .collect();
-    let mut est = Vec::with_capacity(r);
-    for s in samples {
-        let loo: Vec<f64> = (0..len)
-            .map(|k| (total[k] - s[k]) / (r - 1) as f64)
-            .collect();
-        est.push(f(&loo)?);
-    }
-    let m = est.iter().sum::<f64>() / r as f64;
-    let var = est.iter().map(|e| (e - m).powi(2)).sum::<f64>() * (r - 1) as f64 / r as f64;
-    Some(var.sqrt())
+    super::jackknife::jackknife_error(samples, f)
 }
 
 /// The correlations of every mode on the paper's rays, against the lattice SCE Γ of the run's
@@ -299,6 +284,7 @@ pub fn correlations(ck: &Checkpoint, sce: &[f64]) -> Result<Correlations> {
         lag_steps,
         lags_per_level: cfg.corr_lags.unwrap_or(0),
         modes: out,
+        dof: runs.saturating_sub(1),
     })
 }
 

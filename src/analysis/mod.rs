@@ -9,6 +9,7 @@ pub type Curve = Vec<(f64, f64)>;
 
 pub mod continuum_errors;
 pub mod dynamics;
+pub mod jackknife;
 pub mod lattice_report;
 pub mod lattice_vs_continuum;
 pub mod rays;

@@ -3,10 +3,13 @@
 //! ray, the stationarity check, and the time correlations when they were measured.
 
 use super::dynamics::{correlations, Correlations};
+use super::jackknife::{jackknife_many, t_p_value};
+use super::validity::{bands, Band, Prediction};
 use crate::error::Result;
-use crate::langevin::stats::{moments, stationarity, BATCHES};
+use crate::fit::{fit_s_form, Fit};
+use crate::langevin::stats::{moments_of, orbit_positions, stationarity, units, UnitKind, Units};
 use crate::langevin::{Checkpoint, Integrator, Precision};
-use crate::modes::{ModeKind, ModeSet};
+use crate::modes::ModeKind;
 use serde::Serialize;
 
 /// One ray of a simulation result.
@@ -25,8 +28,9 @@ pub struct SimRay {
     /// The SCE prediction |n|²/(2Γ_n) of the same mode set (1/(2g|n|²) in the linear model).
     #[serde(rename = "S_sce")]
     pub s_sce: Vec<f64>,
-    /// `eq:S_n` fitted with A, B free, weighted by the error bars (None below 3 points).
-    pub fit: Option<crate::fit::Fit>,
+    /// `eq:S_n` fitted with A, B free (least squares on ln S, unweighted), with `A_err`,
+    /// `B_err` from the jackknife over runs (None below 3 points).
+    pub fit: Option<Fit>,
 }
 
 /// What `fvk-sce simulate` reports.
@@ -60,9 +64,13 @@ pub struct SimResult {
     /// ([`crate::langevin::Moments::s`]).
     #[serde(rename = "S")]
     pub s: Vec<Vec<f64>>,
-    /// Standard errors, same layout.
+    /// Standard errors between runs, same layout.
     #[serde(rename = "S_err")]
     pub s_err: Vec<Vec<f64>>,
+    /// Degrees of freedom of every error bar of this result (units − 1).
+    pub dof: usize,
+    /// What the independent units are: "runs", or the 10 "batches" of a single run.
+    pub error_units: UnitKind,
     /// Each mode's own mean |ξ_n|², not orbit-averaged (to check the symmetry), same layout.
     #[serde(rename = "S_mode")]
     pub s_mode: Vec<Vec<f64>>,
@@ -71,11 +79,22 @@ pub struct SimResult {
     pub s_mode_err: Vec<Vec<f64>>,
     /// The paper's rays.
     pub angles: Vec<SimRay>,
+    /// S/S_SCE − 1 against the first-order SCE by bands of |n| (the validity map's bands),
+    /// errors between runs.
+    pub bands: Vec<Band>,
+    /// The same over every mode with |n| ≥ 2.
+    pub excess_all: Option<f64>,
+    /// Its standard error between runs.
+    pub excess_all_err: Option<f64>,
     /// Stationarity check (THEORY.md §1): the mode-averaged relative change of S from the first
     /// to the second half of the accumulation, in standard errors between runs (a t-statistic
     /// with runs − 1 degrees of freedom); `None` with one run. Above ~4 the burn-in was probably
     /// too short.
     pub stationarity_z: Option<f64>,
+    /// Its degrees of freedom (runs − 1).
+    pub stationarity_dof: Option<usize>,
+    /// The two-sided p-value of `stationarity_z` under Student's t with that dof.
+    pub stationarity_p: Option<f64>,
     /// The time correlations of the ray modes, when the run measured them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub correlations: Option<Correlations>,
@@ -107,7 +126,7 @@ impl SimResult {
     }
 
     /// As [`SimResult::from_checkpoint`], with the lattice SCE Γ of the run's mode set (`sce`,
-    /// on [`ModeSet::index`]) and the fits' starting (A, B) given.
+    /// on [`crate::modes::ModeSet::index`]) and the fits' starting (A, B) given.
     ///
     /// # Errors
     /// Fit errors.
@@ -118,8 +137,10 @@ impl SimResult {
         (a0, b0): (f64, f64),
     ) -> Result<Self> {
         let cfg = &ck.config;
-        let ms = ModeSet::new(cfg.modes, cfg.n)?;
-        let m = moments(ck)?;
+        let model = cfg.model()?;
+        let ms = &model.modes;
+        let u = units(ck)?;
+        let m = moments_of(&u);
         let side = ms.side();
         let nn = cfg.n as i64;
         let grid = |values: &[f64]| {
@@ -133,6 +154,15 @@ impl SimResult {
         };
         let (s, e) = (grid(&m.s), grid(&m.s_err));
         let (s_mode, s_mode_err) = (grid(&m.s_mode), grid(&m.s_mode_err));
+        // In the linear model the prediction is the exact OU one, w(n)/(2g|n|⁴).
+        let pred = if cfg.linear {
+            Prediction::linear(&model, &u.modes)
+        } else {
+            Prediction::from_gamma(&model, &u.modes, sce)
+        };
+        let position: std::collections::HashMap<(i64, i64), usize> =
+            u.modes.iter().enumerate().map(|(j, &k)| (k, j)).collect();
+        let orbits = orbit_positions(&u.modes);
         let mut angles = Vec::new();
         for deg in crate::lattice::PAPER_ANGLES {
             let pts = ms.ray(deg);
@@ -144,32 +174,29 @@ impl SimResult {
                 s_sce: vec![],
                 fit: None,
             };
+            // The orbit of each ray point, as positions in the units' modes.
+            let mut members: Vec<&[usize]> = Vec::new();
             for (x, y) in pts {
-                let n2 = (x * x + y * y) as f64;
-                ray.n.push(n2.sqrt());
-                ray.s.push(s[(x + nn) as usize][(y + nn) as usize]);
-                ray.s_err.push(e[(x + nn) as usize][(y + nn) as usize]);
-                // In the linear model the prediction is the exact OU one, w(n)/(2g|n|⁴).
-                ray.s_sce.push(if cfg.linear {
-                    cfg.noise.s_of_gamma(n2, cfg.g * n2 * n2)
+                let canon = if y > 0 || (y == 0 && x > 0) {
+                    (x, y)
                 } else {
-                    cfg.noise.s_of_gamma(n2, sce[ms.index(x, y)])
-                });
+                    (-x, -y)
+                };
+                let j = position[&canon];
+                members.push(&orbits[j]);
+                ray.n.push(((x * x + y * y) as f64).sqrt());
+                ray.s.push(m.s[j]);
+                ray.s_err.push(m.s_err[j]);
+                ray.s_sce.push(pred.s[j]);
             }
-            let usable = ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3;
-            if usable {
-                let err = (ck.runs.len() > 1 || BATCHES > 1).then_some(ray.s_err.as_slice());
-                ray.fit = Some(crate::fit::fit_s_form_weighted(
-                    &ray.n,
-                    &ray.s,
-                    err.filter(|e| e.iter().all(|v| *v > 0.0)),
-                    ms.n_max(),
-                    a0,
-                    b0,
-                )?);
+            if ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3 {
+                ray.fit = Some(ray_fit(&u, &members, &ray, ms.n_max(), (a0, b0))?);
             }
             angles.push(ray);
         }
+        let (bands, all) = bands(&u, &pred, ms);
+        let stationarity_z = stationarity(ck);
+        let stationarity_dof = stationarity_z.map(|_| ck.runs.len() - 1);
         let correlations = match cfg.corr_lags {
             Some(_) => Some(correlations(ck, sce)?),
             None => None,
@@ -189,11 +216,56 @@ impl SimResult {
             steps_per_second,
             s,
             s_err: e,
+            dof: u.dof(),
+            error_units: u.kind,
             s_mode,
             s_mode_err,
             angles,
-            stationarity_z: stationarity(ck),
+            bands,
+            excess_all: all.map(|a| a.value),
+            excess_all_err: all.map(|a| a.err),
+            stationarity_z,
+            stationarity_dof,
+            stationarity_p: stationarity_z
+                .zip(stationarity_dof)
+                .map(|(z, d)| t_p_value(z, d)),
             correlations,
         })
     }
+}
+
+/// `eq:S_n` fitted to a ray's S, unweighted on ln S, and the jackknife of A and B over the units:
+/// each leave-one-out mean of the orbit-averaged S is refitted from the whole sample's (A, B).
+/// `members[i]` are the positions in `u.modes` of ray point i's orbit.
+///
+/// Unweighted, because weights (S/σ)² from errors estimated on a few runs make the fitted
+/// value depend on the noise of the weights: the form misfits S by several per cent, far more
+/// than S's errors, so the weights move (A, B). Measured (tests/errors.rs, N = 4, 20 seeds of 6
+/// runs): weighted fits scattered 5–12× their jackknife errors between seeds, unweighted ones
+/// 0.8–1.2×.
+fn ray_fit(
+    u: &Units,
+    members: &[&[usize]],
+    ray: &SimRay,
+    n_max: f64,
+    (a0, b0): (f64, f64),
+) -> Result<Fit> {
+    let mut fit = fit_s_form(&ray.n, &ray.s, n_max, a0, b0)?;
+    let (a, b) = (fit.a, fit.b);
+    let ray_s = |m: &[f64]| -> Vec<f64> {
+        members
+            .iter()
+            .map(|o| o.iter().map(|&j| m[j]).sum::<f64>() / o.len() as f64)
+            .collect()
+    };
+    let est = jackknife_many(&u.values, 2, |m| {
+        match fit_s_form(&ray.n, &ray_s(m), n_max, a, b) {
+            Ok(f) => vec![Some(f.a), Some(f.b)],
+            Err(_) => vec![None, None],
+        }
+    });
+    fit.a_err = est[0].map(|e| e.err);
+    fit.b_err = est[1].map(|e| e.err);
+    fit.dof = est[0].map(|e| e.dof);
+    Ok(fit)
 }

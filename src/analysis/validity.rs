@@ -1,9 +1,19 @@
-//! How far a simulation's S_n is from the first-order SCE's |n|²/(2Γ_n), by bands of |n|:
-//! the excess S/S_SCE − 1 (inverse-variance mean over the distinct symmetry orbits of a band,
-//! standard errors between runs) and the band's mean nonlinear fraction φ = 1 − g|n|⁴/Γ_n,
-//! the variable on which the 0-D analogue ([`crate::zero_d`]) is set beside it.
+//! How far a simulation's S_n is from a closure's prediction (the first-order SCE's
+//! w(n)/(2Γ_n) unless told otherwise), by bands of |n|: the excess S/S_pred − 1, the mean over
+//! the band's independent modes, with its error from the scatter between runs
+//! ([`super::jackknife`]; the statistic is linear in the run means, so the jackknife is the
+//! between-run standard error), and the band's mean nonlinear fraction φ = 1 − g|n|⁴/Γ_n, the
+//! variable on which the 0-D analogue ([`crate::zero_d`]) is set beside it.
+//!
+//! Until issue 18 the band mean was an inverse-variance mean over the band's orbits with the
+//! orbits taken as independent: they are not (they share the run's slow modes), and weights from
+//! errors estimated on a few runs favour the orbits that fluctuated low. Both made the old band
+//! errors several times too small.
 
-use crate::langevin::{orbit, Moments};
+use super::jackknife::{jackknife_many, t_quantile, Estimate};
+use crate::langevin::orbit;
+use crate::langevin::stats::Units;
+use crate::model::Model;
 use crate::modes::ModeSet;
 use serde::Serialize;
 
@@ -14,14 +24,49 @@ pub struct Band {
     pub n_lo: f64,
     /// Upper edge (exclusive; the last band includes n_max).
     pub n_hi: f64,
-    /// S/S_SCE − 1, inverse-variance mean over the band's orbits.
+    /// S/S_pred − 1, the mean over the band's independent modes.
     pub excess: f64,
-    /// Its standard error.
+    /// Its standard error between runs.
     pub excess_err: f64,
-    /// Mean of 1 − g|n|⁴/Γ_n over the band's orbits.
+    /// Degrees of freedom of `excess_err` (runs − 1).
+    pub dof: usize,
+    /// Mean of 1 − g|n|⁴/Γ_n over the band's independent modes.
     pub phi: f64,
-    /// Distinct orbits in the band.
+    /// Distinct symmetry orbits in the band.
     pub orbits: usize,
+}
+
+/// A closure's prediction for each independent mode of a run: S_pred and φ = 1 − g|n|⁴/Γ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prediction {
+    /// S_pred per mode.
+    pub s: Vec<f64>,
+    /// φ per mode.
+    pub phi: Vec<f64>,
+}
+
+impl Prediction {
+    /// From a Γ on the mode set's full index ([`ModeSet::index`]): S = w(n)/(2Γ_n).
+    pub fn from_gamma(model: &Model, modes: &[(i64, i64)], gamma: &[f64]) -> Self {
+        let ms = &model.modes;
+        let (s, phi) = modes
+            .iter()
+            .map(|&(x, y)| {
+                let n2 = (x * x + y * y) as f64;
+                let gm = gamma[ms.index(x, y)];
+                (model.noise.s_of_gamma(n2, gm), 1.0 - model.g * n2 * n2 / gm)
+            })
+            .unzip();
+        Prediction { s, phi }
+    }
+
+    /// The linear model's exact S = w(n)/(2g|n|⁴), φ = 0.
+    pub fn linear(model: &Model, modes: &[(i64, i64)]) -> Self {
+        Prediction {
+            s: modes.iter().map(|&(x, y)| model.linear_s(x, y)).collect(),
+            phi: vec![0.0; modes.len()],
+        }
+    }
 }
 
 /// The bands of docs/benchmarks.md (6, 10, 15, 20, 25 and n_max at N = 20) scaled to N, below
@@ -39,68 +84,65 @@ pub fn band_edges(n: usize, n_max: f64) -> Vec<f64> {
     edges
 }
 
-/// Inverse-variance mean of (value, error) pairs with error > 0, and its standard error.
-fn weighted(points: &[(f64, f64)]) -> Option<(f64, f64)> {
-    let (mut sw, mut swx) = (0.0, 0.0);
-    for &(x, e) in points {
-        if e > 0.0 && x.is_finite() {
-            sw += 1.0 / (e * e);
-            swx += x / (e * e);
-        }
-    }
-    (sw > 0.0).then(|| (swx / sw, sw.sqrt().recip()))
+/// Which band of `edges` holds |n| = `r` (upper edges exclusive, the last one holds n_max).
+fn band_of(edges: &[f64], r: f64) -> Option<usize> {
+    edges.windows(2).position(|w| r >= w[0] - 1e-9 && r < w[1])
 }
 
-/// The bands of one simulation and the excess over every orbit with |n| ≥ 2: `m` its
-/// moments, `sce` the lattice SCE Γ of its mode set (on [`ModeSet::index`]).
-pub fn bands(m: &Moments, sce: &[f64], ms: &ModeSet, g: f64) -> (Vec<Band>, Option<(f64, f64)>) {
-    // One representative per orbit: (|n|, excess, error, φ).
-    let reps: Vec<(f64, f64, f64, f64)> = m
+/// The bands of one simulation against `pred`, and the excess over every mode with |n| ≥ 2:
+/// `u` its units ([`crate::langevin::stats::units`]), `pred` the prediction for `u.modes`.
+pub fn bands(u: &Units, pred: &Prediction, ms: &ModeSet) -> (Vec<Band>, Option<Estimate>) {
+    let edges = band_edges(ms.n, ms.n_max());
+    let nb = edges.len() - 1;
+    let radius: Vec<f64> = u
         .modes
         .iter()
-        .enumerate()
-        .filter(|&(_, &(x, y))| orbit(x, y)[0] == (x, y))
-        .map(|(j, &(x, y))| {
-            let n2 = (x * x + y * y) as f64;
-            let gamma = sce[ms.index(x, y)];
-            let s_sce = n2 / (2.0 * gamma);
-            (
-                n2.sqrt(),
-                m.s[j] / s_sce - 1.0,
-                m.s_err[j] / s_sce,
-                1.0 - g * n2 * n2 / gamma,
-            )
-        })
+        .map(|&(x, y)| ((x * x + y * y) as f64).sqrt())
         .collect();
-    let edges = band_edges(ms.n, ms.n_max());
-    let mut out = Vec::new();
-    for w in edges.windows(2) {
-        let inside: Vec<&(f64, f64, f64, f64)> = reps
-            .iter()
-            .filter(|r| r.0 >= w[0] - 1e-9 && r.0 < w[1])
-            .collect();
-        if inside.is_empty() {
-            continue;
+    let member: Vec<Option<usize>> = radius.iter().map(|&r| band_of(&edges, r)).collect();
+    // The statistic of a mean vector m (per mode): band means of m/S_pred − 1, then |n| ≥ 2.
+    let stat = |m: &[f64]| -> Vec<Option<f64>> {
+        let (mut sum, mut cnt) = (vec![0.0; nb + 1], vec![0usize; nb + 1]);
+        for (j, &b) in member.iter().enumerate() {
+            let e = m[j] / pred.s[j] - 1.0;
+            if let Some(b) = b {
+                sum[b] += e;
+                cnt[b] += 1;
+            }
+            if radius[j] >= 2.0 - 1e-9 {
+                sum[nb] += e;
+                cnt[nb] += 1;
+            }
         }
-        let pts: Vec<(f64, f64)> = inside.iter().map(|r| (r.1, r.2)).collect();
-        let Some((excess, excess_err)) = weighted(&pts) else {
-            continue;
-        };
+        sum.iter()
+            .zip(&cnt)
+            .map(|(s, &c)| (c > 0).then(|| s / c as f64))
+            .collect()
+    };
+    let est = jackknife_many(&u.values, nb + 1, stat);
+    let mut out = Vec::new();
+    for (b, w) in edges.windows(2).enumerate() {
+        let Some(e) = est[b] else { continue };
+        let inside: Vec<usize> = (0..u.modes.len())
+            .filter(|&j| member[j] == Some(b))
+            .collect();
+        let mut orbits: Vec<(i64, i64)> = inside
+            .iter()
+            .map(|&j| orbit(u.modes[j].0, u.modes[j].1)[0])
+            .collect();
+        orbits.sort_unstable();
+        orbits.dedup();
         out.push(Band {
             n_lo: w[0],
             n_hi: w[1].min(ms.n_max()),
-            excess,
-            excess_err,
-            phi: inside.iter().map(|r| r.3).sum::<f64>() / inside.len() as f64,
-            orbits: inside.len(),
+            excess: e.value,
+            excess_err: e.err,
+            dof: e.dof,
+            phi: inside.iter().map(|&j| pred.phi[j]).sum::<f64>() / inside.len() as f64,
+            orbits: orbits.len(),
         });
     }
-    let all: Vec<(f64, f64)> = reps
-        .iter()
-        .filter(|r| r.0 >= 2.0)
-        .map(|r| (r.1, r.2))
-        .collect();
-    (out, weighted(&all))
+    (out, est[nb])
 }
 
 /// The sheet's bands against the 0-D curves at the same φ.
@@ -108,9 +150,10 @@ pub fn bands(m: &Moments, sce: &[f64], ms: &ModeSet, g: f64) -> (Vec<Band>, Opti
 pub struct VersusZeroD {
     /// Bands compared (|n| ≥ 3, φ > 0).
     pub bands: usize,
-    /// Of these, how many lie above the complex 0-D curve by more than 2 standard errors.
+    /// Of these, how many lie above the complex 0-D curve by more than the two-sided 95 %
+    /// Student-t quantile of their errors (t₀.₉₇₅ with the band's dof: 3.18 at dof 3).
     pub above_complex: usize,
-    /// How many lie below it by more than 2 standard errors.
+    /// How many lie below it by as much.
     pub below_complex: usize,
     /// Mean of excess − complex 0-D excess at the band's φ.
     pub mean_minus_complex: f64,
@@ -131,9 +174,10 @@ pub fn versus_zero_d<'a>(bands: impl Iterator<Item = &'a Band>) -> Option<Versus
         k += 1;
         dc += b.excess - c;
         dr += b.excess - r;
-        if b.excess - c > 2.0 * b.excess_err {
+        let t = t_quantile(0.95, b.dof);
+        if b.excess - c > t * b.excess_err {
             above += 1;
-        } else if c - b.excess > 2.0 * b.excess_err {
+        } else if c - b.excess > t * b.excess_err {
             below += 1;
         }
         if c > 0.005 {

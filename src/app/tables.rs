@@ -229,18 +229,55 @@ pub fn simulation(r: &SimResult) {
         }
     }
     print!("{}", t.render());
+    println!(
+        "errors: the scatter between {} independent {} ({} degrees of freedom)",
+        r.dof + 1,
+        match r.error_units {
+            fvk_sce::langevin::stats::UnitKind::Runs => "runs",
+            fvk_sce::langevin::stats::UnitKind::Batches => "batches of the one run",
+        },
+        r.dof
+    );
+    let pm = |v: f64, e: Option<f64>| match e {
+        Some(e) => format!("{v:.4} ± {}", sig(e, 2)),
+        None => format!("{v:.4}"),
+    };
     for ray in &r.angles {
         if let Some(f) = ray.fit {
-            println!("fit {:>2} deg: A = {:.4}, B = {:.4}", ray.degrees, f.a, f.b);
+            println!(
+                "fit {:>2} deg: A = {}, B = {}",
+                ray.degrees,
+                pm(f.a, f.a_err),
+                pm(f.b, f.b_err)
+            );
         }
+    }
+    if !r.bands.is_empty() {
+        let mut b = Table::new(["|n| band", "S/S_sce - 1", "err", "phi", "orbits"]);
+        for band in &r.bands {
+            b.push([
+                format!("[{:.2}, {:.2})", band.n_lo, band.n_hi),
+                format!("{:+.2} %", 100.0 * band.excess),
+                format!("{:.2} %", 100.0 * band.excess_err),
+                format!("{:.2}", band.phi),
+                band.orbits.to_string(),
+            ]);
+        }
+        println!("against the first-order SCE, by bands of |n|:");
+        print!("{}", b.render());
     }
     if let Some(c) = &r.correlations {
         correlations(c);
     }
-    if let Some(z) = r.stationarity_z {
+    if let (Some(z), Some(d), Some(p)) = (r.stationarity_z, r.stationarity_dof, r.stationarity_p) {
         println!(
-            "stationarity: S of the first and second half differ by {z:.1} standard errors{}",
-            if z > 4.0 { " (burn-in too short?)" } else { "" }
+            "stationarity: S of the first and second half differ by {z:.1} standard errors \
+             (t with {d} dof, p = {p:.2}){}",
+            if p < 0.01 {
+                " (burn-in too short?)"
+            } else {
+                ""
+            }
         );
     }
 }

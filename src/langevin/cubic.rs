@@ -8,7 +8,7 @@
 //! columns that can be nonzero (|k_y| ≤ N for ξ and N, ≤ 2N for P and Φ).
 //!
 //! How the work is laid out, because it sets the speed: spectra live column-major
-//! ([k_y][k_x], only the columns that can be nonzero), so the complex transforms along k_x run
+//! (`[k_y][k_x]`, only the columns that can be nonzero), so the complex transforms along k_x run
 //! on contiguous memory with no transposes between passes, and the three derivatives of a pass
 //! are transformed in one rustfft call. Along k_y two real grid rows travel as one complex row
 //! (row x in the real part, row x + 1 in the imaginary part; their half spectra A, B enter as

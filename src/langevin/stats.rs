@@ -28,6 +28,8 @@ pub struct Moments {
     pub s_mode_err: Vec<f64>,
     /// Number of independent modes in each mode's orbit (2 or 4).
     pub orbit_size: Vec<usize>,
+    /// Degrees of freedom of the errors: units − 1 ([`Units::dof`]).
+    pub dof: usize,
 }
 
 /// The independent modes (k_y > 0, or k_y = 0 and k_x > 0) of the orbit of (x, y) under the
@@ -79,27 +81,60 @@ pub(crate) fn independent_modes(ck: &Checkpoint) -> Result<Vec<(i64, i64)>> {
         .collect())
 }
 
-/// Mean and standard error of S_n from a finished checkpoint.
+/// What the independent units of an ensemble are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum UnitKind {
+    /// Independent runs (two or more).
+    Runs,
+    /// The 10 consecutive batches of a single run: independent only when a batch is
+    /// much longer than the slowest mode's correlation time.
+    Batches,
+}
+
+/// The independent units of a finished ensemble: for every run (or every batch of a single
+/// run) the mean |ξ_j|² of each independent mode j. Every error bar is the scatter of its
+/// statistic between these ([`crate::analysis::jackknife`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Units {
+    /// (kx, ky) of each independent mode.
+    pub modes: Vec<(i64, i64)>,
+    /// `values[unit][mode]`.
+    pub values: Vec<Vec<f64>>,
+    /// Runs or batches.
+    pub kind: UnitKind,
+}
+
+impl Units {
+    /// Degrees of freedom of an error between the units: units − 1.
+    pub fn dof(&self) -> usize {
+        self.values.len().saturating_sub(1)
+    }
+
+    /// The units with each mode's value replaced by its orbit's mean (the stationary S is
+    /// constant on orbits of the square's symmetry group).
+    pub fn orbit_averaged(&self) -> Vec<Vec<f64>> {
+        let orbits = orbit_positions(&self.modes);
+        self.values.iter().map(|v| orbit_mean(&orbits, v)).collect()
+    }
+}
+
+/// The units of a finished checkpoint: one per run, or the batches of a single run.
 ///
 /// # Errors
 /// An invalid mode set in the checkpoint's configuration.
-pub fn moments(ck: &Checkpoint) -> Result<Moments> {
+pub fn units(ck: &Checkpoint) -> Result<Units> {
     let modes = independent_modes(ck)?;
     let k = modes.len();
-    // Samples: one mean per run, or one per batch for a single run.
-    let mut samples: Vec<Vec<f64>> = Vec::new();
+    let mut values: Vec<Vec<f64>> = Vec::new();
     for r in &ck.runs {
-        let per_batch: Vec<Vec<f64>> = (0..BATCHES)
-            .filter(|&b| r.counts[b] > 0)
-            .map(|b| {
+        if ck.runs.len() == 1 {
+            values.extend((0..BATCHES).filter(|&b| r.counts[b] > 0).map(|b| {
                 r.sums[b]
                     .iter()
                     .map(|&x| f64::from_bits(x) / r.counts[b] as f64)
-                    .collect()
-            })
-            .collect();
-        if ck.runs.len() == 1 {
-            samples.extend(per_batch);
+                    .collect::<Vec<f64>>()
+            }));
         } else {
             let total: u64 = r.counts.iter().sum();
             let mut m = vec![0.0; k];
@@ -108,21 +143,46 @@ pub fn moments(ck: &Checkpoint) -> Result<Moments> {
                     *mj += f64::from_bits(x);
                 }
             }
-            samples.push(m.iter().map(|x| x / total.max(1) as f64).collect());
+            values.push(m.iter().map(|x| x / total.max(1) as f64).collect());
         }
     }
-    let orbits = orbit_positions(&modes);
-    let symmetric: Vec<Vec<f64>> = samples.iter().map(|v| orbit_mean(&orbits, v)).collect();
-    let (s_mode, s_mode_err) = mean_and_error(&samples, k);
-    let (s, s_err) = mean_and_error(&symmetric, k);
-    Ok(Moments {
+    let kind = if ck.runs.len() == 1 {
+        UnitKind::Batches
+    } else {
+        UnitKind::Runs
+    };
+    Ok(Units {
         modes,
+        values,
+        kind,
+    })
+}
+
+/// Mean and standard error of S_n from a finished checkpoint ([`units`], then
+/// [`moments_of`]).
+///
+/// # Errors
+/// An invalid mode set in the checkpoint's configuration.
+pub fn moments(ck: &Checkpoint) -> Result<Moments> {
+    Ok(moments_of(&units(ck)?))
+}
+
+/// Mean and standard error between the units of S_n, orbit-averaged and per mode.
+pub fn moments_of(u: &Units) -> Moments {
+    let k = u.modes.len();
+    let orbits = orbit_positions(&u.modes);
+    let symmetric = u.orbit_averaged();
+    let (s_mode, s_mode_err) = mean_and_error(&u.values, k);
+    let (s, s_err) = mean_and_error(&symmetric, k);
+    Moments {
+        modes: u.modes.clone(),
         s,
         s_err,
         s_mode,
         s_mode_err,
         orbit_size: orbits.iter().map(Vec::len).collect(),
-    })
+        dof: u.dof(),
+    }
 }
 
 /// Each mode's value replaced by the mean over its orbit.

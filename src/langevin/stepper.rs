@@ -76,7 +76,7 @@ impl std::fmt::Debug for CubicTerm {
     }
 }
 
-/// An integrator for one run of a [`LangevinSim`], with its FFT plans and scratch.
+/// An integrator for one run of a [`super::LangevinSim`], with its FFT plans and scratch.
 pub struct Stepper {
     cubic: CubicTerm,
     /// Half-spectrum index of each independent mode.

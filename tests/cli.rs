@@ -1,37 +1,10 @@
 //! The binary as a user drives it: JSON documents, tables, files, and one-line errors with exit
 //! code 2 for bad input.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{fvk, json_of, refuses};
 use serde_json::Value;
-
-fn fvk() -> Command {
-    Command::cargo_bin("fvk-sce").unwrap()
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = fvk().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
-
-/// Runs the command, expects exit code 2 and exactly one stderr line containing every needle.
-fn refuses(args: &[&str], needles: &[&str]) {
-    let out = fvk().args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?} exit code");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: stderr is not one line: {err}"
-    );
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
-    }
-}
 
 #[test]
 fn ab_json_has_the_documented_shape() {

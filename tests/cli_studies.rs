@@ -2,33 +2,9 @@
 //! `plot dynamics`, `validity` (a tiny grid) and `validity --zero-d`, their JSON keys, files,
 //! and one-line errors with exit code 2 for bad input.
 
-use assert_cmd::Command;
-use serde_json::Value;
+mod common;
 
-fn fvk() -> Command {
-    Command::cargo_bin("fvk-sce").unwrap()
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = fvk().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
-
-/// Exit code 2 and exactly one stderr line containing every needle.
-fn refuses(args: &[&str], needles: &[&str]) {
-    let out = fvk().args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?} exit code");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
-    }
-}
+use common::{fvk, json_of, refuses};
 
 fn tmp(name: &str) -> std::path::PathBuf {
     std::env::temp_dir().join(format!("fvk-cli-studies-{}-{name}", std::process::id()))

@@ -3,7 +3,9 @@
 //! gives S_n = 1/(2g|n|²) within its own error bars (axis modes checked separately), the
 //! deterministic part lowers the stretching energy, and resuming reproduces a run bit for bit.
 
-use fvk_sce::langevin::cubic::{triple_sum, Cubic};
+mod common;
+
+use fvk_sce::langevin::cubic::{triple_sum, Cubic, SpectralFloat};
 use fvk_sce::langevin::rng::Rng;
 use fvk_sce::langevin::sim::{
     moments, simulate, Checkpoint, Integrator, Moments, Quiet, SimConfig,
@@ -49,28 +51,44 @@ fn random_field(ms: &ModeSet, seed: u64) -> impl Fn(i64, i64) -> C {
     move |x, y| map.get(&(x, y)).copied().unwrap_or(C::new(0.0, 0.0))
 }
 
+/// One mode's cubic term: (mode, pseudo-spectral, triple sum).
+type CubicPair = ((i64, i64), C, C);
+
+/// The cubic term in precision `T` against the direct triple sum on a random real field of the
+/// mode set: per mode of the upper half (ky >= 0), a [`CubicPair`], and the largest
+/// |triple sum| as the scale of the errors.
+fn cubic_against_triple_sum<T: SpectralFloat>(
+    kind: ModeKind,
+    n: usize,
+    seed: u64,
+) -> (Vec<CubicPair>, f64) {
+    let ms = ModeSet::new(kind, n).unwrap();
+    let f = random_field(&ms, seed);
+    let mut cubic = Cubic::<T>::with_precision(&ms);
+    let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+    for (x, y) in ms.modes() {
+        if y >= 0 {
+            xi[cubic.index(x, y)] = f(x, y);
+        }
+    }
+    let mut out = vec![C::new(0.0, 0.0); xi.len()];
+    cubic.eval(&xi, &mut out);
+    let reference = triple_sum(&ms, &f);
+    let scale = reference.iter().map(|(_, v)| v.norm()).fold(0.0, f64::max);
+    let pairs = reference
+        .into_iter()
+        .filter(|&((_, y), _)| y >= 0)
+        .map(|((x, y), v)| ((x, y), out[cubic.index(x, y)], v))
+        .collect();
+    (pairs, scale)
+}
+
 #[test]
 fn pseudo_spectral_cubic_term_equals_the_triple_sum() {
     for kind in [ModeKind::Square, ModeKind::Disk] {
         for n in [1usize, 2, 3, 4] {
-            let ms = ModeSet::new(kind, n).unwrap();
-            let f = random_field(&ms, 7 + n as u64);
-            let mut cubic = Cubic::new(&ms);
-            let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
-            for (x, y) in ms.modes() {
-                if y >= 0 {
-                    xi[cubic.index(x, y)] = f(x, y);
-                }
-            }
-            let mut out = vec![C::new(0.0, 0.0); xi.len()];
-            cubic.eval(&xi, &mut out);
-            let reference = triple_sum(&ms, &f);
-            let scale = reference.iter().map(|(_, v)| v.norm()).fold(0.0, f64::max);
-            for ((x, y), v) in reference {
-                if y < 0 {
-                    continue;
-                }
-                let got = out[cubic.index(x, y)];
+            let (pairs, scale) = cubic_against_triple_sum::<f64>(kind, n, 7 + n as u64);
+            for ((x, y), got, v) in pairs {
                 assert!(
                     (got - v).norm() <= 1e-12 * scale,
                     "{kind:?} N={n} ({x},{y}): {got} vs {v}"
@@ -105,11 +123,7 @@ fn cli_error(c: &SimConfig) -> String {
     if c.linear {
         args.push("--linear".into());
     }
-    let out = assert_cmd::Command::cargo_bin("fvk-sce")
-        .unwrap()
-        .args(&args)
-        .output()
-        .unwrap();
+    let out = common::fvk().args(&args).output().unwrap();
     assert_eq!(out.status.code(), Some(1), "{args:?}");
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
@@ -529,28 +543,13 @@ fn the_step_suggested_after_a_blow_up_is_stable_at_n_20() {
 
 #[test]
 fn the_cubic_term_in_f32_is_the_triple_sum_to_single_precision() {
-    use fvk_sce::langevin::cubic::Cubic as CubicT;
     for kind in [ModeKind::Square, ModeKind::Disk] {
         for n in [2usize, 4, 6] {
-            let ms = ModeSet::new(kind, n).unwrap();
-            let f = random_field(&ms, 31 + n as u64);
-            let mut cubic = CubicT::<f32>::with_precision(&ms);
-            let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
-            for (x, y) in ms.modes() {
-                if y >= 0 {
-                    xi[cubic.index(x, y)] = f(x, y);
-                }
-            }
-            let mut out = vec![C::new(0.0, 0.0); xi.len()];
-            cubic.eval(&xi, &mut out);
-            let reference = triple_sum(&ms, &f);
-            let scale = reference.iter().map(|(_, v)| v.norm()).fold(0.0, f64::max);
-            let mut worst = 0.0f64;
-            for ((x, y), v) in reference {
-                if y >= 0 {
-                    worst = worst.max((out[cubic.index(x, y)] - v).norm() / scale);
-                }
-            }
+            let (pairs, scale) = cubic_against_triple_sum::<f32>(kind, n, 31 + n as u64);
+            let worst = pairs
+                .iter()
+                .map(|(_, got, v)| (got - v).norm() / scale)
+                .fold(0.0f64, f64::max);
             // Single precision: far above f64 rounding (so it is f32), within a few hundred
             // ulps of f32 (ε = 6e-8) relative to the largest mode.
             assert!(worst < 3e-5, "{kind:?} N={n}: relative error {worst}");

@@ -6,9 +6,11 @@
 //! [`Error::exit_code`] maps an error onto the CLI's contract: 2 for bad input, 1 for a numerical
 //! or I/O failure.
 
+mod number;
 mod reached;
 mod valid;
 
+pub use number::{shorten, Short};
 pub use reached::Reached;
 use thiserror::Error;
 pub use valid::{Param, Range};
@@ -29,8 +31,9 @@ pub enum Error {
     },
     /// A coupling g outside the physical (A, B) branch, which exists only between its two folds.
     #[error(
-        "invalid g = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
-         valid range {g_min} <= g <= {g_max}"
+        "invalid g = {}: beyond the {end} of the physical (A, B) branch at g = {}; \
+         valid range {} <= g <= {}",
+        Short(*g), Short(*g_end), Short(*g_min), Short(*g_max)
     )]
     BeyondBranch {
         /// The requested coupling.
@@ -99,11 +102,12 @@ impl Error {
         }
     }
 
-    /// [`Error::Invalid`] from its three parts.
+    /// [`Error::Invalid`] from its three parts; a float value is kept in its [`Short`] form
+    /// (1e300, not 301 digits).
     pub fn bad(param: Param, value: impl ToString, valid: Range) -> Self {
         Error::Invalid {
             param,
-            value: value.to_string(),
+            value: shorten(value.to_string()),
             valid,
         }
     }

@@ -188,6 +188,37 @@ fn validity_refuses_bad_lists_with_one_line() {
 }
 
 #[test]
+fn errors_print_huge_and_tiny_numbers_in_their_shortest_form() {
+    // Rust's `{}` writes 1e300 as 301 digits; the message keeps it as the user typed it.
+    let cases: [(&[&str], &[&str]); 3] = [
+        (&["validity", "--g", "1e300"], &["--g = 1e300:", "<= 1e150"]),
+        (
+            &["ab", "--g", "1e300"],
+            &["--g = 1e300:", "0.9119693725168053"],
+        ),
+        (
+            &[
+                "continuum",
+                "--g",
+                "0.1",
+                "--cutoff",
+                "1e-300",
+                "--q-min",
+                "1e-7",
+            ],
+            &["--q-min = 1e-7:", "cutoff = 1e-300"],
+        ),
+    ];
+    for (args, needles) in cases {
+        refuses(args, needles);
+        let out = fvk().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.len() < 200, "{args:?}: {err}");
+        assert!(!err.contains("0000000000"), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn validity_zero_d_prints_the_closure_curves() {
     let v = json_of(&["validity", "--zero-d", "--json"]);
     let real = v["zero_d"]["real"].as_array().unwrap();

@@ -2,7 +2,7 @@
 //! advice a user of this binary can act on ("loosen --tol", "try --dt …"). The library's own
 //! messages carry the same numbers without either (src/error.rs).
 
-use fvk_sce::error::{Param, Range, Reached};
+use fvk_sce::error::{Param, Range, Reached, Short};
 use fvk_sce::langevin::advice::StepLimit;
 use fvk_sce::Error;
 
@@ -35,9 +35,13 @@ pub fn words(e: &Error) -> String {
             end,
             g_end,
         } => format!(
-            "invalid {} = {g}: beyond the {end} of the physical (A, B) branch at g = {g_end}; \
-             valid range {g_min} <= g <= {g_max}",
-            flag(Param::G)
+            "invalid {} = {}: beyond the {end} of the physical (A, B) branch at g = {}; \
+             valid range {} <= g <= {}",
+            flag(Param::G),
+            Short(*g),
+            Short(*g_end),
+            Short(*g_min),
+            Short(*g_max)
         ),
         Error::NotConverged {
             method,
@@ -50,7 +54,8 @@ pub fn words(e: &Error) -> String {
                 },
         } => format!(
             "{method} did not converge: blow-up (an amplitude non-finite or above 1e6) at step \
-             {step} with dt = {dt}; {}",
+             {step} with dt = {}; {}",
+            Short(*dt),
             blow_up(integrator, limit)
         ),
         Error::NotConverged {
@@ -117,7 +122,8 @@ fn blow_up(name: &str, limit: &StepLimit) -> String {
         ),
         StepLimit::LinearExact { g } => format!(
             "{name} is exact for the linear model at any dt, so the amplitude itself passed the \
-             1e6 guard (g = {g} is very small): increase g"
+             1e6 guard (g = {} is very small): increase g",
+            Short(g)
         ),
         StepLimit::Cubic {
             limit,
@@ -160,7 +166,10 @@ fn advice(reached: &Reached) -> Option<String> {
         Reached::StepSize { .. } => "this is a bug: the branch is smooth between its folds".into(),
         Reached::NoFold { .. } => "this is a bug: the branch has a fold on each side".into(),
         Reached::NoRoot { g, .. } => {
-            format!("this is a bug at g = {g}; the nearest fold is given by `fvk-sce fold`")
+            format!(
+                "this is a bug at g = {}; the nearest fold is given by `fvk-sce fold`",
+                Short(*g)
+            )
         }
         Reached::BadStart { .. } => {
             "start from the physical root at g = 0 (Branch::solve(0.0))".into()

@@ -1,5 +1,6 @@
 //! How far an iterative method got before it stopped ([`Reached`]): numbers, not advice.
 
+use super::Short;
 use std::fmt;
 
 /// How far an iterative method got before it stopped.
@@ -196,21 +197,47 @@ impl fmt::Display for Reached {
                 b,
                 g,
                 last_step: Some(h),
-            } => write!(f, "last step {h:e} from start A = {a}, B = {b}, g = {g}"),
+            } => write!(
+                f,
+                "last step {h:e} from start A = {}, B = {}, g = {}",
+                Short(*a),
+                Short(*b),
+                Short(*g)
+            ),
             Reached::Newton { a, b, g, .. } => {
-                write!(f, "no convergence from A = {a}, B = {b}, g = {g}")
+                write!(
+                    f,
+                    "no convergence from A = {}, B = {}, g = {}",
+                    Short(*a),
+                    Short(*b),
+                    Short(*g)
+                )
             }
             Reached::StepSize { h, a, b, g } => {
-                write!(f, "step size {h:e} at A = {a}, B = {b}, g = {g}")
+                write!(
+                    f,
+                    "step size {h:e} at A = {}, B = {}, g = {}",
+                    Short(*a),
+                    Short(*b),
+                    Short(*g)
+                )
             }
             Reached::NoFold { steps, a, b, g } => {
                 write!(
                     f,
-                    "{steps} steps without a fold, at A = {a}, B = {b}, g = {g}"
+                    "{steps} steps without a fold, at A = {}, B = {}, g = {}",
+                    Short(*a),
+                    Short(*b),
+                    Short(*g)
                 )
             }
             Reached::NoRoot { lo, hi, .. } => {
-                write!(f, "no root on the branch between g = {lo} and g = {hi}")
+                write!(
+                    f,
+                    "no root on the branch between g = {} and g = {}",
+                    Short(*lo),
+                    Short(*hi)
+                )
             }
             Reached::BadStart {
                 a0,
@@ -219,15 +246,19 @@ impl fmt::Display for Reached {
                 det,
             } => write!(
                 f,
-                "start A0 = {a0}, B0 = {b0} has residual {residual:?}, det J {det}"
+                "start A0 = {}, B0 = {} has residual {residual:?}, det J {}",
+                Short(*a0),
+                Short(*b0),
+                Short(*det)
             ),
             Reached::TooFewPoints { points } => write!(f, "{points} points on the ray"),
             Reached::BlowUp {
                 step, dt, limit, ..
             } => write!(
                 f,
-                "blow-up (an amplitude non-finite or above 1e6) at step {step} with dt = {dt} \
+                "blow-up (an amplitude non-finite or above 1e6) at step {step} with dt = {} \
                  (suggested dt = {:.1e})",
+                Short(*dt),
                 limit.suggested_dt(*dt)
             ),
             Reached::Optimizer { message } => f.write_str(message),

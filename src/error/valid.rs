@@ -1,5 +1,6 @@
 //! What a user supplied ([`Param`]) and what would have been valid ([`Range`]).
 
+use super::Short;
 use std::fmt;
 
 /// A parameter a user supplies.
@@ -290,23 +291,34 @@ impl Range {
     pub fn describe(&self, name: &str, flag: &dyn Fn(Param) -> String) -> String {
         match self {
             Range::Finite => "must be a finite number".into(),
-            Range::FiniteAtLeast(m) => format!("must be a finite number >= {m}"),
-            Range::FiniteAbove(m) => format!("must be a finite number > {m}"),
+            Range::FiniteAtLeast(m) => format!("must be a finite number >= {}", Short(*m)),
+            Range::FiniteAbove(m) => format!("must be a finite number > {}", Short(*m)),
             Range::Positive { unit } => format!("must be a finite positive number ({unit})"),
-            Range::Above(m) => format!("must be > {m}"),
+            Range::Above(m) => format!("must be > {}", Short(*m)),
             Range::AtLeast(m) => format!("must be at least {m}"),
-            Range::Open { lo, hi } => format!("must satisfy {lo} < {name} < {hi}"),
-            Range::LeftOpen { lo, hi } => format!("must satisfy {lo} < {name} <= {hi}"),
+            Range::Open { lo, hi } => {
+                format!("must satisfy {} < {name} < {}", Short(*lo), Short(*hi))
+            }
+            Range::LeftOpen { lo, hi } => {
+                format!("must satisfy {} < {name} <= {}", Short(*lo), Short(*hi))
+            }
             Range::Between { lo, hi } => format!("must satisfy {lo} <= {name} <= {hi}"),
             Range::OpenBelow { other, bound } => {
-                format!("must satisfy 0 < {name} < {} = {bound}", other.name())
+                format!(
+                    "must satisfy 0 < {name} < {} = {}",
+                    other.name(),
+                    Short(*bound)
+                )
             }
             Range::Below { other, bound } => format!("must be < {} = {bound}", flag(*other)),
             Range::NotBelow { other, bound } => format!(
-                "must be >= {} = {bound} (the range would be empty)",
-                flag(*other)
+                "must be >= {} = {} (the range would be empty)",
+                flag(*other),
+                Short(*bound)
             ),
-            Range::OnBranch { lo, hi } => format!("must be a finite number in [{lo}, {hi}]"),
+            Range::OnBranch { lo, hi } => {
+                format!("must be a finite number in [{}, {}]", Short(*lo), Short(*hi))
+            }
             Range::PositiveForLinear => {
                 "must be > 0 for the linear model (it has no stationary state at g = 0)".into()
             }

@@ -2,6 +2,7 @@
 //! one legend entry per labelled series (the count the chart declares), and be well formed.
 
 use fvk_sce::ab::{AbFigure, Branch};
+use fvk_sce::analysis::ode_figure::OdeFigure;
 use fvk_sce::output::plot::{self, LineChart};
 
 fn escape(s: &str) -> String {
@@ -45,7 +46,8 @@ fn ab_and_continuum_figures_carry_their_labels_and_series() {
     check(&plot::ab_figure(
         &AbFigure::compute(&branch, 50, 4, 60).unwrap(),
     ));
-    let ode = fvk_sce::continuum::OdeFigure::compute(&[0.0, 0.5], 30, 4).unwrap();
+    let theory = fvk_sce::theory::Theory::new().unwrap();
+    let ode = OdeFigure::compute(&theory, &[0.0, 0.5], 30, 4).unwrap();
     let chart = plot::ode_figure(&ode);
     assert_eq!(
         chart.series.iter().filter(|s| !s.label.is_empty()).count(),
@@ -54,7 +56,7 @@ fn ab_and_continuum_figures_carry_their_labels_and_series() {
     );
     check(&chart);
     use fvk_sce::analysis::continuum_errors::{compare, ErrorCurves};
-    let cs = compare(&[0.0, 0.9], 1e-4, &fvk_sce::theory::Theory::new().unwrap()).unwrap();
+    let cs = compare(&[0.0, 0.9], 1e-4, &theory).unwrap();
     let curves: Vec<ErrorCurves> = cs.iter().map(ErrorCurves::from_comparison).collect();
     let panels = plot::continuum_error_panels(&curves);
     assert_eq!(panels.len(), 2);

@@ -86,14 +86,3 @@ impl ErrorCurves {
         }
     }
 }
-
-/// Largest |Γ_theory/Γ_exact − 1| of one curve of the ODE figure (`eq:ODE sol` with the series'
-/// (A, B) against the closed form), over the points where Γ_exact > 0.
-pub fn ode_theory_error(c: &crate::continuum::OdeCurve) -> f64 {
-    c.theory
-        .iter()
-        .zip(&c.exact)
-        .filter(|(_, e)| **e > 0.0)
-        .map(|(t, e)| (t / e - 1.0).abs())
-        .fold(0.0, f64::max)
-}

@@ -10,6 +10,7 @@ pub type Curve = Vec<(f64, f64)>;
 pub mod continuum_errors;
 pub mod dynamics;
 pub mod lattice_vs_continuum;
+pub mod ode_figure;
 pub mod rays;
 pub mod sim_vs_sce;
 pub mod simulation;

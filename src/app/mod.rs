@@ -282,7 +282,8 @@ fn plot_ode(a: PlotOdeArgs) -> Result<()> {
     for &g in &a.g {
         fvk_sce::continuum::ContinuumParams::new(g, 1.0)?;
     }
-    let fig = fvk_sce::continuum::OdeFigure::compute(&a.g, a.points, 4)?;
+    let theory = fvk_sce::theory::Theory::new()?;
+    let fig = fvk_sce::analysis::ode_figure::OdeFigure::compute(&theory, &a.g, a.points, 4)?;
     plot::ode_figure(&fig).write(&a.out)?;
     if a.output.json {
         println!("{}", to_json(&fig));

@@ -2,8 +2,7 @@
 //! theory" (`fig:ODE Sol`), with the theory's largest error against the exact Γ per g.
 
 use super::{Context, Scene, SceneOutput};
-use crate::analysis::continuum_errors::ode_theory_error;
-use crate::continuum::OdeFigure;
+use crate::analysis::ode_figure::OdeFigure;
 use crate::error::Result;
 use crate::output::{plot, to_json};
 use serde_json::json;
@@ -24,14 +23,14 @@ impl Scene for Ode {
     }
 
     fn run(&self, ctx: &Context<'_>) -> Result<SceneOutput> {
-        let fig = OdeFigure::compute(&GS, 200, 4)?;
+        let fig = OdeFigure::compute(ctx.theory, &GS, 200, 4)?;
         let mut o = SceneOutput::default();
         o.save(ctx.out, "ode.svg", &plot::ode_figure(&fig).render()?)?;
         o.save(ctx.out, "ode.json", &to_json(&fig))?;
         let errs: Vec<serde_json::Value> = fig
             .curves
             .iter()
-            .map(|c| json!({"g": c.g, "max_rel_err_theory_vs_exact": ode_theory_error(c)}))
+            .map(|c| json!({"g": c.g, "max_rel_err_theory_vs_exact": c.theory_error()}))
             .collect();
         o.text = format!(
             "The paper's Fig. \"Comparison between numerical solutions of (ODE) and the theory\": \

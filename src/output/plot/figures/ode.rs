@@ -1,7 +1,7 @@
 //! The paper's figure "Comparison between numerical solutions of (ODE) and the theory"
 //! (`fig:ODE Sol`), from an [`OdeFigure`].
 
-use crate::continuum::OdeFigure;
+use crate::analysis::ode_figure::OdeFigure;
 use crate::output::plot::{LegendPos, LineChart, Series, Style};
 
 /// The paper's figure "Comparison between numerical solutions of equation (ODE) and the theory"

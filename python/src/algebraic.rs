@@ -1,0 +1,241 @@
+//! The two-point approximation's (A, B) (`eq:A,B 1`, `eq:A,B 2`): `ab`, `fold`, `series`, and
+//! the coupling g from material constants (`coupling`).
+
+use crate::convert::{count_usize, is_scalar, real};
+use crate::errors::{invalid, to_pyerr};
+use fvk_sce::ab::{AbSeries, Branch, SeriesParams};
+use numpy::ndarray::ArrayD;
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use pyo3::IntoPyObjectExt;
+use std::sync::OnceLock;
+use std::time::Instant;
+
+static BRANCH: OnceLock<Branch> = OnceLock::new();
+
+/// The physical (A, B) branch, traced once per process.
+pub fn branch() -> PyResult<&'static Branch> {
+    if let Some(b) = BRANCH.get() {
+        return Ok(b);
+    }
+    let b = Branch::new().map_err(to_pyerr)?;
+    Ok(BRANCH.get_or_init(|| b))
+}
+
+/// The two-point approximation's (A, B) at coupling g on the physical branch: the root of the
+/// paper's (A, B) system (`eq:A,B 1`, `eq:A,B 2`) continued from g = 0 (`fig:A B plot`).
+///
+/// Parameters
+/// ----------
+/// g : float or array_like
+///     Dimensionless coupling, g_end_negative <= g <= g_fold, i.e. about
+///     -0.5593055140119653 <= g <= 0.9119693725168053 (see `fold()`); the branch ends at its
+///     two folds.
+///
+/// Returns
+/// -------
+/// (A, B) : tuple of floats, or of ndarrays of g's shape when g is an array.
+///     A(0) = 0.13741176714709583, B(0) = -0.26540883991488907.
+///
+/// Raises
+/// ------
+/// ValueError
+///     g not finite or beyond the branch (the message gives the valid range).
+#[pyfunction]
+#[pyo3(signature = (g))]
+fn ab(py: Python<'_>, g: &Bound<'_, PyAny>) -> PyResult<PyObject> {
+    let br = branch()?;
+    if is_scalar(g) {
+        let x: f64 = g.extract()?;
+        let p = br.solve(x).map_err(to_pyerr)?;
+        return (p.a, p.b).into_py_any(py);
+    }
+    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = g.extract().map_err(|_| {
+        invalid(
+            "g",
+            g.repr().map(|r| r.to_string()).unwrap_or_default(),
+            "must be a real number or an array of them",
+        )
+    })?;
+    let view = arr.as_array();
+    let shape = view.raw_dim();
+    let res: fvk_sce::Result<(Vec<f64>, Vec<f64>)> = py.allow_threads(|| {
+        let mut a = Vec::with_capacity(view.len());
+        let mut b = Vec::with_capacity(view.len());
+        for &x in view.iter() {
+            let p = br.solve(x)?;
+            a.push(p.a);
+            b.push(p.b);
+        }
+        Ok((a, b))
+    });
+    let (a, b) = res.map_err(to_pyerr)?;
+    let a = ArrayD::from_shape_vec(shape.clone(), a)
+        .expect("shape")
+        .into_pyarray(py);
+    let b = ArrayD::from_shape_vec(shape, b)
+        .expect("shape")
+        .into_pyarray(py);
+    (a, b).into_py_any(py)
+}
+
+/// The two ends of the physical (A, B) branch, where its Jacobian is singular: the upper fold
+/// (the paper's "roughly 0.912", `fig:A B plot`) and the end at negative g.
+///
+/// Returns
+/// -------
+/// dict with g_fold, A, B (upper fold: g = 0.9119693725168053) and g_end_negative,
+/// A_end_negative, B_end_negative (g = -0.5593055140119653), the keys of `fvk-sce fold --json`.
+#[pyfunction]
+fn fold(py: Python<'_>) -> PyResult<PyObject> {
+    let br = branch()?;
+    let (up, lo) = (br.upper_fold(), br.lower_fold());
+    let d = PyDict::new(py);
+    d.set_item("g_fold", up.g)?;
+    d.set_item("A", up.a)?;
+    d.set_item("B", up.b)?;
+    d.set_item("g_end_negative", lo.g)?;
+    d.set_item("A_end_negative", lo.a)?;
+    d.set_item("B_end_negative", lo.b)?;
+    d.into_py_any(py)
+}
+
+/// Taylor coefficients of A(g) and B(g) about g = 0 (`eq:A power series`, `eq:B power series`;
+/// the paper gives order 4: A ≈ 0.137 + 0.336g + 0.243g², B ≈ -0.265 + 0.360g - 0.395g²).
+///
+/// Parameters
+/// ----------
+/// order : int
+///     Highest order K, 1 <= K <= 1000.
+///
+/// Returns
+/// -------
+/// (A_n, B_n, radius) : two ndarrays of length K + 1 and the radius of convergence estimated by
+///     Domb-Sykes (float, or None when not settled).
+#[pyfunction]
+#[pyo3(signature = (order = None), text_signature = "(order=4)")]
+fn series(py: Python<'_>, order: Option<&Bound<'_, PyAny>>) -> PyResult<PyObject> {
+    let order = match order {
+        Some(o) => count_usize("order", o)?,
+        None => 4,
+    };
+    let params = SeriesParams { order };
+    params.validate().map_err(to_pyerr)?;
+    let br = branch()?;
+    let root0 = br.solve(0.0).map_err(to_pyerr)?;
+    let s = py
+        .allow_threads(|| AbSeries::compute(params, root0.a, root0.b))
+        .map_err(to_pyerr)?;
+    (s.a.into_pyarray(py), s.b.into_pyarray(py), s.radius).into_py_any(py)
+}
+
+/// The dimensionless coupling g = 2π/(12(1 - ν²)) · √(α h⁵ E / D) of the nondimensional model
+/// (`eq:fvk fourier dmnless`) from a sheet's material constants, all in SI units.
+///
+/// Parameters
+/// ----------
+/// thickness : float
+///     Thickness h (m), > 0.
+/// young : float
+///     Young's modulus E (Pa), > 0.
+/// noise : float
+///     Noise strength D (N²/Hz), > 0.
+/// friction : float, optional
+///     Friction coefficient α (kg m⁻² s⁻¹), > 0. Give it, or density with damping_rate.
+/// density, damping_rate : float, optional
+///     Density ρ (kg/m³) and damping rate γ (1/s); α = ρhγ.
+/// poisson : float
+///     Poisson ratio ν (the paper takes 1 - ν² ≈ 1, i.e. 0).
+///
+/// Returns
+/// -------
+/// g : float. The paper's steel sheet (h = 0.5 mm, E = 200 GPa, D = 5e-3, ρ = 8e3, γ = 5)
+///     gives g ≈ 0.08.
+#[pyfunction]
+#[pyo3(signature = (*, thickness, young, noise, friction = None, density = None, damping_rate = None, poisson = 0.0))]
+#[allow(clippy::too_many_arguments)]
+fn coupling(
+    thickness: &Bound<'_, PyAny>,
+    young: &Bound<'_, PyAny>,
+    noise: &Bound<'_, PyAny>,
+    friction: Option<&Bound<'_, PyAny>>,
+    density: Option<&Bound<'_, PyAny>>,
+    damping_rate: Option<&Bound<'_, PyAny>>,
+    poisson: f64,
+) -> PyResult<f64> {
+    use fvk_sce::coupling::{Friction, Material};
+    let opt = |name: &str, x: Option<&Bound<'_, PyAny>>| x.map(|v| real(name, v)).transpose();
+    let friction = match (
+        opt("friction", friction)?,
+        opt("density", density)?,
+        opt("damping_rate", damping_rate)?,
+    ) {
+        (Some(alpha), None, None) => Friction::Alpha(alpha),
+        (None, Some(density), Some(damping_rate)) => Friction::DensityDamping {
+            density,
+            damping_rate,
+        },
+        (Some(_), _, _) => {
+            return Err(invalid(
+                "friction",
+                "(with density/damping_rate)",
+                "give friction alone, or density with damping_rate, not both",
+            ))
+        }
+        (None, Some(_), None) => {
+            return Err(invalid(
+                "damping_rate",
+                "(missing)",
+                "give damping_rate with density",
+            ))
+        }
+        (None, None, Some(_)) => {
+            return Err(invalid(
+                "density",
+                "(missing)",
+                "give density with damping_rate",
+            ))
+        }
+        (None, None, None) => {
+            return Err(invalid(
+                "friction",
+                "(missing)",
+                "give friction=ALPHA, or density=RHO with damping_rate=GAMMA",
+            ))
+        }
+    };
+    let m = Material {
+        thickness: real("thickness", thickness)?,
+        young: real("young", young)?,
+        poisson,
+        friction,
+        noise: real("noise", noise)?,
+    };
+    Ok(m.coupling().map_err(to_pyerr)?.g)
+}
+
+// Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py).
+
+/// Seconds per call of `Branch::solve(g)`, over `reps` calls in Rust.
+#[pyfunction]
+fn _bench_ab(g: f64, reps: usize) -> PyResult<f64> {
+    let br = branch()?;
+    let t = Instant::now();
+    let mut s = 0.0;
+    for _ in 0..reps {
+        s += std::hint::black_box(br.solve(std::hint::black_box(g)).map_err(to_pyerr)?).a;
+    }
+    std::hint::black_box(s);
+    Ok(t.elapsed().as_secs_f64() / reps.max(1) as f64)
+}
+
+/// Add this family's functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(ab, m)?)?;
+    m.add_function(wrap_pyfunction!(fold, m)?)?;
+    m.add_function(wrap_pyfunction!(series, m)?)?;
+    m.add_function(wrap_pyfunction!(coupling, m)?)?;
+    m.add_function(wrap_pyfunction!(_bench_ab, m)?)?;
+    Ok(())
+}

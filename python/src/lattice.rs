@@ -1,0 +1,91 @@
+//! The discrete self-consistency equation on the lattice (`eq:disc integ equ`): `lattice`.
+
+use crate::convert::{choice, count_usize, grid_to_array, mode_kind, to_py};
+use crate::errors::to_pyerr;
+use fvk_sce::modes::ModeKind;
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use std::time::Instant;
+
+/// The discrete self-consistency equation on the integer lattice (`eq:disc integ equ`),
+/// Γ_n = g|n|⁴ + ½ Σ_l |l|²|n×l|⁴/(Γ_l|n-l|⁴), solved per lattice point by the exact
+/// O(N² log N) FFT operator, with the paper's rays compared against the continuum.
+///
+/// Parameters
+/// ----------
+/// g : float
+///     Coupling, finite and >= 0.
+/// n : int
+///     Half-width N of the mode set, >= 1.
+/// modes : {"square", "disk"}
+///     The square box [-N, N]² (n_max = N√2, the paper's) or the disk |n| <= N (n_max = N).
+/// tol : float
+///     Stop when max |T(Γ)/Γ - 1| <= tol, 0 < tol < 1.
+/// iteration : {"anderson", "baseline"}
+///     Anderson acceleration in ln Γ, or the plain map Γ <- √(Γ T(Γ)).
+///
+/// Returns
+/// -------
+/// (gamma, info) : gamma an ndarray of shape (2N+1, 2N+1) with gamma[N+nx, N+ny] = Γ_n
+///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
+///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
+#[pyfunction]
+#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson"))]
+fn lattice(
+    py: Python<'_>,
+    g: f64,
+    n: &Bound<'_, PyAny>,
+    modes: &str,
+    tol: f64,
+    iteration: &str,
+) -> PyResult<(PyObject, PyObject)> {
+    use fvk_sce::lattice::solve::{Iteration, LatticeParams};
+    let n = count_usize("n", n)?;
+    let kind = mode_kind(modes)?;
+    let iteration = choice(
+        "iteration",
+        iteration,
+        &[
+            ("anderson", Iteration::Anderson),
+            ("baseline", Iteration::Baseline),
+        ],
+    )?;
+    let params = LatticeParams {
+        tol,
+        iteration,
+        ..LatticeParams::default()
+    };
+    let mut r = py
+        .allow_threads(|| fvk_sce::lattice::run(g, kind, n, params))
+        .map_err(to_pyerr)?;
+    let gamma = grid_to_array(&std::mem::take(&mut r.gamma));
+    let info = to_py(py, &r)?;
+    info.bind(py).del_item("gamma")?;
+    Ok((gamma.into_pyarray(py).into_any().unbind(), info))
+}
+
+// Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py).
+
+/// Seconds of `lattice::run(g, square, n, defaults)` in Rust, the seconds of the conversion that
+/// `lattice` adds (Γ grid into an ndarray, the rest through pythonize), and that raw info dict.
+#[pyfunction]
+fn _bench_lattice(py: Python<'_>, g: f64, n: usize) -> PyResult<(f64, f64, PyObject)> {
+    let t = Instant::now();
+    let mut r = py
+        .allow_threads(|| fvk_sce::lattice::run(g, ModeKind::Square, n, Default::default()))
+        .map_err(to_pyerr)?;
+    let solve = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let gamma = grid_to_array(&std::mem::take(&mut r.gamma)).into_pyarray(py);
+    let info = to_py(py, &r)?;
+    info.bind(py).del_item("gamma")?;
+    std::hint::black_box(gamma);
+    Ok((solve, t.elapsed().as_secs_f64(), info))
+}
+
+/// Add this family's functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(lattice, m)?)?;
+    m.add_function(wrap_pyfunction!(_bench_lattice, m)?)?;
+    Ok(())
+}

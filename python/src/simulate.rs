@@ -1,0 +1,131 @@
+//! The Langevin equation itself (`eq:fvk fourier dmnless`): the raw form of `simulate`. A future
+//! `sample` (the Metropolis–Hastings chain) goes beside it with the same chunking, Ctrl-C and
+//! progress line ([`crate::progress`]).
+
+use crate::convert::{choice, count, count_usize, mode_kind, to_py};
+use crate::errors::to_pyerr;
+use crate::progress::{Interrupt, Progress};
+use pyo3::prelude::*;
+use std::time::{Duration, Instant};
+
+/// Steps per chunk such that one chunk (the runs spread over the pool's threads) takes about
+/// 0.1 s: a step costs about 16 ns per point of the FFT grid. Only the responsiveness to
+/// Ctrl-C depends on it, not the result (a chunked run continues bit for bit).
+fn chunk_steps(n: usize, runs: usize, steps: u64) -> u64 {
+    let side = fvk_sce::fft2::fft_len(4 * n + 1) as f64;
+    let per_thread = runs.div_ceil(rayon::current_num_threads().max(1)) as f64;
+    let per_step = 16e-9 * side * side * per_thread;
+    ((0.1 / per_step) as u64).clamp(1, steps.max(1))
+}
+
+/// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays.
+#[pyfunction]
+#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, progress))]
+#[allow(clippy::too_many_arguments)]
+fn _simulate(
+    py: Python<'_>,
+    g: f64,
+    n: &Bound<'_, PyAny>,
+    dt: f64,
+    steps: &Bound<'_, PyAny>,
+    runs: &Bound<'_, PyAny>,
+    integrator: &str,
+    modes: &str,
+    burn_in: Option<&Bound<'_, PyAny>>,
+    seed: &Bound<'_, PyAny>,
+    linear: bool,
+    sce_start: bool,
+    first_run: &Bound<'_, PyAny>,
+    corr_lags: Option<&Bound<'_, PyAny>>,
+    precision: Option<&str>,
+    progress: bool,
+) -> PyResult<PyObject> {
+    use fvk_sce::analysis::simulation::SimResult;
+    use fvk_sce::langevin::config::DEFAULT_PRECISION;
+    use fvk_sce::langevin::{
+        default_burn_in, Checkpoint, Integrator, LangevinSim, Precision, SimConfig,
+    };
+    let precision = match precision {
+        None => DEFAULT_PRECISION,
+        Some(p) => choice(
+            "precision",
+            p,
+            &[("f64", Precision::F64), ("f32", Precision::F32)],
+        )?,
+    };
+    let integrator = choice(
+        "integrator",
+        integrator,
+        &[
+            ("euler", Integrator::Euler),
+            ("exp", Integrator::Exp),
+            ("lm", Integrator::Lm),
+            ("exp-lm", Integrator::ExpLm),
+        ],
+    )?;
+    let mut cfg = SimConfig {
+        g,
+        n: count_usize("n", n)?,
+        modes: mode_kind(modes)?,
+        dt,
+        steps: count("steps", steps)?,
+        burn_in: 0,
+        runs: count_usize("runs", runs)?,
+        seed: count("seed", seed)?,
+        integrator,
+        linear,
+        first_run: count_usize("first_run", first_run)?,
+        sce_start,
+        corr_lags: corr_lags.map(|p| count_usize("corr_lags", p)).transpose()?,
+        precision,
+    };
+    let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
+    cfg.validate().map_err(to_pyerr)?;
+    let every = chunk_steps(cfg.n, cfg.runs, cfg.steps);
+    let total = cfg.steps * cfg.runs as u64;
+    let mut interrupt = Interrupt::default();
+    let mut line = Progress::new(progress, Duration::from_millis(500));
+    let started = Instant::now();
+    let result = py.allow_threads(|| {
+        cfg.burn_in = match burn_in {
+            Some(b) => b,
+            None => default_burn_in(cfg.g, cfg.modes, cfg.n, cfg.dt, cfg.steps)?,
+        };
+        cfg.validate()?;
+        let sim = LangevinSim::new(&cfg, None)?;
+        let mut save = |ck: &Checkpoint| -> fvk_sce::Result<()> {
+            Python::with_gil(|py| {
+                interrupt.check(py, || {
+                    fvk_sce::Error::not_converged(
+                        "Langevin integration",
+                        fvk_sce::error::Reached::Integrator {
+                            message: "interrupted".into(),
+                        },
+                    )
+                })?;
+                line.show(py, || {
+                    let done: u64 = ck.runs.iter().map(|r| r.step).sum();
+                    format!(
+                        "simulate: {:5.1}% of {} steps x {} runs, {:.0} s",
+                        100.0 * done as f64 / total as f64,
+                        cfg.steps,
+                        cfg.runs,
+                        started.elapsed().as_secs_f64()
+                    )
+                });
+                Ok(())
+            })
+        };
+        let (ck, rate) = sim.run(None, every, &fvk_sce::langevin::Quiet, &mut save)?;
+        SimResult::from_checkpoint(&ck, rate)
+    });
+    line.finish(py);
+    let r = interrupt.finish(result)?;
+    to_py(py, &r)
+}
+
+/// Add this family's functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_simulate, m)?)?;
+    Ok(())
+}

@@ -14,17 +14,20 @@ and out, no second implementation. Functions:
     simulate(g, n, dt, ...)  Langevin simulation of eq:fvk fourier dmnless, S_n with errors
     zero_d(field, points)    the 0-D analogue of the SCE closure (THEORY.md §8)
 
-Bad input raises ValueError naming the keyword and its valid range; a numerical failure raises
-ConvergenceError (a RuntimeError) with ``.message``, ``.method`` and ``.reached``.
+Bad input raises InvalidArgument (a ValueError) naming the keyword and its valid range, with
+``.param``, ``.value`` and ``.valid``; a numerical failure raises ConvergenceError (a
+RuntimeError) with ``.message``, ``.method`` and ``.reached``. Type stubs ship beside the code
+(``__init__.pyi``, ``_native.pyi``, ``py.typed``).
 """
 
-import functools
+import functools as _functools
 
-import numpy as np
+import numpy as _np
 
 from . import _native
 from ._native import (
     ConvergenceError,
+    InvalidArgument,
     ab,
     coupling,
     fold,
@@ -36,6 +39,7 @@ __version__ = _native.__version__
 
 __all__ = [
     "ConvergenceError",
+    "InvalidArgument",
     "ab",
     "continuum",
     "coupling",
@@ -60,15 +64,15 @@ def _arrays(x):
     if isinstance(x, list):
         if x and all(_is_number(v) for v in x) and any(v is not None for v in x):
             if all(isinstance(v, int) for v in x):
-                return np.array(x, dtype=np.int64)
-            return np.array([np.nan if v is None else v for v in x], dtype=np.float64)
+                return _np.array(x, dtype=_np.int64)
+            return _np.array([_np.nan if v is None else v for v in x], dtype=_np.float64)
         items = [_arrays(v) for v in x]
         if (
             items
-            and all(isinstance(v, np.ndarray) and v.ndim == 1 for v in items)
+            and all(isinstance(v, _np.ndarray) and v.ndim == 1 for v in items)
             and len({(len(v), v.dtype) for v in items}) == 1
         ):
-            return np.stack(items)
+            return _np.stack(items)
         return items
     return x
 
@@ -81,12 +85,12 @@ def _columns(records):
             if k not in keys:
                 keys.append(k)
     return {
-        k: np.array([np.nan if r.get(k) is None else r[k] for r in records], dtype=np.float64)
+        k: _np.array([_np.nan if r.get(k) is None else r[k] for r in records], dtype=_np.float64)
         for k in keys
     }
 
 
-@functools.wraps(_native.lattice)
+@_functools.wraps(_native.lattice)
 def lattice(g, n, **kwargs):
     gamma, info = _native.lattice(g, n, **kwargs)
     return gamma, _arrays(info)

@@ -5,6 +5,7 @@ use crate::algebraic::branch;
 use crate::convert::{choice, count_usize, is_scalar, to_py};
 use crate::errors::{invalid, to_pyerr, to_pyerr_as};
 use fvk_sce::ab::SeriesParams;
+use fvk_sce::error::Short;
 use numpy::ndarray::ArrayD;
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
 use pyo3::prelude::*;
@@ -17,8 +18,8 @@ fn check_q(q: f64, cutoff: f64) -> PyResult<()> {
     } else {
         Err(invalid(
             "q",
-            q,
-            &format!("must satisfy 0 <= q <= cutoff = {cutoff}"),
+            Short(q),
+            &format!("must satisfy 0 <= q <= cutoff = {}", Short(cutoff)),
         ))
     }
 }

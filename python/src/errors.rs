@@ -1,8 +1,21 @@
-//! Library errors as Python exceptions: bad input (exit code 2 at the CLI) → `ValueError`,
-//! a numerical failure → [`ConvergenceError`], with the CLI's flag syntax turned into keywords.
+//! Library errors as Python exceptions: bad input (exit code 2 at the CLI) →
+//! [`InvalidArgument`] (a `ValueError`), a numerical failure → [`ConvergenceError`], with the
+//! CLI's flag syntax turned into keywords.
 
+use fvk_sce::error::Param;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyType;
+
+pyo3::create_exception!(
+    fvk_sce,
+    InvalidArgument,
+    PyValueError,
+    "An argument outside its valid range (what the CLI refuses with exit code 2). A ValueError \
+     whose message reads \"invalid PARAM = VALUE: VALID\"; `.param` is the keyword argument's \
+     name, `.value` the offending value as the message writes it, `.valid` what would have been \
+     valid."
+);
 
 pyo3::create_exception!(
     fvk_sce,
@@ -53,14 +66,94 @@ pub fn python_words(msg: &str) -> String {
     out
 }
 
-/// Exit code 2 (bad input) → `ValueError`; everything else → `ConvergenceError` with
-/// `.message` and `.exit_code`. Written against `exit_code()` and `Display` only, so that it
-/// survives changes of the error's variants.
+/// The three parts of an [`InvalidArgument`] beside its message.
+struct Parts {
+    param: Option<String>,
+    value: Option<String>,
+    valid: Option<String>,
+}
+
+impl Parts {
+    /// From a message "invalid PARAM = VALUE: VALID" (the form of every bad-input message).
+    fn of_message(msg: &str) -> Self {
+        let parsed = msg.strip_prefix("invalid ").and_then(|rest| {
+            let (param, rest) = rest.split_once(" = ")?;
+            let (value, valid) = rest.split_once(": ")?;
+            Some((param.to_string(), value.to_string(), valid.to_string()))
+        });
+        match parsed {
+            Some((param, value, valid)) => Parts {
+                param: Some(param),
+                value: Some(value),
+                valid: Some(valid),
+            },
+            None => Parts {
+                param: None,
+                value: None,
+                valid: None,
+            },
+        }
+    }
+
+    /// From the library's structured error where it has one, else from its message.
+    fn of_error(e: &fvk_sce::Error, msg: &str) -> Self {
+        match e {
+            fvk_sce::Error::Invalid {
+                param,
+                value,
+                valid,
+            } => Parts {
+                param: Some(param.name().to_string()),
+                value: Some(value.clone()),
+                valid: Some(python_words(
+                    &valid.describe(param.name(), &|p: Param| p.name().to_string()),
+                )),
+            },
+            _ => Parts::of_message(msg),
+        }
+    }
+
+    /// An [`InvalidArgument`] with `msg` and these parts as attributes.
+    fn into_err(self, msg: String) -> PyErr {
+        Python::with_gil(|py| {
+            let err = InvalidArgument::new_err(msg);
+            let v = err.value(py);
+            // Setting attributes on a fresh exception instance cannot fail in practice.
+            let _ = v.setattr("param", self.param);
+            let _ = v.setattr("value", self.value);
+            let _ = v.setattr("valid", self.valid);
+            err
+        })
+    }
+}
+
+/// The exception types with their attributes' class-level defaults (None), so that an instance
+/// made in Python without them still has them.
+pub fn add_exceptions(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    let defaults = |t: &Bound<'_, PyType>, names: &[&str]| -> PyResult<()> {
+        for n in names {
+            t.setattr(*n, py.None())?;
+        }
+        Ok(())
+    };
+    let t = py.get_type::<InvalidArgument>();
+    defaults(&t, &["param", "value", "valid"])?;
+    m.add("InvalidArgument", t)?;
+    let t = py.get_type::<ConvergenceError>();
+    defaults(&t, &["message", "exit_code", "method", "reached"])?;
+    m.add("ConvergenceError", t)?;
+    Ok(())
+}
+
+/// Exit code 2 (bad input) → [`InvalidArgument`]; everything else → `ConvergenceError` with
+/// `.message` and `.exit_code`. Written against `exit_code()` and `Display` (and the fields of
+/// `Error::Invalid` where they are there), so that it survives changes of the error's variants.
 pub fn to_pyerr(e: fvk_sce::Error) -> PyErr {
     let code = e.exit_code();
     let msg = python_words(&e.to_string());
     if code == 2 {
-        return PyValueError::new_err(msg);
+        return Parts::of_error(&e, &msg).into_err(msg);
     }
     let (method, reached) = match &e {
         fvk_sce::Error::NotConverged { method, reached } => {
@@ -85,17 +178,27 @@ pub fn to_pyerr(e: fvk_sce::Error) -> PyErr {
 pub fn to_pyerr_as(e: fvk_sce::Error, from: &str, to: &str) -> PyErr {
     if e.exit_code() == 2 {
         let msg = python_words(&e.to_string());
+        let mut parts = Parts::of_error(&e, &msg);
         let head = format!("invalid {from} = ");
         if let Some(rest) = msg.strip_prefix(&head) {
-            let rest = rest.replace(&format!(" {from} "), &format!(" {to} "));
-            return PyValueError::new_err(format!("invalid {to} = {rest}"));
+            let (a, b) = (format!(" {from} "), format!(" {to} "));
+            parts.param = Some(to.to_string());
+            parts.valid = parts.valid.map(|v| v.replace(&a, &b));
+            return parts.into_err(format!("invalid {to} = {}", rest.replace(&a, &b)));
         }
-        return PyValueError::new_err(msg);
+        return parts.into_err(msg);
     }
     to_pyerr(e)
 }
 
-/// A `ValueError` for a check made here: "invalid NAME = VALUE: RANGE".
+/// An [`InvalidArgument`] for a check made here: "invalid NAME = VALUE: RANGE".
 pub fn invalid(name: &str, value: impl std::fmt::Display, range: &str) -> PyErr {
-    PyValueError::new_err(format!("invalid {name} = {value}: {range}"))
+    let value = value.to_string();
+    let msg = format!("invalid {name} = {value}: {range}");
+    Parts {
+        param: Some(name.to_string()),
+        value: Some(value),
+        valid: Some(range.to_string()),
+    }
+    .into_err(msg)
 }

@@ -21,10 +21,7 @@ use pyo3::prelude::*;
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add(
-        "ConvergenceError",
-        m.py().get_type::<errors::ConvergenceError>(),
-    )?;
+    errors::add_exceptions(m)?;
     algebraic::register(m)?;
     continuum::register(m)?;
     lattice::register(m)?;

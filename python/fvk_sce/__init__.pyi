@@ -1,0 +1,85 @@
+"""Type stubs of the package fvk_sce (python/fvk_sce/__init__.py); the docstrings are there.
+Keep in step with __init__.py: python/tests/test_typing.py compares names, parameters and
+defaults with the package."""
+
+from os import PathLike
+from typing import Any, Literal, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ._native import ConvergenceError as ConvergenceError
+from ._native import InvalidArgument as InvalidArgument
+from ._native import ab as ab
+from ._native import coupling as coupling
+from ._native import fold as fold
+from ._native import gamma_exact as gamma_exact
+from ._native import series as series
+
+__version__: str
+__all__ = [
+    "ConvergenceError",
+    "InvalidArgument",
+    "ab",
+    "continuum",
+    "coupling",
+    "fold",
+    "gamma_exact",
+    "lattice",
+    "series",
+    "simulate",
+    "validity",
+    "zero_d",
+]
+
+def lattice(
+    g: float,
+    n: int,
+    *,
+    modes: Literal["square", "disk"] = "square",
+    tol: float = 1e-12,
+    iteration: Literal["anderson", "baseline"] = "anderson",
+) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
+def continuum(
+    g: float,
+    *,
+    cutoff: float = 1.0,
+    points: int = 200,
+    q_min: float = 1e-6,
+    method: Literal["all", "exact", "shoot-q", "shoot-log"] = "all",
+    tol: float = 1e-10,
+    series_order: int = 4,
+) -> dict[str, Any]: ...
+def simulate(
+    g: float,
+    n: int,
+    dt: float,
+    steps: float,
+    *,
+    runs: int = 10,
+    integrator: Literal["exp-lm", "exp", "lm", "euler"] = "exp-lm",
+    modes: Literal["square", "disk"] = "square",
+    burn_in: float | None = None,
+    seed: int = 1,
+    linear: bool = False,
+    sce_start: bool = False,
+    first_run: int = 0,
+    correlations: bool = False,
+    corr_lags: int | None = None,
+    precision: Literal["f64", "f32"] | None = None,
+    progress: bool = True,
+) -> dict[str, Any]: ...
+def zero_d(
+    field: Literal["real", "complex"] = "real", points: int = 101
+) -> dict[str, NDArray[np.float64]]: ...
+def validity(
+    g: Sequence[float] = (0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0),
+    n: Sequence[int] = (4, 8, 12),
+    modes: Sequence[Literal["square", "disk"]] = ("square", "disk"),
+    *,
+    budget: float = 36.0,
+    runs: int = 4,
+    seed: int = 1,
+    out: str | PathLike[str] = "validity",
+    progress: bool = True,
+) -> dict[str, Any]: ...

@@ -65,3 +65,13 @@ def test_keyboard_interrupt_stops_the_sweep_and_keeps_the_cache(tmp_path):
         assert any((tmp_path / "cache").iterdir()), "the finished chunk was not kept"
     finally:
         signal.signal(signal.SIGINT, old)
+
+
+def test_progress_is_one_line_on_stderr_redrawn_and_cleared(tmp_path, capsys):
+    fvk_sce.validity(**GRID, out=tmp_path, progress=True)
+    err = capsys.readouterr().err
+    assert "\rvalidity: cell 1/2 done (g = 0, N = 2)" in err
+    assert "\rvalidity: cell 2/2 done (g = 1, N = 2)" in err
+    assert err.endswith("\r\x1b[K") and "\n" not in err
+    fvk_sce.validity(**GRID, out=tmp_path, progress=False)
+    assert capsys.readouterr().err == ""

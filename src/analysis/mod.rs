@@ -12,6 +12,7 @@ pub mod dynamics;
 pub mod jackknife;
 pub mod lattice_report;
 pub mod lattice_vs_continuum;
+pub mod ode_figure;
 pub mod rays;
 pub mod sim_vs_sce;
 pub mod simulation;

@@ -102,16 +102,17 @@ impl ValidityParams {
     }
 }
 
-/// Steps per second of one run on one core at half-width `n`: 8,000 at N = 12 (measured,
-/// exp-lm, docs/benchmarks.md), scaled by M² log M with M = `fft_len(4N + 1)`, the cubic term's
-/// grid when the map was designed. The cells' step counts are planned from this model, so it
-/// stays fixed when the simulator gets faster (the sweep then just finishes sooner).
+/// Steps per second of one run on one core at half-width `n`, exp-lm with the default (f32)
+/// cubic term: one step costs a + b·M² ln M with M = [`crate::langevin::cubic::grid_for`]`(n)`,
+/// the cubic term's grid, a = 6.9 µs (noise, linear part, bookkeeping) and b = 2.27e-3 µs
+/// (the transforms), fitted to CPU time per step measured here at N = 4 and 12 (9.0 and
+/// 33.3 µs; N = 8 and 16 measured 13.5 and 58.6 µs against the model's 17.4 and 57.2). The
+/// cells' step counts are planned from this model, so the printed estimate is the sweep's time.
+/// (Until issue 18 the model was 8,000 steps/s at N = 12 from before the simulator's speed-up,
+/// 3.7× slow: cells ran 3.7× fewer steps than their budget allowed.)
 pub fn steps_per_second(n: usize) -> f64 {
-    let cost = |n: usize| {
-        let m = crate::fft2::fft_len(4 * n + 1) as f64;
-        m * m * m.ln()
-    };
-    8_000.0 * cost(12) / cost(n)
+    let m = crate::langevin::cubic::grid_for(n) as f64;
+    1e6 / (6.9 + 2.27e-3 * m * m * m.ln())
 }
 
 /// The configuration of one cell, from its lattice SCE `sce` (on [`ModeSet::index`]).

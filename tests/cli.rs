@@ -633,7 +633,24 @@ fn simulate_json_has_the_documented_shape() {
     for key in ["degrees", "n", "S", "S_err", "S_sce", "fit"] {
         assert!(!ray[key].is_null(), "missing angles[].{key}");
     }
+    for key in ["A", "A_err", "B", "B_err", "rms", "dof"] {
+        assert!(!ray["fit"][key].is_null(), "missing angles[].fit.{key}");
+    }
     assert!(v["burn_in"].as_u64().unwrap() < 2000);
+    // Issue 18: errors between the 2 runs, 1 degree of freedom, said next to them.
+    assert_eq!(v["dof"], 1);
+    assert_eq!(ray["fit"]["dof"], 1);
+    assert_eq!(v["error_units"], "runs");
+    let bands = v["bands"].as_array().unwrap();
+    assert!(!bands.is_empty());
+    for b in bands {
+        for key in ["n_lo", "n_hi", "excess", "excess_err", "phi", "orbits", "dof"] {
+            assert!(!b[key].is_null(), "missing bands[].{key}");
+        }
+    }
+    assert_eq!(v["stationarity_dof"], 1);
+    let p = v["stationarity_p"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&p));
 }
 
 #[test]

@@ -154,7 +154,7 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
             assert!(c.get(k).is_some(), "cell lacks {k}");
         }
         for b in c["bands"].as_array().unwrap() {
-            for k in ["n_lo", "n_hi", "excess", "excess_err", "phi"] {
+            for k in ["n_lo", "n_hi", "excess", "excess_err", "dof", "phi"] {
                 assert!(b.get(k).is_some(), "band lacks {k}");
             }
         }
@@ -165,7 +165,7 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
         );
     }
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("g,n,modes,dt,runs,time_units,n_lo,n_hi,excess,excess_err,phi"));
+    assert!(text.starts_with("g,n,modes,dt,runs,time_units,n_lo,n_hi,excess,excess_err,dof,phi"));
     for f in [
         "validity_excess.svg",
         "validity_collapse.svg",

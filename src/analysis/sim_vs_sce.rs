@@ -10,32 +10,28 @@ use serde::Serialize;
 /// The result of one simulation (its statistics and fits), at the path the figures read it from.
 pub use crate::langevin::sim::SimResult;
 
-/// One simulation against the SCE prediction |n|²/(2Γ_n) on its rays.
+/// One simulation against the SCE prediction |n|²/(2Γ_n).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SimVsSce {
     /// Coupling.
     pub g: f64,
-    /// Mean of S/S_sce − 1 over every ray point.
+    /// Mean of S/S_sce − 1 over every mode with |n| ≥ 2 ([`SimResult::excess_all`]).
     pub mean_rel_dev: f64,
-    /// Its standard error, from the points' own error bars: √(Σ (σ/S_sce)²)/k.
+    /// Its standard error between runs (until issue 18: from the ray points' error bars taken
+    /// as independent, which they are not).
     pub std_err: f64,
+    /// Degrees of freedom of `std_err`.
+    pub dof: usize,
 }
 
 impl SimVsSce {
-    /// Compare one simulation's rays with its S_sce.
+    /// Compare one simulation with its S_sce (NaN where it has no mode with |n| ≥ 2).
     pub fn of(r: &SimResult) -> Self {
-        let (mut sum, mut var, mut k) = (0.0, 0.0, 0.0);
-        for a in &r.angles {
-            for i in 0..a.s.len() {
-                sum += a.s[i] / a.s_sce[i] - 1.0;
-                var += (a.s_err[i] / a.s_sce[i]).powi(2);
-                k += 1.0;
-            }
-        }
         SimVsSce {
             g: r.g,
-            mean_rel_dev: sum / k,
-            std_err: var.sqrt() / k,
+            mean_rel_dev: r.excess_all.unwrap_or(f64::NAN),
+            std_err: r.excess_all_err.unwrap_or(f64::NAN),
+            dof: r.dof,
         }
     }
 }

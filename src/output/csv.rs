@@ -58,7 +58,7 @@ pub fn lattice_csv(r: &LatticeFigure) -> String {
 }
 
 /// The validity map as CSV, one row per band: g, n, modes, dt, runs, time_units, n_lo, n_hi,
-/// excess, excess_err, phi, orbits (a failed cell gives one row with empty band columns).
+/// excess, excess_err, dof, phi, orbits (a failed cell gives one row with empty band columns).
 pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
     let mut tab = Table::new([
         "g",
@@ -71,6 +71,7 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
         "n_hi",
         "excess",
         "excess_err",
+        "dof",
         "phi",
         "orbits",
     ]);
@@ -85,7 +86,7 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
         ];
         if c.bands.is_empty() {
             let mut row: Vec<String> = head.to_vec();
-            row.extend(std::iter::repeat_n(String::new(), 6));
+            row.extend(std::iter::repeat_n(String::new(), 7));
             tab.push(row);
         }
         for b in &c.bands {
@@ -95,6 +96,7 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
                 exact(b.n_hi),
                 exact(b.excess),
                 exact(b.excess_err),
+                b.dof.to_string(),
                 exact(b.phi),
                 b.orbits.to_string(),
             ]);

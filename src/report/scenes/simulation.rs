@@ -135,7 +135,12 @@ fn text(results: &[SimResult], quick: bool) -> String {
             let bs: Vec<String> = r
                 .angles
                 .iter()
-                .map(|a| a.fit.map_or("-".into(), |f| format!("{:.3}", f.b)))
+                .map(|a| {
+                    a.fit.map_or("-".into(), |f| match f.b_err {
+                        Some(e) => format!("{:.3} ± {:.3}", f.b, e),
+                        None => format!("{:.3}", f.b),
+                    })
+                })
                 .collect();
             format!(
                 "g = {}: S/S_sce − 1 = {:+.1} % ± {:.1} %, B(0°, 15°, 30°, 45°) = {}",
@@ -152,8 +157,9 @@ fn text(results: &[SimResult], quick: bool) -> String {
          between the theoretical values of A(g) and B(g) and the fitted values\", from our \
          simulations ({:?} N = {}, integrator {}, dt = {:e}, {} runs × {} steps per g{}), \
          with the square-box SCE's own fits added. Error bars are standard errors between runs \
-         of S averaged over each mode's symmetry orbit. \
-         Simulation against the SCE prediction |n|²/(2Γ_n) of the same mode set, and the fitted B: {}.",
+         of S averaged over each mode's symmetry orbit; the fits' errors are jackknife errors over \
+         runs. Simulation against the SCE prediction |n|²/(2Γ_n) of the same mode set (the mean \
+         over every mode with |n| ≥ 2, error between runs), and the fitted B: {}.",
         c.modes,
         c.n,
         c.integrator.name(),

@@ -103,8 +103,8 @@ fn text(r: &ValidityResult, vs: Option<crate::analysis::validity::VersusZeroD>) 
         .collect();
     let against = vs.map_or("no band with |n| ≥ 3 to compare".to_string(), |v| {
         format!(
-            "Of the {} bands with |n| ≥ 3, {} lie above the complex 0-D curve by more than two \
-             standard errors and {} below it; on average the sheet's excess is {:+.1} points \
+            "Of the {} bands with |n| ≥ 3, {} lie above the complex 0-D curve by more than the \
+             95 % Student-t point of their errors (runs − 1 dof) and {} below it; on average the sheet's excess is {:+.1} points \
              above the complex curve ({:+.1} above the real one) and {:.1} times the complex \
              curve's value at the same φ: the sheet's error is {} a Gaussian closure's error on a \
              single mode would be",

@@ -116,7 +116,7 @@ fn main() {
         "statistic,mean,observed_sd,quoted_err_rms,ratio,old_quoted_err_rms,old_ratio,dof,seeds\n",
     );
     let mut md = String::from(
-        "| statistic | mean over seeds | observed sd between seeds | quoted error (rms) | observed / quoted | old quoted error | observed / old |\n|---|---|---|---|---|---|---|\n",
+        "| statistic | mean over seeds | observed sd between seeds | quoted error (rms) | observed / quoted | old estimator: quoted error | old: its sd between seeds / its quoted error |\n|---|---|---|---|---|---|---|\n",
     );
     let dof = results[0].dof;
     let mut row =

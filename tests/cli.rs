@@ -644,7 +644,15 @@ fn simulate_json_has_the_documented_shape() {
     let bands = v["bands"].as_array().unwrap();
     assert!(!bands.is_empty());
     for b in bands {
-        for key in ["n_lo", "n_hi", "excess", "excess_err", "phi", "orbits", "dof"] {
+        for key in [
+            "n_lo",
+            "n_hi",
+            "excess",
+            "excess_err",
+            "phi",
+            "orbits",
+            "dof",
+        ] {
             assert!(!b[key].is_null(), "missing bands[].{key}");
         }
     }

@@ -85,6 +85,21 @@ pub struct ValidityArgs {
     /// Print only the 0-D curves (no simulation).
     #[arg(long)]
     pub zero_d: bool,
+    /// Run only this task's share K/M of the grid (0 <= K < M): the cells whose index is K mod
+    /// M, into --out's cache (on a file system every task sees). A plain `validity` with the
+    /// same grid and --out afterwards reads every cell from the cache and writes the map
+    /// (docs/cluster.md). With --status: the status of this share.
+    #[arg(
+        long,
+        value_name = "K/M",
+        conflicts_with = "zero_d",
+        allow_hyphen_values = true
+    )]
+    pub shard: Option<String>,
+    /// Print how far the sweep in --out is (cells and steps done, the time the rest takes)
+    /// from its cache, without running anything.
+    #[arg(long, conflicts_with = "zero_d")]
+    pub status: bool,
     /// `--json`.
     #[command(flatten)]
     pub output: OutputArgs,

@@ -10,6 +10,11 @@
 //! cell that grows with N (the cost model below). A cell that blows up is retried once at half
 //! the step (same time span) and marked; a second failure is recorded, never fatal. Cells
 //! are simulated through [`crate::report::cache`], so a killed sweep resumes where it stopped.
+//!
+//! Beyond one machine (docs/cluster.md): a [`Shard`] `K/M` is a filter on the planned cells
+//! (index ≡ K mod M), so M processes on a shared file system sweep disjoint cells into the same
+//! cache ([`Plan::sweep_shard`]) and a plain sweep afterwards reads them all; the cache is the
+//! meeting point. [`Plan::status`] reads how far the cache is without running anything.
 
 use crate::analysis::validity::{bands, Band, Prediction};
 use crate::error::{Error, Param, Range, Result};
@@ -85,6 +90,21 @@ impl ValidityParams {
         if self.runs < 2 {
             return Err(Error::bad(Param::Runs, self.runs, Range::AtLeast(2)));
         }
+        // A repeated value would plan two cells of one configuration, one cache file: two
+        // shards would then run the same simulation side by side.
+        if let Some(g) = repeated(&self.gs) {
+            return Err(Error::bad(Param::G, g, Range::Distinct));
+        }
+        if let Some(n) = repeated(&self.ns) {
+            return Err(Error::bad(Param::N, n, Range::Distinct));
+        }
+        if let Some(m) = repeated(&self.modes) {
+            return Err(Error::bad(
+                Param::Modes,
+                format!("{m:?}").to_lowercase(),
+                Range::Distinct,
+            ));
+        }
         Ok(())
     }
 
@@ -99,6 +119,66 @@ impl ValidityParams {
             }
         }
         out
+    }
+}
+
+/// The first value of `v` that occurs again later in it.
+fn repeated<T: PartialEq + Copy>(v: &[T]) -> Option<T> {
+    v.iter()
+        .enumerate()
+        .find(|(i, x)| v[i + 1..].contains(x))
+        .map(|(_, x)| *x)
+}
+
+/// One task's share of a sweep: the cells whose index in [`ValidityParams::cells`] (sweep
+/// order) is ≡ `index` (mod `count`). Round robin, so every shard gets cells of every N.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Shard {
+    /// K, 0 ≤ K < M: this task's index (Slurm's `SLURM_ARRAY_TASK_ID` of an array `0-(M-1)`).
+    pub index: usize,
+    /// M ≥ 1: the number of tasks.
+    pub count: usize,
+}
+
+impl Shard {
+    /// Shard `index` of `count`.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] (named `shard`) unless `count ≥ 1` and `index < count`.
+    pub fn new(index: usize, count: usize) -> Result<Self> {
+        if count == 0 || index >= count {
+            return Err(Error::bad(
+                Param::Shard,
+                format!("{index}/{count}"),
+                Range::ShardForm,
+            ));
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// Parse `"K/M"`.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] (named `shard`) for anything but two whole numbers `K/M` with
+    /// `0 ≤ K < M`.
+    pub fn parse(s: &str) -> Result<Self> {
+        let shown = if s.is_empty() { "(empty)" } else { s };
+        let bad = || Error::bad(Param::Shard, shown, Range::ShardForm);
+        let (k, m) = s.split_once('/').ok_or_else(bad)?;
+        let whole = |t: &str| t.trim().parse::<usize>().map_err(|_| bad());
+        let (k, m) = (whole(k)?, whole(m)?);
+        Shard::new(k, m).map_err(|_| bad())
+    }
+
+    /// Whether cell `k` (its index in sweep order) belongs to this shard.
+    pub fn holds(&self, k: usize) -> bool {
+        k % self.count == self.index
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
     }
 }
 
@@ -205,6 +285,67 @@ pub struct ZeroD {
     pub complex: Vec<ZeroDPoint>,
 }
 
+/// What one shard swept: its cells only, each with its index in the whole plan.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShardResult {
+    /// Which shard.
+    pub shard: Shard,
+    /// Cells in the whole plan (every shard together).
+    pub cells_total: usize,
+    /// This shard's cells, in sweep order.
+    pub cells: Vec<ShardCell>,
+}
+
+/// A cell of a shard.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShardCell {
+    /// Its index in the plan (sweep order).
+    pub index: usize,
+    /// The cell.
+    #[serde(flatten)]
+    pub cell: Cell,
+}
+
+/// How far a sweep is, read from its cache ([`Plan::status`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepStatus {
+    /// The shard asked about (`None`: the whole plan).
+    pub shard: Option<Shard>,
+    /// Cells whose simulation is finished in the cache.
+    pub cells_done: usize,
+    /// Cells asked about.
+    pub cells_total: usize,
+    /// Steps (summed over runs) in the cache.
+    pub steps_done: u64,
+    /// Steps (summed over runs) of every cell asked about (a retried cell counts its retry).
+    pub steps_total: u64,
+    /// The steps still to run at [`steps_per_second`], one process on two cores, seconds.
+    pub remaining_seconds: f64,
+    /// Per cell.
+    pub cells: Vec<CellStatus>,
+}
+
+/// One cell's state in the cache.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CellStatus {
+    /// Its index in the plan (sweep order).
+    pub index: usize,
+    /// Coupling.
+    pub g: f64,
+    /// Half-width.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// Steps (summed over runs) in the cache.
+    pub steps_done: u64,
+    /// Steps (summed over runs) of the cell.
+    pub steps_total: u64,
+    /// Whether its simulation is finished.
+    pub done: bool,
+    /// Whether the cache holds its retry at half the step (the first attempt blew up).
+    pub retried: bool,
+}
+
 /// The 0-D curves on 41 values of φ from 0 to 1.
 pub fn zero_d_curves() -> ZeroD {
     ZeroD {
@@ -308,37 +449,9 @@ impl Plan {
         each: &mut dyn FnMut(usize, &Cell),
         hook: &mut dyn FnMut() -> Result<()>,
     ) -> Result<ValidityResult> {
-        use crate::report::cache::simulation_hooked;
         let mut cells = Vec::new();
-        for (k, (cfg, sce)) in self.cells.iter().enumerate() {
-            let cell = match simulation_hooked(out, cfg, obs, hook) {
-                Ok((ck, _)) => read_cell(&ck, sce, false)?,
-                Err(first) if first.exit_code() == 1 => {
-                    let mut half = cfg.clone();
-                    half.dt = cfg.dt / 2.0;
-                    half.steps = cfg.steps * 2;
-                    half.burn_in = cfg.burn_in * 2;
-                    match simulation_hooked(out, &half, obs, hook) {
-                        Ok((ck, _)) => read_cell(&ck, sce, true)?,
-                        Err(second) if second.exit_code() == 1 => Cell {
-                            g: cfg.g,
-                            n: cfg.n,
-                            modes: cfg.modes,
-                            dt: half.dt,
-                            runs: half.runs,
-                            time_units: (half.steps - half.burn_in) as f64 * half.dt,
-                            bands: vec![],
-                            excess_all: None,
-                            excess_all_err: None,
-                            dof: half.runs - 1,
-                            retried: true,
-                            error: Some(format!("{first}; at half the step: {second}")),
-                        },
-                        Err(e) => return Err(e),
-                    }
-                }
-                Err(e) => return Err(e),
-            };
+        for k in 0..self.cells.len() {
+            let cell = self.cell(k, out, obs, hook)?;
             each(k, &cell);
             cells.push(cell);
         }
@@ -347,4 +460,132 @@ impl Plan {
             zero_d: zero_d_curves(),
         })
     }
+
+    /// Sweep only the cells of `shard` into the cache under `out` (shared by every shard), as
+    /// [`Plan::sweep_hooked`] does: shards hold disjoint cells and every cell is its own cache
+    /// file, written atomically, so shards run side by side; a plain sweep afterwards reads
+    /// every cell from the cache. `each` is told the plan's index of every finished cell.
+    ///
+    /// # Errors
+    /// As [`Plan::sweep_hooked`].
+    pub fn sweep_shard(
+        &self,
+        shard: Shard,
+        out: &Path,
+        obs: &dyn Observe,
+        each: &mut dyn FnMut(usize, &Cell),
+        hook: &mut dyn FnMut() -> Result<()>,
+    ) -> Result<ShardResult> {
+        let mut cells = Vec::new();
+        for index in self.indices(Some(shard)) {
+            let cell = self.cell(index, out, obs, hook)?;
+            each(index, &cell);
+            cells.push(ShardCell { index, cell });
+        }
+        Ok(ShardResult {
+            shard,
+            cells_total: self.cells.len(),
+            cells,
+        })
+    }
+
+    /// The indices of the cells of `shard` (every cell for `None`), in sweep order.
+    pub fn indices(&self, shard: Option<Shard>) -> Vec<usize> {
+        (0..self.cells.len())
+            .filter(|&k| shard.is_none_or(|s| s.holds(k)))
+            .collect()
+    }
+
+    /// How far the cells of `shard` (every cell for `None`) are in the cache under `out`,
+    /// without running anything: cells and steps done, and the time the rest takes at
+    /// [`steps_per_second`] (one process on two cores, as [`Plan::budget`]). A cell whose
+    /// retry at half the step is in the cache counts the retry; one that failed twice stays
+    /// "not done" (the sweep records it without a result).
+    pub fn status(&self, out: &Path, shard: Option<Shard>) -> SweepStatus {
+        use crate::report::cache::remaining_steps;
+        let rounds = self.runs.div_ceil(2) as f64;
+        let mut s = SweepStatus {
+            shard,
+            cells_done: 0,
+            cells_total: 0,
+            steps_done: 0,
+            steps_total: 0,
+            remaining_seconds: 0.0,
+            cells: Vec::new(),
+        };
+        for index in self.indices(shard) {
+            let cfg = &self.cells[index].0;
+            let total = |c: &SimConfig| c.steps * c.runs as u64;
+            let half = halved(cfg);
+            let (mut used, mut left, mut retried) = (cfg, remaining_steps(out, cfg), false);
+            if left > 0 && remaining_steps(out, &half) < total(&half) {
+                (used, left, retried) = (&half, remaining_steps(out, &half), true);
+            }
+            let all = total(used);
+            s.cells_total += 1;
+            s.cells_done += usize::from(left == 0);
+            s.steps_done += all - left;
+            s.steps_total += all;
+            s.remaining_seconds +=
+                left as f64 * rounds / (used.runs as f64 * steps_per_second(used.n));
+            s.cells.push(CellStatus {
+                index,
+                g: cfg.g,
+                n: cfg.n,
+                modes: cfg.modes,
+                steps_done: all - left,
+                steps_total: all,
+                done: left == 0,
+                retried,
+            });
+        }
+        s
+    }
+
+    /// Cell `k`: its simulation (from the cache when finished) read by bands; after a blow-up
+    /// the retry at half the step; after a second one the cell with its error.
+    fn cell(
+        &self,
+        k: usize,
+        out: &Path,
+        obs: &dyn Observe,
+        hook: &mut dyn FnMut() -> Result<()>,
+    ) -> Result<Cell> {
+        use crate::report::cache::simulation_hooked;
+        let (cfg, sce) = &self.cells[k];
+        Ok(match simulation_hooked(out, cfg, obs, hook) {
+            Ok((ck, _)) => read_cell(&ck, sce, false)?,
+            Err(first) if first.exit_code() == 1 => {
+                let half = halved(cfg);
+                match simulation_hooked(out, &half, obs, hook) {
+                    Ok((ck, _)) => read_cell(&ck, sce, true)?,
+                    Err(second) if second.exit_code() == 1 => Cell {
+                        g: cfg.g,
+                        n: cfg.n,
+                        modes: cfg.modes,
+                        dt: half.dt,
+                        runs: half.runs,
+                        time_units: (half.steps - half.burn_in) as f64 * half.dt,
+                        bands: vec![],
+                        excess_all: None,
+                        excess_all_err: None,
+                        dof: half.runs - 1,
+                        retried: true,
+                        error: Some(format!("{first}; at half the step: {second}")),
+                    },
+                    Err(e) => return Err(e),
+                }
+            }
+            Err(e) => return Err(e),
+        })
+    }
+}
+
+/// The retry of a cell that blew up: half the step over the same time span.
+fn halved(cfg: &SimConfig) -> SimConfig {
+    let mut half = cfg.clone();
+    half.dt = cfg.dt / 2.0;
+    half.steps = cfg.steps * 2;
+    half.burn_in = cfg.burn_in * 2;
+    half
 }

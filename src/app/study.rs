@@ -1,6 +1,7 @@
 //! The studies built on the simulator: `validity` (the map of the SCE's error with the 0-D
-//! analogue) and `plot dynamics` (time correlations of finished runs). Arguments in, library
-//! calls, results out: no physics here.
+//! analogue; `--shard K/M` one task's cells of it, `--status` how far its cache is) and
+//! `plot dynamics` (time correlations of finished runs). Arguments in, library calls, results
+//! out: no physics here.
 
 use super::{mode_kind, read_checkpoint, Bar};
 use crate::cli::{PlotSimArgs, ValidityArgs};
@@ -10,7 +11,9 @@ use fvk_sce::error::{Param, Range};
 use fvk_sce::modes::ModeSet;
 use fvk_sce::output::table::{sig, Table};
 use fvk_sce::output::{plot, to_json, write_file};
-use fvk_sce::validity::{zero_d_curves, Plan, ValidityParams, ValidityResult};
+use fvk_sce::validity::{
+    zero_d_curves, Cell, Plan, Shard, SweepStatus, ValidityParams, ValidityResult,
+};
 use fvk_sce::{Error, Result};
 use serde_json::json;
 
@@ -29,6 +32,8 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
         }
         return Ok(());
     }
+    // The shard's form is checked before the plan solves every cell's lattice SCE.
+    let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
     let p = ValidityParams {
         gs: a.g.clone(),
         ns: a.n.clone(),
@@ -38,19 +43,29 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
         seed: a.seed,
     };
     let plan = Plan::new(&p)?;
-    let (steps, secs) = plan.budget();
-    let remaining: u64 = plan
-        .cells
-        .iter()
-        .map(|(c, _)| fvk_sce::report::cache::remaining_steps(&a.out, c))
-        .sum();
+    let st = plan.status(&a.out, shard);
+    if a.status {
+        if a.output.json {
+            println!("{}", to_json(&st));
+        } else {
+            println!("{}", status_line(&st, plan.cells.len(), &a.out));
+        }
+        return Ok(());
+    }
+    let remaining = st.steps_total - st.steps_done;
+    let whose = match shard {
+        Some(s) => format!(
+            "validity shard {s}: {} of {}",
+            st.cells_total,
+            plan.cells.len()
+        ),
+        None => format!("validity: {}", st.cells_total),
+    };
     eprintln!(
-        "validity: {} cells, {} steps ({} still to run; cached cells are read from {}), about {:.1} min on 2 cores",
-        plan.cells.len(),
-        steps,
-        remaining,
+        "{whose} cells, {} steps ({remaining} still to run; cached cells are read from {}), about {} on 2 cores",
+        st.steps_total,
         a.out.join("cache").display(),
-        secs * remaining as f64 / steps.max(1) as f64 / 60.0
+        duration(st.remaining_seconds)
     );
     let bar = indicatif::ProgressBar::new(remaining);
     bar.set_style(
@@ -61,22 +76,85 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
     );
     let obs = Bar(bar);
     let total = plan.cells.len();
-    let r = plan.sweep(&a.out, &obs, &mut |k, c| {
+    let mut each = |k: usize, c: &Cell| {
         obs.0.set_message(format!(
             "cell {}/{total} done (g = {}, N = {})",
             k + 1,
             c.g,
             c.n
         ));
-    })?;
+    };
+    if let Some(s) = shard {
+        // A shard writes only its cells' cache files: the map is the collecting call's.
+        let r = plan.sweep_shard(s, &a.out, &obs, &mut each, &mut || Ok(()))?;
+        obs.0.finish_and_clear();
+        let cells: Vec<Cell> = r.cells.iter().map(|c| c.cell.clone()).collect();
+        if let Some(path) = &a.csv {
+            let part = ValidityResult {
+                cells: cells.clone(),
+                zero_d: zero_d_curves(),
+            };
+            write_file(path, &fvk_sce::output::csv::validity_csv(&part))?;
+        }
+        if a.output.json {
+            println!("{}", to_json(&r));
+        } else {
+            let which: Vec<String> = r.cells.iter().map(|c| c.index.to_string()).collect();
+            println!(
+                "shard {s}: cells {} of the plan's {} (the map: fvk-sce validity with the same grid and --out {})",
+                which.join(", "),
+                r.cells_total,
+                a.out.display()
+            );
+            print_cells(&cells);
+        }
+        return Ok(());
+    }
+    let r = plan.sweep(&a.out, &obs, &mut each)?;
     obs.0.finish_and_clear();
     write_outputs(&a, &r)?;
     if a.output.json {
         println!("{}", to_json(&r));
     } else {
-        print_cells(&r);
+        print_cells(&r.cells);
     }
     Ok(())
+}
+
+/// `validity --status` as one line.
+fn status_line(st: &SweepStatus, plan_cells: usize, out: &std::path::Path) -> String {
+    let pct = if st.steps_total == 0 {
+        100.0
+    } else {
+        100.0 * st.steps_done as f64 / st.steps_total as f64
+    };
+    let whose = match st.shard {
+        Some(s) => format!(
+            "validity shard {s} ({} of {plan_cells} cells)",
+            st.cells_total
+        ),
+        None => "validity".into(),
+    };
+    format!(
+        "{whose}: {}/{} cells done, {}/{} steps ({pct:.1} %), about {} left on 2 cores (cache {})",
+        st.cells_done,
+        st.cells_total,
+        st.steps_done,
+        st.steps_total,
+        duration(st.remaining_seconds),
+        out.join("cache").display()
+    )
+}
+
+/// Seconds as people read them: "45 s", "12.5 min", "3.2 h".
+fn duration(secs: f64) -> String {
+    if secs < 120.0 {
+        format!("{secs:.0} s")
+    } else if secs < 7200.0 {
+        format!("{:.1} min", secs / 60.0)
+    } else {
+        format!("{:.1} h", secs / 3600.0)
+    }
 }
 
 /// validity.json, the two figures and the CSV.
@@ -99,7 +177,7 @@ fn write_outputs(a: &ValidityArgs, r: &ValidityResult) -> Result<()> {
 }
 
 /// One line per cell, then the bands of each.
-fn print_cells(r: &ValidityResult) {
+fn print_cells(cells: &[Cell]) {
     let mut t = Table::new([
         "g",
         "N",
@@ -110,7 +188,7 @@ fn print_cells(r: &ValidityResult) {
         "excess(|n|>=2)",
         "bands: [lo, hi) excess ± err (phi)",
     ]);
-    for c in &r.cells {
+    for c in cells {
         let all = match (c.excess_all, c.excess_all_err, &c.error) {
             (Some(e), Some(s), _) => format!("{:+.2} % ± {:.2} %", 100.0 * e, 100.0 * s),
             (_, _, Some(_)) => "failed".into(),
@@ -142,7 +220,7 @@ fn print_cells(r: &ValidityResult) {
         ]);
     }
     print!("{}", t.render());
-    for c in r.cells.iter().filter(|c| c.error.is_some()) {
+    for c in cells.iter().filter(|c| c.error.is_some()) {
         println!(
             "g = {}, N = {}: {}",
             c.g,

@@ -71,6 +71,8 @@ pub enum Param {
     Modes,
     /// A wall-time budget, seconds.
     Budget,
+    /// One task's share of a sweep, `K/M`.
+    Shard,
 }
 
 impl Param {
@@ -110,6 +112,7 @@ impl Param {
             Param::B => "b",
             Param::Modes => "modes",
             Param::Budget => "budget",
+            Param::Shard => "shard",
         }
     }
 }
@@ -283,6 +286,10 @@ pub enum Range {
     },
     /// A checkpoint whose runs have all reached their last step.
     Finished,
+    /// `K/M`: two whole numbers with `0 <= K < M` (a task's index and the number of tasks).
+    ShardForm,
+    /// A list without repeated values.
+    Distinct,
 }
 
 impl Range {
@@ -384,6 +391,10 @@ impl Range {
             Range::Readable { reason } => format!("cannot be read: {reason}"),
             Range::Checkpoint { reason } => format!("is not a valid checkpoint: {reason}"),
             Range::Finished => "must hold finished runs only".into(),
+            Range::ShardForm => "must be K/M with whole numbers 0 <= K < M (this task's index \
+                 and the number of tasks, e.g. 0/4 for the first of four)"
+                .into(),
+            Range::Distinct => "must not repeat a value".into(),
         }
     }
 }

@@ -12,6 +12,7 @@ and out, no second implementation. Functions:
     continuum(g, ...)        Γ(q) from every route (exact, shooting, eq:ODE sol) with errors
     lattice(g, n, ...)       the discrete self-consistency equation (eq:disc integ equ)
     simulate(g, n, dt, ...)  Langevin simulation of eq:fvk fourier dmnless, S_n with errors
+    merge(checkpoints)       combine simulations of disjoint run ranges exactly (Dask, arrays)
     zero_d(field, points)    the 0-D analogue of the SCE closure (THEORY.md §8)
 
 Bad input raises InvalidArgument (a ValueError) naming the keyword and its valid range, with
@@ -21,6 +22,7 @@ RuntimeError) with ``.message``, ``.method`` and ``.reached``. Type stubs ship b
 """
 
 import functools as _functools
+import os as _os
 
 import numpy as _np
 
@@ -46,6 +48,7 @@ __all__ = [
     "fold",
     "gamma_exact",
     "lattice",
+    "merge",
     "series",
     "simulate",
     "validity",
@@ -153,6 +156,7 @@ def simulate(
     correlations=False,
     corr_lags=None,
     precision=None,
+    checkpoint=False,
     progress=True,
 ):
     """Langevin simulation of the nondimensional overdamped FvK equation (eq:fvk fourier dmnless),
@@ -199,6 +203,10 @@ def simulate(
         Precision of the cubic term's transforms and products (the field, noise and statistics
         are f64 either way). Default: the CLI's, "f32" (it reproduces f64's S_n and decay
         rates far within their errors, 1.4x faster; docs/benchmarks.md).
+    checkpoint : bool
+        Also return the finished checkpoint (every run's state) as ``"checkpoint"``: bytes, the
+        JSON ``fvk-sce simulate --out`` writes. Small, picklable, and what ``merge`` takes, so
+        a Dask task can return it (python/examples/dask_ensemble.py).
     progress : bool
         Print a progress line on stderr.
 
@@ -211,15 +219,68 @@ def simulate(
         with A, B, rms or None); ``stationarity_z``; the configuration (g, n, dt, steps,
         burn_in, runs, seed, integrator, linear, modes) and ``steps_per_second``; with
         correlations, ``correlations`` (``lags`` in time units, ``lag_steps``, and per ray mode
-        ``c``, ``c_err`` and the SCE and measured decay rates).
+        ``c``, ``c_err`` and the SCE and measured decay rates); with checkpoint=True,
+        ``checkpoint`` (bytes).
     """
     if corr_lags is None and correlations:
         corr_lags = 16
     raw = _native._simulate(
         g, n, dt, steps, runs, integrator, modes, burn_in, seed,
-        bool(linear), bool(sce_start), first_run, corr_lags, precision, bool(progress),
+        bool(linear), bool(sce_start), first_run, corr_lags, precision, bool(checkpoint),
+        bool(progress),
     )
     return _arrays(raw)
+
+
+def _checkpoint_bytes(i, c):
+    """One item of merge's list as checkpoint JSON bytes."""
+    if isinstance(c, dict) and "checkpoint" in c:
+        c = c["checkpoint"]
+    if isinstance(c, (bytes, bytearray, memoryview)):
+        return bytes(c)
+    if isinstance(c, (str, _os.PathLike)):
+        try:
+            with open(c, "rb") as f:
+                return f.read()
+        except OSError as e:
+            err = _native.InvalidArgument(f"invalid checkpoints = [{i}]: cannot be read: {e}")
+            err.param, err.value, err.valid = "checkpoints", f"[{i}]", f"cannot be read: {e}"
+            raise err from None
+    raise TypeError(
+        f"checkpoints[{i}] is a {type(c).__name__}: give checkpoint bytes (simulate(..., "
+        "checkpoint=True)[\"checkpoint\"]), the dict simulate returned, or a file path"
+    )
+
+
+def merge(checkpoints):
+    """Combine finished simulations of one configuration made as separate jobs (disjoint
+    ``first_run`` ranges: Dask tasks, Slurm array tasks) into the statistics of one simulation
+    over all their runs. When the ranges tile 0..R the result equals ``simulate(runs=R)`` bit for
+    bit (``steps_per_second`` aside, which a merge cannot measure: nan), and it equals
+    ``fvk-sce merge --json`` on the same checkpoints.
+
+    Parameters
+    ----------
+    checkpoints : sequence
+        Each item the checkpoint of one job: bytes from ``simulate(..., checkpoint=True)``
+        (``r["checkpoint"]``), that whole result dict, or the path of a file written by
+        ``fvk-sce simulate --out`` (str or os.PathLike). Any order.
+
+    Returns
+    -------
+    dict
+        The keys of ``simulate``'s result for the merged runs, with ``checkpoint``: the merged
+        checkpoint's bytes (``fvk-sce merge --out`` writes the same), which can be merged again or
+        written to a file and continued with ``fvk-sce simulate --resume``.
+
+    Raises
+    ------
+    InvalidArgument
+        ``param == "checkpoints"``: an empty list, an unreadable or corrupt checkpoint,
+        different configurations, overlapping run ranges or unfinished runs.
+    """
+    parts = [_checkpoint_bytes(i, c) for i, c in enumerate(checkpoints)]
+    return _arrays(_native._merge(parts))
 
 
 def zero_d(field="real", points=101):

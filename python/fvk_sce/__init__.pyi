@@ -3,7 +3,7 @@ Keep in step with __init__.py: python/tests/test_typing.py compares names, param
 defaults with the package."""
 
 from os import PathLike
-from typing import Any, Literal, Sequence
+from typing import Any, Literal, Mapping, Sequence, Union
 
 import numpy as np
 from numpy.typing import NDArray
@@ -26,6 +26,7 @@ __all__ = [
     "fold",
     "gamma_exact",
     "lattice",
+    "merge",
     "series",
     "simulate",
     "validity",
@@ -67,8 +68,14 @@ def simulate(
     correlations: bool = False,
     corr_lags: int | None = None,
     precision: Literal["f64", "f32"] | None = None,
+    checkpoint: bool = False,
     progress: bool = True,
 ) -> dict[str, Any]: ...
+
+# What merge takes for one job: checkpoint bytes, simulate's result dict, or a file path.
+_CheckpointLike = Union[bytes, bytearray, memoryview, str, PathLike[str], Mapping[str, Any]]
+
+def merge(checkpoints: Sequence[_CheckpointLike]) -> dict[str, Any]: ...
 def zero_d(
     field: Literal["real", "complex"] = "real", points: int = 101
 ) -> dict[str, NDArray[np.float64]]: ...

@@ -18,6 +18,7 @@ __all__ = [
     "_bench_gamma_exact",
     "_bench_lattice",
     "_continuum",
+    "_merge",
     "_simulate",
     "_validity",
     "_zero_d",
@@ -96,8 +97,10 @@ def _simulate(
     first_run: int,
     corr_lags: int | None,
     precision: str | None,
+    checkpoint: bool,
     progress: bool,
 ) -> dict[str, Any]: ...
+def _merge(checkpoints: list[bytes]) -> dict[str, Any]: ...
 def _zero_d(field: str, points: int) -> list[dict[str, float]]: ...
 def _validity(
     g: list[float],

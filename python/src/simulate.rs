@@ -1,11 +1,14 @@
-//! The Langevin equation itself (`eq:fvk fourier dmnless`): the raw form of `simulate`. A future
-//! `sample` (the Metropolis–Hastings chain) goes beside it with the same chunking, Ctrl-C and
+//! The Langevin equation itself (`eq:fvk fourier dmnless`): the raw forms of `simulate` (which
+//! can hand back its checkpoint, as the JSON bytes `simulate --out` writes) and of `merge` (the
+//! exact combination of such checkpoints from separate jobs, e.g. Dask tasks). A future
+//! `sample` (the Metropolis–Hastings chain) goes beside them with the same chunking, Ctrl-C and
 //! progress line ([`crate::progress`]).
 
 use crate::convert::{choice, count, count_usize, mode_kind, to_py};
-use crate::errors::to_pyerr;
+use crate::errors::{invalid, to_pyerr, to_pyerr_as};
 use crate::progress::{Interrupt, Progress};
 use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict};
 use std::time::{Duration, Instant};
 
 /// Steps per chunk such that one chunk (the runs spread over the pool's threads) takes about
@@ -18,9 +21,11 @@ fn chunk_steps(n: usize, runs: usize, steps: u64) -> u64 {
     ((0.1 / per_step) as u64).clamp(1, steps.max(1))
 }
 
-/// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays.
+/// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays. With
+/// `checkpoint`, the dict gains `"checkpoint"`: the finished checkpoint as JSON bytes, the same
+/// bytes `fvk-sce simulate --out` writes.
 #[pyfunction]
-#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, progress))]
+#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, checkpoint, progress))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate(
     py: Python<'_>,
@@ -38,6 +43,7 @@ fn _simulate(
     first_run: &Bound<'_, PyAny>,
     corr_lags: Option<&Bound<'_, PyAny>>,
     precision: Option<&str>,
+    checkpoint: bool,
     progress: bool,
 ) -> PyResult<PyObject> {
     use fvk_sce::analysis::simulation::SimResult;
@@ -118,15 +124,66 @@ fn _simulate(
             })
         };
         let (ck, rate) = sim.run(None, every, &fvk_sce::langevin::Quiet, &mut save)?;
-        SimResult::from_checkpoint(&ck, rate)
+        let bytes = checkpoint.then(|| checkpoint_bytes(&ck));
+        Ok((SimResult::from_checkpoint(&ck, rate)?, bytes))
     });
     line.finish(py);
-    let r = interrupt.finish(result)?;
-    to_py(py, &r)
+    let (r, bytes) = interrupt.finish(result)?;
+    with_checkpoint(py, to_py(py, &r)?, bytes)
+}
+
+/// A checkpoint as the JSON bytes `fvk-sce simulate --out` and `merge --out` write.
+fn checkpoint_bytes(ck: &fvk_sce::langevin::Checkpoint) -> Vec<u8> {
+    serde_json::to_vec(ck).expect("checkpoints serialise")
+}
+
+/// `result` (a dict) with `"checkpoint"` set to `bytes`, when there are any.
+fn with_checkpoint(py: Python<'_>, result: PyObject, bytes: Option<Vec<u8>>) -> PyResult<PyObject> {
+    if let Some(b) = bytes {
+        result
+            .bind(py)
+            .downcast::<PyDict>()?
+            .set_item("checkpoint", PyBytes::new(py, &b))?;
+    }
+    Ok(result)
+}
+
+/// Raw form of `fvk_sce.merge`: checkpoints as JSON bytes (as `simulate(checkpoint=True)` and
+/// `fvk-sce simulate --out` make them) in; the statistics of the merged checkpoint, exactly what
+/// `fvk-sce merge --json` prints, with `"checkpoint"` (its JSON bytes, what `merge --out`
+/// writes) out.
+#[pyfunction]
+#[pyo3(signature = (checkpoints))]
+fn _merge(py: Python<'_>, checkpoints: Vec<Vec<u8>>) -> PyResult<PyObject> {
+    use fvk_sce::analysis::simulation::SimResult;
+    use fvk_sce::langevin::{merge, Checkpoint};
+    let parts = checkpoints
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            serde_json::from_slice::<Checkpoint>(b).map_err(|e| {
+                invalid(
+                    "checkpoints",
+                    format!("[{i}]"),
+                    &format!("is not a valid checkpoint: {e}"),
+                )
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let result = py.allow_threads(|| {
+        let ck = merge(parts)?;
+        Ok((
+            SimResult::from_checkpoint(&ck, f64::NAN)?,
+            checkpoint_bytes(&ck),
+        ))
+    });
+    let (r, bytes) = result.map_err(|e| to_pyerr_as(e, "inputs", "checkpoints"))?;
+    with_checkpoint(py, to_py(py, &r)?, Some(bytes))
 }
 
 /// Add this family's functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(_merge, m)?)?;
     Ok(())
 }

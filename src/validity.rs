@@ -291,7 +291,7 @@ pub struct ShardResult {
     /// Which shard.
     pub shard: Shard,
     /// Cells in the whole plan (every shard together).
-    pub cells_total: usize,
+    pub plan_cells: usize,
     /// This shard's cells, in sweep order.
     pub cells: Vec<ShardCell>,
 }
@@ -484,7 +484,7 @@ impl Plan {
         }
         Ok(ShardResult {
             shard,
-            cells_total: self.cells.len(),
+            plan_cells: self.cells.len(),
             cells,
         })
     }

@@ -309,7 +309,7 @@ fn a_shard_runs_and_reports_only_its_cells() {
     let v = json_of(&grid_args(&["--shard", "1/3", "--json"], &dir));
     assert_eq!(v["shard"]["index"], 1);
     assert_eq!(v["shard"]["count"], 3);
-    assert_eq!(v["cells_total"], 4);
+    assert_eq!(v["plan_cells"], 4);
     let idx: Vec<u64> = v["cells"]
         .as_array()
         .unwrap()

@@ -103,7 +103,7 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
             println!(
                 "shard {s}: cells {} of the plan's {} (the map: fvk-sce validity with the same grid and --out {})",
                 which.join(", "),
-                r.cells_total,
+                r.plan_cells,
                 a.out.display()
             );
             print_cells(&cells);

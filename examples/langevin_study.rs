@@ -2,7 +2,7 @@
 //! are cheap enough for error bars:
 //! (1) for Euler and exp at several dt, the mean over modes of S_n(dt)/S_ref − 1 with its
 //!     standard error, and the time per unit of simulated time (docs/langevin_work_precision.csv);
-//! (2) square box against disk: B fitted on each ray per run, mean ± standard error over runs
+//! (2) square box against disk: B fitted on each ray of the ensemble, jackknife errors over runs
 //!     (docs/langevin_square_vs_disk.csv).
 //! (3) `-- --bands`: at the paper's size (N = 20, g = 0.1), S_n(dt) of every integrator against a
 //!     Richardson reference 2S(Euler, 2.5e-7) − S(Euler, 5e-7), averaged over bands of |n|;
@@ -151,28 +151,12 @@ fn square_vs_disk() {
             Default::default(),
         )
         .unwrap();
-        let fits: Vec<SimResult> = (0..c.runs)
-            .map(|k| {
-                let one = single_run(&c, &ck, k);
-                SimResult::from_checkpoint(&one, f64::NAN).unwrap()
-            })
-            .collect();
+        // The ensemble's fit per ray with its jackknife errors over the runs (issue 18).
+        let r = SimResult::from_checkpoint(&ck, f64::NAN).unwrap();
         for (j, deg) in fvk_sce::lattice::PAPER_ANGLES.iter().enumerate() {
-            let bs: Vec<f64> = fits
-                .iter()
-                .filter_map(|r| r.angles[j].fit.map(|f| f.b))
-                .collect();
-            let as_: Vec<f64> = fits
-                .iter()
-                .filter_map(|r| r.angles[j].fit.map(|f| f.a))
-                .collect();
-            let stat = |v: &[f64]| {
-                let m = v.iter().sum::<f64>() / v.len() as f64;
-                let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() as f64 - 1.0);
-                (m, (var / v.len() as f64).sqrt())
-            };
-            let (bm, be) = stat(&bs);
-            let (am, ae) = stat(&as_);
+            let f = r.angles[j].fit.expect("N = 8 has enough points per ray");
+            let (bm, be) = (f.b, f.b_err.unwrap_or(f64::NAN));
+            let (am, ae) = (f.a, f.a_err.unwrap_or(f64::NAN));
             let bl = lattice.angles[j].fit.map_or(f64::NAN, |f| f.b);
             sd.push([
                 format!("{modes:?}"),

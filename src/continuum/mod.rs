@@ -1,6 +1,7 @@
 //! The continuum self-consistency equation (`eq:cont integ equ`, `eq:ODE`): its exact solution
 //! ([`exact`]), two shooting solvers ([`shooting`]), the integral-equation residual by quadrature
-//! ([`residual`]), and the paper's approximations measured against the exact answer.
+//! ([`residual`]), and the paper's approximations measured against the exact answer. With white
+//! noise (the thermal sheet, THEORY.md §10) the equation is another one, solved in [`white`].
 
 pub mod exact;
 
@@ -8,6 +9,9 @@ pub use exact::ExactGamma;
 pub mod residual;
 mod shoot_core;
 pub mod shooting;
+pub mod white;
+
+pub use white::WhiteGamma;
 
 use crate::error::{Error, Param, Range, Reached, Result};
 use serde::Serialize;

@@ -21,16 +21,26 @@ use crate::error::Result;
 pub use crate::model::Model as LatticeProblem;
 
 impl LatticeProblem {
-    /// The continuum prediction n_max⁴ Γ(|n|/n_max) (THEORY.md §3, §6) on the grid, 0 off the
-    /// mode set: the starting guess of the iterations and the reference of
-    /// [`crate::analysis::rays`].
+    /// The continuum prediction on the grid, 0 off the mode set: the starting guess of the
+    /// iterations and the reference of [`crate::analysis::rays`]. Conserved noise:
+    /// n_max⁴ Γ(|n|/n_max) of the exact solution (THEORY.md §3, §6); white noise: the white
+    /// continuum in lattice units with cut-off n_max ([`crate::continuum::WhiteGamma`]).
     pub fn continuum_gamma(&self) -> Vec<f64> {
-        let ex = crate::continuum::ExactGamma::new(self.g, 1.0);
         let nm = self.modes.n_max();
+        let gamma: Box<dyn Fn(f64) -> f64> = match self.noise {
+            crate::model::Noise::Conserved => {
+                let ex = crate::continuum::ExactGamma::new(self.g, 1.0);
+                Box::new(move |r| nm.powi(4) * ex.gamma(r / nm))
+            }
+            crate::model::Noise::White => {
+                let w = crate::continuum::WhiteGamma::new(self.g, nm);
+                Box::new(move |r| w.gamma(r))
+            }
+        };
         let mut v = vec![0.0; self.modes.side() * self.modes.side()];
         for (nx, ny) in self.modes.modes() {
             let r = ((nx * nx + ny * ny) as f64).sqrt();
-            v[self.modes.index(nx, ny)] = nm.powi(4) * ex.gamma(r / nm);
+            v[self.modes.index(nx, ny)] = gamma(r);
         }
         v
     }

@@ -2,7 +2,8 @@
 //! result struct that the output layer draws and the report summarises: the lattice SCE's report
 //! ([`lattice_report`]), the lattice against the continuum along rays ([`rays`]) and over every mode ([`lattice_vs_continuum`]), the paper's
 //! approximations against the exact continuum ([`continuum_errors`]), a finished simulation read
-//! against the SCE ([`simulation`], [`sim_vs_sce`]) and its time correlations ([`dynamics`]).
+//! against the SCE ([`simulation`], [`sim_vs_sce`]) and its time correlations ([`dynamics`]); the
+//! thermal sheet's regimes and its exact check ([`thermal`]).
 
 /// A curve as (x, y) points.
 pub type Curve = Vec<(f64, f64)>;
@@ -14,4 +15,5 @@ pub mod lattice_vs_continuum;
 pub mod rays;
 pub mod sim_vs_sce;
 pub mod simulation;
+pub mod thermal;
 pub mod validity;

@@ -8,5 +8,6 @@ pub mod lattice;
 pub mod ode;
 pub mod simulation;
 pub mod structure_theory;
+pub mod thermal;
 pub mod validity;
 pub mod work_precision;

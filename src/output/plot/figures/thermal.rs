@@ -1,0 +1,124 @@
+//! The thermal sheet's regimes: the local roughness exponent ζ of the white first-order SCE
+//! along the 0° ray against |n| for several g (lattice points on the white continuum's lines),
+//! and every lattice point against g|n| on the universal crossover curve.
+
+use crate::analysis::thermal::ThermalRegimes;
+use crate::output::plot::{LegendPos, LineChart, Series, Style, VLine};
+use crate::output::table::sig;
+
+/// The regimes' references: ζ = 1/2 (nonlinear, first order) and ζ = 1 (linear), dotted.
+fn references(x: (f64, f64)) -> [Series; 2] {
+    [
+        Series {
+            label: "ζ = 1 (linear) and 1/2 (nonlinear, first order)".into(),
+            points: vec![(x.0, 1.0), (x.1, 1.0)],
+            style: Style::Dotted,
+            color: 0,
+        },
+        Series {
+            label: String::new(),
+            points: vec![(x.0, 0.5), (x.1, 0.5)],
+            style: Style::Dotted,
+            color: 0,
+        },
+    ]
+}
+
+/// Two panels: ζ against |n| per g (continuum lines, lattice circles), and ζ against g|n| with
+/// the universal crossover curve and its midpoint ζ = 3/4 marked.
+pub fn thermal_regimes(r: &ThermalRegimes) -> Vec<LineChart> {
+    let mut by_n = Vec::new();
+    let mut by_gn = Vec::new();
+    let (mut lo, mut hi) = (0.4f64, 1.05f64);
+    for (k, c) in r.curves.iter().enumerate() {
+        let color = 1 + k % 5;
+        for p in c.lattice.iter().chain(&c.continuum) {
+            lo = lo.min(p.1);
+            hi = hi.max(p.1);
+        }
+        by_n.push(Series {
+            label: format!("g = {} (g n_max = {})", sig(c.g, 3), sig(c.g_nmax, 3)),
+            points: c.continuum.clone(),
+            style: Style::Solid,
+            color,
+        });
+        by_n.push(Series {
+            label: String::new(),
+            points: c.lattice.clone(),
+            style: Style::Circles,
+            color,
+        });
+        // Away from the cut-off only: the universal curve is the g n_max ≫ 1 limit there.
+        by_gn.push(Series {
+            label: format!("lattice, g = {}", sig(c.g, 3)),
+            points: c
+                .lattice
+                .iter()
+                .zip(&c.lattice_vs_gn)
+                .filter(|(p, _)| p.0 <= 0.5 * r.n_max)
+                .map(|(_, q)| *q)
+                .collect(),
+            style: Style::Circles,
+            color,
+        });
+    }
+    let x_n = (1.0, r.n_max);
+    by_n.extend(references(x_n));
+    let gn: Vec<f64> = r
+        .curves
+        .iter()
+        .flat_map(|c| c.lattice_vs_gn.iter().map(|p| p.0))
+        .filter(|x| *x > 0.0)
+        .chain(r.universal.iter().map(|p| p.0))
+        .collect();
+    let x_gn = (
+        gn.iter().copied().fold(f64::INFINITY, f64::min),
+        gn.iter().copied().fold(0.0, f64::max),
+    );
+    by_gn.push(Series {
+        label: "continuum, g n_max ≫ 1 (universal)".into(),
+        points: r.universal.clone(),
+        style: Style::Solid,
+        color: 0,
+    });
+    let lo_gn = by_gn
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.4f64, f64::min);
+    by_gn.extend(references(x_gn));
+    let y = (lo.max(-0.5) - 0.05, hi + 0.05);
+    vec![
+        LineChart {
+            title: format!(
+                "White noise, first order: ζ along 0° ({:?}, N = {})",
+                r.modes, r.n
+            ),
+            x_label: "|n| (log)".into(),
+            y_label: "ζ = (z − 2)/2, z = −d ln S/d ln|n|".into(),
+            x_range: x_n,
+            y_range: y,
+            series: by_n,
+            vlines: vec![],
+            error_bars: vec![],
+            legend: LegendPos::LowerRight,
+            x_log: true,
+            y_log: false,
+        },
+        LineChart {
+            title: "The crossover: ζ against g|n| (|n| ≤ n_max/2)".into(),
+            x_label: "g|n| (log)".into(),
+            y_label: "ζ".into(),
+            x_range: x_gn,
+            y_range: (lo_gn - 0.05, y.1),
+            series: by_gn,
+            vlines: vec![VLine {
+                x: r.crossover_gn,
+                label: format!("ζ = 3/4 at g|n| = {:.3}", r.crossover_gn),
+            }],
+            error_bars: vec![],
+            legend: LegendPos::LowerRight,
+            x_log: true,
+            y_log: false,
+        },
+    ]
+}

@@ -121,7 +121,8 @@ pub struct OutputArgs {
     pub json: bool,
 }
 
-/// Which lattice: the coupling, the half-width and the mode set (`lattice`, `simulate`).
+/// Which lattice: the coupling, the half-width, the mode set and the noise (`lattice`,
+/// `simulate`).
 #[derive(Debug, Args)]
 pub struct LatticeSelect {
     /// Coupling g (>= 0; `simulate --linear` needs > 0).
@@ -133,6 +134,10 @@ pub struct LatticeSelect {
     /// Mode set.
     #[arg(long, value_enum, default_value_t = ModesArg::Square)]
     pub modes: ModesArg,
+    /// The forcing: conserved (variance |n|^2 per mode, the paper's) or white (1 per mode: the
+    /// thermal sheet, whose steady state is the Boltzmann weight exp(-2E)).
+    #[arg(long, value_enum, default_value_t = NoiseArg::Conserved)]
+    pub noise: NoiseArg,
 }
 
 /// Arguments of `ab`.
@@ -255,6 +260,15 @@ pub enum ModesArg {
     Square,
     /// The disk |n| <= N (n_max = N).
     Disk,
+}
+
+/// The noise of `lattice` and `simulate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum NoiseArg {
+    /// Variance |n|^2 per mode (the paper's).
+    Conserved,
+    /// Variance 1 per mode (the thermal sheet).
+    White,
 }
 
 /// Iteration of the lattice solver.

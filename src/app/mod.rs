@@ -8,8 +8,9 @@ pub mod words;
 
 use crate::cli::{
     AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
-    LatticeArgs, MergeArgs, MethodArg, ModesArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs,
-    PlotLatticeArgs, PlotOdeArgs, PlotSimArgs, PrecisionArg, ReportArgs, SeriesArgs, SimulateArgs,
+    LatticeArgs, MergeArgs, MethodArg, ModesArg, NoiseArg, PlotAbArgs, PlotErrArgs,
+    PlotLatticeAbArgs, PlotLatticeArgs, PlotOdeArgs, PlotSimArgs, PrecisionArg, ReportArgs,
+    SeriesArgs, SimulateArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -322,7 +323,11 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         ..LatticeParams::default()
     };
     let r = fvk_sce::analysis::lattice_report::run_with(
-        &fvk_sce::model::Model::of(a.lattice.g, kind, a.lattice.n)?,
+        &fvk_sce::model::Model::with_noise(
+            a.lattice.g,
+            fvk_sce::modes::ModeSet::new(kind, a.lattice.n)?,
+            noise_of(a.lattice.noise),
+        )?,
         params,
         &fvk_sce::theory::Theory::new()?,
         &fvk_sce::observe::Quiet,
@@ -337,6 +342,13 @@ fn lattice(a: LatticeArgs) -> Result<()> {
     }
     tables::lattice(&r);
     Ok(())
+}
+
+pub(crate) fn noise_of(n: NoiseArg) -> fvk_sce::model::Noise {
+    match n {
+        NoiseArg::Conserved => fvk_sce::model::Noise::Conserved,
+        NoiseArg::White => fvk_sce::model::Noise::White,
+    }
 }
 
 pub(crate) fn mode_kind(m: ModesArg) -> fvk_sce::modes::ModeKind {
@@ -426,7 +438,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
             Some(PrecisionArg::F64) => sim::Precision::F64,
             Some(PrecisionArg::F32) => sim::Precision::F32,
         },
-        noise: Default::default(),
+        noise: noise_of(a.lattice.noise),
     };
     cfg.validate()?;
     // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
@@ -472,7 +484,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     let start = fvk_sce::theory::Theory::new()?.fit_start(g);
     let sce = plan.sce().expect("the plan holds the SCE it was given");
     let r = SimResult::from_parts(&ck, rate, sce, start)?;
-    print_sim(&r, a.output.json);
+    print_sim(&r, ck.config.noise, a.output.json);
     Ok(())
 }
 
@@ -513,14 +525,21 @@ fn merge(a: MergeArgs) -> Result<()> {
         &serde_json::to_string(&ck).expect("checkpoints serialise"),
     )?;
     let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
-    print_sim(&r, a.output.json);
+    print_sim(&r, ck.config.noise, a.output.json);
     Ok(())
 }
 
-fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
+fn print_sim(r: &fvk_sce::langevin::sim::SimResult, noise: fvk_sce::model::Noise, json: bool) {
     if json {
-        println!("{}", to_json(r));
+        // SimResult does not carry the noise; the document gains it here, as "noise" beside
+        // the configuration's other fields.
+        let mut doc = serde_json::to_value(r).expect("result structs always serialise");
+        doc["noise"] = serde_json::Value::from(noise.name());
+        println!("{}", to_json(&doc));
         return;
+    }
+    if !noise.is_conserved() {
+        println!("{} noise", noise.name());
     }
     tables::simulation(r);
 }

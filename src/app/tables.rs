@@ -158,8 +158,19 @@ pub fn continuum(c: &Comparison) {
 /// `lattice`: the rays' deviations from the continuum and their fits.
 pub fn lattice(r: &LatticeReport) {
     println!(
-        "g = {}, N = {}, modes = {:?}, n_max = {:.6}: {} sweeps, residual {:.2e}, {:.3} s",
-        r.g, r.n, r.modes, r.n_max, r.sweeps, r.residual, r.seconds
+        "g = {}, N = {}, modes = {:?}{}, n_max = {:.6}: {} sweeps, residual {:.2e}, {:.3} s",
+        r.g,
+        r.n,
+        r.modes,
+        if r.noise.is_conserved() {
+            ""
+        } else {
+            ", white noise"
+        },
+        r.n_max,
+        r.sweeps,
+        r.residual,
+        r.seconds
     );
     let mut t = Table::new([
         "angle",

@@ -359,8 +359,8 @@ impl Range {
                 "is checkpoint format {file}, this build continues only format {current} \
                  (format 1 used Box-Muller normals): rerun it from the start"
             ),
-            Range::Mergeable => "must share g, n, modes, dt, steps, burn-in, seed, integrator, \
-                 linear and correlations"
+            Range::Mergeable => "must share g, n, modes, noise, dt, steps, burn-in, seed, \
+                 integrator, linear and correlations"
                 .into(),
             Range::Disjoint { run } => format!("have overlapping run ranges at run {run}"),
             Range::AllFinished => "contain unfinished runs: resume them first".into(),

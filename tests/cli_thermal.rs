@@ -1,0 +1,154 @@
+//! The thermal sheet from the command line: `--noise` on `lattice` and `simulate` (default
+//! conserved), "noise" in their JSON, `merge` refusing to mix noises, and `sample`.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn fvk() -> Command {
+    Command::cargo_bin("fvk-sce").unwrap()
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = fvk().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
+}
+
+/// Runs the command, expects exit code 2 and exactly one stderr line containing every needle.
+fn refuses(args: &[&str], needles: &[&str]) {
+    let out = fvk().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?} exit code");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
+    }
+}
+
+fn temp_dir(tag: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("fvk-thermal-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn lattice_takes_the_noise_and_names_it() {
+    let base = [
+        "lattice", "--g", "0.1", "--n", "6", "--modes", "disk", "--json",
+    ];
+    let conserved = json_of(&base);
+    assert_eq!(conserved["noise"], "conserved");
+    let mut args = base.to_vec();
+    args.extend(["--noise", "white"]);
+    let white = json_of(&args);
+    assert_eq!(white["noise"], "white");
+    // Γ at n = (1, 0) and (6, 0): the white sum has no |l|² weight, so Γ differs, most at the
+    // edge (the conserved weight grows like |l|²).
+    let at = |v: &Value, x: usize| v["gamma"][6 + x][6].as_f64().unwrap();
+    assert!((at(&white, 6) / at(&conserved, 6) - 1.0).abs() > 0.5);
+    // The white continuum is the rays' reference: along the ray it matches to 1 % beyond
+    // |n| = 1 even at N = 6 (0.7 % at the edge; |n| = 1 is 18 % off in S, docs/theory.md).
+    let ray = &white["angles"][0];
+    let dev = ray["rel_dev"].as_array().unwrap();
+    assert!(
+        dev[1..].iter().all(|d| d.as_f64().unwrap().abs() < 1e-2),
+        "{dev:?}"
+    );
+    refuses(
+        &["lattice", "--g", "0.1", "--n", "4", "--noise", "pink"],
+        &["--noise"],
+    );
+}
+
+fn white_job(dir: &std::path::Path, name: &str, noise: &str, first: &str) -> Value {
+    let out = dir.join(name);
+    let o = fvk()
+        .args([
+            "simulate",
+            "--g",
+            "0.5",
+            "--n",
+            "2",
+            "--dt",
+            "2e-3",
+            "--steps",
+            "4000",
+            "--burn-in",
+            "500",
+            "--runs",
+            "2",
+            "--first-run",
+            first,
+            "--linear",
+            "--integrator",
+            "exp",
+            "--noise",
+            noise,
+            "--json",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+#[test]
+fn simulate_takes_the_noise_and_merge_refuses_to_mix_them() {
+    let dir = temp_dir("merge");
+    let w0 = white_job(&dir, "w0.json", "white", "0");
+    white_job(&dir, "w1.json", "white", "2");
+    let c1 = white_job(&dir, "c1.json", "conserved", "2");
+    assert_eq!(w0["noise"], "white");
+    assert_eq!(c1["noise"], "conserved");
+    // The linear model's S at (1, 1): 1/(2g|n|⁴) = 1/4 white, 1/(2g|n|²) = 1/2 conserved; the
+    // exponential integrator is exact for it, so only the statistics separate them.
+    let s = |v: &Value| v["S"][3][3].as_f64().unwrap();
+    let e = |v: &Value| v["S_err"][3][3].as_f64().unwrap();
+    assert!(
+        (s(&w0) - 0.25).abs() < 6.0 * e(&w0),
+        "{} ± {}",
+        s(&w0),
+        e(&w0)
+    );
+    assert!(
+        (s(&c1) - 0.5).abs() < 6.0 * e(&c1),
+        "{} ± {}",
+        s(&c1),
+        e(&c1)
+    );
+    // Same noise merges, and the merged document still names it.
+    let merged = fvk()
+        .arg("merge")
+        .arg(dir.join("w0.json"))
+        .arg(dir.join("w1.json"))
+        .args(["--json", "--out"])
+        .arg(dir.join("w.json"))
+        .output()
+        .unwrap();
+    assert!(
+        merged.status.success(),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
+    let m: Value = serde_json::from_slice(&merged.stdout).unwrap();
+    assert_eq!(m["noise"], "white");
+    assert_eq!(m["runs"], 4);
+    // White and conserved jobs are different configurations: one line, exit 2.
+    let mix = [
+        "merge".to_string(),
+        dir.join("w0.json").display().to_string(),
+        dir.join("c1.json").display().to_string(),
+        "--out".into(),
+        dir.join("mix.json").display().to_string(),
+    ];
+    let mix: Vec<&str> = mix.iter().map(String::as_str).collect();
+    refuses(&mix, &["noise"]);
+    assert!(!dir.join("mix.json").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}

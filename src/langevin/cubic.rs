@@ -354,6 +354,22 @@ impl<T: SpectralFloat> Cubic<T> {
     /// N(ξ) of `eq:fvk fourier dmnless` into `out` (both half spectra; `out` is zero off the
     /// mode set).
     pub fn eval(&mut self, xi: &[C], out: &mut [C]) {
+        self.evaluate(xi, out, false);
+    }
+
+    /// N(ξ) into `out` as [`Cubic::eval`], and the quartic energy it is the gradient of,
+    /// E₄ = ⅛ Σ_{m≠0} |P_m|²/|m|⁴ (THEORY.md §9), from the same P_m: N_n = ∂E₄/∂ξ_{−n} with ξ_n
+    /// and ξ_{−n} taken as independent, so for ξ_n = x + iy (and ξ_{−n} = x − iy)
+    /// (∂_x + i∂_y)E₄ = 2N_n (tests/energy.rs checks both by finite differences). With
+    /// E₂ = Σ_{n in one half} g|n|⁴|ξ_n|², white noise (variance 1 per mode) has the stationary
+    /// law exp(−2(E₂ + E₄)). Costs one pass over Φ's columns more than `eval`.
+    pub fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
+        self.evaluate(xi, out, true)
+    }
+
+    /// The body of [`Cubic::eval`]; with `energy`, E₄ is summed while Φ is formed (else 0).
+    #[inline(always)]
+    fn evaluate(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
         let n = self.n as usize;
         let m = self.m;
         let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
@@ -385,8 +401,26 @@ impl<T: SpectralFloat> Cubic<T> {
         // Φ = P̂/(M²|k|⁴) on |k_x|, k_y ≤ 2N.
         self.cf
             .process_with_scratch(&mut self.acc[..k2 * m], &mut self.scratch_c);
-        for ((p, a), w) in self.phi.iter_mut().zip(&self.acc).zip(&self.inv_k4) {
-            *p = a * *w;
+        let mut e4 = 0.0;
+        if energy {
+            // acc = 2M²·P_m and inv_k4 = 1/(2M²|m|⁴), so |P_m|²/|m|⁴ = |acc|²·inv_k4/(2M²);
+            // the columns k_y > 0 stand for ±m (weight 2), k_y = 0 holds each m once.
+            for (e, ((p, a), w)) in self
+                .phi
+                .iter_mut()
+                .zip(&self.acc)
+                .zip(&self.inv_k4)
+                .enumerate()
+            {
+                *p = a * *w;
+                let weight = if e < m { 1.0 } else { 2.0 };
+                e4 += weight * (a.re.wide().powi(2) + a.im.wide().powi(2)) * w.wide();
+            }
+            e4 /= 16.0 * (m * m) as f64;
+        } else {
+            for ((p, a), w) in self.phi.iter_mut().zip(&self.acc).zip(&self.inv_k4) {
+                *p = a * *w;
+            }
         }
         // Pass 2: Φ's derivatives two rows at a time, the bracket [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx
         // − 2 ξ_xy Φ_xy of the rows, transformed along k_y at once.
@@ -420,6 +454,7 @@ impl<T: SpectralFloat> Cubic<T> {
             let v = self.acc[c];
             out[h] = C::new(v.re.wide(), v.im.wide()) * norm;
         }
+        e4
     }
 }
 
@@ -449,6 +484,35 @@ pub fn triple_sum(modes: &ModeSet, xi: &dyn Fn(i64, i64) -> C) -> Vec<((i64, i64
         out.push((n, s * 0.5));
     }
     out
+}
+
+/// The direct quadruple sum of the quartic energy (O(K³) for K modes): the oracle for
+/// [`Cubic::eval_with_energy`], written without P:
+/// E₄ = ⅛ Σ_{a,b,c; d = −a−b−c in the set; a + b ≠ 0} |a×b|²|c×d|² ξ_a ξ_b ξ_c ξ_d / |a + b|⁴.
+/// `xi(kx, ky)` gives ξ at any mode (both halves).
+pub fn quartic_sum(modes: &ModeSet, xi: &dyn Fn(i64, i64) -> C) -> f64 {
+    let all = modes.modes();
+    let mut s = C::new(0.0, 0.0);
+    for &a in &all {
+        let xa = xi(a.0, a.1);
+        for &b in &all {
+            let m = (a.0 + b.0, a.1 + b.1);
+            if m == (0, 0) {
+                continue;
+            }
+            let m2 = (m.0 * m.0 + m.1 * m.1) as f64;
+            let ab = (cross(a, b) as f64).powi(2) / (m2 * m2);
+            let xab = xa * xi(b.0, b.1) * ab;
+            for &c in &all {
+                let d = (-m.0 - c.0, -m.1 - c.1);
+                if !modes.contains(d.0, d.1) {
+                    continue;
+                }
+                s += xab * xi(c.0, c.1) * xi(d.0, d.1) * (cross(c, d) as f64).powi(2);
+            }
+        }
+    }
+    s.re / 8.0
 }
 
 #[cfg(test)]

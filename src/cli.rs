@@ -36,6 +36,9 @@ pub enum Command {
     /// Simulate the Langevin equation (eq:fvk fourier dmnless) pseudo-spectrally with conserved
     /// noise, and measure S_n along the paper's rays.
     Simulate(SimulateArgs),
+    /// Sample the thermal sheet's Boltzmann weight exp(-2E) (white noise) with no step bias:
+    /// the Metropolis-adjusted Langevin algorithm, preconditioned by the SCE's Gamma_n.
+    Sample(SampleArgs),
     /// Combine finished `simulate --out` checkpoints of separate jobs (disjoint --first-run
     /// ranges) into the statistics of one run over all of them.
     Merge(MergeArgs),
@@ -385,6 +388,74 @@ pub struct SimulateArgs {
     /// f64's S_n and decay rates to far below their errors, 1.4x faster; docs/benchmarks.md).
     #[arg(long, value_enum)]
     pub precision: Option<PrecisionArg>,
+    /// `--json`.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// The proposal of `sample`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ProposalArg {
+    /// The preconditioned Euler step (MALA proper).
+    Euler,
+    /// The preconditioned exponential-integrator step.
+    Exp,
+}
+
+/// Arguments of `sample`.
+#[derive(Debug, Args)]
+pub struct SampleArgs {
+    /// Coupling g (>= 0; --linear needs > 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Half-width N of the mode set (>= 1).
+    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
+    pub n: usize,
+    /// Mode set.
+    #[arg(long, value_enum, default_value_t = ModesArg::Square)]
+    pub modes: ModesArg,
+    /// The dimensionless step eps (> 0; < 2 for --proposal euler): mode n proposes a Langevin
+    /// move of time eps/Gamma_n, Gamma_n of the white SCE.
+    #[arg(long, default_value_t = 0.2, allow_negative_numbers = true)]
+    pub step: f64,
+    /// The proposal: the Euler step, or the exponential integrator's step (the SCE's Gaussian
+    /// proposed exactly, so only what it misses is rejected).
+    #[arg(long, value_enum, default_value_t = ProposalArg::Exp)]
+    pub proposal: ProposalArg,
+    /// Proposals per run (>= 1).
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_steps)]
+    pub steps: u64,
+    /// Proposals discarded before S is accumulated (< steps). Default: 100/eps (twenty of
+    /// every mode's relaxation times at an acceptance of 0.2), at most steps/2.
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_steps)]
+    pub burn_in: Option<u64>,
+    /// Independent runs (>= 1).
+    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
+    pub runs: usize,
+    /// Seed; run k uses the seed's stream jumped k times.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Drop the quartic energy (then S_n = 1/(2 g |n|^4) exactly).
+    #[arg(long)]
+    pub linear: bool,
+    /// Start from the SCE's Gaussian field instead of xi = 0.
+    #[arg(long)]
+    pub sce_start: bool,
+    /// Checkpoint file, rewritten every --checkpoint-every proposals.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Continue the run saved in this checkpoint (same configuration required).
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Index of this job's first run among the seed's streams (for array jobs merged later).
+    #[arg(long, default_value_t = 0, value_parser = parse_count)]
+    pub first_run: usize,
+    /// Proposals between checkpoints (default: steps/20, at least 1000).
+    #[arg(long, value_parser = parse_steps)]
+    pub checkpoint_every: Option<u64>,
+    /// Lags per level of the autocorrelation record (even, 4..=256).
+    #[arg(long, default_value_t = 16, value_parser = parse_count)]
+    pub lags: usize,
     /// `--json`.
     #[command(flatten)]
     pub output: OutputArgs,

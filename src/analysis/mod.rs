@@ -3,7 +3,8 @@
 //! ([`lattice_report`]), the lattice against the continuum along rays ([`rays`]) and over every mode ([`lattice_vs_continuum`]), the paper's
 //! approximations against the exact continuum ([`continuum_errors`]), a finished simulation read
 //! against the SCE ([`simulation`], [`sim_vs_sce`]) and its time correlations ([`dynamics`]); the
-//! thermal sheet's regimes and its exact check ([`thermal`]).
+//! thermal sheet's regimes and its exact check ([`thermal`]); a sampler's acceptance and
+//! autocorrelation times ([`sampling`]).
 
 /// A curve as (x, y) points.
 pub type Curve = Vec<(f64, f64)>;
@@ -13,6 +14,7 @@ pub mod dynamics;
 pub mod lattice_report;
 pub mod lattice_vs_continuum;
 pub mod rays;
+pub mod sampling;
 pub mod sim_vs_sce;
 pub mod simulation;
 pub mod thermal;

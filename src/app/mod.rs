@@ -2,6 +2,7 @@
 //! writers. No physics here. [`words`] turns library errors into command-line messages,
 //! [`tables`] prints results for people.
 
+mod sample;
 mod study;
 pub mod tables;
 pub mod words;
@@ -33,6 +34,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Continuum(a) => continuum(a),
         Command::Lattice(a) => lattice(a),
         Command::Simulate(a) => simulate(a),
+        Command::Sample(a) => sample::sample(a),
         Command::Merge(a) => merge(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
@@ -524,6 +526,9 @@ fn merge(a: MergeArgs) -> Result<()> {
         &a.out,
         &serde_json::to_string(&ck).expect("checkpoints serialise"),
     )?;
+    if ck.config.integrator.sampler() {
+        return sample::merged(&ck, a.output.json);
+    }
     let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
     print_sim(&r, ck.config.noise, a.output.json);
     Ok(())

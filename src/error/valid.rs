@@ -70,6 +70,8 @@ pub enum Param {
     Modes,
     /// A wall-time budget, seconds.
     Budget,
+    /// Lags per level of the sampler's autocorrelation record.
+    Lags,
 }
 
 impl Param {
@@ -109,6 +111,7 @@ impl Param {
             Param::B => "b",
             Param::Modes => "modes",
             Param::Budget => "budget",
+            Param::Lags => "lags",
         }
     }
 }
@@ -250,6 +253,13 @@ pub enum Range {
     },
     /// A checkpoint whose runs and modes match its configuration.
     Consistent,
+    /// White noise: the Metropolis–Hastings sampler draws from exp(−2E), the stationary law of
+    /// the white-noise equation only.
+    WhiteNoiseOnly,
+    /// Not measured by the sampler (its chain is not the physical dynamics).
+    NotForSampler,
+    /// A checkpoint with the autocorrelation record the run asks for (or without one).
+    SameAutocorr,
     /// A checkpoint of the current format (`file`: its version).
     FormatVersion {
         /// The file's format version.
@@ -340,8 +350,8 @@ impl Range {
                 format!("must be an even number with {lo} <= p <= {hi}")
             }
             Range::PerMode { len } => format!("must hold one Gamma per mode of the box, {len}"),
-            Range::SameConfig => "was written by a different configuration (g, n, modes, dt, \
-                 steps, burn-in, runs, seed, integrator, linear must all match)"
+            Range::SameConfig => "was written by a different configuration (g, n, modes, noise, \
+                 dt, steps, burn-in, runs, seed, integrator, linear must all match)"
                 .into(),
             Range::SameCorrelations { file, asked } => match (file, asked) {
                 (None, _) => "was made without correlations: resume it without them, or start \
@@ -355,6 +365,15 @@ impl Range {
                 }
             },
             Range::Consistent => "is corrupt: wrong number of runs or modes".into(),
+            Range::WhiteNoiseOnly => "must be white: the sampler draws from exp(-2E), the \
+                 stationary law of white noise only"
+                .into(),
+            Range::NotForSampler => "is not available with the sampler (its chain is not the \
+                 physical dynamics)"
+                .into(),
+            Range::SameAutocorr => "has a different autocorrelation record (--lags) than \
+                 this run asks for"
+                .into(),
             Range::FormatVersion { file, current } => format!(
                 "is checkpoint format {file}, this build continues only format {current} \
                  (format 1 used Box-Muller normals): rerun it from the start"

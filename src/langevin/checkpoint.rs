@@ -1,5 +1,6 @@
 //! A run's complete state, the ensemble's checkpoint, and the exact merge of array jobs.
 
+use super::autocorr::AutocorrRecord;
 use super::config::SimConfig;
 use super::correlator::MultiTau;
 use super::rng::Rng;
@@ -23,6 +24,23 @@ pub struct RunState {
     /// for correlations.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corr: Option<MultiTau>,
+    /// The sampler's Metropolis–Hastings counts after the burn-in ([`super::mala`]); absent for
+    /// the Langevin integrators.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mh: Option<MhCounts>,
+    /// The autocorrelation record of the watched orbits' S estimators
+    /// ([`super::autocorr`]), when the run keeps one (always for `sample`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acf: Option<AutocorrRecord>,
+}
+
+/// Proposals and acceptances of a Metropolis–Hastings chain.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MhCounts {
+    /// Proposals made after the burn-in.
+    pub proposed: u64,
+    /// Of them, accepted.
+    pub accepted: u64,
 }
 
 /// The checkpoint format written now. Version 2: the normals are the ziggurat's (version 1 was

@@ -20,6 +20,16 @@ pub enum Integrator {
     /// the noise split over two consecutive steps as in `Lm`.
     #[serde(rename = "exp-lm")]
     ExpLm,
+    /// Not an integrator of the dynamics: the Metropolis-adjusted Langevin sampler of the
+    /// Boltzmann weight exp(−2E) (white noise only, `fvk-sce sample`, [`super::mala`]). The
+    /// proposal is the Euler step with the per-mode time step dt/Γ_n (Γ_n the SCE's), so `dt` is
+    /// the dimensionless step ε; the Metropolis–Hastings acceptance makes the law exact.
+    Mala,
+    /// The sampler with the exponential integrator's step over dt/Γ_n as proposal (the
+    /// Ornstein–Uhlenbeck part around the SCE's Γ_n exact): exact for the SCE's Gaussian, so
+    /// only the rest of exp(−2E) is rejected.
+    #[serde(rename = "mala-exp")]
+    MalaExp,
 }
 
 impl Integrator {
@@ -30,6 +40,8 @@ impl Integrator {
             Integrator::Exp => "exp",
             Integrator::Lm => "lm",
             Integrator::ExpLm => "exp-lm",
+            Integrator::Mala => "mala",
+            Integrator::MalaExp => "mala-exp",
         }
     }
 
@@ -41,6 +53,11 @@ impl Integrator {
     /// Whether the noise is split over consecutive steps (the state is y_k = x_k − noise_k/2).
     pub fn split_noise(self) -> bool {
         matches!(self, Integrator::Lm | Integrator::ExpLm)
+    }
+
+    /// Whether this is the Metropolis–Hastings sampler rather than a time integrator.
+    pub fn sampler(self) -> bool {
+        matches!(self, Integrator::Mala | Integrator::MalaExp)
     }
 }
 
@@ -97,7 +114,8 @@ pub struct SimConfig {
     pub n: usize,
     /// Mode set.
     pub modes: ModeKind,
-    /// Time step.
+    /// Time step; for [`Integrator::Mala`] the dimensionless step ε (mode n proposes a move
+    /// of dt_n = ε/Γ_n).
     pub dt: f64,
     /// Steps per run.
     pub steps: u64,
@@ -155,7 +173,30 @@ impl SimConfig {
         if self.linear && self.g <= 0.0 {
             return Err(Error::bad(Param::G, self.g, Range::PositiveForLinear));
         }
-        if !(self.dt.is_finite() && self.dt > 0.0) {
+        if self.integrator.sampler() {
+            // Euler: ε ≥ 2 makes even the linear proposal overshoot (|1 − ε| ≥ 1), nothing is
+            // accepted. Exponential: any ε > 0 (e^{−ε} → 0 proposes independent Gaussians).
+            if self.integrator == Integrator::Mala && !(self.dt > 0.0 && self.dt < 2.0) {
+                return Err(Error::bad(
+                    Param::Step,
+                    self.dt,
+                    Range::Open { lo: 0.0, hi: 2.0 },
+                ));
+            }
+            if !(self.dt.is_finite() && self.dt > 0.0) {
+                return Err(Error::bad(Param::Step, self.dt, Range::FiniteAbove(0.0)));
+            }
+            if self.noise != Noise::White {
+                return Err(Error::bad(
+                    Param::Noise,
+                    self.noise.name(),
+                    Range::WhiteNoiseOnly,
+                ));
+            }
+            if self.corr_lags.is_some() {
+                return Err(Error::bad(Param::Correlations, "on", Range::NotForSampler));
+            }
+        } else if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(Error::bad(Param::Dt, self.dt, Range::FiniteAbove(0.0)));
         }
         if self.steps == 0 {

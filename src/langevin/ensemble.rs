@@ -5,10 +5,13 @@
 //! count, and a resumed run continues bit for bit.
 
 use super::advice::step_limit;
+use super::autocorr::Watch;
+use super::chain::Chain;
 use super::checkpoint::{check_resume, Checkpoint, RunState};
-use super::config::SimConfig;
+use super::config::{SimConfig, CORR_LAGS_RANGE};
 use super::correlator::MultiTau;
 use super::cubic::Cubic;
+use super::mala::MalaChain;
 use super::rng::Rng;
 use super::stats::BATCHES;
 use super::stepper::Stepper;
@@ -34,8 +37,11 @@ pub struct LangevinSim {
     half_modes: Vec<(usize, i64, i64)>,
     /// The SCE Γ on the mode set's full index ([`ModeSet::index`]), when known.
     sce: Option<Vec<f64>>,
-    /// The linear part per independent mode: g|n|⁴, or the SCE Γ_n for exp and exp-lm.
+    /// The linear part per independent mode: g|n|⁴, or the SCE Γ_n for exp and exp-lm (and
+    /// the sampler's preconditioner).
     gamma: Vec<f64>,
+    /// The orbits whose S estimators' autocorrelation each run records, if any.
+    watch: Option<Watch>,
 }
 
 impl LangevinSim {
@@ -49,7 +55,8 @@ impl LangevinSim {
         cfg.validate()?;
         let ms = ModeSet::new(cfg.modes, cfg.n)?;
         let half_modes = Cubic::new(&ms).half_modes;
-        let needs_sce = !cfg.linear && (cfg.integrator.exponential() || cfg.sce_start);
+        let needs_sce = !cfg.linear
+            && (cfg.integrator.exponential() || cfg.integrator.sampler() || cfg.sce_start);
         let sce = match sce {
             Some(s) if s.len() != ms.side() * ms.side() => {
                 return Err(Error::bad(
@@ -67,7 +74,11 @@ impl LangevinSim {
         let gamma = half_modes
             .iter()
             .map(|&(_, x, y)| match &sce {
-                Some(s) if needs_sce && cfg.integrator.exponential() => s[ms.index(x, y)],
+                Some(s)
+                    if needs_sce && (cfg.integrator.exponential() || cfg.integrator.sampler()) =>
+                {
+                    s[ms.index(x, y)]
+                }
                 _ => cfg.g * ((x * x + y * y) as f64).powi(2),
             })
             .collect();
@@ -77,7 +88,65 @@ impl LangevinSim {
             half_modes,
             sce,
             gamma,
+            watch: None,
         })
+    }
+
+    /// Record in every run the autocorrelation of the S estimators of the paper's ray modes'
+    /// orbits ([`super::autocorr`]) with a multiple-tau correlator of `lags` lags per level:
+    /// the integrated autocorrelation times and effective samples. `sample` always does; a
+    /// Langevin run does when asked (the comparison of the two in docs/benchmarks.md).
+    ///
+    /// # Errors
+    /// `lags` odd or outside [`CORR_LAGS_RANGE`].
+    pub fn with_autocorr(mut self, lags: usize) -> Result<Self> {
+        let (lo, hi) = CORR_LAGS_RANGE;
+        if lags < lo || lags > hi || !lags.is_multiple_of(2) {
+            return Err(Error::bad(Param::Lags, lags, Range::EvenBetween { lo, hi }));
+        }
+        let modes = self.modes();
+        let orbit_of = super::stats::orbit_positions(&modes);
+        let mut orbits = Vec::new();
+        let mut positions: Vec<Vec<usize>> = Vec::new();
+        let mut offset = Vec::new();
+        for deg in crate::lattice::PAPER_ANGLES {
+            for (x, y) in self.ms.ray(deg) {
+                let (x, y) = if y > 0 || (y == 0 && x > 0) {
+                    (x, y)
+                } else {
+                    (-x, -y)
+                };
+                let Some(j) = modes.iter().position(|&m| m == (x, y)) else {
+                    continue;
+                };
+                let mut pos = orbit_of[j].clone();
+                pos.sort_unstable();
+                if positions.contains(&pos) {
+                    continue;
+                }
+                let n2 = (x * x + y * y) as f64;
+                let rate = match &self.sce {
+                    Some(s) if !self.cfg.linear => s[self.ms.index(x, y)],
+                    _ => self.cfg.g * n2 * n2,
+                };
+                let s = self.cfg.noise.s_of_gamma(n2, rate);
+                offset.push(if s.is_finite() { s } else { 0.0 });
+                orbits.push((x, y));
+                positions.push(pos);
+            }
+        }
+        self.watch = Some(Watch {
+            lags,
+            orbits,
+            positions,
+            offset,
+        });
+        Ok(self)
+    }
+
+    /// The watched orbits, if the plan records autocorrelations.
+    pub fn watch(&self) -> Option<&Watch> {
+        self.watch.as_ref()
     }
 
     /// The configuration.
@@ -103,6 +172,12 @@ impl LangevinSim {
     /// A run's integrator for this plan, with the field at zero.
     pub fn stepper(&self) -> Stepper {
         Stepper::new(&self.cfg, &self.ms, &self.gamma)
+    }
+
+    /// A run's sampler for this plan (an [`super::Integrator::Mala`] configuration), with the
+    /// field at zero.
+    pub fn mala_chain(&self) -> MalaChain {
+        MalaChain::new(&self.cfg, &self.ms, &self.gamma)
     }
 
     /// The SCE Γ on the mode set's full index, if the plan holds it.
@@ -152,6 +227,8 @@ impl LangevinSim {
             sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
             counts: vec![0; BATCHES],
             corr: cfg.corr_lags.map(|p| MultiTau::new(p, modes)),
+            mh: None,
+            acf: self.watch.as_ref().map(Watch::record),
         }
     }
 
@@ -180,15 +257,38 @@ impl LangevinSim {
         obs: &dyn Observe,
         save: &mut dyn FnMut(&Checkpoint) -> Result<()>,
     ) -> Result<(Checkpoint, f64)> {
+        if self.cfg.integrator.sampler() {
+            self.run_chains(resume, every, obs, save, || self.mala_chain())
+        } else {
+            self.run_chains(resume, every, obs, save, || self.stepper())
+        }
+    }
+
+    /// [`LangevinSim::run`] with one chain of type `S` per run, built by `chain`.
+    fn run_chains<S: Chain>(
+        &self,
+        resume: Option<Checkpoint>,
+        every: u64,
+        obs: &dyn Observe,
+        save: &mut dyn FnMut(&Checkpoint) -> Result<()>,
+        chain: impl Fn() -> S,
+    ) -> Result<(Checkpoint, f64)> {
         let cfg = &self.cfg;
         let mut ck = match resume {
             Some(c) => {
                 check_resume(&c, cfg, self.half_modes.len())?;
+                let watched = self.watch.as_ref().map(|w| w.orbits.clone());
+                if c.runs
+                    .iter()
+                    .any(|r| r.acf.as_ref().map(|a| a.orbits.clone()) != watched)
+                {
+                    return Err(Error::bad(Param::Resume, "(file)", Range::SameAutocorr));
+                }
                 c
             }
             None => self.start(),
         };
-        let mut steppers: Vec<Stepper> = (0..cfg.runs).map(|_| self.stepper()).collect();
+        let mut steppers: Vec<S> = (0..cfg.runs).map(|_| chain()).collect();
         let start = Instant::now();
         let done0: u64 = ck.runs.iter().map(|r| r.step).sum();
         let every = every.max(1);
@@ -243,9 +343,9 @@ impl LangevinSim {
     }
 
     /// Advance one run by up to `chunk` steps.
-    fn advance(
+    fn advance<S: Chain>(
         &self,
-        sp: &mut Stepper,
+        sp: &mut S,
         st: &mut RunState,
         chunk: u64,
         obs: &dyn Observe,
@@ -261,6 +361,8 @@ impl LangevinSim {
         let modes = sp.modes();
         let mut sample: Vec<C> = vec![C::new(0.0, 0.0); modes];
         let mut partner: Vec<C> = vec![C::new(0.0, 0.0); modes];
+        let mut signals: Vec<C> =
+            vec![C::new(0.0, 0.0); self.watch.as_ref().map_or(0, |w| w.orbits.len())];
         let mut since = 0u64;
         while st.step < end {
             if !sp.step(&mut st.rng) {
@@ -283,6 +385,11 @@ impl LangevinSim {
                     }
                 }
                 st.counts[b] += 1;
+                if let (Some(w), Some(a)) = (&self.watch, st.acf.as_mut()) {
+                    w.signals(|j| sp.observed(j), &mut signals);
+                    a.corr.push(&signals, &signals);
+                }
+                sp.sampled();
             }
             since += 1;
             if since == 1000 {

@@ -1,6 +1,7 @@
-//! The Langevin equation itself (`eq:fvk fourier dmnless`), simulated pseudo-spectrally with
-//! conserved noise:
-//! dξ_n/dt = −g|n|⁴ξ_n − N_n(ξ) + η_n with ⟨η_n η_n'⟩ = |n|² δ_{n,−n'} δ(t − t').
+//! The Langevin equation itself (`eq:fvk fourier dmnless`), simulated pseudo-spectrally:
+//! dξ_n/dt = −g|n|⁴ξ_n − N_n(ξ) + η_n with ⟨η_n η_n'⟩ = w(n) δ_{n,−n'} δ(t − t'), w = |n|²
+//! (conserved, the paper's) or 1 (white, whose stationary law exp(−2E) the sampler [`mala`]
+//! draws from exactly).
 //!
 //! | file | owns |
 //! |---|---|
@@ -8,6 +9,9 @@
 //! | [`cubic`] | the pseudo-spectral cubic term N_n and its triple-sum oracle |
 //! | [`rng`] | xoshiro256++ streams and normals |
 //! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm) |
+//! | [`mala`] | the Metropolis-adjusted sampler of exp(−2E) (white noise, `sample`) |
+//! | [`chain`] | [`chain::Chain`]: what the ensemble advances (a stepper or the sampler) |
+//! | [`autocorr`] | integrated autocorrelation times of the S estimators |
 //! | [`ensemble`] | [`LangevinSim`]: planned once, runs in parallel, checkpoints |
 //! | [`checkpoint`] | [`RunState`], [`Checkpoint`], [`merge`] |
 //! | [`correlator`] | the multiple-tau correlator of C_n(t) |
@@ -18,11 +22,14 @@
 //! analysis: [`crate::analysis::simulation`] and [`crate::analysis::dynamics`].
 
 pub mod advice;
+pub mod autocorr;
+pub mod chain;
 pub mod checkpoint;
 pub mod config;
 pub mod correlator;
 pub mod cubic;
 pub mod ensemble;
+pub mod mala;
 pub mod rng;
 pub mod stats;
 pub mod stepper;

@@ -31,35 +31,52 @@ use rustfft::num_complex::Complex;
 
 type C = Complex<f64>;
 
-/// The cubic term in the configuration's precision.
-enum CubicTerm {
+/// The cubic term in the configuration's precision (shared with the sampler,
+/// [`super::mala`]).
+pub(super) enum CubicTerm {
     F64(Cubic<f64>),
     F32(Cubic<f32>),
 }
 
 impl CubicTerm {
-    fn eval(&mut self, xi: &[C], out: &mut [C]) {
+    /// The term of `precision` on the mode set `ms`.
+    pub(super) fn new(precision: Precision, ms: &ModeSet) -> Self {
+        match precision {
+            Precision::F64 => CubicTerm::F64(Cubic::new(ms)),
+            Precision::F32 => CubicTerm::F32(Cubic::with_precision(ms)),
+        }
+    }
+
+    pub(super) fn eval(&mut self, xi: &[C], out: &mut [C]) {
         match self {
             CubicTerm::F64(c) => c.eval(xi, out),
             CubicTerm::F32(c) => c.eval(xi, out),
         }
     }
 
-    fn half_modes(&self) -> &[(usize, i64, i64)] {
+    /// N(ξ) into `out` and E₄(ξ) ([`Cubic::eval_with_energy`]).
+    pub(super) fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
+        match self {
+            CubicTerm::F64(c) => c.eval_with_energy(xi, out),
+            CubicTerm::F32(c) => c.eval_with_energy(xi, out),
+        }
+    }
+
+    pub(super) fn half_modes(&self) -> &[(usize, i64, i64)] {
         match self {
             CubicTerm::F64(c) => c.half_modes(),
             CubicTerm::F32(c) => c.half_modes(),
         }
     }
 
-    fn index(&self, kx: i64, ky: i64) -> usize {
+    pub(super) fn index(&self, kx: i64, ky: i64) -> usize {
         match self {
             CubicTerm::F64(c) => c.index(kx, ky),
             CubicTerm::F32(c) => c.index(kx, ky),
         }
     }
 
-    fn spectrum_len(&self) -> usize {
+    pub(super) fn spectrum_len(&self) -> usize {
         match self {
             CubicTerm::F64(c) => c.spectrum_len(),
             CubicTerm::F32(c) => c.spectrum_len(),
@@ -111,10 +128,7 @@ impl Stepper {
     /// exp-lm), as [`super::LangevinSim::linear_part`] plans it. The ensemble builds one per
     /// run ([`super::LangevinSim::stepper`]); the stepper knows nothing of the ensemble.
     pub fn new(cfg: &SimConfig, ms: &ModeSet, gamma: &[f64]) -> Self {
-        let cubic = match cfg.precision {
-            Precision::F64 => CubicTerm::F64(Cubic::new(ms)),
-            Precision::F32 => CubicTerm::F32(Cubic::with_precision(ms)),
-        };
+        let cubic = CubicTerm::new(cfg.precision, ms);
         let modes = cubic.half_modes().to_vec();
         let dt = cfg.dt;
         let mut s = Stepper {
@@ -150,7 +164,9 @@ impl Stepper {
             // The noise's variance per step is w(n)·dt: w = |n|² conserved, 1 white.
             let n2 = cfg.noise.weight((x * x + y * y) as f64);
             match cfg.integrator {
-                Integrator::Euler | Integrator::Lm => {
+                // A sampler configuration is advanced by `MalaChain`; a stepper built from one
+                // steps as Euler (the sampler's proposal without the acceptance).
+                Integrator::Euler | Integrator::Lm | Integrator::Mala | Integrator::MalaExp => {
                     s.decay.push(1.0);
                     s.phi1.push(dt);
                     s.amp.push((n2 * dt / 2.0).sqrt());
@@ -332,7 +348,9 @@ impl Stepper {
             let noise = C::new(rng.normal(), rng.normal()) * self.amp[j];
             let new = match self.integrator {
                 // −g|n|⁴ξ − N
-                Integrator::Euler => x + (x * (-self.lin[j]) - nl) * self.dt + noise,
+                Integrator::Euler | Integrator::Mala | Integrator::MalaExp => {
+                    x + (x * (-self.lin[j]) - nl) * self.dt + noise
+                }
                 // e^{−Γdt}ξ + φ₁((Γ − g|n|⁴)ξ − N) + noise; lin holds g|n|⁴ − Γ.
                 Integrator::Exp => {
                     x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + noise

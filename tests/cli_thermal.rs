@@ -152,3 +152,125 @@ fn simulate_takes_the_noise_and_merge_refuses_to_mix_them() {
     assert!(!dir.join("mix.json").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn sample_reports_acceptance_autocorrelation_and_resumes_and_merges() {
+    let dir = temp_dir("sample");
+    let args = |steps: &str, runs: &str, first: &str, out: &std::path::Path| -> Vec<String> {
+        let mut v: Vec<String> = [
+            "sample",
+            "--g",
+            "0.1",
+            "--n",
+            "3",
+            "--step",
+            "0.3",
+            "--steps",
+            steps,
+            "--burn-in",
+            "300",
+            "--runs",
+            runs,
+            "--first-run",
+            first,
+            "--sce-start",
+            "--json",
+            "--out",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        v.push(out.display().to_string());
+        v
+    };
+    let run = |v: &[String]| -> Value {
+        let v: Vec<&str> = v.iter().map(String::as_str).collect();
+        json_of(&v)
+    };
+    let whole = run(&args("3000", "3", "0", &dir.join("whole.json")));
+    assert_eq!(whole["noise"], "white");
+    assert_eq!(whole["integrator"], "mala-exp");
+    assert_eq!(whole["step"], 0.3);
+    let acc = whole["acceptance"].as_f64().unwrap();
+    assert!(acc > 0.05 && acc < 1.0, "{acc}");
+    let taus = whole["autocorrelation"].as_array().unwrap();
+    assert!(!taus.is_empty());
+    assert_eq!(whole["S1"]["mode"], serde_json::json!([1, 0]));
+    assert!(whole["S1"]["tau"].as_f64().unwrap() >= 0.5);
+    assert!(whole["cpu_seconds"].as_f64().unwrap() > 0.0);
+    // The same three runs as two jobs, merged: the same statistics.
+    run(&args("3000", "2", "0", &dir.join("a.json")));
+    run(&args("3000", "1", "2", &dir.join("b.json")));
+    let out = fvk()
+        .arg("merge")
+        .arg(dir.join("a.json"))
+        .arg(dir.join("b.json"))
+        .args(["--json", "--out"])
+        .arg(dir.join("m.json"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let m: Value = serde_json::from_slice(&out.stdout).unwrap();
+    for k in ["S", "S_err", "acceptance", "autocorrelation"] {
+        assert_eq!(m[k], whole[k], "{k}");
+    }
+    // A sampler checkpoint is not a Langevin one: merging it with a white simulate job fails.
+    white_job(&dir, "w.json", "white", "3");
+    let mix = [
+        "merge".to_string(),
+        dir.join("a.json").display().to_string(),
+        dir.join("w.json").display().to_string(),
+        "--out".into(),
+        dir.join("mix.json").display().to_string(),
+    ];
+    let mix: Vec<&str> = mix.iter().map(String::as_str).collect();
+    refuses(&mix, &["inputs"]);
+    // A table for people.
+    let out = fvk()
+        .args(["sample", "--g", "0.1", "--n", "2", "--steps", "2000"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    assert!(
+        text.contains("acceptance") && text.contains("tau_int"),
+        "{text}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn sample_refuses_bad_steps_with_one_line() {
+    refuses(
+        &[
+            "sample", "--g", "0.1", "--n", "2", "--steps", "100", "--step", "0",
+        ],
+        &["--step", "0"],
+    );
+    refuses(
+        &[
+            "sample",
+            "--g",
+            "0.1",
+            "--n",
+            "2",
+            "--steps",
+            "100",
+            "--step",
+            "2.5",
+            "--proposal",
+            "euler",
+        ],
+        &["--step", "2"],
+    );
+    refuses(
+        &[
+            "sample", "--g", "0.1", "--n", "2", "--steps", "100", "--lags", "5",
+        ],
+        &["--lags"],
+    );
+}

@@ -117,3 +117,124 @@ impl ThermalRegimes {
         })
     }
 }
+
+/// One band of |n| of a [`ClosureCheck`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClosureBand {
+    /// Lower edge (inclusive).
+    pub n_lo: f64,
+    /// Upper edge (exclusive; the last band includes n_max).
+    pub n_hi: f64,
+    /// Distinct orbits in the band.
+    pub orbits: usize,
+    /// The first-order SCE's miss S_SCE/S_exact − 1: inverse-variance mean over the band's
+    /// orbits.
+    pub first_order: f64,
+    /// Its standard error (from the exact S's).
+    pub first_order_err: f64,
+    /// The screened closure's (the lattice SCSA, THEORY.md §9–10) miss, same definition. Not
+    /// computed here: the screened solver comes from the screened-SCE work; `None` until
+    /// [`ClosureCheck::new`] is handed its Γ_n.
+    pub screened: Option<f64>,
+    /// Its standard error.
+    pub screened_err: Option<f64>,
+}
+
+/// The closures of the thermal sheet against its exact S_n (a `sample` run), band by band.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClosureCheck {
+    /// Coupling.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// The bands (the validity map's edges, [`super::validity::band_edges`]).
+    pub bands: Vec<ClosureBand>,
+    /// The first order's miss over every orbit with |n| ≥ 2, and its error.
+    pub first_order_all: Option<(f64, f64)>,
+    /// The screened closure's, when given.
+    pub screened_all: Option<(f64, f64)>,
+}
+
+/// One orbit's |n| and each closure's (miss, error).
+type OrbitMiss = (f64, (f64, f64), Option<(f64, f64)>);
+
+/// Inverse-variance mean of (value, error) pairs with error > 0, and its standard error.
+fn weighted(points: &[(f64, f64)]) -> Option<(f64, f64)> {
+    let (mut sw, mut swx) = (0.0, 0.0);
+    for &(x, e) in points {
+        if e > 0.0 && x.is_finite() {
+            sw += 1.0 / (e * e);
+            swx += x / (e * e);
+        }
+    }
+    (sw > 0.0).then(|| (swx / sw, sw.sqrt().recip()))
+}
+
+impl ClosureCheck {
+    /// Compare closures with the exact orbit means `m` (of a white-noise sample on `ms` at
+    /// coupling `g`): `first_order` the first-order SCE's Γ on [`ModeSet::index`] (as
+    /// [`crate::lattice::sce_gamma`] gives it), `screened` the screened closure's, if known.
+    /// Each closure's S is 1/(2Γ_n).
+    pub fn new(
+        m: &crate::langevin::Moments,
+        ms: &ModeSet,
+        g: f64,
+        first_order: &[f64],
+        screened: Option<&[f64]>,
+    ) -> Self {
+        // One representative per orbit: (|n|, miss and error of each closure).
+        let miss = |gamma: &[f64], j: usize, x: i64, y: i64| {
+            let s = 0.5 / gamma[ms.index(x, y)];
+            (s / m.s[j] - 1.0, s / m.s[j] * m.s_err[j] / m.s[j])
+        };
+        let reps: Vec<OrbitMiss> = m
+            .modes
+            .iter()
+            .enumerate()
+            .filter(|&(_, &(x, y))| crate::langevin::orbit(x, y)[0] == (x, y))
+            .map(|(j, &(x, y))| {
+                (
+                    ((x * x + y * y) as f64).sqrt(),
+                    miss(first_order, j, x, y),
+                    screened.map(|s| miss(s, j, x, y)),
+                )
+            })
+            .collect();
+        let edges = super::validity::band_edges(ms.n, ms.n_max());
+        let mut bands = Vec::new();
+        for w in edges.windows(2) {
+            let inside: Vec<_> = reps
+                .iter()
+                .filter(|r| r.0 >= w[0] - 1e-9 && r.0 < w[1])
+                .collect();
+            let f: Vec<(f64, f64)> = inside.iter().map(|r| r.1).collect();
+            let Some((first, first_err)) = weighted(&f) else {
+                continue;
+            };
+            let s: Option<Vec<(f64, f64)>> = inside.iter().map(|r| r.2).collect();
+            let sc = s.as_deref().and_then(weighted);
+            bands.push(ClosureBand {
+                n_lo: w[0],
+                n_hi: w[1].min(ms.n_max()),
+                orbits: inside.len(),
+                first_order: first,
+                first_order_err: first_err,
+                screened: sc.map(|p| p.0),
+                screened_err: sc.map(|p| p.1),
+            });
+        }
+        let beyond: Vec<_> = reps.iter().filter(|r| r.0 >= 2.0).collect();
+        let f: Vec<(f64, f64)> = beyond.iter().map(|r| r.1).collect();
+        let s: Option<Vec<(f64, f64)>> = beyond.iter().map(|r| r.2).collect();
+        ClosureCheck {
+            g,
+            n: ms.n,
+            modes: ms.kind,
+            bands,
+            first_order_all: weighted(&f),
+            screened_all: s.as_deref().and_then(weighted),
+        }
+    }
+}

@@ -24,6 +24,8 @@
 //! | f(θ) (the paper's footnote) | B_fit/B_theory per ray | [`theory::PAPER_F_THETA`] |
 //! | THEORY.md §7 | the time correlation C_n(t) and its rates | [`langevin::correlator::MultiTau`], [`analysis::dynamics`] |
 //! | THEORY.md §8 | the 0-D analogue of the SCE's closure | [`zero_d`]; the validity map [`validity`], [`analysis::validity`] |
+//! | THEORY.md §9 | the energy E₂ + E₄ whose gradient is the drift | [`langevin::cubic::Cubic::eval_with_energy`] |
+//! | THEORY.md §10 | the thermal sheet (white noise): its continuum, its exact law exp(−2E) sampled, its regimes | [`continuum::white`], [`langevin::mala`], [`analysis::sampling`], [`analysis::thermal`] |
 //! | `eq:FP SCE`, `eq:FP moments`, `eq:FP operator` | the Fokker–Planck derivation of the SCE (appendix) | not computed: the SCE it derives is `eq:disc integ equ` |
 //! | `eq:fvk dynamic`, `eq:fvk airy`, `eq:fvk fourier`, `eq:cont integ equ dif` | the dimensional model and intermediate forms | not computed: [`coupling`] maps the constants onto g |
 //!

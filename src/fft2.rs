@@ -1,5 +1,12 @@
 //! Shared pieces of the 2-D FFTs: the transform length both the lattice operator
-//! ([`crate::lattice::fft`]) and the simulator's pseudo-spectral cubic term use.
+//! ([`crate::lattice::fft`]) and the simulator's pseudo-spectral cubic term use, and a planned
+//! complex 2-D transform ([`Plan2`]) for the screened closure's operators.
+
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlanner};
+use std::sync::Arc;
+
+type C = Complex<f64>;
 
 /// Smallest L ≥ `min` whose prime factors are 2, 3, 5, 7 (fast sizes for rustfft), preferring
 /// even L (realfft's even-length transforms are faster; DEPENDENCIES.md: 81×81 ≈ 44 µs against
@@ -16,6 +23,109 @@ pub fn fft_len(min: usize) -> usize {
     (min..)
         .find(|&x| x.is_multiple_of(2) && smooth(x))
         .unwrap_or(min)
+}
+
+/// A complex L×L transform planned once, with its scratch: the forward transform takes a grid
+/// `[x][y]` (row-major) to its spectrum in the transposed layout `[k_y][k_x]`, the inverse takes
+/// that layout back (unnormalised, as rustfft). Rows known to be zero are skipped in the first
+/// pass.
+pub struct Plan2 {
+    l: usize,
+    fwd: Arc<dyn Fft<f64>>,
+    inv: Arc<dyn Fft<f64>>,
+    scratch: Vec<C>,
+}
+
+impl std::fmt::Debug for Plan2 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Plan2 {{ l: {} }}", self.l)
+    }
+}
+
+/// `dst[j][i] = src[i][j]` for L×L grids, in 32×32 blocks.
+pub fn transpose(src: &[C], dst: &mut [C], l: usize) {
+    transpose_columns(src, dst, l, l);
+}
+
+/// `dst[j][i] = src[i][j]` for the first `cols` columns j of an L×L grid.
+pub fn transpose_columns(src: &[C], dst: &mut [C], l: usize, cols: usize) {
+    const B: usize = 32;
+    for ib in (0..l).step_by(B) {
+        for jb in (0..cols).step_by(B) {
+            for i in ib..(ib + B).min(l) {
+                for j in jb..(jb + B).min(cols) {
+                    dst[j * l + i] = src[i * l + j];
+                }
+            }
+        }
+    }
+}
+
+impl Plan2 {
+    /// Plans for side `l`.
+    pub fn new(l: usize) -> Self {
+        let mut planner = FftPlanner::new();
+        let fwd = planner.plan_fft_forward(l);
+        let inv = planner.plan_fft_inverse(l);
+        let len = fwd
+            .get_inplace_scratch_len()
+            .max(inv.get_inplace_scratch_len());
+        Plan2 {
+            l,
+            fwd,
+            inv,
+            scratch: vec![C::new(0.0, 0.0); len],
+        }
+    }
+
+    /// The side L.
+    pub fn len(&self) -> usize {
+        self.l
+    }
+
+    /// Whether L = 0 (never for a planned grid).
+    pub fn is_empty(&self) -> bool {
+        self.l == 0
+    }
+
+    /// Forward transform of `buf` (`[x][y]`, overwritten) into `out` (`[k_y][k_x]`). Only the
+    /// rows `x` in `rows` (indices into the first axis) may be nonzero.
+    pub fn forward(&mut self, buf: &mut [C], out: &mut [C], rows: impl Iterator<Item = usize>) {
+        let l = self.l;
+        for r in rows {
+            self.fwd
+                .process_with_scratch(&mut buf[r * l..(r + 1) * l], &mut self.scratch);
+        }
+        transpose(buf, out, l);
+        self.fwd.process_with_scratch(out, &mut self.scratch);
+    }
+
+    /// [`Plan2::forward`] computing only the rows k_y ≤ L/2 of the spectrum (the rest of `out`
+    /// is left as it was): enough when the spectrum is even in k_y.
+    pub fn forward_half(
+        &mut self,
+        buf: &mut [C],
+        out: &mut [C],
+        rows: impl Iterator<Item = usize>,
+    ) {
+        let l = self.l;
+        let h = l / 2 + 1;
+        for r in rows {
+            self.fwd
+                .process_with_scratch(&mut buf[r * l..(r + 1) * l], &mut self.scratch);
+        }
+        transpose_columns(buf, out, l, h);
+        self.fwd
+            .process_with_scratch(&mut out[..h * l], &mut self.scratch);
+    }
+
+    /// Inverse of [`Plan2::forward`], unnormalised: `spec` (`[k_y][k_x]`, overwritten) into
+    /// `out` (`[x][y]`).
+    pub fn inverse(&mut self, spec: &mut [C], out: &mut [C]) {
+        self.inv.process_with_scratch(spec, &mut self.scratch);
+        transpose(spec, out, self.l);
+        self.inv.process_with_scratch(out, &mut self.scratch);
+    }
 }
 
 #[cfg(test)]

@@ -9,9 +9,17 @@
 //! [`solve`] the iterations. The noise enters only through F_l = w_l/Γ_l (w = |l|² conserved, 1
 //! white, [`crate::model::Noise`]). The validation of the continuum along rays is
 //! [`crate::analysis::rays`], the command's whole report [`crate::analysis::lattice_report`].
+//!
+//! The closure ([`Closure`]) is a choice of self-energy inside the same iteration: the first
+//! order above, or the response-screened SCE of THEORY.md §9 ([`screened`], its oracle
+//! [`screened_naive`], the bubble Π in [`bubble`]), whose stress propagator 1/|n−l|⁴ becomes
+//! 1/(|n−l|⁴ + Π(n−l)).
 
+pub mod bubble;
 pub mod fft;
 pub mod naive;
+pub mod screened;
+pub mod screened_naive;
 pub mod solve;
 
 use crate::error::Result;
@@ -38,11 +46,40 @@ impl LatticeProblem {
 
 pub use crate::model::G_MAX;
 
-/// The map T(Γ)_n = g|n|⁴ + ½ Σ …, the right-hand side of `eq:disc integ equ`.
+/// The map T(Γ)_n = g|n|⁴ + ½ Σ …, the right-hand side of `eq:disc integ equ` (or of the
+/// screened SCE, THEORY.md §9).
 pub trait Operator {
     /// Write T(Γ) into `out` (both on the (2N+1)² grid, entries off the mode set ignored in
     /// `gamma` and set to 0 in `out`).
     fn apply(&mut self, gamma: &[f64], out: &mut [f64]);
+
+    /// The closure whose right-hand side this is (the iteration's name in errors and its
+    /// solution say it).
+    fn closure(&self) -> Closure {
+        Closure::First
+    }
+}
+
+/// Which closure of the SCE: the self-energy the lattice iteration uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Closure {
+    /// The paper's first order, `eq:disc integ equ`.
+    #[default]
+    First,
+    /// The response-screened SCE (THEORY.md §9): the stress propagator screened by the sheet's
+    /// linear response, 1/|m|⁴ → 1/(|m|⁴ + Π(m)).
+    Screened,
+}
+
+impl Closure {
+    /// "first" or "screened", as serialised.
+    pub fn name(self) -> &'static str {
+        match self {
+            Closure::First => "first",
+            Closure::Screened => "screened",
+        }
+    }
 }
 
 pub use crate::sysinfo::machine_memory;
@@ -52,6 +89,63 @@ pub use crate::sysinfo::machine_memory;
 pub fn solve_memory_bytes(n: usize, depth: usize) -> u128 {
     let side = (2 * n + 1) as u128;
     fft::memory_bytes(n) + side * side * 8 * (2 * depth as u128 + 6)
+}
+
+/// [`solve_memory_bytes`] for `closure` (the screened one also holds its own operator while the
+/// first order's start is solved).
+pub fn solve_memory_bytes_with(n: usize, depth: usize, closure: Closure) -> u128 {
+    let first = solve_memory_bytes(n, depth);
+    match closure {
+        Closure::First => first,
+        Closure::Screened => first + screened::memory_bytes(n, bubble::Route::for_n(n)),
+    }
+}
+
+/// The SCE of `model` with `closure`, solved by the one iteration of [`solve`]: the first order
+/// from the continuum guess; the screened closure from the first order's solution (its
+/// sweeps are [`solve::LatticeSolution::start_sweeps`]), with Π by the faster route at this N
+/// and, on the FFT route, to the relative accuracy `params.tol` (at least 1e-14).
+///
+/// # Errors
+/// As [`solve::solve`]; a screened failure names the screened iteration.
+pub fn solve_with(
+    model: &LatticeProblem,
+    closure: Closure,
+    params: solve::LatticeParams,
+    start: std::time::Instant,
+    obs: &dyn crate::observe::Observe,
+) -> Result<solve::LatticeSolution> {
+    params.validate()?;
+    let mut op = fft::FftOperator::new(model);
+    let first = solve::solve_observed(model, &mut op, params, start, obs)?;
+    if closure == Closure::First {
+        return Ok(first);
+    }
+    drop(op);
+    let mut op = screened::ScreenedOperator::with_route(
+        model,
+        bubble::Route::for_n(model.modes.n),
+        params.tol.max(1e-14),
+    );
+    let mut sol = solve::solve_from(model, &mut op, params, &first.gamma, start, obs)?;
+    sol.start_sweeps = first.sweeps;
+    Ok(sol)
+}
+
+/// Γ_n of `model` with `closure` and the default tolerance (1e-12); `Closure::First` is
+/// [`sce_gamma`].
+///
+/// # Errors
+/// As [`solve_with`].
+pub fn sce_gamma_with(model: &LatticeProblem, closure: Closure) -> Result<Vec<f64>> {
+    Ok(solve_with(
+        model,
+        closure,
+        solve::LatticeParams::default(),
+        std::time::Instant::now(),
+        &crate::observe::Quiet,
+    )?
+    .gamma)
 }
 
 /// Γ_n of the SCE of `model` with the default tolerance (1e-12): the linear part of the

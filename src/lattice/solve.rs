@@ -74,6 +74,11 @@ pub struct LatticeSolution {
     pub history: Vec<f64>,
     /// Wall-clock time, operator construction included.
     pub seconds: f64,
+    /// The closure solved.
+    pub closure: super::Closure,
+    /// Sweeps of the first-order solve the screened closure started from (0 for the first
+    /// order itself).
+    pub start_sweeps: usize,
 }
 
 /// The name errors give the iteration.
@@ -108,11 +113,32 @@ pub fn solve_observed<O: Operator>(
     start: Instant,
     obs: &dyn Observe,
 ) -> Result<LatticeSolution> {
+    solve_from(problem, op, params, &problem.continuum_gamma(), start, obs)
+}
+
+/// [`solve_observed`] from the guess `guess` (Γ on the (2N+1)² grid, positive on the modes).
+///
+/// # Errors
+/// As [`solve`], naming the operator's closure's iteration ([`METHOD`] or
+/// [`super::screened::METHOD`]).
+pub fn solve_from<O: Operator>(
+    problem: &LatticeProblem,
+    op: &mut O,
+    params: LatticeParams,
+    guess: &[f64],
+    start: Instant,
+    obs: &dyn Observe,
+) -> Result<LatticeSolution> {
     params.validate()?;
+    let closure = op.closure();
+    let method = match closure {
+        super::Closure::First => METHOD,
+        super::Closure::Screened => super::screened::METHOD,
+    };
     let ms = &problem.modes;
     let modes = ms.modes();
     let idx: Vec<usize> = modes.iter().map(|&(x, y)| ms.index(x, y)).collect();
-    let mut gamma = problem.continuum_gamma();
+    let mut gamma = guess.to_vec();
     let mut t = vec![0.0; gamma.len()];
     let k = idx.len();
     // x = ln Γ on the modes; G(x) = ½(x + ln T(eˣ)).
@@ -135,7 +161,7 @@ pub fn solve_observed<O: Operator>(
         history.push(res);
         obs.sweep(sweep, res);
         if !res.is_finite() {
-            return Err(Error::not_converged(METHOD, Reached::NonFinite { sweep }));
+            return Err(Error::not_converged(method, Reached::NonFinite { sweep }));
         }
         if res <= params.tol {
             return Ok(LatticeSolution {
@@ -144,6 +170,8 @@ pub fn solve_observed<O: Operator>(
                 residual: res,
                 history,
                 seconds: start.elapsed().as_secs_f64(),
+                closure,
+                start_sweeps: 0,
             });
         }
         if res < 0.5 * best {
@@ -151,7 +179,7 @@ pub fn solve_observed<O: Operator>(
             best_at = sweep;
         } else if sweep - best_at > STALL_WINDOW {
             return Err(Error::not_converged(
-                METHOD,
+                method,
                 Reached::Stalled {
                     value: res,
                     sweeps: sweep,
@@ -171,7 +199,7 @@ pub fn solve_observed<O: Operator>(
         x = next.iter().copied().collect();
     }
     Err(Error::not_converged(
-        METHOD,
+        method,
         Reached::Residual {
             value: history.last().copied().unwrap_or(f64::NAN),
             sweeps: params.max_sweeps,

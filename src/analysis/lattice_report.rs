@@ -3,7 +3,7 @@
 //! range of g. The solver module stays below this one: it knows nothing of rays or fits.
 
 use crate::error::{Error, Param, Range, Result};
-use crate::lattice::{fft, solve, solve_memory_bytes, LatticeProblem, PAPER_ANGLES};
+use crate::lattice::{solve, solve_memory_bytes_with, Closure, LatticeProblem, PAPER_ANGLES};
 use crate::modes::ModeSet;
 use crate::theory::Theory;
 
@@ -18,10 +18,14 @@ pub struct LatticeReport {
     pub modes: crate::modes::ModeKind,
     /// The noise.
     pub noise: crate::model::Noise,
+    /// The closure solved (THEORY.md §9 for "screened").
+    pub closure: Closure,
     /// n_max.
     pub n_max: f64,
     /// Operator applications.
     pub sweeps: usize,
+    /// Sweeps of the first-order solve the screened closure started from (0 for the first order).
+    pub start_sweeps: usize,
     /// Final residual.
     pub residual: f64,
     /// Solve time, seconds.
@@ -52,15 +56,23 @@ pub struct LatticeReport {
 /// [`Error::Invalid`] for bad tol, or an N whose memory would exceed 80 % of the machine;
 /// solver errors.
 pub fn run(model: &LatticeProblem, params: solve::LatticeParams) -> Result<LatticeReport> {
-    run_with(model, params, &Theory::new()?, &crate::observe::Quiet)
+    run_with(
+        model,
+        Closure::First,
+        params,
+        &Theory::new()?,
+        &crate::observe::Quiet,
+    )
 }
 
-/// [`run`] with the command's [`Theory`] (built once), reporting the iteration's sweeps to `obs`.
+/// [`run`] for `closure` with the command's [`Theory`] (built once), reporting the iteration's
+/// sweeps to `obs` (for the screened closure, the first order's sweeps and then its own).
 ///
 /// # Errors
-/// As [`run`].
+/// As [`run`]; a screened iteration that fails names itself and what it reached.
 pub fn run_with(
     model: &LatticeProblem,
+    closure: Closure,
     params: solve::LatticeParams,
     theory: &Theory,
     obs: &dyn crate::observe::Observe,
@@ -68,11 +80,11 @@ pub fn run_with(
     let start = std::time::Instant::now();
     params.validate()?;
     let n = model.modes.n;
-    let need = solve_memory_bytes(n, params.depth);
+    let need = solve_memory_bytes_with(n, params.depth, closure);
     let have = crate::sysinfo::memory_budget();
     if need > have {
         let mut nmax = n;
-        while nmax > 1 && solve_memory_bytes(nmax, params.depth) > have {
+        while nmax > 1 && solve_memory_bytes_with(nmax, params.depth, closure) > have {
             nmax = nmax * 9 / 10;
         }
         return Err(Error::bad(
@@ -85,8 +97,7 @@ pub fn run_with(
             },
         ));
     }
-    let mut op = fft::FftOperator::new(model);
-    let sol = solve::solve_observed(model, &mut op, params, start, obs)?;
+    let sol = crate::lattice::solve_with(model, closure, params, start, obs)?;
     let cmp = super::rays::compare_with(model, &sol, &PAPER_ANGLES, theory)?;
     let side = model.modes.side();
     Ok(LatticeReport {
@@ -94,8 +105,10 @@ pub fn run_with(
         n,
         modes: model.modes.kind,
         noise: model.noise,
+        closure: sol.closure,
         n_max: model.modes.n_max(),
         sweeps: sol.sweeps,
+        start_sweeps: sol.start_sweeps,
         residual: sol.residual,
         seconds: sol.seconds,
         gamma: sol.gamma.chunks(side).map(|c| c.to_vec()).collect(),
@@ -148,6 +161,7 @@ pub fn ab_scan(
         let model = LatticeProblem::new(g, ms.clone())?;
         let r = run_with(
             &model,
+            Closure::First,
             solve::LatticeParams::default(),
             theory,
             &crate::observe::Quiet,

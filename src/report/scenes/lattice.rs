@@ -35,6 +35,7 @@ impl Scene for Lattice {
         for kind in [ModeKind::Square, ModeKind::Disk] {
             let r = crate::analysis::lattice_report::run_with(
                 &crate::model::Model::of(G, kind, N)?,
+                crate::lattice::Closure::First,
                 Default::default(),
                 ctx.theory,
                 &crate::observe::Quiet,

@@ -266,6 +266,15 @@ pub enum IterationArg {
     Anderson,
 }
 
+/// Closure of the lattice SCE.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ClosureArg {
+    /// The paper's first order (eq:disc integ equ).
+    First,
+    /// The response-screened SCE (THEORY.md 9).
+    Screened,
+}
+
 /// Arguments of `lattice`.
 #[derive(Debug, Args)]
 pub struct LatticeArgs {
@@ -278,6 +287,11 @@ pub struct LatticeArgs {
     /// Iteration.
     #[arg(long, value_enum, default_value_t = IterationArg::Anderson)]
     pub iteration: IterationArg,
+    /// Closure of the SCE: the paper's first order, or the response-screened SCE (THEORY.md
+    /// 9: the stress propagator 1/|m|^4 screened to 1/(|m|^4 + Pi(m)) by the sheet's linear
+    /// response; solved from the first order's solution).
+    #[arg(long, value_enum, default_value_t = ClosureArg::First)]
+    pub closure: ClosureArg,
     /// Also write every mode (nx, ny, |n|, Gamma, continuum, S) as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,

@@ -321,8 +321,13 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         },
         ..LatticeParams::default()
     };
+    let closure = match a.closure {
+        crate::cli::ClosureArg::First => fvk_sce::lattice::Closure::First,
+        crate::cli::ClosureArg::Screened => fvk_sce::lattice::Closure::Screened,
+    };
     let r = fvk_sce::analysis::lattice_report::run_with(
         &fvk_sce::model::Model::of(a.lattice.g, kind, a.lattice.n)?,
+        closure,
         params,
         &fvk_sce::theory::Theory::new()?,
         &fvk_sce::observe::Quiet,

@@ -157,8 +157,16 @@ pub fn continuum(c: &Comparison) {
 
 /// `lattice`: the rays' deviations from the continuum and their fits.
 pub fn lattice(r: &LatticeReport) {
+    let closure = match r.closure {
+        fvk_sce::lattice::Closure::First => String::new(),
+        c => format!(
+            ", closure = {} (from the first order's {} sweeps)",
+            c.name(),
+            r.start_sweeps
+        ),
+    };
     println!(
-        "g = {}, N = {}, modes = {:?}, n_max = {:.6}: {} sweeps, residual {:.2e}, {:.3} s",
+        "g = {}, N = {}, modes = {:?}, n_max = {:.6}{closure}: {} sweeps, residual {:.2e}, {:.3} s",
         r.g, r.n, r.modes, r.n_max, r.sweeps, r.residual, r.seconds
     );
     let mut t = Table::new([

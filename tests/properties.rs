@@ -1,6 +1,6 @@
 //! Identities that hold for every input, checked on random ones (proptest, fixed case counts so
 //! the file runs in seconds): the lattice symmetries of Γ_n (inversion, the 90° rotation and the
-//! reflection of both mode sets), the Taylor series of A(g), B(g) against the branch roots for
+//! reflection of both mode sets, for both closures), the Taylor series of A(g), B(g) against the branch roots for
 //! small |g|, and the exact continuum Γ against the residual of the integral equation.
 
 use approx::assert_relative_eq;
@@ -51,6 +51,28 @@ proptest! {
             assert_relative_eq!(at(-x, -y), v, max_relative = 1e-11);
             assert_relative_eq!(at(-y, x), v, max_relative = 1e-11);
             assert_relative_eq!(at(y, x), v, max_relative = 1e-11);
+        }
+    }
+
+    /// The same for the screened closure (THEORY.md §9): its bubble Π and kernel are built
+    /// from the same cross products and moduli, so the equation keeps the symmetries.
+    #[test]
+    fn screened_solution_has_the_lattice_symmetries(
+        g in 0.0f64..2.0,
+        kind in kind(),
+        n in 2usize..7,
+    ) {
+        let ms = ModeSet::new(kind, n).unwrap();
+        let p = LatticeProblem::new(g, ms.clone()).unwrap();
+        let gamma = fvk_sce::lattice::sce_gamma_with(&p, fvk_sce::lattice::Closure::Screened)
+            .unwrap();
+        let at = |x: i64, y: i64| gamma[ms.index(x, y)];
+        for (x, y) in ms.modes() {
+            let v = at(x, y);
+            assert_relative_eq!(at(-x, -y), v, max_relative = 1e-11);
+            assert_relative_eq!(at(-y, x), v, max_relative = 1e-11);
+            assert_relative_eq!(at(y, x), v, max_relative = 1e-11);
+            assert_relative_eq!(at(x, -y), v, max_relative = 1e-11);
         }
     }
 

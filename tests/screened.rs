@@ -612,3 +612,56 @@ fn the_first_order_closure_is_the_unchanged_default() {
         "\"screened\""
     );
 }
+
+// ---------------------------------------------------------------------------------------------
+// The command
+// ---------------------------------------------------------------------------------------------
+
+fn lattice_json(args: &[&str]) -> serde_json::Value {
+    let out = assert_cmd::Command::cargo_bin("fvk-sce")
+        .unwrap()
+        .args(["lattice", "--g", "0.1", "--n", "6", "--json"])
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn lattice_closure_screened_reports_its_closure_and_its_start() {
+    let first = lattice_json(&[]);
+    let screened = lattice_json(&["--closure", "screened"]);
+    assert_eq!(first["closure"], "first");
+    assert_eq!(first["start_sweeps"], 0);
+    assert_eq!(screened["closure"], "screened");
+    assert!(screened["start_sweeps"].as_u64().unwrap() > 0);
+    // Screening lowers the self-energy: Γ₁ (mode (1, 0), grid index [N+1][N]) drops.
+    let g1 = |v: &serde_json::Value| v["gamma"][7][6].as_f64().unwrap();
+    assert!(
+        g1(&screened) < g1(&first),
+        "{} vs {}",
+        g1(&screened),
+        g1(&first)
+    );
+}
+
+#[test]
+fn an_unknown_closure_is_refused_with_the_valid_names_and_exit_code_2() {
+    let out = assert_cmd::Command::cargo_bin("fvk-sce")
+        .unwrap()
+        .args(["lattice", "--g", "0.1", "--n", "4", "--closure", "second"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--closure") && err.contains("first, screened"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+}

@@ -304,6 +304,69 @@ fn the_lyapunov_linear_response_is_the_derivative_of_the_stressed_sheets_covaria
     assert!((d1 / phi - lin).norm() > 10.0 * (rich - lin).norm());
 }
 
+#[test]
+fn the_cubic_term_is_the_gradient_of_e4_with_its_eighth() {
+    // THEORY.md §9: E₄ = ⅛ Σ_{m≠0} |P_m|²/|m|⁴, P_m = Σ_{a+b=m} |a×b|² ξ_a ξ_b, and the cubic
+    // term of §1 (the paper's triple sum, `langevin::cubic::triple_sum`) is ∂E₄/∂ξ_{−n} =
+    // ½(∂_p + i∂_q)E₄ for ξ_n = p + iq. E₄ is quartic in each coordinate, so the central
+    // difference with one Richardson step is exact but for rounding.
+    let mut rng = Lcg(17);
+    for (kind, n) in [(ModeKind::Square, 2), (ModeKind::Disk, 3)] {
+        let ms = ModeSet::new(kind, n).unwrap();
+        let modes = ms.modes();
+        let mut xi = std::collections::HashMap::new();
+        for &(x, y) in &modes {
+            if (x, y) > (-x, -y) {
+                let z = C::new(rng.next() - 0.5, rng.next() - 0.5);
+                xi.insert((x, y), z);
+                xi.insert((-x, -y), z.conj());
+            }
+        }
+        let e4 = |f: &std::collections::HashMap<(i64, i64), C>| {
+            let mut p = std::collections::HashMap::new();
+            for &a in &modes {
+                for &b in &modes {
+                    let w = (cross(a, b) as f64).powi(2);
+                    *p.entry((a.0 + b.0, a.1 + b.1)).or_insert(C::new(0.0, 0.0)) +=
+                        f[&a] * f[&b] * w;
+                }
+            }
+            p.iter()
+                .filter(|(m, _)| **m != (0, 0))
+                .map(|(m, pm)| pm.norm_sqr() / ((m.0 * m.0 + m.1 * m.1) as f64).powi(2))
+                .sum::<f64>()
+                / 8.0
+        };
+        let cubic = fvk_sce::langevin::cubic::triple_sum(&ms, &|x, y| xi[&(x, y)]);
+        for ((x, y), want) in cubic {
+            if (x, y) < (-x, -y) {
+                continue;
+            }
+            let shifted = |dp: f64, dq: f64| {
+                let mut f = xi.clone();
+                let z = f[&(x, y)] + C::new(dp, dq);
+                f.insert((x, y), z);
+                f.insert((-x, -y), z.conj());
+                e4(&f)
+            };
+            let h = 1e-2;
+            let d = |dir: C| {
+                let c1 = (shifted(h * dir.re, h * dir.im) - shifted(-h * dir.re, -h * dir.im))
+                    / (2.0 * h);
+                let c2 = (shifted(2.0 * h * dir.re, 2.0 * h * dir.im)
+                    - shifted(-2.0 * h * dir.re, -2.0 * h * dir.im))
+                    / (4.0 * h);
+                (4.0 * c1 - c2) / 3.0
+            };
+            let got = C::new(d(C::new(1.0, 0.0)), d(C::new(0.0, 1.0))) * 0.5;
+            assert!(
+                (got - want).norm() <= 1e-11 * want.norm(),
+                "{kind:?} ({x},{y}): ∂E₄ {got} vs cubic term {want}"
+            );
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The routes of Π against each other
 // ---------------------------------------------------------------------------------------------

@@ -49,10 +49,21 @@ pub fn transpose(src: &[C], dst: &mut [C], l: usize) {
 
 /// `dst[j][i] = src[i][j]` for the first `cols` columns j of an L×L grid.
 pub fn transpose_columns(src: &[C], dst: &mut [C], l: usize, cols: usize) {
+    transpose_block(src, dst, l, 0..l, cols);
+}
+
+/// `dst[j][i] = src[i][j]` for the rows i in `rows` and the first `cols` columns j.
+fn transpose_block(
+    src: &[C],
+    dst: &mut [C],
+    l: usize,
+    rows: std::ops::Range<usize>,
+    cols: usize,
+) {
     const B: usize = 32;
-    for ib in (0..l).step_by(B) {
+    for ib in rows.clone().step_by(B) {
         for jb in (0..cols).step_by(B) {
-            for i in ib..(ib + B).min(l) {
+            for i in ib..(ib + B).min(rows.end) {
                 for j in jb..(jb + B).min(cols) {
                     dst[j * l + i] = src[i * l + j];
                 }
@@ -100,21 +111,28 @@ impl Plan2 {
         self.fwd.process_with_scratch(out, &mut self.scratch);
     }
 
-    /// [`Plan2::forward`] computing only the rows k_y ≤ L/2 of the spectrum (the rest of `out`
-    /// is left as it was): enough when the spectrum is even in k_y.
-    pub fn forward_half(
-        &mut self,
-        buf: &mut [C],
-        out: &mut [C],
-        rows: impl Iterator<Item = usize>,
-    ) {
+    /// [`Plan2::forward`] for a grid that is zero outside the rows |x| ≤ `b` (wrapped: rows
+    /// 0..=b and L−b..L), computing only the rows k_y ≤ L/2 of the spectrum (the rest of `out`
+    /// is left as it was): enough when the spectrum is even in k_y. The zero rows are neither
+    /// transformed nor read.
+    pub fn forward_half(&mut self, buf: &mut [C], out: &mut [C], b: usize) {
         let l = self.l;
         let h = l / 2 + 1;
-        for r in rows {
+        let b = b.min((l - 1) / 2);
+        // Two calls, each over consecutive rows (rustfft transforms a buffer in chunks of L).
+        self.fwd
+            .process_with_scratch(&mut buf[..(b + 1) * l], &mut self.scratch);
+        if b > 0 {
             self.fwd
-                .process_with_scratch(&mut buf[r * l..(r + 1) * l], &mut self.scratch);
+                .process_with_scratch(&mut buf[(l - b) * l..], &mut self.scratch);
         }
-        transpose_columns(buf, out, l, h);
+        transpose_block(buf, out, l, 0..b + 1, h);
+        transpose_block(buf, out, l, l - b..l, h);
+        for j in 0..h {
+            out[j * l + b + 1..j * l + l - b]
+                .iter_mut()
+                .for_each(|z| *z = C::new(0.0, 0.0));
+        }
         self.fwd
             .process_with_scratch(&mut out[..h * l], &mut self.scratch);
     }

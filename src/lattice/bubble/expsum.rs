@@ -456,7 +456,7 @@ impl ExpSumFft {
                     self.levels[lv].plan.forward_half(
                         &mut self.src[..l * l],
                         &mut self.spec[pass][..l * l],
-                        rows.iter().copied(),
+                        halves[lv],
                     );
                     // The first pass overwrote the box's rows: zero them for the next fill.
                     for r in &rows {
@@ -519,8 +519,8 @@ impl ExpSumFft {
                     pi[index(n, mx, my)] += val * norm;
                 }
             }
-            // The inverse left the whole grid nonzero: clear it for the next level's fills.
-            self.src.iter_mut().for_each(|z| *z = zero);
+            // The inverse left the level's grid nonzero: clear it for the next level's fills.
+            self.src[..l * l].iter_mut().for_each(|z| *z = zero);
         }
         self.last = Some(ExpSumStats {
             exponentials: es.len(),

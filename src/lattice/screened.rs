@@ -6,16 +6,22 @@
 //!
 //! i.e. the first order's stress propagator 1/|m|⁴ screened to 1/(|m|⁴ + Π(m)) by the bubble
 //! Π of [`super::bubble`]. The kernel is the first order's (n×m)⁴/|m|⁴ times the factor
-//! ρ(m) = |m|⁴/(|m|⁴ + Π(m)), so it keeps the angular harmonics 0, ±2, ±4 of
-//! [`super::fft`] (THEORY.md §2), but ρ is not constant and changes with Γ: every sweep
-//! re-tabulates the three kernels ρ, ρe₂, ρe₄ and transforms them (the real F and the real ρ
-//! share one complex transform), then three inverse transforms give C₀, C₂, C₄ and
+//! ρ(m) = |m|⁴/(|m|⁴ + Π(m)) = 1 − σ(m), so it keeps the angular harmonics 0, ±2, ±4 of
+//! [`super::fft`] (THEORY.md §2), but σ is not constant and changes with Γ. The operator is the
+//! first order's ([`super::fft::FftOperator`], three transforms) minus the screening's part:
+//! every sweep re-tabulates the three kernels σ, σe₂, σe₄ and transforms them and F, then three
+//! inverse transforms give D₀, D₂, D₄ and
 //!
 //! ```text
-//! Σ_m F_{n−m} (n×m)⁴ ρ(m)/|m|⁴ = (1/16)[6|n|⁴ C₀ + 2 Re(n̄⁴ C₄) − 8|n|² Re(n̄² C₂)].
+//! Σ_m F_{n−m} (n×m)⁴ σ(m)/|m|⁴ = (1/16)[6|n|⁴ D₀ + 2 Re(n̄⁴ D₄) − 8|n|² Re(n̄² D₂)].
 //! ```
 //!
-//! Six 2-D transforms a sweep besides Π. [`super::screened_naive`] is the O(N⁴) oracle.
+//! Carrying σ rather than ρ through the transforms keeps their rounding that of the smaller
+//! term and makes Π = 0 the first order exactly; F and σ get transforms of their own because
+//! packed into one (F + iσ), F's rounding leaked into σ̂ and put an error of ~4e-13 on the
+//! correction (measured at N = 24 against its direct sum), which stalled the iteration above
+//! 1e-12 at N = 256. Ten 2-D transforms a sweep besides Π.
+//! [`super::screened_naive`] is the O(N⁴) oracle.
 
 use super::bubble::{self, Bubble, Route};
 use super::{LatticeProblem, Operator};
@@ -34,10 +40,17 @@ pub struct ScreenedOperator {
     l: usize,
     modes: Vec<(i64, i64)>,
     plan: Plan2,
+    first: super::fft::FftOperator,
     bubble: Bubble,
     pi: Vec<f64>,
     pi_scale: f64,
+    /// On the m grid: |m|⁴, e₂ = (m/|m|)², e₄, and σ = (1 − ρ)/L² of the last sweep.
+    m4: Vec<f64>,
+    e2: Vec<C>,
+    e4: Vec<C>,
+    sigma: Vec<f64>,
     src: Vec<C>,
+    spec_f: Vec<C>,
     spec0: Vec<C>,
     spec2: Vec<C>,
     spec4: Vec<C>,
@@ -55,11 +68,14 @@ impl std::fmt::Debug for ScreenedOperator {
     }
 }
 
-/// Bytes the screened operator allocates for half-width N with Π by `route` (four L×L complex
-/// arrays, the m grid, the route's own).
+/// Bytes the screened operator allocates for half-width N with Π by `route` (its five L×L
+/// complex arrays and the first order's operator, five tables on the m grid, the route's own).
 pub fn memory_bytes(n: usize, route: Route) -> u128 {
     let l = fft_len(4 * n + 1) as u128;
-    4 * 16 * l * l + 8 * (bubble::side(n) as u128).pow(2) + Bubble::memory_bytes(n, route)
+    5 * 16 * l * l
+        + super::fft::memory_bytes(n)
+        + 7 * 8 * (bubble::side(n) as u128).pow(2)
+        + Bubble::memory_bytes(n, route)
 }
 
 impl ScreenedOperator {
@@ -74,16 +90,34 @@ impl ScreenedOperator {
         let n = problem.modes.n;
         let l = fft_len(4 * n + 1);
         let zero = C::new(0.0, 0.0);
+        let h = 2 * n as i64;
+        let (mut m4, mut e2, mut e4) = (Vec::new(), Vec::new(), Vec::new());
+        for mx in -h..=h {
+            for my in -h..=h {
+                let z = C::new(mx as f64, my as f64);
+                let r2 = z.norm_sqr();
+                let e = if r2 > 0.0 { z / r2.sqrt() } else { zero };
+                m4.push(r2 * r2);
+                e2.push(e * e);
+                e4.push((e * e) * (e * e));
+            }
+        }
         ScreenedOperator {
             model: problem.clone(),
             n: n as i64,
             l,
             modes: problem.modes.modes(),
             plan: Plan2::new(l),
+            first: super::fft::FftOperator::new(problem),
             bubble: Bubble::new(&problem.modes, route, rtol),
             pi: vec![0.0; bubble::side(n).pow(2)],
             pi_scale: 1.0,
+            sigma: vec![0.0; m4.len()],
+            m4,
+            e2,
+            e4,
             src: vec![zero; l * l],
+            spec_f: vec![zero; l * l],
             spec0: vec![zero; l * l],
             spec2: vec![zero; l * l],
             spec4: vec![zero; l * l],
@@ -119,76 +153,74 @@ impl Operator for ScreenedOperator {
         let (n, l) = (self.n, self.l);
         let side = (2 * n + 1) as usize;
         let idx = |x: i64, y: i64| (x + n) as usize * side + (y + n) as usize;
+        // The first order, then the screening's correction subtracted: the transforms only
+        // carry 1 − ρ = Π/(|m|⁴ + Π), so their rounding is that of the smaller term, and Π = 0
+        // is the first-order operator exactly.
+        self.first.apply(gamma, out);
         self.bubble.compute(&self.model, gamma, &mut self.pi);
         let s = self.pi_scale;
-        self.pi.iter_mut().for_each(|p| *p *= s);
         let norm = 1.0 / (l * l) as f64;
-        let rows: Vec<usize> = (-2 * n..=2 * n)
-            .map(|x| x.rem_euclid(l as i64) as usize)
-            .collect();
-        // F (real part) and ρ/L² (imaginary part) in one transform, then ρe₂, ρe₄.
-        for k in [0, 2, 4] {
+        for (k, (p, m4)) in self.sigma.iter_mut().zip(self.pi.iter().zip(&self.m4)) {
+            let pi = p * s;
+            *k = if *m4 > 0.0 {
+                pi / (m4 + pi) * norm
+            } else {
+                0.0
+            };
+        }
+        let h = 2 * n;
+        let rows: Vec<usize> = (-h..=h).map(|x| x.rem_euclid(l as i64) as usize).collect();
+        // F, σ = (1 − ρ)/L², σe₂, σe₄, each in its own transform.
+        for k in [1, 0, 2, 4] {
             self.src.iter_mut().for_each(|z| *z = zero);
-            if k == 0 {
+            if k == 1 {
                 for &(x, y) in &self.modes {
                     let f = self.model.weight(x, y) / gamma[idx(x, y)];
                     let w = self.wrap(x, y);
                     self.src[w].re = f;
                 }
-            }
-            for mx in -2 * n..=2 * n {
-                for my in -2 * n..=2 * n {
-                    if (mx, my) == (0, 0) {
-                        continue;
-                    }
-                    let m2 = (mx * mx + my * my) as f64;
-                    let m4 = m2 * m2;
-                    let rho = m4 / (m4 + self.pi[bubble::index(self.n as usize, mx, my)]);
-                    let w = self.wrap(mx, my);
-                    if k == 0 {
-                        self.src[w].im = rho * norm;
-                    } else {
-                        let e = (C::new(mx as f64, my as f64) / m2.sqrt()).powi(k);
-                        self.src[w] = e * (rho * norm);
+            } else {
+                let hw = (2 * h + 1) as usize;
+                for mx in -h..=h {
+                    for my in -h..=h {
+                        let j = (mx + h) as usize * hw + (my + h) as usize;
+                        let sg = self.sigma[j];
+                        let w = self.wrap(mx, my);
+                        self.src[w] = match k {
+                            0 => C::new(sg, 0.0),
+                            2 => self.e2[j] * sg,
+                            _ => self.e4[j] * sg,
+                        };
                     }
                 }
             }
             let dst = match k {
+                1 => &mut self.spec_f,
                 0 => &mut self.spec0,
                 2 => &mut self.spec2,
                 _ => &mut self.spec4,
             };
             self.plan.forward(&mut self.src, dst, rows.iter().copied());
         }
-        // Separate F̂ and ρ̂ (spectra of real arrays: X̂(k) = conj X̂(−k)) and form the
-        // products: F̂ρ̂ into `src`, F̂·(ρe₂)^ and F̂·(ρe₄)^ in place.
-        for ky in 0..l {
-            let nky = (l - ky) % l;
-            for kx in 0..l {
-                let i = ky * l + kx;
-                let ni = nky * l + (l - kx) % l;
-                let (z, zn) = (self.spec0[i], self.spec0[ni].conj());
-                let f = (z + zn) * 0.5;
-                let r = (z - zn) * C::new(0.0, -0.5);
-                self.src[i] = f * r;
-                self.spec2[i] *= f;
-                self.spec4[i] *= f;
-            }
+        for (i, f) in self.spec_f.iter().enumerate() {
+            self.spec0[i] *= f;
+            self.spec2[i] *= f;
+            self.spec4[i] *= f;
         }
-        self.plan.inverse(&mut self.src, &mut self.spec0);
-        self.plan.inverse(&mut self.spec2, &mut self.src);
+        self.plan.inverse(&mut self.spec0, &mut self.src);
+        self.plan.inverse(&mut self.spec2, &mut self.spec0);
         self.plan.inverse(&mut self.spec4, &mut self.spec2);
-        out.iter_mut().for_each(|x| *x = 0.0);
+        let (dd0, dd2, dd4) = (&self.src, &self.spec0, &self.spec2);
         for &(x, y) in &self.modes {
             let w = self.wrap(x, y);
             let nn = C::new(x as f64, y as f64);
             let n2 = nn.norm_sqr();
-            let (c0, c2, c4) = (self.spec0[w].re, self.src[w], self.spec2[w]);
+            let (d0, d2, d4) = (dd0[w].re, dd2[w], dd4[w]);
             let nb = nn.conj();
             let nb2 = nb * nb;
-            let s =
-                (6.0 * n2 * n2 * c0 + 2.0 * (nb2 * nb2 * c4).re - 8.0 * n2 * (nb2 * c2).re) / 16.0;
-            out[idx(x, y)] = self.model.g * n2 * n2 + 0.5 * s;
+            let d =
+                (6.0 * n2 * n2 * d0 + 2.0 * (nb2 * nb2 * d4).re - 8.0 * n2 * (nb2 * d2).re) / 16.0;
+            out[idx(x, y)] -= 0.5 * d;
         }
     }
 

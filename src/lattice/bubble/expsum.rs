@@ -251,6 +251,8 @@ pub struct ExpSumFft {
     uv: Vec<(f64, f64)>,
     /// Per level, the indices (into `modes`) of the modes inside its box.
     inside: Vec<Vec<usize>>,
+    /// The sum and its terms, kept while Γ stays near the Γ it was planned for.
+    plan: Option<TermPlan>,
     /// What the last [`ExpSumFft::compute`] used.
     pub last: Option<ExpSumStats>,
 }
@@ -283,6 +285,73 @@ fn level_halves(n: usize) -> Vec<usize> {
 pub fn memory_bytes(n: usize) -> u128 {
     let l = fft_len(4 * n + 1) as u128;
     16 * 3 * l * l + 8 * 3 * (l / 2 + 1).pow(2)
+}
+
+/// The exponential sum and its terms distributed over the levels, planned for one Γ.
+struct TermPlan {
+    es: ExpSum,
+    per_level: Vec<Vec<Term>>,
+    /// Coefficients of V_i (the polynomial part's b side), per i.
+    vcoef: Vec<Vec<f64>>,
+    dropped: usize,
+    /// Γ per mode when planned.
+    built: Vec<f64>,
+}
+
+impl TermPlan {
+    /// Valid for every Γ within a factor 2 of `g` (per mode): the sum covers
+    /// [Γ_min, 4Γ_max] ⊃ [2Γ_min/2, 2·2Γ_max], the supports are taken at Γ/2.
+    fn new(
+        modes: &[(i64, i64)],
+        g: &[f64],
+        (gmin, gmax): (f64, f64),
+        eps: f64,
+        levels: &[Level],
+    ) -> Self {
+        let n = levels[0].half;
+        let es = ExpSum::new(gmin, 4.0 * gmax, eps / 2.0);
+        // Support of an exponential: the modes with t Γ_a ≤ D; per ring |a|_∞ = r the
+        // smallest Γ, halved for the margin.
+        let d = (4.0 / eps).ln();
+        let mut ring_min = vec![f64::INFINITY; n + 1];
+        for (j, &(x, y)) in modes.iter().enumerate() {
+            let r = x.unsigned_abs().max(y.unsigned_abs()) as usize;
+            ring_min[r] = ring_min[r].min(0.5 * g[j]);
+        }
+        let halves: Vec<usize> = levels.iter().map(|l| l.half).collect();
+        let mut per_level: Vec<Vec<Term>> = halves.iter().map(|_| Vec::new()).collect();
+        per_level[0].extend((0..es.poly.len()).map(Term::Poly));
+        let mut dropped = 0;
+        for (k, &t) in es.t.iter().enumerate() {
+            match (1..=n).filter(|&r| ring_min[r] * t <= d).max() {
+                None => dropped += 1,
+                Some(r) => {
+                    let lv = halves.iter().rposition(|&h| h >= r).unwrap_or(0);
+                    per_level[lv].push(Term::Exp(k));
+                }
+            }
+        }
+        // The polynomial part Σ_j c_j (y_a + y_b)^j, y = λΓ, is Σ_i y_a^i V_i(y_b) with
+        // V_i(y) = Σ_p c_{i+p} C(i+p, i) y^p.
+        let deg = es.poly.len().saturating_sub(1);
+        let binom = |a: usize, b: usize| -> f64 {
+            (0..b).fold(1.0, |acc, i| acc * (a - i) as f64 / (i + 1) as f64)
+        };
+        let vcoef = (0..es.poly.len())
+            .map(|i| {
+                (0..=deg - i)
+                    .map(|p| es.poly[i + p] * binom(i + p, i))
+                    .collect()
+            })
+            .collect();
+        TermPlan {
+            es,
+            per_level,
+            vcoef,
+            dropped,
+            built: g.to_vec(),
+        }
+    }
 }
 
 /// Separable terms of one level.
@@ -328,6 +397,7 @@ impl ExpSumFft {
             uv: vec![(0.0, 0.0); ms.len()],
             inside,
             modes: ms,
+            plan: None,
             last: None,
         }
     }
@@ -354,42 +424,28 @@ impl ExpSumFft {
             gmin = gmin.min(gi);
             gmax = gmax.max(gi);
         }
-        let eps = self.rtol;
-        let es = ExpSum::new(2.0 * gmin, 2.0 * gmax, eps / 2.0);
-        // Support of an exponential: the modes with t Γ_a ≤ D; per ring |a|_∞ = r the
-        // smallest Γ.
-        let d = (4.0 / eps).ln();
-        let mut ring_min = vec![f64::INFINITY; n + 1];
-        for (j, &(x, y)) in self.modes.iter().enumerate() {
-            let r = x.unsigned_abs().max(y.unsigned_abs()) as usize;
-            ring_min[r] = ring_min[r].min(self.g[j]);
+        // The sum and the terms' levels are kept while every Γ stays within a factor 2 of the
+        // Γ they were planned for, so that the operator is one smooth function of Γ during an
+        // iteration (replanned every call, the node set and the levels would jump by ~rtol as
+        // Γ moves, and an iteration asked for rtol would stall there).
+        let fresh = self.plan.as_ref().is_some_and(|p| {
+            p.built
+                .iter()
+                .zip(&self.g)
+                .all(|(b, g)| *g >= 0.5 * b && *g <= 2.0 * b)
+        });
+        if !fresh {
+            self.plan = Some(TermPlan::new(
+                &self.modes,
+                &self.g,
+                (gmin, gmax),
+                self.rtol,
+                &self.levels,
+            ));
         }
+        let plan = self.plan.as_ref().unwrap();
+        let (es, per_level, vcoef) = (&plan.es, &plan.per_level, &plan.vcoef);
         let halves: Vec<usize> = self.levels.iter().map(|l| l.half).collect();
-        let mut per_level: Vec<Vec<Term>> = halves.iter().map(|_| Vec::new()).collect();
-        per_level[0].extend((0..es.poly.len()).map(Term::Poly));
-        let mut dropped = 0;
-        for (k, &t) in es.t.iter().enumerate() {
-            match (1..=n).filter(|&r| ring_min[r] * t <= d).max() {
-                None => dropped += 1,
-                Some(r) => {
-                    let lv = halves.iter().rposition(|&h| h >= r).unwrap_or(0);
-                    per_level[lv].push(Term::Exp(k));
-                }
-            }
-        }
-        // The polynomial part Σ_j c_j (y_a + y_b)^j, y = λΓ, is Σ_i y_a^i V_i(y_b) with
-        // V_i(y) = Σ_p c_{i+p} C(i+p, i) y^p.
-        let deg = es.poly.len().saturating_sub(1);
-        let binom = |a: usize, b: usize| -> f64 {
-            (0..b).fold(1.0, |acc, i| acc * (a - i) as f64 / (i + 1) as f64)
-        };
-        let vcoef: Vec<Vec<f64>> = (0..es.poly.len())
-            .map(|i| {
-                (0..=deg - i)
-                    .map(|p| es.poly[i + p] * binom(i + p, i))
-                    .collect()
-            })
-            .collect();
         pi.iter_mut().for_each(|p| *p = 0.0);
         let mut stats_levels = Vec::new();
         let zero = C::new(0.0, 0.0);
@@ -525,9 +581,9 @@ impl ExpSumFft {
         self.last = Some(ExpSumStats {
             exponentials: es.len(),
             replaced: es.replaced,
-            degree: deg,
+            degree: es.poly.len().saturating_sub(1),
             rel_err: es.rel_err,
-            dropped,
+            dropped: plan.dropped,
             levels: stats_levels,
         });
     }

@@ -101,10 +101,15 @@ pub fn solve_memory_bytes_with(n: usize, depth: usize, closure: Closure) -> u128
     }
 }
 
+/// The tolerance of the first-order solve the screened closure starts from (or the asked one,
+/// if looser).
+pub const START_TOL: f64 = 1e-10;
+
 /// The SCE of `model` with `closure`, solved by the one iteration of [`solve`]: the first order
-/// from the continuum guess; the screened closure from the first order's solution (its
-/// sweeps are [`solve::LatticeSolution::start_sweeps`]), with Π by the faster route at this N
-/// and, on the FFT route, to the relative accuracy `params.tol` (at least 1e-14).
+/// from the continuum guess; the screened closure from the first order's solution to
+/// [`START_TOL`] (its sweeps are [`solve::LatticeSolution::start_sweeps`]), with Π by the faster
+/// route at this N and, on the FFT route, to the relative accuracy `params.tol` (at least
+/// 1e-14).
 ///
 /// # Errors
 /// As [`solve::solve`]; a screened failure names the screened iteration.
@@ -117,10 +122,17 @@ pub fn solve_with(
 ) -> Result<solve::LatticeSolution> {
     params.validate()?;
     let mut op = fft::FftOperator::new(model);
-    let first = solve::solve_observed(model, &mut op, params, start, obs)?;
     if closure == Closure::First {
-        return Ok(first);
+        return solve::solve_observed(model, &mut op, params, start, obs);
     }
+    // The start need not be exact (the screened fixed point lies ~10 % away): 1e-10 saves a
+    // few first-order sweeps, and a tolerance the screened iteration cannot reach is then its
+    // own failure, not the start's.
+    let start_params = solve::LatticeParams {
+        tol: params.tol.max(START_TOL),
+        ..params
+    };
+    let first = solve::solve_observed(model, &mut op, start_params, start, obs)?;
     drop(op);
     let mut op = screened::ScreenedOperator::with_route(
         model,

@@ -491,46 +491,43 @@ fn the_fft_route_matches_the_pair_sum_within_its_stated_accuracy() {
 // ---------------------------------------------------------------------------------------------
 
 #[test]
-fn the_screened_operator_with_no_bubble_is_the_first_order_operator() {
+fn the_screened_operator_with_no_bubble_is_the_first_order_operator_exactly() {
+    // Π scaled to 0 through the test hook: σ = 1 − ρ = 0, so the screening's correction is the
+    // transform of zeros and the first order's value is left bit for bit.
     let mut rng = Lcg(14);
     for kind in [ModeKind::Square, ModeKind::Disk] {
         for n in [1, 4, 9] {
             for noise in [Noise::Conserved, Noise::White] {
                 let m = model(0.37, kind, n, noise);
                 let gamma = random_lattice_gamma(&m, &mut rng);
-                let (mut a, mut b) = (vec![0.0; gamma.len()], vec![0.0; gamma.len()]);
+                let (mut a, mut b) = (vec![0.0; gamma.len()], vec![1.0; gamma.len()]);
                 FftOperator::new(&m).apply(&gamma, &mut a);
                 ScreenedOperator::new(&m)
                     .with_pi_scale(0.0)
                     .apply(&gamma, &mut b);
-                for (x, y) in m.modes.modes() {
-                    let i = m.modes.index(x, y);
-                    // Rounding of two different transform sequences (C₀ by FFT here, as a
-                    // plain sum there).
-                    assert!(
-                        (a[i] / b[i] - 1.0).abs() < 1e-12,
-                        "{kind:?} N={n} ({x},{y})"
-                    );
-                }
+                assert_eq!(a, b, "{kind:?} N={n} {noise:?}");
             }
         }
     }
 }
 
 #[test]
-fn with_no_bubble_the_screened_iteration_finds_the_first_order_solution() {
+fn with_no_bubble_the_screened_iteration_finds_the_first_order_solution_exactly() {
     for kind in [ModeKind::Square, ModeKind::Disk] {
         let m = model(0.1, kind, 8, Noise::Conserved);
         let first = sce_gamma(&m).unwrap();
         let mut op = ScreenedOperator::new(&m).with_pi_scale(0.0);
         let s = solve(&m, &mut op, LatticeParams::default(), Instant::now()).unwrap();
-        for (x, y) in m.modes.modes() {
-            let i = m.modes.index(x, y);
-            assert!(
-                (s.gamma[i] / first[i] - 1.0).abs() < 1e-11,
-                "{kind:?} ({x},{y})"
-            );
-        }
+        assert_eq!(s.gamma, first, "{kind:?}");
+        // And with the bubble the solution moves: the check above is not vacuous.
+        let screened = fvk_sce::lattice::sce_gamma_with(&m, Closure::Screened).unwrap();
+        let i = m.modes.index(1, 0);
+        assert!(
+            screened[i] < 0.9 * first[i],
+            "{} vs {}",
+            screened[i],
+            first[i]
+        );
     }
 }
 

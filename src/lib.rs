@@ -23,6 +23,7 @@
 //! | `fig:S_n Experimental`, `fig:A B comparisons` | the paper's simulation figures | [`analysis::simulation::SimResult`], [`output::plot`] (`sim_structure_panels`, `sim_ab_panels`) |
 //! | f(θ) (the paper's footnote) | B_fit/B_theory per ray | [`theory::PAPER_F_THETA`] |
 //! | THEORY.md §7 | the time correlation C_n(t) and its rates | [`langevin::correlator::MultiTau`], [`analysis::dynamics`] |
+//! | THEORY.md §9 | the response-screened SCE: the bubble Π and the screened self-energy | [`lattice::Closure`], [`lattice::bubble`], [`lattice::screened`] (fast), [`lattice::screened_naive`] (oracle), [`lattice::solve_with`] |
 //! | THEORY.md §8 | the 0-D analogue of the SCE's closure | [`zero_d`]; the validity map [`validity`], [`analysis::validity`] |
 //! | `eq:FP SCE`, `eq:FP moments`, `eq:FP operator` | the Fokker–Planck derivation of the SCE (appendix) | not computed: the SCE it derives is `eq:disc integ equ` |
 //! | `eq:fvk dynamic`, `eq:fvk airy`, `eq:fvk fourier`, `eq:cont integ equ dif` | the dimensional model and intermediate forms | not computed: [`coupling`] maps the constants onto g |

@@ -53,13 +53,7 @@ pub fn transpose_columns(src: &[C], dst: &mut [C], l: usize, cols: usize) {
 }
 
 /// `dst[j][i] = src[i][j]` for the rows i in `rows` and the first `cols` columns j.
-fn transpose_block(
-    src: &[C],
-    dst: &mut [C],
-    l: usize,
-    rows: std::ops::Range<usize>,
-    cols: usize,
-) {
+fn transpose_block(src: &[C], dst: &mut [C], l: usize, rows: std::ops::Range<usize>, cols: usize) {
     const B: usize = 32;
     for ib in rows.clone().step_by(B) {
         for jb in (0..cols).step_by(B) {

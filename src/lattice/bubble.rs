@@ -79,7 +79,7 @@ pub enum Route {
 
 /// The N from which the FFT route is faster than the pair sum, measured on this project's
 /// machine (docs/benchmarks.md, "Screened SCE"): both routes timed alternately in one process.
-pub const CROSSOVER_N: usize = 160;
+pub const CROSSOVER_N: usize = 112;
 
 impl Route {
     /// The faster route at half-width `n` ([`CROSSOVER_N`]).

@@ -325,12 +325,17 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         },
         ..LatticeParams::default()
     };
+    let closure = match a.closure {
+        crate::cli::ClosureArg::First => fvk_sce::lattice::Closure::First,
+        crate::cli::ClosureArg::Screened => fvk_sce::lattice::Closure::Screened,
+    };
     let r = fvk_sce::analysis::lattice_report::run_with(
         &fvk_sce::model::Model::with_noise(
             a.lattice.g,
             fvk_sce::modes::ModeSet::new(kind, a.lattice.n)?,
             noise_of(a.lattice.noise),
         )?,
+        closure,
         params,
         &fvk_sce::theory::Theory::new()?,
         &fvk_sce::observe::Quiet,

@@ -217,6 +217,30 @@ fn main() {
             jac[(r, c)] = (fp[r] - fm[r]) / (2.0 * eps);
         }
     }
+    if let Some(path) = arg("--dump") {
+        // J (row-major f64, little-endian) and per real coordinate: kx, ky, SCE Γ_n (for
+        // linear analyses of integrators outside this program).
+        let gamma =
+            fvk_sce::lattice::sce_gamma(&fvk_sce::model::Model::new(g, ms.clone()).unwrap())
+                .expect("lattice SCE");
+        let mut bytes = Vec::with_capacity(8 * dim * dim);
+        for r in 0..dim {
+            for c in 0..dim {
+                bytes.extend_from_slice(&jac[(r, c)].to_le_bytes());
+            }
+        }
+        std::fs::write(format!("{path}.bin"), bytes).expect("--dump: write");
+        let mut meta = String::from("kx,ky,gamma\n");
+        for part in 0..2 {
+            let _ = part;
+            for &(_, x, y) in &drift.modes {
+                meta += &format!("{x},{y},{:e}\n", gamma[ms.index(x, y)]);
+            }
+        }
+        std::fs::write(format!("{path}.csv"), meta).expect("--dump: write");
+        eprintln!("wrote {path}.bin and {path}.csv");
+        return;
+    }
     let asym = (&jac - jac.transpose()).abs().max() / jac.abs().max();
     let js = (&jac + jac.transpose()) * 0.5;
     let eig = SymmetricEigen::new(js.clone()).eigenvalues;

@@ -304,6 +304,13 @@ pub enum IntegratorArg {
     /// per step. At N = 20, g = 0.1: stable below ~5e-6, within 1.0 % in every |n| band at
     /// dt = 4e-6 (the paper's protocol in 4x fewer steps than Euler at 1e-6, which is 5.7 % off).
     ExpLm,
+    /// Stabilised Leimkuhler-Matthews: s undamped Chebyshev (SK-ROCK) stages per step, s chosen
+    /// from a measured spectral radius of the drift's Jacobian; exact stationary variance for
+    /// a linear mode at any step.
+    Rock,
+    /// `rock` around the exact Ornstein-Uhlenbeck part of the SCE Gamma_n (one stage is
+    /// exp-lm): a few stages whatever the step.
+    ExpRock,
 }
 
 /// Precision of the simulator's cubic term.

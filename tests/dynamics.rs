@@ -225,6 +225,25 @@ fn the_linear_model_decays_as_its_closed_forms_lag_by_lag() {
 }
 
 #[test]
+fn the_stabilised_chain_decays_as_its_chebyshev_polynomial() {
+    // rock in the linear model at λdt up to 3.2 (s = 2 stages): y_{k+1} = R y_k + S Q_k with
+    // R = T_2(1 − λdt/4) = 1 − λdt + (λdt)²/8, so the (sample, state) pair decays as R^k
+    // exactly, with S_n = |n|²/(2λ); with e^{−λ k dt} (exp-lm's) in its place this fails
+    // already at |n| = 1 (λdt = 0.05, a pull of 5.1 at lag 11). At the largest modes R < 0:
+    // the chain alternates.
+    let (g, dt) = (1.0, 0.05);
+    let c = cfg(g, 2, dt, 100_000, 2_000, 16, true, Integrator::Rock, 16);
+    let (ck, _) = simulate(&c, None, 100_000, &Quiet, &mut |_| Ok(())).unwrap();
+    assert!(ck.runs.iter().all(|r| r.rock.unwrap().stages == 2));
+    let corr = correlations(&ck, &[]).unwrap();
+    let want = |n2: f64, lag: u64| {
+        let p = g * n2 * n2 * dt;
+        ar1_block(n2 / (2.0 * g * n2 * n2), 1.0 - p + p * p / 8.0, lag, 16)
+    };
+    assert_decays(&corr, "rock", &want);
+}
+
+#[test]
 fn the_euler_chain_satisfies_its_exact_lag_one_identity_mode_by_mode() {
     // (S_n − C_n(dt))/dt = |n|²/2 + (dt/2)⟨|D_n|²⟩ (THEORY.md §7), with the cubic term.
     let (runs, steps, burn, dt) = (16usize, 30_000u64, 4_000u64, 4e-4);

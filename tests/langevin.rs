@@ -236,6 +236,105 @@ fn the_split_noise_integrators_are_exact_in_the_linear_limit_at_large_steps() {
 }
 
 #[test]
+fn the_stabilised_integrators_are_exact_in_the_linear_limit_far_beyond_eulers_step() {
+    // rock: s undamped Chebyshev stages with the sample y + Q/(2s) keep σ²/(2λ) exactly for
+    // every hλ < 2s² (src/langevin/rock.rs); here hλ reaches 3.2 (s = 2) and 8 (s = 3), where
+    // lm blows up (hλ > 2), plain SK-ROCK's state would be 1 − hλ/(2s²) = 0.60 and 0.56 of
+    // it at the corner, and damped SK-ROCK (η = 0.05) 0.49–0.89. exp-rock is exp-lm there.
+    for (integ, dt, stages) in [
+        (Integrator::Rock, 0.1, 2),
+        (Integrator::Rock, 0.25, 3),
+        (Integrator::ExpRock, 0.25, 1),
+    ] {
+        let c = cfg(0.5, 2, dt, 60_000, 1_000, 16, true, integ);
+        let (ck, _) = simulate(&c, None, 60_000, &Quiet, &mut |_| Ok(())).unwrap();
+        for r in &ck.runs {
+            let st = r.rock.expect("the stage count travels in the checkpoint");
+            assert_eq!(st.stages, stages, "{integ:?} at dt = {dt}");
+        }
+        assert_each_mode(
+            &moments(&ck).unwrap(),
+            true,
+            &format!("{integ:?} dt = {dt}"),
+            ou(c.g),
+        );
+    }
+}
+
+#[test]
+fn the_spectral_radius_estimate_brackets_the_jacobians_largest_eigenvalue() {
+    // Power iteration from below: 12 iterations reach ≥ 0.8 of λ_max(−hJ) and never exceed it.
+    // J by central differences of the drift on the real coordinates, at a stationary-ish
+    // field of N = 3, g = 0.1 (an exp-lm run from the SCE Gaussian).
+    let mut c = cfg(0.1, 3, 2e-3, 3_000, 0, 1, false, Integrator::ExpLm);
+    c.sce_start = true;
+    let (ck, _) = simulate(&c, None, 3_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let ms = ModeSet::new(ModeKind::Square, 3).unwrap();
+    let mut cubic = Cubic::new(&ms);
+    let modes = cubic.half_modes().to_vec();
+    let k = modes.len();
+    let field = |x: &[f64], cubic: &Cubic| {
+        let mut spec = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+        for (j, &(i, kx, ky)) in modes.iter().enumerate() {
+            spec[i] = C::new(x[j], x[k + j]);
+            if ky == 0 {
+                spec[cubic.index(-kx, 0)] = spec[i].conj();
+            }
+        }
+        spec
+    };
+    let x0: Vec<f64> = (0..2 * k)
+        .map(|c| {
+            let (re, im) = ck.runs[0].xi[c % k];
+            f64::from_bits(if c < k { re } else { im })
+        })
+        .collect();
+    let mut drift = |x: &[f64]| -> Vec<f64> {
+        let spec = field(x, &cubic);
+        let mut out = vec![C::new(0.0, 0.0); spec.len()];
+        cubic.eval(&spec, &mut out);
+        let mut f = vec![0.0; 2 * k];
+        for (j, &(i, kx, ky)) in modes.iter().enumerate() {
+            let n4 = ((kx * kx + ky * ky) as f64).powi(2);
+            let v = -spec[i] * (c.g * n4) - out[i];
+            f[j] = v.re;
+            f[k + j] = v.im;
+        }
+        f
+    };
+    let eps = 1e-6;
+    let mut jac = nalgebra::DMatrix::<f64>::zeros(2 * k, 2 * k);
+    for col in 0..2 * k {
+        let mut xp = x0.clone();
+        xp[col] += eps;
+        let mut xm = x0.clone();
+        xm[col] -= eps;
+        let (fp, fm) = (drift(&xp), drift(&xm));
+        for row in 0..2 * k {
+            jac[(row, col)] = -(fp[row] - fm[row]) / (2.0 * eps);
+        }
+    }
+    let sym = (&jac + jac.transpose()) * 0.5;
+    let lmax = sym.symmetric_eigenvalues().max();
+    let mut rc = c.clone();
+    rc.integrator = Integrator::Rock;
+    rc.dt = 1.0 / lmax;
+    let sim = fvk_sce::langevin::LangevinSim::new(&rc, None).unwrap();
+    let mut sp = sim.stepper();
+    let mut st = ck.runs[0].clone();
+    st.step = 0;
+    sp.load(&st);
+    let mut rng = Rng::new(1);
+    assert!(sp.step(&mut rng));
+    let (stages, rho) = sp.stages().unwrap();
+    assert!(
+        (0.8..=1.0 + 1e-3).contains(&rho),
+        "estimate {rho} of λ_max dt = 1 (λ_max = {lmax})"
+    );
+    assert_eq!(stages, 1, "2s² ≥ 1.25 ρ");
+}
+
+#[test]
 fn the_split_noise_integrators_agree_with_euler_with_the_cubic_term() {
     // With the cubic term on (the linear tests skip it), at steps where Euler's bias is small:
     // the orbit-averaged S of lm and exp-lm at dt must match Euler's at dt/4 within 5 combined
@@ -289,6 +388,20 @@ fn resuming_a_checkpoint_reproduces_the_uninterrupted_run_exactly() {
     for integ in [Integrator::Euler, Integrator::Lm, Integrator::ExpLm] {
         resume_matches(cfg(0.1, 3, 1e-3, 3_000, 500, 3, false, integ));
     }
+    // The stabilised steps at a step long enough for several stages, whose count (chosen at
+    // steps 0, 1, 2, 4, …, 128 and every 128 steps) must travel in the checkpoint: 1,000 and
+    // 700 are not multiples of 128.
+    for (integ, dt) in [(Integrator::Rock, 0.008), (Integrator::ExpRock, 0.015)] {
+        let mut c = cfg(0.1, 3, dt, 3_000, 500, 3, false, integ);
+        c.sce_start = true;
+        resume_matches(c.clone());
+        let (ck, _) = simulate(&c, None, 3_000, &Quiet, &mut |_| Ok(())).unwrap();
+        assert!(
+            ck.runs.iter().all(|r| r.rock.unwrap().stages >= 2),
+            "{integ:?}: {:?}",
+            ck.runs.iter().map(|r| r.rock).collect::<Vec<_>>()
+        );
+    }
 }
 
 fn resume_matches(c: SimConfig) {
@@ -319,7 +432,12 @@ fn resume_matches(c: SimConfig) {
 
 #[test]
 fn results_do_not_depend_on_the_thread_count() {
-    let c = cfg(0.1, 2, 1e-3, 2_000, 200, 3, false, Integrator::Euler);
+    for (integ, dt) in [(Integrator::Euler, 1e-3), (Integrator::ExpRock, 0.03)] {
+        threads_agree(cfg(0.1, 2, dt, 2_000, 200, 3, false, integ));
+    }
+}
+
+fn threads_agree(c: SimConfig) {
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()

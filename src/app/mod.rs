@@ -405,6 +405,8 @@ fn simulate(a: SimulateArgs) -> Result<()> {
         IntegratorArg::Exp => Integrator::Exp,
         IntegratorArg::Lm => Integrator::Lm,
         IntegratorArg::ExpLm => Integrator::ExpLm,
+        IntegratorArg::Rock => Integrator::Rock,
+        IntegratorArg::ExpRock => Integrator::ExpRock,
     };
     // Validate the cheap fields before the burn-in default solves the lattice SCE.
     let mut cfg = SimConfig {

@@ -23,6 +23,9 @@ pub struct RunState {
     /// for correlations.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corr: Option<MultiTau>,
+    /// The stabilised integrators' stage count in force ([`super::rock`]); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rock: Option<super::rock::RockState>,
 }
 
 /// The checkpoint format written now. Version 2: the normals are the ziggurat's (version 1 was

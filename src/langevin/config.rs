@@ -20,6 +20,12 @@ pub enum Integrator {
     /// the noise split over two consecutive steps as in `Lm`.
     #[serde(rename = "exp-lm")]
     ExpLm,
+    /// Stabilised Leimkuhler–Matthews: s undamped Chebyshev (SK-ROCK) stages per step, s from
+    /// a measured spectral radius of the drift's Jacobian ([`super::rock`]).
+    Rock,
+    /// `Rock` preconditioned by the exact OU part around Γ_n (s = 1 is `ExpLm`).
+    #[serde(rename = "exp-rock")]
+    ExpRock,
 }
 
 impl Integrator {
@@ -30,17 +36,31 @@ impl Integrator {
             Integrator::Exp => "exp",
             Integrator::Lm => "lm",
             Integrator::ExpLm => "exp-lm",
+            Integrator::Rock => "rock",
+            Integrator::ExpRock => "exp-rock",
         }
     }
 
     /// Whether the linear part is the SCE Γ_n, integrated exactly.
     pub fn exponential(self) -> bool {
-        matches!(self, Integrator::Exp | Integrator::ExpLm)
+        matches!(
+            self,
+            Integrator::Exp | Integrator::ExpLm | Integrator::ExpRock
+        )
     }
 
-    /// Whether the noise is split over consecutive steps (the state is y_k = x_k − noise_k/2).
+    /// Whether a step takes a number of stages chosen from the stiffness ([`super::rock`]).
+    pub fn stabilised(self) -> bool {
+        matches!(self, Integrator::Rock | Integrator::ExpRock)
+    }
+
+    /// Whether the noise is split over consecutive steps (the state is y_k = x_k − noise_k/2;
+    /// for the stabilised steps noise_k is Q_k/s).
     pub fn split_noise(self) -> bool {
-        matches!(self, Integrator::Lm | Integrator::ExpLm)
+        matches!(
+            self,
+            Integrator::Lm | Integrator::ExpLm | Integrator::Rock | Integrator::ExpRock
+        )
     }
 }
 

@@ -152,6 +152,7 @@ impl LangevinSim {
             sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
             counts: vec![0; BATCHES],
             corr: cfg.corr_lags.map(|p| MultiTau::new(p, modes)),
+            rock: None,
         }
     }
 

@@ -7,7 +7,8 @@
 //! | [`config`] | [`Integrator`], [`Precision`], [`SimConfig`] and its validation |
 //! | [`cubic`] | the pseudo-spectral cubic term N_n and its triple-sum oracle |
 //! | [`rng`] | xoshiro256++ streams and normals |
-//! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm) |
+//! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm, rock, exp-rock) |
+//! | [`rock`] | the stabilised steps: Chebyshev stages, the spectral-radius estimate |
 //! | [`ensemble`] | [`LangevinSim`]: planned once, runs in parallel, checkpoints |
 //! | [`checkpoint`] | [`RunState`], [`Checkpoint`], [`merge`] |
 //! | [`correlator`] | the multiple-tau correlator of C_n(t) |
@@ -24,6 +25,7 @@ pub mod correlator;
 pub mod cubic;
 pub mod ensemble;
 pub mod rng;
+pub mod rock;
 pub mod stats;
 pub mod stepper;
 

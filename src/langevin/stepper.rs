@@ -18,6 +18,9 @@
 //!   y_{k+1} = e^{−Γdt}x_k + φ₁·R(x_k) + c ζ_k with c² = |n|²(1 − e^{−Γdt})/(8Γ) per component,
 //!   which makes a lone OU mode exact for any dt. Same cost per step as Euler.
 //!
+//! * `rock`, `exp-rock`: s Chebyshev stages per step with the Leimkuhler–Matthews sample, s
+//!   from a measured spectral radius ([`super::rock`], where the step is).
+//!
 //! The field is stored on the half spectrum; the independent modes are those with k_y > 0 or
 //! (k_y = 0, k_x > 0), and the k_y = 0 column's k_x < 0 half is set to the conjugates after every
 //! step (copied, never averaged: averaging halves the noise variance there, THEORY.md §1).
@@ -26,6 +29,7 @@ use super::checkpoint::RunState;
 use super::config::{Integrator, Precision, SimConfig};
 use super::cubic::Cubic;
 use super::rng::Rng;
+use super::rock::Rock;
 use crate::modes::ModeSet;
 use rustfft::num_complex::Complex;
 
@@ -97,6 +101,8 @@ pub struct Stepper {
     dt: f64,
     g: f64,
     integrator: Integrator,
+    /// The stabilised steps' constants and stage buffers (rock, exp-rock).
+    rock: Option<Rock>,
 }
 
 impl std::fmt::Debug for Stepper {
@@ -144,6 +150,7 @@ impl Stepper {
             dt,
             g: cfg.g,
             integrator: cfg.integrator,
+            rock: None,
             cubic,
         };
         for (j, &(_, x, y)) in modes.iter().enumerate() {
@@ -164,6 +171,7 @@ impl Stepper {
                     s.amp
                         .push((n2 * -(-2.0 * gm * dt).exp_m1() / (2.0 * gm) / 2.0).sqrt());
                 }
+                Integrator::Rock | Integrator::ExpRock => {}
                 Integrator::ExpLm => {
                     // With x = y + c·ζ and y' = a·x + c·ζ (a = e^{−Γdt}), Var x = 2c²/(1 − a) per
                     // component; c² = |n|²(1 − a)/(8Γ) makes it the exact |n|²/(4Γ). `amp` is 2c.
@@ -173,6 +181,26 @@ impl Stepper {
                     s.amp.push((n2 * -(-gm * dt).exp_m1() / (2.0 * gm)).sqrt());
                 }
             }
+        }
+        if cfg.integrator.stabilised() {
+            let n2_w: Vec<(f64, f64)> = modes
+                .iter()
+                .map(|&(_, x, y)| {
+                    let n2 = (x * x + y * y) as f64;
+                    (n2, cfg.noise.weight(n2))
+                })
+                .collect();
+            let exp = cfg.integrator.exponential().then_some(gamma);
+            s.rock = Some(Rock::new(
+                s.idx.clone(),
+                s.partner.clone(),
+                &n2_w,
+                cfg.g,
+                dt,
+                exp,
+                s.xi.len(),
+            ));
+            return s;
         }
         if cfg.integrator.exponential() {
             // The remainder is (Γ − g|n|⁴)ξ − N: store Γ − g|n|⁴ in `lin` with the opposite sign.
@@ -194,6 +222,9 @@ impl Stepper {
             self.xi[self.idx[j]] = C::new(f64::from_bits(re), f64::from_bits(im));
         }
         self.mirror();
+        if let Some(r) = self.rock.as_mut() {
+            r.load(st.step, st.rock);
+        }
     }
 
     /// Put the field into a run's state.
@@ -203,6 +234,13 @@ impl Stepper {
             .iter()
             .map(|&i| (self.xi[i].re.to_bits(), self.xi[i].im.to_bits()))
             .collect();
+        st.rock = self.rock.as_ref().map(|r| r.state());
+    }
+
+    /// The stabilised steps' stage count and last spectral-radius estimate of −hPJ
+    /// ([`super::rock`]); `None` for the other integrators.
+    pub fn stages(&self) -> Option<(usize, f64)> {
+        self.rock.as_ref().map(|r| (r.stages(), r.rho()))
     }
 
     /// ξ(−k_x, 0) = conj ξ(k_x, 0): copied, not averaged.
@@ -314,6 +352,18 @@ impl Stepper {
 
     /// One step. Returns false on blow-up (non-finite or |ξ| > 1e6).
     pub fn step(&mut self, rng: &mut Rng) -> bool {
+        if let Some(r) = self.rock.as_mut() {
+            let cubic = &mut self.cubic;
+            return r.step(
+                &mut |a, b| cubic.eval(a, b),
+                &mut self.xi,
+                &mut self.point,
+                &mut self.noise,
+                &mut self.nl,
+                rng,
+                self.linear,
+            );
+        }
         if self.integrator.split_noise() {
             return self.step_lm(rng);
         }
@@ -338,6 +388,7 @@ impl Stepper {
                     x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + noise
                 }
                 Integrator::Lm | Integrator::ExpLm => unreachable!("split-noise steps in step_lm"),
+                Integrator::Rock | Integrator::ExpRock => unreachable!("stabilised steps in rock"),
             };
             ok &= new.re.is_finite() && new.im.is_finite() && new.norm_sqr() < 1e12;
             self.xi[i] = new;

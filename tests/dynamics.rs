@@ -115,6 +115,39 @@ fn the_multiple_tau_correlator_equals_the_all_pairs_correlation_of_its_block_mea
 }
 
 #[test]
+fn flushing_the_correlators_block_anywhere_changes_no_bit() {
+    // The lag sums are added BLOCK values at a time, each sum still in time order: flushing
+    // after every value (the pre-block correlator's order) or at odd places gives the same bits.
+    let xs = series(2_000, 9);
+    let mut blocked = MultiTau::new(16, xs.len());
+    let mut each = MultiTau::new(16, xs.len());
+    let mut odd = MultiTau::new(16, xs.len());
+    for t in 0..xs[0].len() {
+        let s: Vec<C> = xs.iter().map(|x| x[t]).collect();
+        blocked.push(&s, &s);
+        each.push(&s, &s);
+        each.flush();
+        odd.push(&s, &s);
+        if t % 37 == 5 {
+            odd.flush();
+        }
+    }
+    let bits = |m: &MultiTau| -> Vec<Vec<u64>> {
+        m.correlation()
+            .iter()
+            .map(|c| c.iter().map(|v| v.to_bits()).collect())
+            .collect()
+    };
+    assert_eq!(bits(&blocked), bits(&each));
+    assert_eq!(bits(&blocked), bits(&odd));
+    assert_eq!(blocked.lags(), each.lags());
+    blocked.flush();
+    odd.flush();
+    assert_eq!(blocked, each);
+    assert_eq!(odd, each);
+}
+
+#[test]
 fn a_correlator_resumed_from_json_continues_bit_for_bit() {
     let xs = series(3_001, 5);
     let push = |mt: &mut MultiTau, range: std::ops::Range<usize>| {

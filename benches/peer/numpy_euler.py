@@ -70,7 +70,7 @@ def main():
 
     xi = np.zeros((m, m // 2 + 1), dtype=complex)
     sums = np.zeros(xi.shape)
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     for step in range(a.steps):
         xi = xi + dt * (-lin * xi - cubic(xi))
         k = amp.size
@@ -81,7 +81,7 @@ def main():
             sys.exit(1)
         if step >= burn:
             sums += np.abs(xi) ** 2
-    t2 = time.perf_counter()
+    t2, c2 = time.perf_counter(), time.process_time()
     s = sums / (a.steps - burn)
     rays = {f"({q},0)": s[q % m, 0] for q in (1, 2, 4, 8) if q <= n}
     rays.update({f"({q},{q})": s[q % m, q] for q in (1, 2, 4) if q <= n})
@@ -90,6 +90,7 @@ def main():
         "grid": m,
         "steps": a.steps,
         "steps_per_s": a.steps / (t2 - t1),
+        "steps_per_cpu_s": a.steps / (c2 - c1),
         "wall_s": t2 - t0,
         "numpy": np.__version__,
         "S": rays,

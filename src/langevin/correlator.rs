@@ -14,6 +14,14 @@
 //!
 //! Every accumulator is stored as f64 bit patterns so a checkpoint resumes bit for bit; the
 //! counts are the same for every mode and stored once per level.
+//!
+//! The lag sums are updated [`BLOCK`] values at a time, mode chunk by mode chunk: each
+//! (lag, mode) sum still receives its products one by one in time order, so the sums are the
+//! same to the bit as one value at a time, but a level's sums, ring and pending values are read
+//! once per block from L1 instead of once per value from L2 (the push was bound by that traffic:
+//! ~640 kB per step at N = 20). Values waiting for their block are part of the state (and of a
+//! serialised correlator); [`MultiTau::flush`] adds them, and every reading of the sums sees
+//! them.
 
 use rustfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
@@ -22,6 +30,13 @@ type C = Complex<f64>;
 
 /// The deepest level: 2^60 steps is beyond any run.
 const MAX_LEVELS: usize = 60;
+
+/// Values a level collects before it adds their lag products.
+pub const BLOCK: usize = 16;
+
+/// Modes per chunk of a block's update: a chunk's pending values, ring slots and sums
+/// (BLOCK·32 + p·16 + p·8 bytes per mode) stay in a 48 kB L1 up to p = 64.
+const CHUNK: usize = 32;
 
 /// `Vec<f64>` as bit patterns: serde_json's float parsing is not guaranteed to round-trip.
 mod bits {
@@ -67,6 +82,16 @@ struct Level {
     acc: Vec<f64>,
     /// How many values are in `acc` (0 or 1).
     acc_n: u32,
+    /// Values of a and b (re, im) whose lag products wait for the block: value k, mode m at
+    /// k·modes + m; empty between blocks.
+    #[serde(with = "bits", default, skip_serializing_if = "Vec::is_empty")]
+    pend_are: Vec<f64>,
+    #[serde(with = "bits", default, skip_serializing_if = "Vec::is_empty")]
+    pend_aim: Vec<f64>,
+    #[serde(with = "bits", default, skip_serializing_if = "Vec::is_empty")]
+    pend_bre: Vec<f64>,
+    #[serde(with = "bits", default, skip_serializing_if = "Vec::is_empty")]
+    pend_bim: Vec<f64>,
 }
 
 impl Level {
@@ -80,7 +105,74 @@ impl Level {
             counts: vec![0; p],
             acc: vec![0.0; 4 * modes],
             acc_n: 0,
+            pend_are: Vec::new(),
+            pend_aim: Vec::new(),
+            pend_bre: Vec::new(),
+            pend_bim: Vec::new(),
         }
+    }
+
+    /// Add the pending values' lag products (lags lo … p − 1) and move their b into the ring.
+    fn flush(&mut self, p: usize, lo: usize, modes: usize) {
+        let np = self.pend_bre.len() / modes.max(1);
+        if np == 0 {
+            return;
+        }
+        let (head0, filled0) = (self.head, self.filled);
+        let filled_at = |k: usize| (filled0 + k + 1).min(p);
+        for k in 0..np {
+            for c in &mut self.counts[lo..filled_at(k).max(lo)] {
+                *c += 1;
+            }
+        }
+        for c0 in (0..modes).step_by(CHUNK) {
+            let c1 = (c0 + CHUNK).min(modes);
+            for k in 0..np {
+                let (are, aim) = (
+                    &self.pend_are[k * modes + c0..k * modes + c1],
+                    &self.pend_aim[k * modes + c0..k * modes + c1],
+                );
+                for j in lo..filled_at(k) {
+                    // b at lag j from value k: pending value k − j, or the ring's (j − k)-th
+                    // newest before the block.
+                    let (re, im) = if j <= k {
+                        let o = (k - j) * modes;
+                        (
+                            &self.pend_bre[o + c0..o + c1],
+                            &self.pend_bim[o + c0..o + c1],
+                        )
+                    } else {
+                        let back = j - k - 1;
+                        let slot = if back <= head0 {
+                            head0 - back
+                        } else {
+                            head0 + p - back
+                        } * modes;
+                        (
+                            &self.re[slot + c0..slot + c1],
+                            &self.im[slot + c0..slot + c1],
+                        )
+                    };
+                    let sums = &mut self.sums[j * modes + c0..j * modes + c1];
+                    for ((((sum, ur), ui), r), i) in
+                        sums.iter_mut().zip(are).zip(aim).zip(re).zip(im)
+                    {
+                        *sum += ur * r + ui * i;
+                    }
+                }
+            }
+        }
+        for k in 0..np {
+            self.head = (self.head + 1) % p;
+            self.filled = (self.filled + 1).min(p);
+            let slot = self.head * modes;
+            self.re[slot..slot + modes].copy_from_slice(&self.pend_bre[k * modes..(k + 1) * modes]);
+            self.im[slot..slot + modes].copy_from_slice(&self.pend_bim[k * modes..(k + 1) * modes]);
+        }
+        self.pend_are.clear();
+        self.pend_aim.clear();
+        self.pend_bre.clear();
+        self.pend_bim.clear();
     }
 }
 
@@ -154,6 +246,28 @@ impl MultiTau {
         }
     }
 
+    /// Add every pending value's lag products now (the sums are then complete; what is read
+    /// from them does not change, since [`MultiTau::correlation`] and [`MultiTau::lags`] see
+    /// pending values anyway). The ensemble flushes at every checkpoint, so checkpoints hold no
+    /// pending values.
+    pub fn flush(&mut self) {
+        let (p, modes) = (self.p, self.modes);
+        for (l, lev) in self.levels.iter_mut().enumerate() {
+            lev.flush(p, if l == 0 { 0 } else { p / 2 }, modes);
+        }
+    }
+
+    /// Self, flushed (a copy only if something is pending).
+    fn complete(&self) -> std::borrow::Cow<'_, MultiTau> {
+        if self.levels.iter().all(|l| l.pend_bre.is_empty()) {
+            std::borrow::Cow::Borrowed(self)
+        } else {
+            let mut c = self.clone();
+            c.flush();
+            std::borrow::Cow::Owned(c)
+        }
+    }
+
     /// The lag grid in steps, and for each lag its (level, index).
     fn grid(&self) -> Vec<(u64, usize, usize)> {
         let mut out = Vec::new();
@@ -170,18 +284,19 @@ impl MultiTau {
 
     /// The lags (in steps) at which [`MultiTau::correlation`] has values, increasing.
     pub fn lags(&self) -> Vec<u64> {
-        self.grid().into_iter().map(|g| g.0).collect()
+        self.complete().grid().into_iter().map(|g| g.0).collect()
     }
 
     /// X at each lag of [`MultiTau::lags`] for every signal: `out[m][k]`.
     pub fn correlation(&self) -> Vec<Vec<f64>> {
-        let grid = self.grid();
-        (0..self.modes)
+        let me = self.complete();
+        let grid = me.grid();
+        (0..me.modes)
             .map(|m| {
                 grid.iter()
                     .map(|&(_, l, j)| {
-                        let lev = &self.levels[l];
-                        lev.sums[j * self.modes + m] / lev.counts[j] as f64
+                        let lev = &me.levels[l];
+                        lev.sums[j * me.modes + m] / lev.counts[j] as f64
                     })
                     .collect()
             })
@@ -189,33 +304,16 @@ impl MultiTau {
     }
 }
 
-/// Push (a, b) into one level; if a pair mean is completed, leave it in (a, b) and return true.
+/// Push (a, b) into one level (its lag products wait for the block, [`BLOCK`]); if a pair mean
+/// is completed, leave it in (a, b) and return true.
 fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) -> bool {
     let modes = a.len();
-    lev.head = (lev.head + 1) % p;
-    let head = lev.head;
-    lev.filled = (lev.filled + 1).min(p);
-    let filled = lev.filled;
-    {
-        let slot = head * modes;
-        let (re, im) = (
-            &mut lev.re[slot..slot + modes],
-            &mut lev.im[slot..slot + modes],
-        );
-        for ((r, i), v) in re.iter_mut().zip(im.iter_mut()).zip(b.iter()) {
-            *r = v.re;
-            *i = v.im;
-        }
-    }
-    for j in lo..filled {
-        lev.counts[j] += 1;
-        // Lag j pairs the new a with b's slot head − j (mod p).
-        let s = if j <= head { head - j } else { head + p - j } * modes;
-        let (re, im) = (&lev.re[s..s + modes], &lev.im[s..s + modes]);
-        let sums = &mut lev.sums[j * modes..(j + 1) * modes];
-        for (((sum, u), r), i) in sums.iter_mut().zip(a.iter()).zip(re).zip(im) {
-            *sum += u.re * r + u.im * i;
-        }
+    lev.pend_are.extend(a.iter().map(|v| v.re));
+    lev.pend_aim.extend(a.iter().map(|v| v.im));
+    lev.pend_bre.extend(b.iter().map(|v| v.re));
+    lev.pend_bim.extend(b.iter().map(|v| v.im));
+    if lev.pend_bre.len() >= BLOCK * modes {
+        lev.flush(p, lo, modes);
     }
     if lev.acc_n == 0 {
         for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {

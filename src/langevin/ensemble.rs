@@ -292,6 +292,10 @@ impl LangevinSim {
             }
         }
         obs.advance(since);
+        // A checkpoint holds no values waiting for the correlator's block (MultiTau::flush).
+        if let Some(c) = st.corr.as_mut() {
+            c.flush();
+        }
         sp.store(st);
         st.sums = sums
             .iter()

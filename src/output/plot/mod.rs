@@ -16,4 +16,6 @@ pub use figures::ode::ode_figure;
 pub use figures::simulation::{sim_ab_panels, sim_structure_panels};
 pub use figures::structure_theory::structure_theory;
 pub use figures::validity::{collapse, excess_vs_g};
-pub use figures::work_precision::{work_precision, WorkPrecision};
+pub use figures::work_precision::{
+    step_work_precision, work_precision, StepWorkPrecision, WorkPrecision,
+};

@@ -61,3 +61,61 @@ pub fn work_precision(w: &WorkPrecision) -> LineChart {
         y_log: true,
     }
 }
+
+/// The simulator's work-precision at one (N, g): per integrator, (CPU seconds per simulated
+/// time unit of one run, worst |n|-band error of S_n against the reference in %), one point per
+/// step (examples/step_work_precision.rs).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StepWorkPrecision {
+    /// Panel title, e.g. "N = 20, g = 0.1".
+    pub title: String,
+    /// (integrator name, points) in drawing order.
+    pub series: Vec<(String, Vec<(f64, f64)>)>,
+    /// The accuracy asked of the paper's protocol, drawn as a dotted line (1 %).
+    pub target: f64,
+}
+
+/// One log-log panel of [`StepWorkPrecision`].
+pub fn step_work_precision(w: &StepWorkPrecision) -> LineChart {
+    let pts = w.series.iter().flat_map(|(_, p)| p.iter().copied());
+    let (mut x0, mut x1) = (f64::INFINITY, 0.0f64);
+    for (x, _) in pts {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+    }
+    if !(x0.is_finite() && x1 > 0.0) {
+        (x0, x1) = (1.0, 10.0);
+    }
+    // A decade of margin on the right for the legend.
+    let x_range = (x0 / 1.5, x1 * 10.0);
+    let mut series: Vec<Series> = w
+        .series
+        .iter()
+        .enumerate()
+        .map(|(i, (name, p))| Series {
+            label: name.clone(),
+            points: p.clone(),
+            style: Style::LineCircles,
+            color: i % 6,
+        })
+        .collect();
+    series.push(Series {
+        label: format!("{} % (the protocol's target)", w.target),
+        points: vec![(x_range.0, w.target), (x_range.1, w.target)],
+        style: Style::Dotted,
+        color: 0,
+    });
+    LineChart {
+        title: w.title.clone(),
+        x_label: "CPU seconds per time unit of one run".into(),
+        y_label: "worst |n| band of S_n against the reference, %".into(),
+        x_range,
+        y_range: (0.05, 50.0),
+        series,
+        vlines: vec![],
+        error_bars: vec![],
+        legend: LegendPos::UpperRight,
+        x_log: true,
+        y_log: true,
+    }
+}

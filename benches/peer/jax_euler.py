@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""The JAX peer of `fvk-sce simulate --integrator euler`: the numpy peer's grid and update
+(benches/peer/numpy_euler.py: 8 real 2-D FFTs of (4N+1)² per step, the same mode set, cubic term,
+conserved noise and Hermitian k_y = 0 column), jit-compiled with many steps fused in one
+`lax.fori_loop`, in f32 or f64 (`--precision`). The first call compiles; the timed call is the
+second, on the same shapes, so compile time is excluded (reported separately).
+
+It exists to be timed against the Rust simulator (benches/peer/compare.py). Pin it to one core
+with taskset and XLA_FLAGS="--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
+(compare.py does) for a per-core figure.
+
+Usage: jax_euler.py --n 20 --g 0.1 --dt 1e-6 --steps 2000 [--precision f32|f64] [--seed 1] [--json]
+"""
+
+import argparse
+import json
+import os
+import sys
+import time
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--n", type=int, default=20)
+    ap.add_argument("--g", type=float, default=0.1)
+    ap.add_argument("--dt", type=float, default=1e-6)
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--precision", choices=["f32", "f64"], default="f64")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    if a.n < 1 or a.steps < 1 or not a.dt > 0 or not a.g >= 0:
+        print("jax_euler: --n, --steps >= 1, --dt > 0, --g >= 0", file=sys.stderr)
+        sys.exit(2)
+    t0 = time.perf_counter()
+    import jax
+    # The counter-based generator XLA runs fastest on CPU; threefry, the default, costs more
+    # than the cubic term's transforms here.
+    jax.config.update("jax_default_prng_impl", "rbg")
+    if a.precision == "f64":
+        # Before jax.numpy is used: otherwise every array is f32.
+        jax.config.update("jax_enable_x64", True)
+    import jax.numpy as jnp
+    from jax import lax
+
+    real = jnp.float64 if a.precision == "f64" else jnp.float32
+    cplx = jnp.complex128 if a.precision == "f64" else jnp.complex64
+    n, g, dt = a.n, a.g, a.dt
+    m = 4 * n + 1
+    kx = jnp.fft.fftfreq(m, 1.0 / m).astype(real)[:, None]
+    ky = jnp.arange(m // 2 + 1, dtype=real)[None, :]
+    k2 = kx**2 + ky**2
+    inv_k4 = jnp.where(k2 > 0, 1.0 / jnp.where(k2 > 0, k2, 1.0) ** 2, 0.0).astype(real)
+    dxx, dyy, dxy = -(kx**2) + 0 * ky, -(ky**2) + 0 * kx, -kx * ky
+    box = ((jnp.abs(kx) <= n) & (ky <= n) & (k2 > 0)).astype(real)
+    indep = (box > 0) & ((ky > 0) | (kx > 0))
+    lin = (g * k2**2).astype(real)
+    # Noise amplitude on the independent modes only; the k_x < 0 half of the k_y = 0 column
+    # is set to the conjugate of the k_x > 0 half after every step.
+    amp = jnp.where(indep, jnp.sqrt(k2 * dt / 2.0), 0.0).astype(real)
+    src = jnp.arange(1, n + 1)
+    dst = (m - src) % m
+
+    def irfft2(s):
+        return jnp.fft.irfft2(s, s=(m, m), norm="forward")
+
+    def rfft2(f):
+        return jnp.fft.rfft2(f, norm="forward")
+
+    def cubic(xi):
+        xx, yy, xy = irfft2(dxx * xi), irfft2(dyy * xi), irfft2(dxy * xi)
+        phi = rfft2(2.0 * (xx * yy - xy * xy)) * inv_k4
+        pxx, pyy, pxy = irfft2(dxx * phi), irfft2(dyy * phi), irfft2(dxy * phi)
+        return 0.5 * rfft2(xx * pyy + yy * pxx - 2.0 * xy * pxy) * box
+
+    def body(i, state):
+        xi, sums, key, burn = state
+        key, k1, k2_ = jax.random.split(key, 3)
+        xi = xi + dt * (-lin * xi - cubic(xi))
+        shape = xi.shape
+        w = (jax.random.normal(k1, shape, real) + 1j * jax.random.normal(k2_, shape, real)) * amp
+        xi = (xi + w).astype(cplx)
+        xi = xi.at[dst, 0].set(jnp.conj(xi[src, 0]))
+        sums = sums + jnp.where(i >= burn, jnp.abs(xi) ** 2, 0.0).astype(real)
+        return xi, sums, key, burn
+
+    @jax.jit
+    def run(key, steps):
+        # `steps` is traced: the warm-up and the timed call share one compiled loop.
+        xi = jnp.zeros((m, m // 2 + 1), dtype=cplx)
+        sums = jnp.zeros((m, m // 2 + 1), dtype=real)
+        return lax.fori_loop(0, steps, body, (xi, sums, key, steps // 2))
+
+    key = jax.random.PRNGKey(a.seed)
+    t1 = time.perf_counter()
+    jax.block_until_ready(run(key, 20))  # compile and warm up
+    t2, c2 = time.perf_counter(), time.process_time()
+    xi, sums, _, _ = jax.block_until_ready(run(key, a.steps))
+    t3, c3 = time.perf_counter(), time.process_time()
+    burn = a.steps // 2
+    if not bool(jnp.isfinite(xi).all()):
+        print("jax_euler: blew up; use a smaller --dt", file=sys.stderr)
+        sys.exit(1)
+    s = sums / (a.steps - burn)
+    rays = {f"({q},0)": float(s[q % m, 0]) for q in (1, 2, 4, 8) if q <= n}
+    out = {
+        "n": n,
+        "grid": m,
+        "steps": a.steps,
+        "precision": a.precision,
+        "steps_per_s": a.steps / (t3 - t2),
+        # CPU seconds of this process (every thread) during the timed call.
+        "steps_per_cpu_s": a.steps / (c3 - c2),
+        "compile_and_warm_up_s": t2 - t1,
+        "wall_s": t3 - t0,
+        "jax": jax.__version__,
+        "S": rays,
+    }
+    if a.json:
+        print(json.dumps(out))
+    else:
+        print(f"jax peer N = {n}, grid {m}², {a.precision}: {out['steps_per_s']:.0f} steps/s, "
+              f"{out['steps_per_cpu_s']:.0f} per CPU second "
+              f"({a.steps} steps in {t3 - t2:.2f} s; compile + warm-up {t2 - t1:.2f} s)")
+        for k, v in rays.items():
+            print(f"  S{k} = {v:.6g}")
+
+
+if __name__ == "__main__":
+    main()

@@ -141,6 +141,17 @@ fn blow_up(name: &str, limit: &StepLimit) -> String {
                  Gamma_n): try --dt {suggested_dt:.1e}{tail}"
             )
         }
+        StepLimit::Stabilised {
+            limit,
+            gamma_max,
+            suggested_dt,
+            exp_lm_dt,
+        } => format!(
+            "{name} takes as many stages as the measured stiffness needs, so this is the cubic \
+             term's own limit (blow-ups seen from about {limit:.1e} here, max Gamma_n = \
+             {gamma_max:.3e}): try --dt {suggested_dt:.1e}, or --integrator exp-lm --dt \
+             {exp_lm_dt:.1e} for S_n within 1 %"
+        ),
         StepLimit::Unknown { suggested_dt } => format!("try --dt {suggested_dt:.1e}"),
     }
 }

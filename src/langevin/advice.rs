@@ -8,6 +8,13 @@
 //! between 0.4 and 0.8 over max Γ_n for both at N = 8 (docs/benchmarks.md). The suggestions,
 //! 0.3/max Γ_n and 0.4/max Γ_n, ran 20,000 steps without blow-up at N = 8 and N = 20
 //! [tests/langevin.rs].
+//!
+//! The stabilised steps (rock, exp-rock) choose their stages from the measured stiffness, so a
+//! blow-up there is the nonlinearity's, not the linear stability's: exp-rock ran
+//! 4 × 1.5 time units at dt·max Γ_n = 2.7 and blew up at 5.4 (N = 12, g = 0.1); rock, whose
+//! undamped stages leave marginal directions, blew up from 1.2 on at N = 3 and ran 2.7 at N = 12
+//! (docs/benchmarks.md, "Larger steps"). Half the step is suggested, and exp-lm at 0.5/max Γ_n
+//! when S_n is wanted within 1 % (the stabilised steps are 3–6 % off at 1.4–2.7/max Γ_n).
 
 use super::config::{Integrator, SimConfig};
 use crate::modes::ModeSet;
@@ -39,6 +46,18 @@ pub enum StepLimit {
         /// For Euler and lm, a step for exp-lm (its limit is larger); `None` for exp, exp-lm.
         exp_lm_dt: Option<f64>,
     },
+    /// A stabilised step (rock, exp-rock) blew up although its stages covered the measured
+    /// stiffness: the nonlinearity's limit, about `limit`.
+    Stabilised {
+        /// Where blow-ups were seen (5.4 or 1.2 over max Γ_n).
+        limit: f64,
+        /// The largest SCE Γ_n.
+        gamma_max: f64,
+        /// Half the step.
+        suggested_dt: f64,
+        /// exp-lm's step for S_n within 1 %: 0.5/max Γ_n.
+        exp_lm_dt: f64,
+    },
     /// Nothing better known: a quarter of the step.
     Unknown {
         /// dt/4.
@@ -52,6 +71,7 @@ impl StepLimit {
         match *self {
             StepLimit::LinearExplicit { suggested_dt, .. }
             | StepLimit::Cubic { suggested_dt, .. }
+            | StepLimit::Stabilised { suggested_dt, .. }
             | StepLimit::Unknown { suggested_dt } => suggested_dt,
             StepLimit::LinearExact { .. } => dt,
         }
@@ -86,6 +106,19 @@ pub fn step_limit(cfg: &SimConfig, sce: Option<&[f64]>) -> StepLimit {
     let gmax = gamma.iter().copied().fold(0.0, f64::max);
     if gmax <= 0.0 {
         return fallback;
+    }
+    if cfg.integrator.stabilised() {
+        let seen = if cfg.integrator.exponential() {
+            5.4
+        } else {
+            1.2
+        };
+        return StepLimit::Stabilised {
+            limit: seen / gmax,
+            gamma_max: gmax,
+            suggested_dt: cfg.dt / 2.0,
+            exp_lm_dt: 0.5 / gmax,
+        };
     }
     if cfg.integrator.exponential() {
         StepLimit::Cubic {

@@ -38,10 +38,12 @@ fn main() {
         .position(|a| a == "--max-n")
         .and_then(|i| args.get(i + 1))
         .map_or(512, |v| v.parse().expect("--max-n N"));
-    let sizes: Vec<usize> = [8usize, 16, 32, 64, 96, 112, 128, 144, 160, 192, 256, 384, 512]
-        .into_iter()
-        .filter(|&n| n <= max_n)
-        .collect();
+    let sizes: Vec<usize> = [
+        8usize, 16, 32, 64, 96, 112, 128, 144, 160, 192, 256, 384, 512,
+    ]
+    .into_iter()
+    .filter(|&n| n <= max_n)
+    .collect();
     let mut tab = Table::new([
         "what",
         "N",

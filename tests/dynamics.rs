@@ -115,6 +115,39 @@ fn the_multiple_tau_correlator_equals_the_all_pairs_correlation_of_its_block_mea
 }
 
 #[test]
+fn flushing_the_correlators_block_anywhere_changes_no_bit() {
+    // The lag sums are added BLOCK values at a time, each sum still in time order: flushing
+    // after every value (the pre-block correlator's order) or at odd places gives the same bits.
+    let xs = series(2_000, 9);
+    let mut blocked = MultiTau::new(16, xs.len());
+    let mut each = MultiTau::new(16, xs.len());
+    let mut odd = MultiTau::new(16, xs.len());
+    for t in 0..xs[0].len() {
+        let s: Vec<C> = xs.iter().map(|x| x[t]).collect();
+        blocked.push(&s, &s);
+        each.push(&s, &s);
+        each.flush();
+        odd.push(&s, &s);
+        if t % 37 == 5 {
+            odd.flush();
+        }
+    }
+    let bits = |m: &MultiTau| -> Vec<Vec<u64>> {
+        m.correlation()
+            .iter()
+            .map(|c| c.iter().map(|v| v.to_bits()).collect())
+            .collect()
+    };
+    assert_eq!(bits(&blocked), bits(&each));
+    assert_eq!(bits(&blocked), bits(&odd));
+    assert_eq!(blocked.lags(), each.lags());
+    blocked.flush();
+    odd.flush();
+    assert_eq!(blocked, each);
+    assert_eq!(odd, each);
+}
+
+#[test]
 fn a_correlator_resumed_from_json_continues_bit_for_bit() {
     let xs = series(3_001, 5);
     let push = |mt: &mut MultiTau, range: std::ops::Range<usize>| {
@@ -222,6 +255,25 @@ fn the_linear_model_decays_as_its_closed_forms_lag_by_lag() {
             }
         }
     }
+}
+
+#[test]
+fn the_stabilised_chain_decays_as_its_chebyshev_polynomial() {
+    // rock in the linear model at λdt up to 3.2 (s = 2 stages): y_{k+1} = R y_k + S Q_k with
+    // R = T_2(1 − λdt/4) = 1 − λdt + (λdt)²/8, so the (sample, state) pair decays as R^k
+    // exactly, with S_n = |n|²/(2λ); with e^{−λ k dt} (exp-lm's) in its place this fails
+    // already at |n| = 1 (λdt = 0.05, a pull of 5.1 at lag 11). At the largest modes R < 0:
+    // the chain alternates.
+    let (g, dt) = (1.0, 0.05);
+    let c = cfg(g, 2, dt, 100_000, 2_000, 16, true, Integrator::Rock, 16);
+    let (ck, _) = simulate(&c, None, 100_000, &Quiet, &mut |_| Ok(())).unwrap();
+    assert!(ck.runs.iter().all(|r| r.rock.unwrap().stages == 2));
+    let corr = correlations(&ck, &[]).unwrap();
+    let want = |n2: f64, lag: u64| {
+        let p = g * n2 * n2 * dt;
+        ar1_block(n2 / (2.0 * g * n2 * n2), 1.0 - p + p * p / 8.0, lag, 16)
+    };
+    assert_decays(&corr, "rock", &want);
 }
 
 #[test]

@@ -58,7 +58,7 @@ def simulate(
     steps: float,
     *,
     runs: int = 10,
-    integrator: Literal["exp-lm", "exp", "lm", "euler"] = "exp-lm",
+    integrator: Literal["exp-lm", "exp", "lm", "euler", "rock", "exp-rock"] = "exp-lm",
     modes: Literal["square", "disk"] = "square",
     burn_in: float | None = None,
     seed: int = 1,

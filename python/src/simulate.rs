@@ -67,6 +67,8 @@ fn _simulate(
             ("exp", Integrator::Exp),
             ("lm", Integrator::Lm),
             ("exp-lm", Integrator::ExpLm),
+            ("rock", Integrator::Rock),
+            ("exp-rock", Integrator::ExpRock),
         ],
     )?;
     let mut cfg = SimConfig {

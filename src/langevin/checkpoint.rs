@@ -24,6 +24,9 @@ pub struct RunState {
     /// for correlations.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corr: Option<MultiTau>,
+    /// The stabilised integrators' stage count in force ([`super::rock`]); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rock: Option<super::rock::RockState>,
     /// The sampler's Metropolis–Hastings counts after the burn-in ([`super::mala`]); absent for
     /// the Langevin integrators.
     #[serde(default, skip_serializing_if = "Option::is_none")]

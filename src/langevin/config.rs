@@ -30,6 +30,12 @@ pub enum Integrator {
     /// only the rest of exp(−2E) is rejected.
     #[serde(rename = "mala-exp")]
     MalaExp,
+    /// Stabilised Leimkuhler–Matthews: s undamped Chebyshev (SK-ROCK) stages per step, s from
+    /// a measured spectral radius of the drift's Jacobian ([`super::rock`]).
+    Rock,
+    /// `Rock` preconditioned by the exact OU part around Γ_n (s = 1 is `ExpLm`).
+    #[serde(rename = "exp-rock")]
+    ExpRock,
 }
 
 impl Integrator {
@@ -42,17 +48,31 @@ impl Integrator {
             Integrator::ExpLm => "exp-lm",
             Integrator::Mala => "mala",
             Integrator::MalaExp => "mala-exp",
+            Integrator::Rock => "rock",
+            Integrator::ExpRock => "exp-rock",
         }
     }
 
     /// Whether the linear part is the SCE Γ_n, integrated exactly.
     pub fn exponential(self) -> bool {
-        matches!(self, Integrator::Exp | Integrator::ExpLm)
+        matches!(
+            self,
+            Integrator::Exp | Integrator::ExpLm | Integrator::ExpRock
+        )
     }
 
-    /// Whether the noise is split over consecutive steps (the state is y_k = x_k − noise_k/2).
+    /// Whether a step takes a number of stages chosen from the stiffness ([`super::rock`]).
+    pub fn stabilised(self) -> bool {
+        matches!(self, Integrator::Rock | Integrator::ExpRock)
+    }
+
+    /// Whether the noise is split over consecutive steps (the state is y_k = x_k − noise_k/2;
+    /// for the stabilised steps noise_k is Q_k/s).
     pub fn split_noise(self) -> bool {
-        matches!(self, Integrator::Lm | Integrator::ExpLm)
+        matches!(
+            self,
+            Integrator::Lm | Integrator::ExpLm | Integrator::Rock | Integrator::ExpRock
+        )
     }
 
     /// Whether this is the Metropolis–Hastings sampler rather than a time integrator.

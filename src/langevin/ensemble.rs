@@ -229,6 +229,7 @@ impl LangevinSim {
             corr: cfg.corr_lags.map(|p| MultiTau::new(p, modes)),
             mh: None,
             acf: self.watch.as_ref().map(Watch::record),
+            rock: None,
         }
     }
 
@@ -398,6 +399,10 @@ impl LangevinSim {
             }
         }
         obs.advance(since);
+        // A checkpoint holds no values waiting for the correlator's block (MultiTau::flush).
+        if let Some(c) = st.corr.as_mut() {
+            c.flush();
+        }
         sp.store(st);
         st.sums = sums
             .iter()

@@ -8,7 +8,8 @@
 //! | [`config`] | [`Integrator`], [`Precision`], [`SimConfig`] and its validation |
 //! | [`cubic`] | the pseudo-spectral cubic term N_n and its triple-sum oracle |
 //! | [`rng`] | xoshiro256++ streams and normals |
-//! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm) |
+//! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm, rock, exp-rock) |
+//! | [`rock`] | the stabilised steps: Chebyshev stages, the spectral-radius estimate |
 //! | [`mala`] | the Metropolis-adjusted sampler of exp(−2E) (white noise, `sample`) |
 //! | [`chain`] | [`chain::Chain`]: what the ensemble advances (a stepper or the sampler) |
 //! | [`autocorr`] | integrated autocorrelation times of the S estimators |
@@ -31,6 +32,7 @@ pub mod cubic;
 pub mod ensemble;
 pub mod mala;
 pub mod rng;
+pub mod rock;
 pub mod stats;
 pub mod stepper;
 

@@ -70,7 +70,7 @@ pub struct ValidityArgs {
     #[arg(long, value_delimiter = ',', value_enum, default_value = "square,disk")]
     pub modes: Vec<ModesArg>,
     /// Wall time of one cell at N = 12 on two cores, seconds (other N scale by their cost).
-    /// (36 s: the default grid's 42 cells then take ≈ 14.5 min, docs/benchmarks.md.)
+    /// (36 s: the default grid's 42 cells then take ≈ 15 min on 2 cores by the measured cost model, docs/benchmarks.md.)
     #[arg(long, default_value_t = 36.0)]
     pub budget: f64,
     /// Independent runs per cell (>= 2).

@@ -452,3 +452,36 @@ fn the_rate_estimators_are_exact_for_an_exponential() {
     let initial = 0.5 * 0.5 + 0.5 * 0.05;
     assert!(initial * tau - 1.0 > 1.9, "nonexp {}", initial * tau - 1.0);
 }
+
+#[test]
+fn the_correlator_keeps_to_the_ray_orbits_and_their_curves_are_those_of_correlating_every_mode() {
+    // A checkpoint whose correlators record every mode (as before they kept to the ray orbits)
+    // and one that records only the ray orbits, resumed from the same start: each mode's lag
+    // sums see only that mode's values, so the ray modes' curves must agree bit for bit, and
+    // the restricted correlator must be smaller.
+    let c = cfg(0.1, 6, 2e-4, 3_000, 300, 2, false, Integrator::ExpLm, 8);
+    let sim = LangevinSim::new(&c, None).unwrap();
+    let start = sim.start();
+    let all_modes = start.runs[0].xi.len();
+    let kept = start.runs[0].corr.as_ref().unwrap().modes();
+    assert!(kept < all_modes, "{kept} of {all_modes} modes correlated");
+    let mut legacy = start.clone();
+    for r in &mut legacy.runs {
+        r.corr = Some(MultiTau::new(8, all_modes));
+    }
+    let (ck_new, _) = simulate(&c, Some(start), 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    let (ck_old, _) = simulate(&c, Some(legacy), 1_000, &Quiet, &mut |_| Ok(())).unwrap();
+    assert_eq!(
+        ck_new.runs[0].sums, ck_old.runs[0].sums,
+        "S sums must not depend on it"
+    );
+    let sce = fvk_sce::lattice::sce_gamma(&c.model().unwrap()).unwrap();
+    let a = correlations(&ck_new, &sce).unwrap();
+    let b = correlations(&ck_old, &sce).unwrap();
+    assert!(!a.modes.is_empty());
+    assert_eq!(a, b);
+    // Every ray mode's orbit is recorded (the curves above exist), and nothing else is.
+    let (_, raw) = per_run(&ck_new).unwrap();
+    let with_curve = raw[0].iter().filter(|c| !c.is_empty()).count();
+    assert_eq!(with_curve, kept);
+}

@@ -84,7 +84,10 @@ pub struct ModeCorrelation {
 pub type PerRun = Vec<Vec<Vec<f64>>>;
 
 /// Each run's C_n(t) of every independent mode, `[run][mode][lag]`, with the lag grid in steps
-/// (not orbit-averaged): the correlator's X(t) scaled to the run's S_n at t = 0.
+/// (not orbit-averaged): the correlator's X(t) scaled to the run's S_n at t = 0. Only the modes
+/// the correlator records have curves ([`crate::langevin::stats::correlated_positions`]: the
+/// orbits of the ray modes, or every mode in a checkpoint written before it kept to those); the
+/// others are empty.
 ///
 /// # Errors
 /// A checkpoint without correlations, or whose runs have different lag grids (unfinished).
@@ -114,17 +117,20 @@ pub fn per_run(ck: &Checkpoint) -> Result<(Vec<u64>, PerRun)> {
         // its cross-correlation with the state for the split-noise integrators, whose lag-0
         // value is Var y, not S (Stepper::observed_pair).
         let total: u64 = r.counts.iter().sum();
-        let runs_c = c
-            .correlation()
-            .into_iter()
-            .enumerate()
-            .map(|(m, x)| {
-                let s: f64 =
-                    r.sums.iter().map(|b| f64::from_bits(b[m])).sum::<f64>() / total.max(1) as f64;
-                let x0 = x[0];
-                x.into_iter().map(|v| s * (v / x0)).collect()
-            })
-            .collect();
+        let modes = r.xi.len();
+        let pos: Vec<usize> = if c.modes() == modes {
+            (0..modes).collect()
+        } else {
+            let ms = ModeSet::new(ck.config.modes, ck.config.n)?;
+            crate::langevin::stats::correlated_positions(&ms, &independent_modes(ck)?)
+        };
+        let mut runs_c: Vec<Vec<f64>> = vec![Vec::new(); modes];
+        for (&m, x) in pos.iter().zip(c.correlation()) {
+            let s: f64 =
+                r.sums.iter().map(|b| f64::from_bits(b[m])).sum::<f64>() / total.max(1) as f64;
+            let x0 = x[0];
+            runs_c[m] = x.into_iter().map(|v| s * (v / x0)).collect();
+        }
         out.push(runs_c);
     }
     Ok((lags.unwrap_or_default(), out))
@@ -240,7 +246,11 @@ pub fn correlations(ck: &Checkpoint, sce: &[f64]) -> Result<Correlations> {
             let nl = lags.len();
             let by_lag: Vec<Vec<f64>> = (0..nl)
                 .map(|k| {
-                    let v: Vec<f64> = run.iter().map(|c| c[k]).collect();
+                    // Modes outside the ray orbits have no curve; no ray orbit reads them.
+                    let v: Vec<f64> = run
+                        .iter()
+                        .map(|c| c.get(k).copied().unwrap_or(0.0))
+                        .collect();
                     orbit_mean(&orbits, &v)
                 })
                 .collect();

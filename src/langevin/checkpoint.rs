@@ -69,13 +69,19 @@ impl Checkpoint {
     }
 }
 
-/// Check that a checkpoint can continue `cfg` with `modes` independent modes.
+/// Check that a checkpoint can continue `cfg` with `modes` independent modes, of which the
+/// correlator records `corr_modes` (or all `modes`, as checkpoints before that did).
 ///
 /// # Errors
 /// [`Error::Invalid`] (named `resume`) for another format version, another configuration, a
 /// checkpoint without
 /// the correlations `cfg` asks for (or with correlations it does not ask for), or a corrupt file.
-pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Result<()> {
+pub(crate) fn check_resume(
+    c: &Checkpoint,
+    cfg: &SimConfig,
+    modes: usize,
+    corr_modes: usize,
+) -> Result<()> {
     if c.version != CHECKPOINT_VERSION {
         return Err(Error::bad(
             Param::Resume,
@@ -104,7 +110,9 @@ pub(crate) fn check_resume(c: &Checkpoint, cfg: &SimConfig, modes: usize) -> Res
     }
     let corr_ok = |r: &RunState| match (&r.corr, cfg.corr_lags) {
         (None, None) => true,
-        (Some(m), Some(p)) => m.lags_per_level() == p && m.modes() == modes,
+        (Some(m), Some(p)) => {
+            m.lags_per_level() == p && (m.modes() == modes || m.modes() == corr_modes)
+        }
         _ => false,
     };
     if c.runs.len() != cfg.runs || c.runs.iter().any(|r| r.xi.len() != modes || !corr_ok(r)) {

@@ -42,6 +42,9 @@ pub struct LangevinSim {
     gamma: Vec<f64>,
     /// The orbits whose S estimators' autocorrelation each run records, if any.
     watch: Option<Watch>,
+    /// Positions of the independent modes whose C_n(t) the correlator records
+    /// ([`super::stats::correlated_positions`]: the orbits of the ray modes).
+    corr_pos: Vec<usize>,
 }
 
 impl LangevinSim {
@@ -82,6 +85,8 @@ impl LangevinSim {
                 _ => cfg.g * ((x * x + y * y) as f64).powi(2),
             })
             .collect();
+        let modes: Vec<(i64, i64)> = half_modes.iter().map(|&(_, x, y)| (x, y)).collect();
+        let corr_pos = super::stats::correlated_positions(&ms, &modes);
         Ok(LangevinSim {
             cfg: cfg.clone(),
             ms,
@@ -89,6 +94,7 @@ impl LangevinSim {
             sce,
             gamma,
             watch: None,
+            corr_pos,
         })
     }
 
@@ -226,7 +232,7 @@ impl LangevinSim {
             rng,
             sums: vec![vec![0f64.to_bits(); modes]; BATCHES],
             counts: vec![0; BATCHES],
-            corr: cfg.corr_lags.map(|p| MultiTau::new(p, modes)),
+            corr: cfg.corr_lags.map(|p| MultiTau::new(p, self.corr_pos.len())),
             mh: None,
             acf: self.watch.as_ref().map(Watch::record),
             rock: None,
@@ -277,7 +283,7 @@ impl LangevinSim {
         let cfg = &self.cfg;
         let mut ck = match resume {
             Some(c) => {
-                check_resume(&c, cfg, self.half_modes.len())?;
+                check_resume(&c, cfg, self.half_modes.len(), self.corr_pos.len())?;
                 let watched = self.watch.as_ref().map(|w| w.orbits.clone());
                 if c.runs
                     .iter()
@@ -362,6 +368,7 @@ impl LangevinSim {
         let modes = sp.modes();
         let mut sample: Vec<C> = vec![C::new(0.0, 0.0); modes];
         let mut partner: Vec<C> = vec![C::new(0.0, 0.0); modes];
+        let all_pos: Vec<usize> = (0..modes).collect();
         let mut signals: Vec<C> =
             vec![C::new(0.0, 0.0); self.watch.as_ref().map_or(0, |w| w.orbits.len())];
         let mut since = 0u64;
@@ -373,13 +380,22 @@ impl LangevinSim {
             if st.step > cfg.burn_in {
                 let b = batch_of(cfg, st.step);
                 if let Some(c) = st.corr.as_mut() {
-                    for j in 0..modes {
-                        let (x, y) = sp.observed_pair(j);
-                        sample[j] = x;
-                        partner[j] = y;
-                        sums[b][j] += x.norm_sqr();
+                    for (s, j) in sums[b].iter_mut().zip(0..modes) {
+                        *s += sp.observed(j).norm_sqr();
                     }
-                    c.push(&sample, &partner);
+                    // A checkpoint written before the correlator kept to the ray orbits
+                    // correlates every mode: it goes on doing so.
+                    let pos = if c.modes() == modes {
+                        &all_pos
+                    } else {
+                        &self.corr_pos
+                    };
+                    for (k, &j) in pos.iter().enumerate() {
+                        let (x, y) = sp.observed_pair(j);
+                        sample[k] = x;
+                        partner[k] = y;
+                    }
+                    c.push(&sample[..pos.len()], &partner[..pos.len()]);
                 } else {
                     for (j, s) in sums[b].iter_mut().enumerate() {
                         *s += sp.observed(j).norm_sqr();

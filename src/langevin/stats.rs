@@ -71,6 +71,25 @@ pub(crate) fn orbit_positions(modes: &[(i64, i64)]) -> Vec<Vec<usize>> {
         .collect()
 }
 
+/// Positions (among `modes`, the independent modes in the simulator's order) of every member
+/// of the orbits of the paper's ray modes, increasing: the modes whose C_n(t) the correlator
+/// records. The analysis reads correlations on the rays only (orbit-averaged,
+/// [`crate::analysis::dynamics`]), so correlating the other modes was most of the correlator's
+/// cost for nothing: at N = 20 the ray orbits are 320 of the 840 independent modes.
+pub fn correlated_positions(ms: &ModeSet, modes: &[(i64, i64)]) -> Vec<usize> {
+    let position: std::collections::HashMap<(i64, i64), usize> =
+        modes.iter().enumerate().map(|(j, &m)| (m, j)).collect();
+    let mut out: Vec<usize> = crate::lattice::PAPER_ANGLES
+        .iter()
+        .flat_map(|&deg| ms.ray(deg))
+        .flat_map(|(x, y)| orbit(x, y))
+        .filter_map(|m| position.get(&m).copied())
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
 /// The independent modes of a configuration's mode set, in the simulator's order.
 pub(crate) fn independent_modes(ck: &Checkpoint) -> Result<Vec<(i64, i64)>> {
     let ms = ModeSet::new(ck.config.modes, ck.config.n)?;

@@ -75,7 +75,8 @@ pub(crate) fn orbit_positions(modes: &[(i64, i64)]) -> Vec<Vec<usize>> {
 /// of the orbits of the paper's ray modes, increasing: the modes whose C_n(t) the correlator
 /// records. The analysis reads correlations on the rays only (orbit-averaged,
 /// [`crate::analysis::dynamics`]), so correlating the other modes was most of the correlator's
-/// cost for nothing: at N = 20 the ray orbits are 320 of the 840 independent modes.
+/// cost for nothing: the ray orbits are 232 of the 840 independent modes at N = 20, 84 of 144 at
+/// N = 8 (measured from a checkpoint).
 pub fn correlated_positions(ms: &ModeSet, modes: &[(i64, i64)]) -> Vec<usize> {
     let position: std::collections::HashMap<(i64, i64), usize> =
         modes.iter().enumerate().map(|(j, &m)| (m, j)).collect();

@@ -216,6 +216,18 @@ fn errors_print_huge_and_tiny_numbers_in_their_shortest_form() {
         assert!(err.len() < 200, "{args:?}: {err}");
         assert!(!err.contains("0000000000"), "{args:?}: {err}");
     }
+    // A table's header too: the exact Γ(cutoff) at g = 1e300 is g·cutoff⁴ = 1e300 (to rounding).
+    let out = fvk()
+        .args(["continuum", "--g", "1e300", "--points", "3"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    let head = text.lines().next().unwrap_or_default();
+    assert!(head.starts_with("g = 1e300, cutoff = 1,"), "{head}");
+    assert!(
+        head.len() < 80 && (head.contains("e299") || head.contains("e300")),
+        "{head}"
+    );
 }
 
 #[test]

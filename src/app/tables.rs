@@ -125,9 +125,17 @@ pub fn continuum(c: &Comparison) {
             sig(r.small_q, 10),
         ]);
     }
+    // Huge or tiny values in exponent form: `{:.16}` of 1e300 is 301 digits.
+    let x = c.gamma_at_cutoff;
+    let gamma = if x != 0.0 && x.is_finite() && !(1e-5..1e16).contains(&x.abs()) {
+        format!("{x:.16e}")
+    } else {
+        format!("{x:.16}")
+    };
     println!(
-        "g = {}, cutoff = {}, exact Gamma(cutoff) = {:.16}",
-        c.g, c.cutoff, c.gamma_at_cutoff
+        "g = {}, cutoff = {}, exact Gamma(cutoff) = {gamma}",
+        fvk_sce::error::Short(c.g),
+        fvk_sce::error::Short(c.cutoff)
     );
     print!("{}", t.render());
     let e = c.max_rel_err;

@@ -1,6 +1,8 @@
 //! Where the first-order SCE holds: a sweep of simulations over (g, N, mode set), each cell
 //! read by bands of |n| against the SCE of its own mode set ([`crate::analysis::validity`]),
-//! beside the exactly solvable 0-D analogue ([`crate::zero_d`]).
+//! first order and screened (THEORY.md §9; the screened closure is theory read against the
+//! same simulation, so it never enters a cell's plan or its cache key), beside the exactly
+//! solvable 0-D analogue ([`crate::zero_d`]).
 //!
 //! A cell is planned from its own lattice SCE Γ_n (solved once per cell): exp-lm, whose OU part
 //! around Γ_n is exact, with dt = 0.25/max_n(Γ_n − g|n|⁴) (the part it treats explicitly; at
@@ -16,7 +18,7 @@
 //! cache ([`Plan::sweep_shard`]) and a plain sweep afterwards reads them all; the cache is the
 //! meeting point. [`Plan::status`] reads how far the cache is without running anything.
 
-use crate::analysis::validity::{bands, Band, Prediction};
+use crate::analysis::validity::{bands, with_screened, Band, Prediction};
 use crate::error::{Error, Param, Range, Result};
 use crate::langevin::{stats::units, Checkpoint, Integrator, Observe, SimConfig};
 use crate::modes::{ModeKind, ModeSet};
@@ -259,6 +261,15 @@ pub struct Cell {
     pub excess_all: Option<f64>,
     /// Its standard error between runs.
     pub excess_all_err: Option<f64>,
+    /// Mean of S/S_screened − 1 over the same modes against the screened closure (THEORY.md
+    /// §9), solved from the cell's model when the cell is read (theory only: the cached
+    /// simulation is the same); `None` when that solve failed (`screened_error`).
+    pub excess_all_screened: Option<f64>,
+    /// Its standard error between runs.
+    pub excess_all_screened_err: Option<f64>,
+    /// Why the cell has no screened comparison, if its screened solve failed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub screened_error: Option<String>,
     /// Degrees of freedom of the errors (runs − 1).
     pub dof: usize,
     /// Whether the first attempt blew up and the cell was rerun at half the step.
@@ -354,7 +365,8 @@ pub fn zero_d_curves() -> ZeroD {
     }
 }
 
-/// A finished cell's bands.
+/// A finished cell's bands, against the first-order SCE `sce` and the screened closure (solved
+/// here, once per cell; a failure is recorded in the cell, not returned).
 ///
 /// # Errors
 /// An invalid mode set in the checkpoint.
@@ -362,11 +374,24 @@ pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
     let c = &ck.config;
     let model = c.model()?;
     let u = units(ck)?;
-    let (b, all) = bands(
+    let (mut b, all) = bands(
         &u,
         &Prediction::from_gamma(&model, &u.modes, sce),
         &model.modes,
     );
+    let (all_screened, screened_error) =
+        match crate::lattice::sce_gamma_with(&model, crate::lattice::Closure::Screened) {
+            Ok(gs) => (
+                with_screened(
+                    &mut b,
+                    &u,
+                    &Prediction::from_gamma(&model, &u.modes, &gs),
+                    &model.modes,
+                ),
+                None,
+            ),
+            Err(e) => (None, Some(format!("the screened SCE did not solve: {e}"))),
+        };
     Ok(Cell {
         g: c.g,
         n: c.n,
@@ -377,6 +402,9 @@ pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
         bands: b,
         excess_all: all.map(|a| a.value),
         excess_all_err: all.map(|a| a.err),
+        excess_all_screened: all_screened.map(|a| a.value),
+        excess_all_screened_err: all_screened.map(|a| a.err),
+        screened_error,
         dof: u.dof(),
         retried,
         error: None,
@@ -569,6 +597,9 @@ impl Plan {
                         bands: vec![],
                         excess_all: None,
                         excess_all_err: None,
+                        excess_all_screened: None,
+                        excess_all_screened_err: None,
+                        screened_error: None,
                         dof: half.runs - 1,
                         retried: true,
                         error: Some(format!("{first}; at half the step: {second}")),

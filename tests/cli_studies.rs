@@ -44,6 +44,7 @@ fn simulate_with_correlations_reports_every_documented_key_per_ray_mode() {
             "C",
             "C_err",
             "gamma_sce",
+            "gamma_screened",
             "gamma_initial",
             "gamma_half",
             "gamma_half_err",
@@ -58,11 +59,42 @@ fn simulate_with_correlations_reports_every_documented_key_per_ray_mode() {
             m["C"].as_array().unwrap().len(),
             c["lags"].as_array().unwrap().len()
         );
+        // The screening lowers every rate at g = 0.1 (THEORY.md §9: Π > 0 shrinks the
+        // self-energy's kernel), so Γ_screened < Γ_first mode by mode.
+        let (gf, gs) = (
+            m["gamma_sce"].as_f64().unwrap(),
+            m["gamma_screened"].as_f64().unwrap(),
+        );
+        assert!(gs < gf && gs > 0.5 * gf, "{gs} vs {gf}");
     }
     // Without the flag the key is absent.
     let mut plain = SIM.to_vec();
     plain.push("--json");
-    assert!(json_of(&plain).get("correlations").is_none());
+    let p = json_of(&plain);
+    assert!(p.get("correlations").is_none());
+    // The screened comparison beside the first-order one: S_screened above S_sce on every ray
+    // point, the excess against it smaller in every band and over |n| ≥ 2.
+    for ray in p["angles"].as_array().unwrap() {
+        let f = ray["S_sce"].as_array().unwrap();
+        let s = ray["S_screened"].as_array().unwrap();
+        assert_eq!(f.len(), s.len());
+        for (a, b) in f.iter().zip(s) {
+            assert!(b.as_f64().unwrap() > a.as_f64().unwrap(), "{ray}");
+        }
+    }
+    for b in p["bands"].as_array().unwrap() {
+        assert!(b["excess_screened"].as_f64().unwrap() < b["excess"].as_f64().unwrap());
+        assert!(b["excess_screened_err"].as_f64().unwrap() > 0.0);
+    }
+    assert!(p["excess_all_screened"].as_f64().unwrap() < p["excess_all"].as_f64().unwrap());
+    assert!(p["excess_all_screened_err"].as_f64().unwrap() > 0.0);
+    assert!(p.get("screened_error").is_none());
+    // The linear model needs no closure: no screened fields, and the reason.
+    let mut lin = SIM.to_vec();
+    lin.extend(["--linear", "--json"]);
+    let l = json_of(&lin);
+    assert!(l.get("excess_all_screened").is_none() && l["angles"][0].get("S_screened").is_none());
+    assert!(l["screened_error"].as_str().unwrap().contains("linear"));
 }
 
 #[test]
@@ -150,11 +182,22 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
             "bands",
             "excess_all",
             "excess_all_err",
+            "excess_all_screened",
+            "excess_all_screened_err",
         ] {
             assert!(c.get(k).is_some(), "cell lacks {k}");
         }
         for b in c["bands"].as_array().unwrap() {
-            for k in ["n_lo", "n_hi", "excess", "excess_err", "dof", "phi"] {
+            for k in [
+                "n_lo",
+                "n_hi",
+                "excess",
+                "excess_err",
+                "dof",
+                "phi",
+                "excess_screened",
+                "excess_screened_err",
+            ] {
                 assert!(b.get(k).is_some(), "band lacks {k}");
             }
         }
@@ -165,7 +208,10 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
         );
     }
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("g,n,modes,dt,runs,time_units,n_lo,n_hi,excess,excess_err,dof,phi"));
+    assert!(text.starts_with(
+        "g,n,modes,dt,runs,time_units,n_lo,n_hi,excess,excess_err,dof,phi,orbits,\
+         excess_screened,excess_screened_err\n"
+    ));
     for f in [
         "validity_excess.svg",
         "validity_collapse.svg",

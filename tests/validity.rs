@@ -2,7 +2,9 @@
 //! mean over the band's modes with its error between runs), the plan of a cell, and a tiny sweep that resumes from
 //! its cache to the same numbers.
 
-use fvk_sce::analysis::validity::{band_edges, bands, versus_zero_d, Band, Prediction};
+use fvk_sce::analysis::validity::{
+    band_edges, bands, versus_zero_d, with_screened, Band, Prediction,
+};
 use fvk_sce::langevin::stats::{UnitKind, Units};
 use fvk_sce::model::Model;
 use fvk_sce::modes::{ModeKind, ModeSet};
@@ -86,6 +88,24 @@ fn a_band_s_excess_is_the_mean_over_its_modes_with_the_error_between_runs() {
     }
     let all = all.unwrap();
     assert!((all.err - se).abs() < 1e-12 && all.dof == 4);
+
+    // A second prediction 10 % above the first in every mode (Γ/1.1): each band's excess
+    // against it is (1 + x)/1.1 − 1 with the error σ/1.1, since the band mean is linear in
+    // S/S_pred; the first-order fields stay as they were.
+    let gamma2: Vec<f64> = gamma.iter().map(|g| g / 1.1).collect();
+    let pred2 = Prediction::from_gamma(&model, &modes, &gamma2);
+    let mut b2 = b.clone();
+    let all2 = with_screened(&mut b2, &u, &pred2, &ms).unwrap();
+    for (x, y) in b.iter().zip(&b2) {
+        assert_eq!(
+            (x.excess, x.excess_err, x.phi),
+            (y.excess, y.excess_err, y.phi)
+        );
+        let (e, s) = (y.excess_screened.unwrap(), y.excess_screened_err.unwrap());
+        assert!((e - ((1.0 + x.excess) / 1.1 - 1.0)).abs() < 1e-12, "{y:?}");
+        assert!((s - x.excess_err / 1.1).abs() < 1e-12, "{y:?}");
+    }
+    assert!((all2.value - ((1.0 + all.value) / 1.1 - 1.0)).abs() < 1e-12);
 }
 
 #[test]
@@ -99,6 +119,8 @@ fn the_zero_d_comparison_counts_bands_on_each_side() {
         dof: 7,
         phi: 0.8,
         orbits: 3,
+        excess_screened: None,
+        excess_screened_err: None,
     };
     let bs = [mk(c + 0.05), mk(c - 0.05), mk(c)];
     let v = versus_zero_d(bs.iter()).unwrap();
@@ -135,6 +157,20 @@ fn a_cell_is_planned_from_its_sce_and_a_tiny_sweep_resumes_from_its_cache() {
         .cells
         .iter()
         .all(|c| c.error.is_none() && !c.bands.is_empty()));
+    // The screened closure is read against the same runs: at g = 0 it screens the stress, so
+    // its Γ is lower and its S higher than the first order's in every band, and the excess
+    // against it smaller; at g = 1 the two nearly agree (Π ∝ 1/g² once g|n|⁴ dominates Γ).
+    for c in &a.cells {
+        assert!(c.screened_error.is_none() && c.excess_all_screened.is_some());
+        for b in &c.bands {
+            let (x, xs) = (b.excess, b.excess_screened.unwrap());
+            if c.g == 0.0 {
+                assert!(xs < x - 0.05, "g = 0: {b:?}");
+            } else {
+                assert!(xs < x && x - xs < 0.05, "g = 1: {b:?}");
+            }
+        }
+    }
     let b = plan
         .sweep(&dir, &fvk_sce::langevin::Quiet, &mut |_, _| {})
         .unwrap();

@@ -56,6 +56,9 @@ pub struct ModeCorrelation {
     pub c_err: Option<Vec<f64>>,
     /// The first-order SCE's Γ_n of the mode set (g|n|⁴ in the linear model).
     pub gamma_sce: f64,
+    /// The screened closure's Γ_n (THEORY.md §9), when it was given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gamma_screened: Option<f64>,
     /// |n|²/(2 S_n) with S_n = C_n(0).
     pub gamma_initial: f64,
     /// Its jackknife error.
@@ -227,6 +230,19 @@ fn jackknife(samples: &[Vec<f64>], f: &dyn Fn(&[f64]) -> Option<f64>) -> Option<
 /// # Errors
 /// A checkpoint without correlations or with unfinished runs.
 pub fn correlations(ck: &Checkpoint, sce: &[f64]) -> Result<Correlations> {
+    correlations_with(ck, sce, None)
+}
+
+/// [`correlations`] with the screened closure's Γ of the same mode set beside the first order's
+/// (each mode's `gamma_screened`), so the rates can be read over both.
+///
+/// # Errors
+/// As [`correlations`].
+pub fn correlations_with(
+    ck: &Checkpoint,
+    sce: &[f64],
+    screened: Option<&[f64]>,
+) -> Result<Correlations> {
     let cfg = &ck.config;
     let ms = ModeSet::new(cfg.modes, cfg.n)?;
     let modes = independent_modes(ck)?;
@@ -264,7 +280,7 @@ pub fn correlations(ck: &Checkpoint, sce: &[f64]) -> Result<Correlations> {
                 continue;
             };
             let samples: Vec<Vec<f64>> = sym.iter().map(|r| r[j].clone()).collect();
-            out.push(mode_correlation(
+            let mut mc = mode_correlation(
                 (x, y),
                 deg,
                 &lags,
@@ -276,7 +292,9 @@ pub fn correlations(ck: &Checkpoint, sce: &[f64]) -> Result<Correlations> {
                 },
                 cfg.noise.weight((x * x + y * y) as f64),
                 runs,
-            ));
+            );
+            mc.gamma_screened = screened.map(|gs| gs[ms.index(x, y)]);
+            out.push(mc);
         }
     }
     Ok(Correlations {
@@ -325,6 +343,7 @@ fn mode_correlation(
         abs_n: n2.sqrt(),
         angle,
         gamma_sce,
+        gamma_screened: None,
         gamma_initial: initial(&mean),
         gamma_initial_err: jackknife(samples, &|c| Some(initial(c))),
         gamma_half: half.as_ref().ok().copied(),
@@ -389,6 +408,8 @@ pub struct RatePanel {
     pub initial: Vec<(f64, f64, f64)>,
     /// 1/(tau Γ_n).
     pub inv_tau: Vec<(f64, f64, f64)>,
+    /// gamma_half over the screened closure's Γ_n (empty without it).
+    pub half_screened: Vec<(f64, f64, f64)>,
 }
 
 /// Distinct modes of the rays, in order of |n|.
@@ -406,9 +427,14 @@ pub fn rate_panel(g: f64, c: &Correlations) -> RatePanel {
         half: vec![],
         initial: vec![],
         inv_tau: vec![],
+        half_screened: vec![],
     };
     for m in distinct(c) {
         let gs = m.gamma_sce;
+        if let (Some(h), Some(gsc)) = (m.gamma_half, m.gamma_screened) {
+            p.half_screened
+                .push((m.abs_n, h / gsc, m.gamma_half_err.unwrap_or(0.0) / gsc));
+        }
         p.initial.push((
             m.abs_n,
             m.gamma_initial / gs,
@@ -470,6 +496,9 @@ pub struct RateShape {
     pub initial_over_sce: Option<Mean>,
     /// gamma_half/Γ_n.
     pub half_over_sce: Option<Mean>,
+    /// gamma_half over the screened closure's Γ_n (`None` without it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub half_over_screened: Option<Mean>,
     /// 1/(tau Γ_n).
     pub inv_tau_over_sce: Option<Mean>,
     /// nonexp.
@@ -511,6 +540,10 @@ fn rate_shape(c: &Correlations, n_lo: f64, n_hi: f64) -> RateShape {
                 .iter()
                 .filter_map(|m| ratio(m.gamma_half, m.gamma_half_err, m.gamma_sce)),
         ),
+        half_over_screened: weighted(modes.iter().filter_map(|m| {
+            m.gamma_screened
+                .and_then(|gs| ratio(m.gamma_half, m.gamma_half_err, gs))
+        })),
         inv_tau_over_sce: weighted(modes.iter().filter_map(|m| {
             m.tau
                 .zip(m.tau_err)

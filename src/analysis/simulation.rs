@@ -2,9 +2,9 @@
 //! bars, the first-order SCE |n|²/(2Γ_n) of the same mode set beside it, `eq:S_n` fitted per
 //! ray, the stationarity check, and the time correlations when they were measured.
 
-use super::dynamics::{correlations, Correlations};
+use super::dynamics::{correlations_with, Correlations};
 use super::jackknife::{jackknife_many, t_p_value};
-use super::validity::{bands, Band, Prediction};
+use super::validity::{bands, with_screened, Band, Prediction};
 use crate::error::Result;
 use crate::fit::{fit_s_form, Fit};
 use crate::langevin::stats::{moments_of, orbit_positions, stationarity, units, UnitKind, Units};
@@ -28,6 +28,10 @@ pub struct SimRay {
     /// The SCE prediction |n|²/(2Γ_n) of the same mode set (1/(2g|n|²) in the linear model).
     #[serde(rename = "S_sce")]
     pub s_sce: Vec<f64>,
+    /// The screened closure's prediction |n|²/(2Γ_n) (THEORY.md §9), when it was solved
+    /// (see [`SimResult::screened_error`]).
+    #[serde(rename = "S_screened", skip_serializing_if = "Option::is_none")]
+    pub s_screened: Option<Vec<f64>>,
     /// `eq:S_n` fitted with A, B free (least squares on ln S, unweighted), with `A_err`,
     /// `B_err` from the jackknife over runs (None below 3 points).
     pub fit: Option<Fit>,
@@ -86,6 +90,17 @@ pub struct SimResult {
     pub excess_all: Option<f64>,
     /// Its standard error between runs.
     pub excess_all_err: Option<f64>,
+    /// S/S_screened − 1 over every mode with |n| ≥ 2 against the screened closure (THEORY.md
+    /// §9), the same rule; `None` in the linear model or when the screened solve failed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excess_all_screened: Option<f64>,
+    /// Its standard error between runs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excess_all_screened_err: Option<f64>,
+    /// Why the screened fields are absent: the screened solve's failure (what it reached), or
+    /// the linear model (whose prediction is exact and needs no closure).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub screened_error: Option<String>,
     /// Stationarity check (THEORY.md §1): the mode-averaged relative change of S from the first
     /// to the second half of the accumulation, in standard errors between runs (a t-statistic
     /// with runs − 1 degrees of freedom); `None` with one run. Above ~4 the burn-in was probably
@@ -138,6 +153,7 @@ impl SimResult {
     ) -> Result<Self> {
         let cfg = &ck.config;
         let model = cfg.model()?;
+        let (screened, screened_error) = screened_gamma(&model, cfg.linear);
         let ms = &model.modes;
         let u = units(ck)?;
         let m = moments_of(&u);
@@ -160,6 +176,9 @@ impl SimResult {
         } else {
             Prediction::from_gamma(&model, &u.modes, sce)
         };
+        let pred_screened = screened
+            .as_ref()
+            .map(|gs| Prediction::from_gamma(&model, &u.modes, gs));
         let position: std::collections::HashMap<(i64, i64), usize> =
             u.modes.iter().enumerate().map(|(j, &k)| (k, j)).collect();
         let orbits = orbit_positions(&u.modes);
@@ -172,6 +191,7 @@ impl SimResult {
                 s: vec![],
                 s_err: vec![],
                 s_sce: vec![],
+                s_screened: pred_screened.as_ref().map(|_| vec![]),
                 fit: None,
             };
             // The orbit of each ray point, as positions in the units' modes.
@@ -188,17 +208,23 @@ impl SimResult {
                 ray.s.push(m.s[j]);
                 ray.s_err.push(m.s_err[j]);
                 ray.s_sce.push(pred.s[j]);
+                if let (Some(v), Some(p)) = (ray.s_screened.as_mut(), &pred_screened) {
+                    v.push(p.s[j]);
+                }
             }
             if ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3 {
                 ray.fit = Some(ray_fit(&u, &members, &ray, ms.n_max(), (a0, b0))?);
             }
             angles.push(ray);
         }
-        let (bands, all) = bands(&u, &pred, ms);
+        let (mut bands, all) = bands(&u, &pred, ms);
+        let all_screened = pred_screened
+            .as_ref()
+            .and_then(|p| with_screened(&mut bands, &u, p, ms));
         let stationarity_z = stationarity(ck);
         let stationarity_dof = stationarity_z.map(|_| ck.runs.len() - 1);
         let correlations = match cfg.corr_lags {
-            Some(_) => Some(correlations(ck, sce)?),
+            Some(_) => Some(correlations_with(ck, sce, screened.as_deref())?),
             None => None,
         };
         Ok(SimResult {
@@ -224,6 +250,9 @@ impl SimResult {
             bands,
             excess_all: all.map(|a| a.value),
             excess_all_err: all.map(|a| a.err),
+            excess_all_screened: all_screened.map(|a| a.value),
+            excess_all_screened_err: all_screened.map(|a| a.err),
+            screened_error,
             stationarity_z,
             stationarity_dof,
             stationarity_p: stationarity_z
@@ -231,6 +260,19 @@ impl SimResult {
                 .map(|(z, d)| t_p_value(z, d)),
             correlations,
         })
+    }
+}
+
+/// The screened closure's Γ of `model` (solved once per result), or why there is none: the
+/// linear model needs no closure, and a failed screened solve is reported, not fatal (the
+/// first-order comparison stands on its own).
+fn screened_gamma(model: &crate::model::Model, linear: bool) -> (Option<Vec<f64>>, Option<String>) {
+    if linear {
+        return (None, Some("linear model: the prediction is exact".into()));
+    }
+    match crate::lattice::sce_gamma_with(model, crate::lattice::Closure::Screened) {
+        Ok(g) => (Some(g), None),
+        Err(e) => (None, Some(format!("the screened SCE did not solve: {e}"))),
     }
 }
 

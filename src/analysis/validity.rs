@@ -34,6 +34,13 @@ pub struct Band {
     pub phi: f64,
     /// Distinct symmetry orbits in the band.
     pub orbits: usize,
+    /// S/S_screened − 1 against the screened closure (THEORY.md §9), the same mean and rule;
+    /// `None` when no screened prediction was given ([`with_screened`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excess_screened: Option<f64>,
+    /// Its standard error between runs (dof as `dof`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excess_screened_err: Option<f64>,
 }
 
 /// A closure's prediction for each independent mode of a run: S_pred and φ = 1 − g|n|⁴/Γ.
@@ -140,9 +147,31 @@ pub fn bands(u: &Units, pred: &Prediction, ms: &ModeSet) -> (Vec<Band>, Option<E
             dof: e.dof,
             phi: inside.iter().map(|&j| pred.phi[j]).sum::<f64>() / inside.len() as f64,
             orbits: orbits.len(),
+            excess_screened: None,
+            excess_screened_err: None,
         });
     }
     (out, est[nb])
+}
+
+/// Adds the excess against a second prediction (the screened closure's) to `bands` of the same
+/// run ([`bands`] with `first`'s band edges): each band's `excess_screened(_err)`, by the same
+/// rule; returns the excess over every mode with |n| ≥ 2. `bands`' φ stays the first order's,
+/// the variable of the collapse figure.
+pub fn with_screened(
+    bands_first: &mut [Band],
+    u: &Units,
+    screened: &Prediction,
+    ms: &ModeSet,
+) -> Option<Estimate> {
+    let (second, all) = bands(u, screened, ms);
+    for b in bands_first.iter_mut() {
+        if let Some(s) = second.iter().find(|s| (s.n_lo - b.n_lo).abs() < 1e-9) {
+            b.excess_screened = Some(s.excess);
+            b.excess_screened_err = Some(s.excess_err);
+        }
+    }
+    all
 }
 
 /// The sheet's bands against the 0-D curves at the same φ.

@@ -231,9 +231,10 @@ pub fn simulation(r: &SimResult) {
         },
         r.steps_per_second
     );
-    let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce"]);
+    let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce", "S_screened"]);
     for ray in &r.angles {
         for i in 0..ray.n.len() {
+            let screened = ray.s_screened.as_ref().map_or("-".into(), |v| sig(v[i], 6));
             t.push([
                 if i == 0 {
                     format!("{}", ray.degrees)
@@ -244,6 +245,7 @@ pub fn simulation(r: &SimResult) {
                 sig(ray.s[i], 6),
                 sig(ray.s_err[i], 2),
                 sig(ray.s_sce[i], 6),
+                screened,
             ]);
         }
     }
@@ -272,18 +274,51 @@ pub fn simulation(r: &SimResult) {
         }
     }
     if !r.bands.is_empty() {
-        let mut b = Table::new(["|n| band", "S/S_sce - 1", "err", "phi", "orbits"]);
+        let mut b = Table::new([
+            "|n| band",
+            "S/S_sce - 1",
+            "err",
+            "S/S_screened - 1",
+            "err",
+            "phi",
+            "orbits",
+        ]);
+        let pct = |v: Option<f64>, signed: bool| {
+            v.map_or("-".into(), |v| {
+                if signed {
+                    format!("{:+.2} %", 100.0 * v)
+                } else {
+                    format!("{:.2} %", 100.0 * v)
+                }
+            })
+        };
         for band in &r.bands {
             b.push([
                 format!("[{:.2}, {:.2})", band.n_lo, band.n_hi),
                 format!("{:+.2} %", 100.0 * band.excess),
                 format!("{:.2} %", 100.0 * band.excess_err),
+                pct(band.excess_screened, true),
+                pct(band.excess_screened_err, false),
                 format!("{:.2}", band.phi),
                 band.orbits.to_string(),
             ]);
         }
-        println!("against the first-order SCE, by bands of |n|:");
+        println!("against the first-order and the screened SCE, by bands of |n|:");
         print!("{}", b.render());
+        if let (Some(e), Some(s)) = (r.excess_all, r.excess_all_err) {
+            let screened = match (r.excess_all_screened, r.excess_all_screened_err) {
+                (Some(x), Some(y)) => format!("{:+.2} % ± {:.2} %", 100.0 * x, 100.0 * y),
+                _ => "-".into(),
+            };
+            println!(
+                "|n| >= 2: S/S_sce - 1 = {:+.2} % ± {:.2} %, S/S_screened - 1 = {screened}",
+                100.0 * e,
+                100.0 * s
+            );
+        }
+    }
+    if let Some(why) = &r.screened_error {
+        println!("no screened comparison: {why}");
     }
     if let Some(c) = &r.correlations {
         correlations(c);
@@ -313,12 +348,19 @@ fn correlations(c: &Correlations) {
         "n",
         "|n|",
         "Gamma_sce",
+        "Gamma_screened",
         "Gamma_initial",
         "Gamma_half",
+        "half/first",
+        "half/screened",
         "1/tau",
         "nonexp",
     ]);
     for m in &c.modes {
+        let over = |gm: Option<f64>| match (m.gamma_half, gm) {
+            (Some(h), Some(gm)) => opt(Some(h / gm), m.gamma_half_err.map(|e| e / gm)),
+            _ => "-".to_string(),
+        };
         let inv_tau = m.tau.map(|t| 1.0 / t);
         let inv_tau_err = m.tau.zip(m.tau_err).map(|(t, e)| e / (t * t));
         t.push([
@@ -326,8 +368,11 @@ fn correlations(c: &Correlations) {
             format!("({}, {})", m.n[0], m.n[1]),
             sig(m.abs_n, 5),
             sig(m.gamma_sce, 5),
+            m.gamma_screened.map_or("-".into(), |v| sig(v, 5)),
             opt(Some(m.gamma_initial), m.gamma_initial_err),
             opt(m.gamma_half, m.gamma_half_err),
+            over(Some(m.gamma_sce)),
+            over(m.gamma_screened),
             opt(inv_tau, inv_tau_err),
             opt(m.nonexp, m.nonexp_err),
         ]);

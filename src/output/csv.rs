@@ -58,7 +58,9 @@ pub fn lattice_csv(r: &LatticeFigure) -> String {
 }
 
 /// The validity map as CSV, one row per band: g, n, modes, dt, runs, time_units, n_lo, n_hi,
-/// excess, excess_err, dof, phi, orbits (a failed cell gives one row with empty band columns).
+/// excess, excess_err, dof, phi, orbits, excess_screened, excess_screened_err (the last two
+/// against the screened closure, empty where it did not solve; a failed cell gives one row with
+/// empty band columns).
 pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
     let mut tab = Table::new([
         "g",
@@ -74,6 +76,8 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
         "dof",
         "phi",
         "orbits",
+        "excess_screened",
+        "excess_screened_err",
     ]);
     for c in &r.cells {
         let head = [
@@ -86,7 +90,7 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
         ];
         if c.bands.is_empty() {
             let mut row: Vec<String> = head.to_vec();
-            row.extend(std::iter::repeat_n(String::new(), 7));
+            row.extend(std::iter::repeat_n(String::new(), 9));
             tab.push(row);
         }
         for b in &c.bands {
@@ -99,6 +103,8 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
                 b.dof.to_string(),
                 exact(b.phi),
                 b.orbits.to_string(),
+                b.excess_screened.map_or(String::new(), exact),
+                b.excess_screened_err.map_or(String::new(), exact),
             ]);
             tab.push(row);
         }

@@ -54,7 +54,7 @@ pub fn decay_panels(panels: &[DecayPanel], n: usize) -> Vec<LineChart> {
 }
 
 /// One panel per run: gamma_half/Γ_n, gamma_initial/Γ_n and 1/(tau Γ_n) against |n| with error
-/// bars, and the SCE's 1.
+/// bars, gamma_half over the screened closure's Γ_n where the run has it, and the SCE's 1.
 pub fn rate_panels(panels: &[RatePanel], n_max: f64) -> Vec<LineChart> {
     panels
         .iter()
@@ -63,6 +63,7 @@ pub fn rate_panels(panels: &[RatePanel], n_max: f64) -> Vec<LineChart> {
                 ("Γ_half/Γ_n (ln 2 / t½)", &p.half, Style::Circles),
                 ("Γ_initial/Γ_n (|n|²/2S_n)", &p.initial, Style::Crosses),
                 ("1/(τ Γ_n) (τ = ∫C dt/S)", &p.inv_tau, Style::Dotted),
+                ("Γ_half / screened Γ_n", &p.half_screened, Style::Circles),
             ];
             let mut series = vec![Series {
                 label: "first-order SCE".into(),
@@ -73,6 +74,10 @@ pub fn rate_panels(panels: &[RatePanel], n_max: f64) -> Vec<LineChart> {
             let mut bars = Vec::new();
             let (mut lo, mut hi) = (1.0f64, 1.0f64);
             for (k, (label, pts, style)) in sets.iter().enumerate() {
+                // A run without the screened Γ (linear model, failed solve) has no such series.
+                if pts.is_empty() && k == 3 {
+                    continue;
+                }
                 series.push(Series {
                     label: (*label).into(),
                     points: pts.iter().map(|q| (q.0, q.1)).collect(),

@@ -88,12 +88,18 @@ pub fn excess_vs_g(r: &ValidityResult) -> LineChart {
 }
 
 /// Every band of every cell as a point at (φ, excess) with its error bar, |n| < 3 bands
-/// hollow (their statistics are what the budget gave), and the real and complex 0-D curves.
+/// hollow (their statistics are what the budget gave), the same bands against the screened
+/// closure (S/S_screened − 1 at the same first-order φ, a second marker series), and the real
+/// and complex 0-D curves.
 pub fn collapse(r: &ValidityResult) -> LineChart {
     let mut low = Vec::new();
     let mut high = Vec::new();
+    let mut screened = Vec::new();
     for c in &r.cells {
         for b in &c.bands {
+            if let (Some(e), Some(s)) = (b.excess_screened, b.excess_screened_err) {
+                screened.push((b.phi, e, s));
+            }
             let p = (b.phi, b.excess, b.excess_err);
             if b.n_lo < 3.0 - 1e-9 {
                 low.push(p);
@@ -103,14 +109,14 @@ pub fn collapse(r: &ValidityResult) -> LineChart {
         }
     }
     let (mut lo, mut hi) = (0.0f64, 0.2f64);
-    for p in high.iter() {
+    for p in high.iter().chain(&screened) {
         lo = lo.min(p.1 - p.2);
         hi = hi.max(p.1 + p.2);
     }
     LineChart {
         title: "The collapse: every band at its nonlinear fraction φ = 1 − g|n|⁴/Γ_n".into(),
         x_label: "φ (0: linear, 1: purely nonlinear)".into(),
-        y_label: "S/S_SCE − 1".into(),
+        y_label: "S/S_pred − 1 (first order; screened)".into(),
         x_range: (0.0, 1.0),
         y_range: (lo - 0.02, (hi + 0.05).min(1.0)),
         series: vec![
@@ -127,6 +133,12 @@ pub fn collapse(r: &ValidityResult) -> LineChart {
                 color: 5,
             },
             Series {
+                label: "every band against the screened SCE".into(),
+                points: screened.iter().map(|p| (p.0, p.1)).collect(),
+                style: Style::Crosses,
+                color: 3,
+            },
+            Series {
                 label: "0-D, real x³".into(),
                 points: r.zero_d.real.iter().map(|p| (p.phi, p.excess)).collect(),
                 style: Style::Solid,
@@ -140,7 +152,7 @@ pub fn collapse(r: &ValidityResult) -> LineChart {
             },
         ],
         vlines: vec![],
-        error_bars: vec![(1, high), (5, low)],
+        error_bars: vec![(1, high), (5, low), (3, screened)],
         legend: LegendPos::UpperLeft,
         x_log: false,
         y_log: false,

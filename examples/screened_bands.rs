@@ -1,158 +1,157 @@
-//! The screened closure against the first order on the validity map's cells (issue 19):
-//! g ∈ {0, 0.01, 0.1, 0.3, 1, 3, 10}, N ∈ {4, 8, 12}, square and disk, conserved noise. Per band
-//! of |n| (`analysis::validity::band_edges`) the mean over symmetry orbits of
-//! S_screened/S_first − 1 = Γ_first/Γ_screened − 1, beside the simulations' excess over the first
-//! order from docs/validity_map.csv (x = S_sim/S_first − 1) and the misses it implies in the
-//! issue's measure S_pred/S_sim − 1: 1/(1 + x) − 1 for the first order, (1 + ratio)/(1 + x) − 1
-//! for the screened closure (band means combined, so approximate where a band's orbits differ),
-//! and per g the max and rms of |S_pred/S_sim − 1| over the bands with |n| ≥ 2.
+//! The judgement of issue 19: both closures against the validity map's simulations, read from
+//! the map's CSV (`fvk-sce validity`, docs/validity_map.csv), whose every band carries the excess
+//! against the first order (`excess`) and against the screened closure (`excess_screened`), each
+//! with its between-run error. Per band the miss in the issue's measure is
+//! S_pred/S_sim − 1 = 1/(1 + x) − 1 with x = S_sim/S_pred − 1, its error σ_x/(1 + x)²; per g
+//! the max and rms of |S_pred/S_sim − 1| over the bands with |n| ≥ 2 of every cell (N = 4, 8, 12,
+//! square and disk), the largest band error, and how many misses lie beyond the two-sided 95 %
+//! Student-t interval of their error (dof from the CSV).
 //!
-//! Run: `cargo run --release --example screened_bands` → docs/screened_bands.csv.
+//! Run: `cargo run --release --example screened_bands [-- MAP.csv]` → docs/screened_bands.csv
+//! (per band) and the summary table on stdout (markdown).
 
-use fvk_sce::analysis::validity::band_edges;
-use fvk_sce::lattice::{sce_gamma_with, Closure};
-use fvk_sce::model::Model;
-use fvk_sce::modes::ModeKind;
+use fvk_sce::analysis::jackknife::t_quantile;
 use fvk_sce::output::table::Table;
-use std::collections::HashMap;
 
-/// (g, N, modes, n_lo) → (excess, excess_err) from docs/validity_map.csv.
-fn simulations() -> HashMap<(String, usize, String, String), (f64, f64)> {
-    let mut out = HashMap::new();
-    let Ok(text) = std::fs::read_to_string("docs/validity_map.csv") else {
-        return out;
-    };
+/// One band of the map with both misses.
+struct Row {
+    g: f64,
+    n: usize,
+    modes: String,
+    n_lo: f64,
+    n_hi: f64,
+    dof: usize,
+    first: (f64, f64),
+    screened: Option<(f64, f64)>,
+}
+
+/// x ± σ (an excess S_sim/S_pred − 1) as the miss S_pred/S_sim − 1 ± its error.
+fn miss((x, e): (f64, f64)) -> (f64, f64) {
+    (1.0 / (1.0 + x) - 1.0, e / ((1.0 + x) * (1.0 + x)))
+}
+
+fn read(path: &str) -> Vec<Row> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut lines = text.lines();
     let head: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
-    let (cg, cn, cm, clo, cx, ce) = (
-        col("g"),
-        col("n"),
-        col("modes"),
-        col("n_lo"),
-        col("excess"),
-        col("excess_err"),
-    );
+    let col = |name: &str| {
+        head.iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("{path} has no column {name} (rerun fvk-sce validity)"))
+    };
+    let c = [
+        "g",
+        "n",
+        "modes",
+        "n_lo",
+        "n_hi",
+        "dof",
+        "excess",
+        "excess_err",
+        "excess_screened",
+        "excess_screened_err",
+    ]
+    .map(col);
+    let mut out = Vec::new();
     for l in lines {
         let f: Vec<&str> = l.split(',').collect();
-        let (Ok(x), Ok(e)) = (f[cx].parse::<f64>(), f[ce].parse::<f64>()) else {
-            continue;
+        let num = |k: usize| f[c[k]].parse::<f64>().ok();
+        let (Some(x), Some(e)) = (num(6), num(7)) else {
+            continue; // a failed cell: no bands
         };
-        let g: f64 = f[cg].parse().unwrap();
-        let lo: f64 = f[clo].parse().unwrap();
-        out.insert(
-            (
-                format!("{g}"),
-                f[cn].parse().unwrap(),
-                f[cm].to_string(),
-                format!("{lo:.4}"),
-            ),
-            (x, e),
-        );
+        out.push(Row {
+            g: num(0).unwrap(),
+            n: f[c[1]].parse().unwrap(),
+            modes: f[c[2]].to_string(),
+            n_lo: num(3).unwrap(),
+            n_hi: num(4).unwrap(),
+            dof: f[c[5]].parse().unwrap(),
+            first: miss((x, e)),
+            screened: num(8).zip(num(9)).map(miss),
+        });
     }
     out
 }
 
+/// max |m|, rms of m, largest error, and how many lie beyond t₀.₉₇₅·σ from 0.
+fn stats(v: &[((f64, f64), usize)]) -> (f64, f64, f64, usize) {
+    let max = v.iter().fold(0.0f64, |m, x| m.max(x.0 .0.abs()));
+    let rms = (v.iter().map(|x| x.0 .0 * x.0 .0).sum::<f64>() / v.len().max(1) as f64).sqrt();
+    let err = v.iter().fold(0.0f64, |m, x| m.max(x.0 .1));
+    let beyond = v
+        .iter()
+        .filter(|((m, e), dof)| m.abs() > t_quantile(0.95, *dof) * e)
+        .count();
+    (max, rms, err, beyond)
+}
+
 fn main() {
-    let sims = simulations();
+    let path = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "docs/validity_map.csv".into());
+    let rows = read(&path);
     let mut tab = Table::new([
         "g",
         "n",
         "modes",
         "n_lo",
         "n_hi",
-        "orbits",
-        "screened_over_first",
-        "sim_excess_first",
-        "sim_excess_err",
         "first_over_sim",
+        "first_over_sim_err",
         "screened_over_sim",
+        "screened_over_sim_err",
     ]);
-    let mut summary = Table::new([
-        "g",
-        "bands",
-        "first_max",
-        "first_rms",
-        "screened_max",
-        "screened_rms",
-    ]);
-    for g in [0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0] {
-        let (mut first, mut screened) = (Vec::new(), Vec::new());
-        for n in [4usize, 8, 12] {
-            for kind in [ModeKind::Square, ModeKind::Disk] {
-                let m = Model::of(g, kind, n).unwrap();
-                let gf = sce_gamma_with(&m, Closure::First).unwrap();
-                let gs = sce_gamma_with(&m, Closure::Screened).unwrap();
-                let ms = &m.modes;
-                // One representative per orbit of the square's symmetry group: 0 ≤ y ≤ x.
-                let reps: Vec<(f64, f64)> = ms
-                    .modes()
-                    .into_iter()
-                    .filter(|&(x, y)| 0 <= y && y <= x)
-                    .map(|(x, y)| {
-                        let i = ms.index(x, y);
-                        (((x * x + y * y) as f64).sqrt(), gf[i] / gs[i] - 1.0)
-                    })
-                    .collect();
-                let tag = format!("{kind:?}").to_lowercase();
-                let edges = band_edges(n, ms.n_max());
-                for w in edges.windows(2) {
-                    let inside: Vec<f64> = reps
-                        .iter()
-                        .filter(|r| r.0 >= w[0] - 1e-9 && r.0 < w[1])
-                        .map(|r| r.1)
-                        .collect();
-                    if inside.is_empty() {
-                        continue;
-                    }
-                    let ratio = inside.iter().sum::<f64>() / inside.len() as f64;
-                    let sim = sims
-                        .get(&(format!("{g}"), n, tag.clone(), format!("{:.4}", w[0])))
-                        .copied();
-                    let first_miss = sim.map(|(x, _)| 1.0 / (1.0 + x) - 1.0);
-                    let screened_miss = sim.map(|(x, _)| (1.0 + ratio) / (1.0 + x) - 1.0);
-                    if let (Some(f), Some(s)) = (first_miss, screened_miss) {
-                        if w[0] >= 2.0 - 1e-9 {
-                            first.push(f);
-                            screened.push(s);
-                        }
-                    }
-                    let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
-                    tab.push([
-                        format!("{g}"),
-                        n.to_string(),
-                        tag.clone(),
-                        format!("{:.3}", w[0]),
-                        format!("{:.3}", w[1].min(ms.n_max())),
-                        inside.len().to_string(),
-                        format!("{ratio:.6}"),
-                        opt(sim.map(|s| s.0)),
-                        opt(sim.map(|s| s.1)),
-                        opt(first_miss),
-                        opt(screened_miss),
-                    ]);
-                }
-            }
-        }
-        let stats = |v: &[f64]| {
-            let max = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt();
-            (max, rms)
-        };
-        let (fm, fr) = stats(&first);
-        let (sm, sr) = stats(&screened);
-        summary.push([
-            format!("{g}"),
-            first.len().to_string(),
-            format!("{fm:.4}"),
-            format!("{fr:.4}"),
-            format!("{sm:.4}"),
-            format!("{sr:.4}"),
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
+    for r in &rows {
+        tab.push([
+            format!("{}", r.g),
+            r.n.to_string(),
+            r.modes.clone(),
+            format!("{:.3}", r.n_lo),
+            format!("{:.3}", r.n_hi),
+            format!("{:.6}", r.first.0),
+            format!("{:.6}", r.first.1),
+            opt(r.screened.map(|s| s.0)),
+            opt(r.screened.map(|s| s.1)),
         ]);
     }
-    print!("{}", tab.render());
-    println!();
-    print!("{}", summary.render());
+    let mut gs: Vec<f64> = rows.iter().map(|r| r.g).collect();
+    gs.sort_by(f64::total_cmp);
+    gs.dedup();
+    println!(
+        "| g | bands | first order: max, rms of \\|S_pred/S_sim − 1\\| | screened: max, rms | \
+         largest band error (first; screened) | beyond 95 % (first; screened) |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for g in gs {
+        let sel: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.g == g && r.n_lo >= 2.0 - 1e-9)
+            .collect();
+        let first: Vec<_> = sel.iter().map(|r| (r.first, r.dof)).collect();
+        let screened: Vec<_> = sel
+            .iter()
+            .filter_map(|r| r.screened.map(|s| (s, r.dof)))
+            .collect();
+        let (fm, fr, fe, fb) = stats(&first);
+        let (sm, sr, se, sb) = stats(&screened);
+        println!(
+            "| {g} | {} | {:.1} %, {:.1} % | {:.1} %, {:.1} % | {:.2} %; {:.2} % | {fb}; {sb} |",
+            first.len(),
+            100.0 * fm,
+            100.0 * fr,
+            100.0 * sm,
+            100.0 * sr,
+            100.0 * fe,
+            100.0 * se
+        );
+        if screened.len() != first.len() {
+            println!(
+                "(g = {g}: {} bands without a screened value)",
+                first.len() - screened.len()
+            );
+        }
+    }
     std::fs::create_dir_all("docs").unwrap();
     std::fs::write("docs/screened_bands.csv", tab.csv()).unwrap();
 }

@@ -29,7 +29,7 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 10] = [
+pub const SCENES: [&str; 11] = [
     "ab",
     "structure-theory",
     "ode",
@@ -38,6 +38,7 @@ pub const SCENES: [&str; 10] = [
     "lattice-ab",
     "simulation",
     "dynamics",
+    "screened",
     "validity",
     "work-precision",
 ];
@@ -83,10 +84,14 @@ impl ReportOptions {
     /// Simulation steps (summed over runs) the report still has to run, given the cache: the
     /// total of a progress bar over the `simulation`, `dynamics` and `validity` scenes.
     pub fn planned_steps(&self) -> u64 {
-        // The dynamics and validity scenes read the simulation scene's runs: the same steps,
+        // The dynamics, screened and validity scenes read the simulation scene's runs: the same steps,
         // run once; validity adds its small cells.
         let mut steps = 0;
-        if self.wants("simulation") || self.wants("dynamics") || self.wants("validity") {
+        if self.wants("simulation")
+            || self.wants("dynamics")
+            || self.wants("screened")
+            || self.wants("validity")
+        {
             steps += simulation_configs(self.quick)
                 .iter()
                 .map(|c| cache::remaining_steps(&self.out, c))

@@ -13,6 +13,7 @@ pub use figures::continuum_error::continuum_error_panels;
 pub use figures::dynamics::{decay_panels, rate_panels};
 pub use figures::lattice::{lattice_ab_panels, lattice_heatmap, lattice_rays};
 pub use figures::ode::ode_figure;
+pub use figures::screened::{screened_band_chart, screened_ray_panels};
 pub use figures::simulation::{sim_ab_panels, sim_structure_panels};
 pub use figures::structure_theory::structure_theory;
 pub use figures::thermal::thermal_regimes;

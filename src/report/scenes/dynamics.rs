@@ -87,17 +87,19 @@ fn pct(m: &Option<Mean>, minus_one: bool) -> String {
     })
 }
 
-/// One range of |n| in words: the three rates against Γ_n and the non-exponentiality.
+/// One range of |n| in words: the three rates against the first order's Γ_n (Γ_half also against
+/// the screened closure's) and the non-exponentiality.
 fn range_text(x: &RateShape) -> String {
     let ext = x.nonexp_extreme.map_or(String::new(), |(n, e, s)| {
         format!(", largest {e:+.3} ± {s:.3} at |n| = {n:.2}")
     });
     format!(
-        "{:.1} ≤ |n| < {:.1}: Γ_half/Γ_n − 1 = {}, 1/(τΓ_n) − 1 = {}, Γ_initial/Γ_n − 1 = {}, \
-         nonexp = {}{}",
+        "{:.1} ≤ |n| < {:.1}: Γ_half/Γ_n − 1 = {} (over the screened Γ_n: {}), 1/(τΓ_n) − 1 = {}, \
+         Γ_initial/Γ_n − 1 = {}, nonexp = {}{}",
         x.n_lo,
         x.n_hi,
         pct(&x.half_over_sce, true),
+        pct(&x.half_over_screened, true),
         pct(&x.inv_tau_over_sce, true),
         pct(&x.initial_over_sce, true),
         x.nonexp

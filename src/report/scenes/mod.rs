@@ -8,6 +8,7 @@ pub mod dynamics;
 pub mod lattice;
 pub mod lattice_ab;
 pub mod ode;
+pub mod screened;
 pub mod simulation;
 pub mod structure_theory;
 pub mod validity;
@@ -83,6 +84,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(lattice_ab::LatticeAb),
         Box::new(simulation::Simulation),
         Box::new(dynamics::Dynamics),
+        Box::new(screened::Screened),
         Box::new(validity::Validity),
         Box::new(work_precision::WorkPrecisionScene),
     ]

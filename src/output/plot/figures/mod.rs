@@ -6,6 +6,7 @@ pub mod continuum_error;
 pub mod dynamics;
 pub mod lattice;
 pub mod ode;
+pub mod screened;
 pub mod simulation;
 pub mod structure_theory;
 pub mod thermal;

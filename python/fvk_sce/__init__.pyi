@@ -40,6 +40,7 @@ def lattice(
     modes: Literal["square", "disk"] = "square",
     tol: float = 1e-12,
     iteration: Literal["anderson", "baseline"] = "anderson",
+    closure: Literal["first", "screened"] = "first",
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
 def continuum(
     g: float,

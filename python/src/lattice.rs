@@ -23,6 +23,10 @@ use std::time::Instant;
 ///     Stop when max |T(Γ)/Γ - 1| <= tol, 0 < tol < 1.
 /// iteration : {"anderson", "baseline"}
 ///     Anderson acceleration in ln Γ, or the plain map Γ <- √(Γ T(Γ)).
+/// closure : {"first", "screened"}
+///     The paper's first order, or the response-screened SCE (THEORY.md §9: the stress
+///     propagator 1/|m|⁴ screened to 1/(|m|⁴ + Π(m))), solved from the first order's solution;
+///     `fvk-sce lattice --closure`. info["closure"] says which.
 ///
 /// Returns
 /// -------
@@ -30,7 +34,7 @@ use std::time::Instant;
 ///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
 ///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
 #[pyfunction]
-#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson"))]
+#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson", closure = "first"))]
 fn lattice(
     py: Python<'_>,
     g: f64,
@@ -38,8 +42,15 @@ fn lattice(
     modes: &str,
     tol: f64,
     iteration: &str,
+    closure: &str,
 ) -> PyResult<(PyObject, PyObject)> {
     use fvk_sce::lattice::solve::{Iteration, LatticeParams};
+    use fvk_sce::lattice::Closure;
+    let closure = choice(
+        "closure",
+        closure,
+        &[("first", Closure::First), ("screened", Closure::Screened)],
+    )?;
     let n = count_usize("n", n)?;
     let kind = mode_kind(modes)?;
     let iteration = choice(
@@ -57,8 +68,15 @@ fn lattice(
     };
     let mut r = py
         .allow_threads(|| {
-            fvk_sce::model::Model::of(g, kind, n)
-                .and_then(|m| fvk_sce::analysis::lattice_report::run(&m, params))
+            let m = fvk_sce::model::Model::of(g, kind, n)?;
+            let theory = fvk_sce::theory::Theory::new()?;
+            fvk_sce::analysis::lattice_report::run_with(
+                &m,
+                closure,
+                params,
+                &theory,
+                &fvk_sce::observe::Quiet,
+            )
         })
         .map_err(to_pyerr)?;
     let gamma = grid_to_array(&std::mem::take(&mut r.gamma));

@@ -51,3 +51,29 @@ def test_lattice_bad_input(kw, value):
     args[kw] = value
     with pytest.raises(ValueError, match=rf"^invalid {kw} = "):
         fvk_sce.lattice(**args)
+
+
+def test_lattice_closure_screened_raises_s_and_first_is_the_default():
+    # closure="first" is the default call bit for bit; the screened closure (THEORY.md §9)
+    # lowers every Γ at small g (Π > 0 screens the stress), so S = |n|²/(2Γ) is higher.
+    n = 6
+    g0, i0 = fvk_sce.lattice(0.01, n)
+    g1, i1 = fvk_sce.lattice(0.01, n, closure="first")
+    np.testing.assert_array_equal(g0, g1)
+    assert i0["closure"] == i1["closure"] == "first"
+    gs, info = fvk_sce.lattice(0.01, n, closure="screened")
+    assert info["closure"] == "screened" and info["residual"] <= 1e-12
+    on = g0 > 0
+    assert np.array_equal(on, gs > 0)
+    assert np.all(gs[on] < g0[on])
+    # At small |n| the screening is largest (Π/|m|⁴ largest at small |m|): S up by > 10 %.
+    assert g0[n + 1, n] / gs[n + 1, n] > 1.1
+    # The same numbers as the CLI's.
+    doc = cli_json("lattice", "--g", 0.01, "--n", n, "--closure", "screened")
+    np.testing.assert_array_equal(gs, np.array(doc["gamma"]))
+
+
+def test_lattice_bad_closure_names_the_argument():
+    with pytest.raises(fvk_sce.InvalidArgument) as e:
+        fvk_sce.lattice(0.1, 4, closure="second")
+    assert e.value.param == "closure" and "first" in e.value.valid and "screened" in e.value.valid

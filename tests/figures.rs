@@ -133,7 +133,32 @@ fn simulation_figures_carry_their_labels_series_and_error_bars() {
     check(&panels[0]);
     let theory = fvk_sce::theory::Theory::new().unwrap();
     let ab = fvk_sce::analysis::sim_vs_sce::ab_theory_curve(std::slice::from_ref(&r), &theory);
-    for p in plot::sim_ab_panels(&[r], None, &ab) {
+    for p in plot::sim_ab_panels(std::slice::from_ref(&r), None, &ab) {
         check(&p);
     }
+    // The closures against the simulation (report scene "screened"): one panel per result with
+    // S_pred/S_sim of both closures; at g = 0.3 the screened S is above the first order's at
+    // every ray point (Π > 0), so is its ratio, point by point.
+    let rays = plot::screened_ray_panels(std::slice::from_ref(&r));
+    assert_eq!(rays.len(), 1);
+    check(&rays[0]);
+    let by = |label: &str| {
+        rays[0]
+            .series
+            .iter()
+            .find(|s| s.label == label)
+            .unwrap()
+            .points
+            .clone()
+    };
+    let (first, screened) = (by("first order"), by("screened"));
+    assert_eq!(first.len(), screened.len());
+    assert!(!first.is_empty());
+    for (f, s) in first.iter().zip(&screened) {
+        assert_eq!(f.0, s.0);
+        assert!(s.1 > f.1, "|n| = {}: screened {} vs first {}", f.0, s.1, f.1);
+    }
+    let bands = plot::screened_band_chart(std::slice::from_ref(&r));
+    check(&bands);
+    assert_eq!(bands.error_bars.len(), 2, "first and screened bands");
 }

@@ -156,7 +156,13 @@ fn simulation_figures_carry_their_labels_series_and_error_bars() {
     assert!(!first.is_empty());
     for (f, s) in first.iter().zip(&screened) {
         assert_eq!(f.0, s.0);
-        assert!(s.1 > f.1, "|n| = {}: screened {} vs first {}", f.0, s.1, f.1);
+        assert!(
+            s.1 > f.1,
+            "|n| = {}: screened {} vs first {}",
+            f.0,
+            s.1,
+            f.1
+        );
     }
     let bands = plot::screened_band_chart(std::slice::from_ref(&r));
     check(&bands);

@@ -15,19 +15,20 @@ fn ratios(
     let mut pts: Vec<(f64, f64, f64)> = Vec::new();
     for ray in &r.angles {
         let Some(pred) = pick(ray) else { continue };
-        for i in 0..ray.n.len() {
-            if ray.s[i] <= 0.0 {
+        for (i, &p) in pred.iter().enumerate() {
+            let (n, s) = (ray.n[i], ray.s[i]);
+            if s <= 0.0 {
                 continue;
             }
-            let q = pred[i] / ray.s[i];
+            let q = p / s;
             // A point on two rays (|n| = 1 is on 0°, 15° and 30°) is drawn once.
             if pts
                 .iter()
-                .any(|p| (p.0 - ray.n[i]).abs() < 1e-9 && (p.1 - q).abs() < 1e-12)
+                .any(|p| (p.0 - n).abs() < 1e-9 && (p.1 - q).abs() < 1e-12)
             {
                 continue;
             }
-            pts.push((ray.n[i], q, q * ray.s_err[i] / ray.s[i]));
+            pts.push((n, q, q * ray.s_err[i] / s));
         }
     }
     pts.sort_by(|a, b| a.0.total_cmp(&b.0));

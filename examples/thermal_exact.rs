@@ -7,7 +7,7 @@
 //!     problem, measured in one process with the methods alternating (each round runs every
 //!     method once, CPU time from getrusage around each), at N = 3, 4 and beside them N = 8;
 //! (C) the first-order SCE against the exact S_n band by band at N = 4, 8, 12 (the screened
-//!     closure's column is left for the screened-SCE work).
+//!     closure against the same law, with jackknife errors, is examples/thermal_closures.rs).
 //!
 //! Run: `cargo run --release --example thermal_exact [-- --quick]` (full: about 15 CPU
 //! minutes; the machine is shared, so CPU time, not wall time, is what the tables compare).
@@ -314,7 +314,13 @@ fn main() {
             let out = alternate(g, n, &[m], runs, rounds, &sce);
             let ck = out[0].ck.as_ref().unwrap();
             let acc = sample_result(&out[0], &sce).acceptance.unwrap_or(f64::NAN);
-            let check = ClosureCheck::new(&moments(ck).unwrap(), &ms, g, &sce, None);
+            let check = ClosureCheck::new(
+                &fvk_sce::langevin::stats::units(ck).unwrap(),
+                &ms,
+                g,
+                &sce,
+                None,
+            );
             for b in &check.bands {
                 println!(
                     "| {n} | {g} | {:.2}–{:.2} | {} | {} ± {} | (pending) |",

@@ -100,12 +100,14 @@ fn white_langevin_matches_the_exact_sampler_and_eulers_step_bias_shows() {
 }
 
 #[test]
-fn the_first_order_sce_misses_the_exact_s_by_bands_and_leaves_room_for_the_screened_one() {
+fn the_first_order_sce_misses_the_exact_s_by_bands_and_the_screened_one_much_less() {
     let g = 0.1;
     let ms = ModeSet::new(ModeKind::Square, 3).unwrap();
     let model = Model::with_noise(g, ms.clone(), Noise::White).unwrap();
     let sce = fvk_sce::lattice::sce_gamma(&model).unwrap();
-    let exact = moments(&run(&cfg(g, Integrator::MalaExp, 0.25, 20_000), &sce)).unwrap();
+    let exact =
+        fvk_sce::langevin::stats::units(&run(&cfg(g, Integrator::MalaExp, 0.25, 20_000), &sce))
+            .unwrap();
     let check = ClosureCheck::new(&exact, &ms, g, &sce, None);
     assert!(!check.bands.is_empty());
     // The first order underestimates S at g = 0.1 (−13 % over |n| ≥ 2 at N = 4, the example),
@@ -118,5 +120,20 @@ fn the_first_order_sce_misses_the_exact_s_by_bands_and_leaves_room_for_the_scree
     let twice = ClosureCheck::new(&exact, &ms, g, &sce, Some(&sce));
     for b in &twice.bands {
         assert_eq!(b.screened, Some(b.first_order));
+    }
+    // The screened closure (the lattice SCSA) against the same exact S: much closer, in every
+    // band (examples/thermal_closures.rs: −1.5 % against −12.8 % over |n| ≥ 2 at N = 4).
+    let scr =
+        fvk_sce::lattice::sce_gamma_with(&model, fvk_sce::lattice::Closure::Screened).unwrap();
+    let both = ClosureCheck::new(&exact, &ms, g, &sce, Some(&scr));
+    let (s_all, s_err) = both.screened_all.unwrap();
+    assert!(
+        s_all.abs() < 0.3 * all.abs(),
+        "screened {s_all} ± {s_err}, first {all}"
+    );
+    for b in &both.bands {
+        let s = b.screened.unwrap();
+        assert!(s.abs() < b.first_order.abs(), "{b:?}");
+        assert_eq!(b.dof, both.dof);
     }
 }

@@ -68,3 +68,64 @@ fn the_regimes_figure_renders_and_its_data_span_both_regimes() {
     assert!((z - 3.5).abs() < 1e-9);
     assert!(r.crossover_gn > 0.5 && r.crossover_gn < 3.0);
 }
+
+#[test]
+fn local_eta_is_exact_on_power_laws() {
+    // Γ = |n|³ is the first order's nonlinear law (η = 1), Γ = g|n|⁴ the linear one (η = 0):
+    // the slope between any two ray points is then exact.
+    use fvk_sce::analysis::thermal::local_eta;
+    use fvk_sce::modes::ModeSet;
+    let ms = ModeSet::new(ModeKind::Square, 9).unwrap();
+    for (power, eta) in [(3.0, 1.0), (4.0, 0.0), (3.179, 0.821)] {
+        let mut gamma = vec![0.0; ms.side() * ms.side()];
+        for (x, y) in ms.modes() {
+            gamma[ms.index(x, y)] = 0.3 * (((x * x + y * y) as f64).sqrt()).powf(power);
+        }
+        for deg in [0.0, 45.0] {
+            let c = local_eta(&ms, &gamma, deg);
+            assert!(c.len() >= 5);
+            for p in &c {
+                assert!((p.1 - eta).abs() < 1e-12, "power {power}, {deg}°: {p:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_screened_lattice_at_g_0_has_the_continuum_scsa_exponent_at_small_n() {
+    // The continuum SCSA's η = 0.821 (Le Doussal & Radzihovsky) is a published number, not
+    // ours; the first order's is 1 (Γ = A q³, continuum::white). At g = 0 the whole lattice is
+    // nonlinear and only the cut-off bends the slope, so at |n| ≈ 2–4 of N = 48 both are near
+    // their continuum values; near the cut-off they are not.
+    use fvk_sce::analysis::thermal::{ThermalExponent, ETA_SCSA};
+    use fvk_sce::lattice::Closure;
+    let mut ex = ThermalExponent::new(ModeKind::Square, 0.0);
+    ex.add(0.0, 48, Closure::First).unwrap();
+    ex.add(0.0, 48, Closure::Screened).unwrap();
+    let near = |k: usize, r: f64| {
+        ex.curves[k]
+            .eta
+            .iter()
+            .min_by(|a, b| (a.0 - r).abs().total_cmp(&(b.0 - r).abs()))
+            .unwrap()
+            .1
+    };
+    for r in [2.0, 4.0] {
+        assert!(
+            (near(0, r) - 1.0).abs() < 0.03,
+            "first order at {r}: {}",
+            near(0, r)
+        );
+        assert!(
+            (near(1, r) - ETA_SCSA).abs() < 0.015,
+            "screened at {r}: {}",
+            near(1, r)
+        );
+    }
+    // The screening lowers η everywhere along the ray.
+    for (a, b) in ex.curves[0].eta.iter().zip(&ex.curves[1].eta) {
+        assert!(b.1 < a.1, "{a:?} {b:?}");
+    }
+    let chart = plot::thermal_exponent(&ex);
+    check(&chart);
+}

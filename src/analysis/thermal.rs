@@ -3,8 +3,11 @@
 //! SCE along the 0° ray of the white lattice beside the white continuum, for several g, and the
 //! universal crossover curve ζ(g|n|) between the nonlinear regime (ζ = 1/2 at first order) and
 //! the linear one (ζ = 1), against the companion paper's criteria (Steinbock & Katzav,
-//! arXiv:2304.03603: linear for g ≫ 1, nonlinear for g ≪ 2/n_max).
+//! arXiv:2304.03603: linear for g ≫ 1, nonlinear for g ≪ 2/n_max); the closures (first order and
+//! the screened one, the lattice SCSA) against the exact S_n of a `sample` run band by band
+//! ([`ClosureCheck`]), and the local exponent η(|n|) of a lattice solution ([`local_eta`]).
 
+use super::jackknife::jackknife_many;
 use super::Curve;
 use crate::continuum::white::{universal_exponent, WhiteGamma};
 use crate::error::{Error, Param, Range, Result};
@@ -127,17 +130,18 @@ pub struct ClosureBand {
     pub n_hi: f64,
     /// Distinct orbits in the band.
     pub orbits: usize,
-    /// The first-order SCE's miss S_SCE/S_exact − 1: inverse-variance mean over the band's
-    /// orbits.
+    /// The first-order SCE's miss S_SCE/S_exact − 1: the mean over the band's independent
+    /// modes (S_exact orbit-averaged).
     pub first_order: f64,
-    /// Its standard error (from the exact S's).
+    /// Its jackknife error between the exact run's units ([`super::jackknife`]).
     pub first_order_err: f64,
-    /// The screened closure's (the lattice SCSA, THEORY.md §9–10) miss, same definition. Not
-    /// computed here: the screened solver comes from the screened-SCE work; `None` until
-    /// [`ClosureCheck::new`] is handed its Γ_n.
+    /// The screened closure's (the lattice SCSA, THEORY.md §9–10) miss, same definition;
+    /// `None` when [`ClosureCheck::new`] was not handed its Γ_n.
     pub screened: Option<f64>,
-    /// Its standard error.
+    /// Its jackknife error.
     pub screened_err: Option<f64>,
+    /// Degrees of freedom of both errors (units − 1).
+    pub dof: usize,
 }
 
 /// The closures of the thermal sheet against its exact S_n (a `sample` run), band by band.
@@ -151,90 +155,210 @@ pub struct ClosureCheck {
     pub modes: ModeKind,
     /// The bands (the validity map's edges, [`super::validity::band_edges`]).
     pub bands: Vec<ClosureBand>,
-    /// The first order's miss over every orbit with |n| ≥ 2, and its error.
+    /// The first order's miss over every independent mode with |n| ≥ 2, and its error.
     pub first_order_all: Option<(f64, f64)>,
     /// The screened closure's, when given.
     pub screened_all: Option<(f64, f64)>,
-}
-
-/// One orbit's |n| and each closure's (miss, error).
-type OrbitMiss = (f64, (f64, f64), Option<(f64, f64)>);
-
-/// Inverse-variance mean of (value, error) pairs with error > 0, and its standard error.
-fn weighted(points: &[(f64, f64)]) -> Option<(f64, f64)> {
-    let (mut sw, mut swx) = (0.0, 0.0);
-    for &(x, e) in points {
-        if e > 0.0 && x.is_finite() {
-            sw += 1.0 / (e * e);
-            swx += x / (e * e);
-        }
-    }
-    (sw > 0.0).then(|| (swx / sw, sw.sqrt().recip()))
+    /// Degrees of freedom of the errors (units − 1).
+    pub dof: usize,
 }
 
 impl ClosureCheck {
-    /// Compare closures with the exact orbit means `m` (of a white-noise sample on `ms` at
-    /// coupling `g`): `first_order` the first-order SCE's Γ on [`ModeSet::index`] (as
+    /// Compare closures with the exact S_n of a white-noise sample on `ms` at coupling `g`,
+    /// given as its units `u` ([`crate::langevin::stats::units`]: runs, or a single run's
+    /// batches): `first_order` the first-order SCE's Γ on [`ModeSet::index`] (as
     /// [`crate::lattice::sce_gamma`] gives it), `screened` the screened closure's, if known.
-    /// Each closure's S is 1/(2Γ_n).
+    /// Each closure's S is 1/(2Γ_n). The miss of a band is a nonlinear function of the run means
+    /// (a mean of S_pred/S), so its error is the delete-one jackknife between units — the
+    /// crate's one error rule — not an inverse-variance mean over orbits (which share the run's
+    /// slow modes and would understate it).
     pub fn new(
-        m: &crate::langevin::Moments,
+        u: &crate::langevin::stats::Units,
         ms: &ModeSet,
         g: f64,
         first_order: &[f64],
         screened: Option<&[f64]>,
     ) -> Self {
-        // One representative per orbit: (|n|, miss and error of each closure).
-        let miss = |gamma: &[f64], j: usize, x: i64, y: i64| {
-            let s = 0.5 / gamma[ms.index(x, y)];
-            (s / m.s[j] - 1.0, s / m.s[j] * m.s_err[j] / m.s[j])
-        };
-        let reps: Vec<OrbitMiss> = m
+        let edges = super::validity::band_edges(ms.n, ms.n_max());
+        let nb = edges.len() - 1;
+        let radius: Vec<f64> = u
             .modes
             .iter()
-            .enumerate()
-            .filter(|&(_, &(x, y))| crate::langevin::orbit(x, y)[0] == (x, y))
-            .map(|(j, &(x, y))| {
-                (
-                    ((x * x + y * y) as f64).sqrt(),
-                    miss(first_order, j, x, y),
-                    screened.map(|s| miss(s, j, x, y)),
-                )
-            })
+            .map(|&(x, y)| ((x * x + y * y) as f64).sqrt())
             .collect();
-        let edges = super::validity::band_edges(ms.n, ms.n_max());
-        let mut bands = Vec::new();
-        for w in edges.windows(2) {
-            let inside: Vec<_> = reps
+        let member: Vec<Option<usize>> = radius
+            .iter()
+            .map(|&r| edges.windows(2).position(|w| r >= w[0] - 1e-9 && r < w[1]))
+            .collect();
+        let s_of = |gamma: &[f64]| -> Vec<f64> {
+            u.modes
                 .iter()
-                .filter(|r| r.0 >= w[0] - 1e-9 && r.0 < w[1])
+                .map(|&(x, y)| 0.5 / gamma[ms.index(x, y)])
+                .collect()
+        };
+        // Orbit-averaged units: the stationary S is constant on orbits, so this only removes
+        // noise; the jackknife still runs over the units.
+        let units = u.orbit_averaged();
+        // Band means of S_pred/m − 1 over the independent modes, then over |n| ≥ 2.
+        let stat = |pred: &[f64], m: &[f64]| -> Vec<Option<f64>> {
+            let (mut sum, mut cnt) = (vec![0.0; nb + 1], vec![0usize; nb + 1]);
+            for (j, &b) in member.iter().enumerate() {
+                let e = pred[j] / m[j] - 1.0;
+                if let Some(b) = b {
+                    sum[b] += e;
+                    cnt[b] += 1;
+                }
+                if radius[j] >= 2.0 - 1e-9 {
+                    sum[nb] += e;
+                    cnt[nb] += 1;
+                }
+            }
+            sum.iter()
+                .zip(&cnt)
+                .map(|(s, &c)| (c > 0).then(|| s / c as f64))
+                .collect()
+        };
+        let s_first = s_of(first_order);
+        let first = jackknife_many(&units, nb + 1, |m| stat(&s_first, m));
+        let second = screened.map(|gm| {
+            let s_scr = s_of(gm);
+            jackknife_many(&units, nb + 1, |m| stat(&s_scr, m))
+        });
+        let scr = |b: usize| second.as_ref().and_then(|v| v[b]);
+        let mut bands = Vec::new();
+        for (b, w) in edges.windows(2).enumerate() {
+            let Some(f) = first[b] else { continue };
+            let mut orbits: Vec<(i64, i64)> = (0..u.modes.len())
+                .filter(|&j| member[j] == Some(b))
+                .map(|j| crate::langevin::orbit(u.modes[j].0, u.modes[j].1)[0])
                 .collect();
-            let f: Vec<(f64, f64)> = inside.iter().map(|r| r.1).collect();
-            let Some((first, first_err)) = weighted(&f) else {
-                continue;
-            };
-            let s: Option<Vec<(f64, f64)>> = inside.iter().map(|r| r.2).collect();
-            let sc = s.as_deref().and_then(weighted);
+            orbits.sort_unstable();
+            orbits.dedup();
             bands.push(ClosureBand {
                 n_lo: w[0],
                 n_hi: w[1].min(ms.n_max()),
-                orbits: inside.len(),
-                first_order: first,
-                first_order_err: first_err,
-                screened: sc.map(|p| p.0),
-                screened_err: sc.map(|p| p.1),
+                orbits: orbits.len(),
+                first_order: f.value,
+                first_order_err: f.err,
+                screened: scr(b).map(|e| e.value),
+                screened_err: scr(b).map(|e| e.err),
+                dof: f.dof,
             });
         }
-        let beyond: Vec<_> = reps.iter().filter(|r| r.0 >= 2.0).collect();
-        let f: Vec<(f64, f64)> = beyond.iter().map(|r| r.1).collect();
-        let s: Option<Vec<(f64, f64)>> = beyond.iter().map(|r| r.2).collect();
         ClosureCheck {
             g,
             n: ms.n,
             modes: ms.kind,
             bands,
-            first_order_all: weighted(&f),
-            screened_all: s.as_deref().and_then(weighted),
+            first_order_all: first[nb].map(|e| (e.value, e.err)),
+            screened_all: scr(nb).map(|e| (e.value, e.err)),
+            dof: u.dof(),
         }
+    }
+}
+
+/// The local exponent of a lattice S_n = 1/(2Γ_n) along a ray: η(|n|) = 4 + d ln S/d ln|n|
+/// (THEORY.md §10's convention, S ~ |n|^{−(4−η)}: η = 0 linear, 1 at first order, 0.821 in the
+/// continuum SCSA), between consecutive points of the ray at `degrees`, placed at their
+/// geometric mean |n|. Γ is on [`ModeSet::index`].
+pub fn local_eta(ms: &ModeSet, gamma: &[f64], degrees: f64) -> Curve {
+    ms.ray(degrees)
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let ra = ((a.0 * a.0 + a.1 * a.1) as f64).sqrt();
+            let rb = ((b.0 * b.0 + b.1 * b.1) as f64).sqrt();
+            let (ga, gb) = (gamma[ms.index(a.0, a.1)], gamma[ms.index(b.0, b.1)]);
+            // d ln S = −d ln Γ.
+            ((ra * rb).sqrt(), 4.0 - (gb / ga).ln() / (rb / ra).ln())
+        })
+        .collect()
+}
+
+/// The continuum SCSA's η (Le Doussal & Radzihovsky 1992; THEORY.md §10), S ~ q^{−(4−η)}.
+pub const ETA_SCSA: f64 = 0.821;
+/// Fourier Monte Carlo's η and its error (Tröster, arXiv:1303.3726).
+pub const ETA_FMC: (f64, f64) = (0.795, 0.010);
+/// The first order's η (Γ ~ q³ in the nonlinear regime, `continuum::white`).
+pub const ETA_FIRST: f64 = 1.0;
+
+/// One lattice solution's local exponent ([`local_eta`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EtaCurve {
+    /// Coupling.
+    pub g: f64,
+    /// Half-width N.
+    pub n: usize,
+    /// The closure solved.
+    pub closure: crate::lattice::Closure,
+    /// g·n_max (the first-order continuum is scale-free, η = 1 exactly, at g·n_max = G* =
+    /// 0.94).
+    pub g_nmax: f64,
+    /// η(|n|) along the ray.
+    pub eta: Curve,
+}
+
+/// The thermal sheet's exponent on the lattice: η(|n|) of white-noise solutions for several
+/// (closure, g, N), beside the published values.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThermalExponent {
+    /// Mode set.
+    pub modes: ModeKind,
+    /// The ray's angle, degrees.
+    pub degrees: f64,
+    /// One per solve.
+    pub curves: Vec<EtaCurve>,
+    /// [`ETA_SCSA`].
+    pub eta_scsa: f64,
+    /// [`ETA_FMC`].
+    pub eta_fmc: (f64, f64),
+    /// [`ETA_FIRST`].
+    pub eta_first: f64,
+}
+
+impl ThermalExponent {
+    /// An empty set of curves on `kind` along the ray at `degrees`.
+    pub fn new(kind: ModeKind, degrees: f64) -> Self {
+        ThermalExponent {
+            modes: kind,
+            degrees,
+            curves: Vec::new(),
+            eta_scsa: ETA_SCSA,
+            eta_fmc: ETA_FMC,
+            eta_first: ETA_FIRST,
+        }
+    }
+
+    /// Solve the white lattice SCE with `closure` at (g, N) and add its η(|n|); returns the
+    /// solution's Γ for a caller that also wants it.
+    ///
+    /// # Errors
+    /// Invalid g or N; lattice solver errors.
+    pub fn add(&mut self, g: f64, n: usize, closure: crate::lattice::Closure) -> Result<Vec<f64>> {
+        let ms = ModeSet::new(self.modes, n)?;
+        let model = Model::with_noise(g, ms.clone(), Noise::White)?;
+        // 1e-10, not the default 1e-12: at N ≥ 128 and g = 0 the screened iteration stalls
+        // at a residual of 3e-12 (round-off of Π's FFT route), and a local slope needs far
+        // less than either.
+        let params = crate::lattice::solve::LatticeParams {
+            tol: 1e-10,
+            ..Default::default()
+        };
+        let gamma = crate::lattice::solve_with(
+            &model,
+            closure,
+            params,
+            std::time::Instant::now(),
+            &crate::observe::Quiet,
+        )?
+        .gamma;
+        self.curves.push(EtaCurve {
+            g,
+            n,
+            closure,
+            g_nmax: g * ms.n_max(),
+            eta: local_eta(&ms, &gamma, self.degrees),
+        });
+        Ok(gamma)
     }
 }

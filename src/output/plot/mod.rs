@@ -15,7 +15,7 @@ pub use figures::lattice::{lattice_ab_panels, lattice_heatmap, lattice_rays};
 pub use figures::ode::ode_figure;
 pub use figures::simulation::{sim_ab_panels, sim_structure_panels};
 pub use figures::structure_theory::structure_theory;
-pub use figures::thermal::thermal_regimes;
+pub use figures::thermal::{thermal_closures, thermal_exponent, thermal_regimes};
 pub use figures::validity::{collapse, excess_vs_g};
 pub use figures::work_precision::{
     step_work_precision, work_precision, StepWorkPrecision, WorkPrecision,

@@ -122,3 +122,133 @@ pub fn thermal_regimes(r: &ThermalRegimes) -> Vec<LineChart> {
         },
     ]
 }
+
+/// The local exponent η(|n|) = 4 + d ln S/d ln|n| of each lattice solution (first order
+/// dashed, screened solid; colour by (g, N)) beside the published η: the continuum SCSA's,
+/// Fourier Monte Carlo's and the first order's, dotted.
+pub fn thermal_exponent(r: &crate::analysis::thermal::ThermalExponent) -> LineChart {
+    use crate::lattice::Closure;
+    let mut series = Vec::new();
+    let mut keys: Vec<(u64, usize)> = Vec::new();
+    let (mut x_hi, mut lo, mut hi) = (2.0f64, 0.6f64, 1.1f64);
+    for c in &r.curves {
+        let key = (c.g.to_bits(), c.n);
+        let k = keys.iter().position(|x| *x == key).unwrap_or_else(|| {
+            keys.push(key);
+            keys.len() - 1
+        });
+        for p in &c.eta {
+            x_hi = x_hi.max(p.0);
+            lo = lo.min(p.1);
+            hi = hi.max(p.1);
+        }
+        series.push(Series {
+            label: format!(
+                "{}, g = {}, N = {}",
+                match c.closure {
+                    Closure::First => "first order",
+                    Closure::Screened => "screened (SCSA)",
+                },
+                sig(c.g, 3),
+                c.n
+            ),
+            points: c.eta.clone(),
+            style: match c.closure {
+                Closure::First => Style::Dashed,
+                Closure::Screened => Style::Solid,
+            },
+            color: 1 + k % 5,
+        });
+    }
+    for (y, label) in [
+        (r.eta_first, format!("η = {} (first order)", r.eta_first)),
+        (r.eta_scsa, format!("η = {} (continuum SCSA)", r.eta_scsa)),
+        (
+            r.eta_fmc.0,
+            format!("η = {} ± {} (Fourier MC)", r.eta_fmc.0, r.eta_fmc.1),
+        ),
+    ] {
+        series.push(Series {
+            label,
+            points: vec![(1.0, y), (x_hi, y)],
+            style: Style::Dotted,
+            color: 0,
+        });
+    }
+    LineChart {
+        title: format!("White noise: local η along {}° ({:?})", r.degrees, r.modes),
+        x_label: "|n| (log)".into(),
+        y_label: "η = 4 + d ln S/d ln|n|".into(),
+        x_range: (1.0, x_hi),
+        y_range: (lo.max(-1.0) - 0.05, hi.min(3.0) + 0.05),
+        series,
+        vlines: vec![],
+        error_bars: vec![],
+        legend: LegendPos::LowerRight,
+        x_log: true,
+        y_log: false,
+    }
+}
+
+/// Each closure's miss S_closure/S_exact − 1 (%) by band of |n| (at the band's middle) for each
+/// [`crate::analysis::thermal::ClosureCheck`]: first order crosses, screened circles, with their
+/// jackknife errors; colour by (g, N).
+pub fn thermal_closures(checks: &[crate::analysis::thermal::ClosureCheck]) -> LineChart {
+    let mut series = Vec::new();
+    let mut bars = Vec::new();
+    let (mut lo, mut hi, mut x_hi) = (-5.0f64, 5.0f64, 2.0f64);
+    for (k, c) in checks.iter().enumerate() {
+        let color = 1 + k % 5;
+        let mid = |b: &crate::analysis::thermal::ClosureBand| 0.5 * (b.n_lo + b.n_hi);
+        let first: Vec<(f64, f64, f64)> = c
+            .bands
+            .iter()
+            .map(|b| (mid(b), 100.0 * b.first_order, 100.0 * b.first_order_err))
+            .collect();
+        let scr: Vec<(f64, f64, f64)> = c
+            .bands
+            .iter()
+            .filter_map(|b| Some((mid(b), 100.0 * b.screened?, 100.0 * b.screened_err?)))
+            .collect();
+        for p in first.iter().chain(&scr) {
+            lo = lo.min(p.1 - p.2);
+            hi = hi.max(p.1 + p.2);
+            x_hi = x_hi.max(p.0);
+        }
+        bars.push((series.len(), first.clone()));
+        series.push(Series {
+            label: format!("first order, g = {}, N = {}", sig(c.g, 3), c.n),
+            points: first.iter().map(|p| (p.0, p.1)).collect(),
+            style: Style::Crosses,
+            color,
+        });
+        if !scr.is_empty() {
+            bars.push((series.len(), scr.clone()));
+            series.push(Series {
+                label: format!("screened (SCSA), g = {}, N = {}", sig(c.g, 3), c.n),
+                points: scr.iter().map(|p| (p.0, p.1)).collect(),
+                style: Style::Circles,
+                color,
+            });
+        }
+    }
+    series.push(Series {
+        label: String::new(),
+        points: vec![(0.0, 0.0), (x_hi * 1.05, 0.0)],
+        style: Style::Dotted,
+        color: 0,
+    });
+    LineChart {
+        title: "White noise: the closures against the exact S_n (sample)".into(),
+        x_label: "|n| (band middle)".into(),
+        y_label: "S_closure/S_exact − 1 (%)".into(),
+        x_range: (0.0, x_hi * 1.05),
+        y_range: (lo - 2.0, hi + 2.0),
+        series,
+        vlines: vec![],
+        error_bars: bars,
+        legend: LegendPos::LowerRight,
+        x_log: false,
+        y_log: false,
+    }
+}

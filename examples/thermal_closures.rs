@@ -1,0 +1,143 @@
+//! The closures of the thermal sheet against its exact law (issue 20, "the exact check"): the
+//! first-order SCE and the screened closure (with white noise the lattice SCSA, THEORY.md
+//! §9–10) against the exact S_n of `sample` (MALA with the exponential proposal, no step bias),
+//! band by band of |n|, at N = 4, 8, 12 (square box) and g = 0.01, 0.1, 1. Each cell samples 6
+//! independent runs; every error is the delete-one jackknife between them (5 degrees of
+//! freedom, `analysis::jackknife`), of the band mean of S_closure/S_exact − 1.
+//!
+//! Run: `cargo run --release --example thermal_closures [-- --quick]` (full: about 5 CPU
+//! minutes). Writes docs/thermal_closures.csv and prints the markdown table of
+//! docs/benchmarks.md with the CPU time (getrusage, the machine is shared) of each sample and
+//! each screened solve.
+
+use fvk_sce::analysis::thermal::ClosureCheck;
+use fvk_sce::langevin::{stats::units, Integrator, LangevinSim, Quiet, SimConfig};
+use fvk_sce::lattice::{sce_gamma_with, Closure};
+use fvk_sce::model::{Model, Noise};
+use fvk_sce::modes::{ModeKind, ModeSet};
+use fvk_sce::sysinfo::cpu_seconds;
+
+fn pct(x: f64) -> String {
+    format!("{:+.2}", 100.0 * x)
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let scale = if quick { 10 } else { 1 };
+    let mut csv = String::from(
+        "g,n,band_lo,band_hi,orbits,first_miss,first_err,screened_miss,screened_err,dof\n",
+    );
+    println!(
+        "| g | N | band | orbits | exact S (band mean) | first order S/S_exact − 1 (%) | screened (SCSA) S/S_exact − 1 (%) |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    let mut costs = Vec::new();
+    for g in [0.01, 0.1, 1.0] {
+        for n in [4usize, 8, 12] {
+            let ms = ModeSet::new(ModeKind::Square, n).unwrap();
+            let model = Model::with_noise(g, ms.clone(), Noise::White).unwrap();
+            let first = sce_gamma_with(&model, Closure::First).unwrap();
+            let t0 = cpu_seconds();
+            let screened = sce_gamma_with(&model, Closure::Screened).unwrap();
+            let cpu_screened = cpu_seconds() - t0;
+            // The steps of examples/thermal_exact.rs: acceptance near one half or above, ε
+            // smaller as the number of coordinates and the nonlinearity grow.
+            let eps = match (n, g >= 1.0) {
+                (4, false) => 0.25,
+                (8, false) => 0.15,
+                (_, false) => 0.1,
+                (4, true) => 1.0,
+                (8, true) => 0.6,
+                _ => 0.4,
+            };
+            let steps = match n {
+                4 => 400_000,
+                8 => 150_000,
+                _ => 100_000,
+            } / scale as u64;
+            let cfg = SimConfig {
+                g,
+                n,
+                modes: ModeKind::Square,
+                dt: eps,
+                steps,
+                burn_in: steps / 10,
+                runs: 6,
+                seed: 20,
+                integrator: Integrator::MalaExp,
+                linear: false,
+                first_run: 0,
+                sce_start: true,
+                corr_lags: None,
+                precision: fvk_sce::langevin::Precision::F64,
+                noise: Noise::White,
+            };
+            let t0 = cpu_seconds();
+            let (ck, _) = LangevinSim::new(&cfg, Some(first.clone()))
+                .unwrap()
+                .run(None, steps, &Quiet, &mut |_| Ok(()))
+                .unwrap();
+            let cpu_sample = cpu_seconds() - t0;
+            costs.push((g, n, cpu_sample, cpu_screened));
+            let u = units(&ck).unwrap();
+            let m = fvk_sce::langevin::stats::moments_of(&u);
+            let check = ClosureCheck::new(&u, &ms, g, &first, Some(&screened));
+            let edges: Vec<(f64, f64)> = check.bands.iter().map(|b| (b.n_lo, b.n_hi)).collect();
+            for b in &check.bands {
+                // The exact S's band mean, for scale.
+                let inside: Vec<f64> = m
+                    .modes
+                    .iter()
+                    .zip(&m.s)
+                    .filter(|((x, y), _)| {
+                        let r = ((x * x + y * y) as f64).sqrt();
+                        r >= b.n_lo - 1e-9 && (r < b.n_hi || (b.n_hi == edges.last().unwrap().1))
+                    })
+                    .map(|(_, s)| *s)
+                    .collect();
+                let s_mean = inside.iter().sum::<f64>() / inside.len().max(1) as f64;
+                let (sc, se) = (b.screened.unwrap(), b.screened_err.unwrap());
+                println!(
+                    "| {g} | {n} | {:.2}–{:.2} | {} | {:.3e} | {} ± {} | {} ± {} |",
+                    b.n_lo,
+                    b.n_hi,
+                    b.orbits,
+                    s_mean,
+                    pct(b.first_order),
+                    pct(b.first_order_err).trim_start_matches('+'),
+                    pct(sc),
+                    pct(se).trim_start_matches('+'),
+                );
+                csv.push_str(&format!(
+                    "{g},{n},{},{},{},{},{},{sc},{se},{}\n",
+                    b.n_lo, b.n_hi, b.orbits, b.first_order, b.first_order_err, b.dof
+                ));
+            }
+            if let (Some(f), Some(s)) = (check.first_order_all, check.screened_all) {
+                println!(
+                    "| {g} | {n} | **all \\|n\\| ≥ 2** | | | **{} ± {}** | **{} ± {}** |",
+                    pct(f.0),
+                    pct(f.1).trim_start_matches('+'),
+                    pct(s.0),
+                    pct(s.1).trim_start_matches('+'),
+                );
+                csv.push_str(&format!(
+                    "{g},{n},2,all,,{},{},{},{},{}\n",
+                    f.0, f.1, s.0, s.1, check.dof
+                ));
+            }
+        }
+    }
+    println!("\n| g | N | sample CPU s (6 runs) | screened solve CPU s |");
+    println!("|---|---|---|---|");
+    for (g, n, a, b) in &costs {
+        println!("| {g} | {n} | {a:.1} | {b:.3} |");
+    }
+    let path = if quick {
+        "target/thermal_closures_quick.csv"
+    } else {
+        "docs/thermal_closures.csv"
+    };
+    fvk_sce::output::write_file(std::path::Path::new(path), &csv).unwrap();
+    eprintln!("wrote {path}");
+}

@@ -79,6 +79,10 @@ pub struct ValidityArgs {
     /// Seed of every cell.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// The forcing of every cell: conserved (the paper's) or white (the thermal sheet; each
+    /// cell then against the white SCE). Conserved cells keep their cache files.
+    #[arg(long, value_enum, default_value_t = NoiseArg::Conserved)]
+    pub noise: NoiseArg,
     /// Directory for the cache of cells (a killed sweep resumes from it) and the figures.
     #[arg(long, default_value = "validity")]
     pub out: PathBuf,
@@ -280,7 +284,7 @@ pub enum ModesArg {
     Disk,
 }
 
-/// The noise of `lattice` and `simulate`.
+/// The noise of `lattice`, `simulate` and `validity`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum NoiseArg {
     /// Variance |n|^2 per mode (the paper's).

@@ -19,6 +19,7 @@
 use crate::analysis::validity::{bands, Band, Prediction};
 use crate::error::{Error, Param, Range, Result};
 use crate::langevin::{stats::units, Checkpoint, Integrator, Observe, SimConfig};
+use crate::model::Noise;
 use crate::modes::{ModeKind, ModeSet};
 use crate::zero_d::{self, Field, ZeroDPoint};
 use serde::Serialize;
@@ -265,6 +266,9 @@ pub struct Cell {
     pub retried: bool,
     /// Why the cell has no result, if it failed twice.
     pub error: Option<String>,
+    /// The forcing; absent from the JSON when conserved (the map's form before the choice).
+    #[serde(skip_serializing_if = "Noise::is_conserved")]
+    pub noise: Noise,
 }
 
 /// The whole map, with the 0-D curves.
@@ -380,6 +384,7 @@ pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
         dof: u.dof(),
         retried,
         error: None,
+        noise: c.noise,
     })
 }
 
@@ -398,12 +403,26 @@ impl Plan {
     /// # Errors
     /// Invalid parameters; lattice solver errors.
     pub fn new(p: &ValidityParams) -> Result<Self> {
+        Self::with_noise(p, Noise::Conserved)
+    }
+
+    /// Plan every cell of `p` with the forcing `noise`: each cell's SCE, step and excess are
+    /// those of its own noise (for white noise S_SCE = 1/(2Γ_n) of the white SCE). The noise is
+    /// part of each cell's configuration and so of its cache key, which for conserved noise is
+    /// the one [`Plan::new`] always had (the configuration leaves conserved noise out of its
+    /// JSON): caches of earlier sweeps stay valid.
+    ///
+    /// # Errors
+    /// As [`Plan::new`].
+    pub fn with_noise(p: &ValidityParams, noise: Noise) -> Result<Self> {
         p.validate()?;
         let mut cells = Vec::new();
         for (g, n, kind) in p.cells() {
-            let sce =
-                crate::lattice::sce_gamma(&crate::model::Model::new(g, ModeSet::new(kind, n)?)?)?;
-            cells.push((plan_cell(g, n, kind, &sce, p), sce));
+            let model = crate::model::Model::with_noise(g, ModeSet::new(kind, n)?, noise)?;
+            let sce = crate::lattice::sce_gamma(&model)?;
+            let mut cfg = plan_cell(g, n, kind, &sce, p);
+            cfg.noise = noise;
+            cells.push((cfg, sce));
         }
         Ok(Plan {
             cells,
@@ -572,6 +591,7 @@ impl Plan {
                         dof: half.runs - 1,
                         retried: true,
                         error: Some(format!("{first}; at half the step: {second}")),
+                        noise: cfg.noise,
                     },
                     Err(e) => return Err(e),
                 }

@@ -42,7 +42,7 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
         runs: a.runs,
         seed: a.seed,
     };
-    let plan = Plan::new(&p)?;
+    let plan = Plan::with_noise(&p, super::noise_of(a.noise))?;
     let st = plan.status(&a.out, shard);
     if a.status {
         if a.output.json {
@@ -178,6 +178,13 @@ fn write_outputs(a: &ValidityArgs, r: &ValidityResult) -> Result<()> {
 
 /// One line per cell, then the bands of each.
 fn print_cells(cells: &[Cell]) {
+    if let Some(c) = cells.iter().find(|c| !c.noise.is_conserved()) {
+        println!(
+            "{} noise: excess against the {} first-order SCE",
+            c.noise.name(),
+            c.noise.name()
+        );
+    }
     let mut t = Table::new([
         "g",
         "N",

@@ -274,3 +274,57 @@ fn sample_refuses_bad_steps_with_one_line() {
         &["--lags"],
     );
 }
+
+#[test]
+fn white_lattice_rays_have_no_fits_and_say_why() {
+    let doc = json_of(&[
+        "lattice", "--g", "0.1", "--n", "4", "--noise", "white", "--json",
+    ]);
+    for ray in doc["angles"].as_array().unwrap() {
+        assert!(
+            ray.get("fit").is_none() && ray.get("f_theta").is_none(),
+            "{ray}"
+        );
+        assert!(ray["S"].as_array().unwrap().len() >= 3);
+    }
+    let conserved = json_of(&["lattice", "--g", "0.1", "--n", "4", "--json"]);
+    assert!(conserved["angles"][0]["fit"]["A"].is_f64());
+    let out = fvk()
+        .args(["lattice", "--g", "0.1", "--n", "4", "--noise", "white"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("no fits of eq:S_n"), "{text}");
+    assert!(!text.contains("A_fit"), "{text}");
+}
+
+#[test]
+fn validity_takes_the_noise_and_keeps_conserved_cache_keys() {
+    let dir = temp_dir("validity");
+    let out = dir.to_str().unwrap();
+    let base = [
+        "validity", "--g", "1", "--n", "2", "--modes", "square", "--budget", "0.3", "--runs", "2",
+        "--out", out, "--json",
+    ];
+    let c = json_of(&base);
+    assert!(c["cells"][0].get("noise").is_none());
+    let files = |d: &std::path::Path| std::fs::read_dir(d.join("cache")).unwrap().count();
+    let before = files(&dir);
+    // --noise conserved is the default: the same cache file, read, not rerun.
+    let mut same = base.to_vec();
+    same.extend(["--noise", "conserved"]);
+    assert_eq!(json_of(&same)["cells"], c["cells"]);
+    assert_eq!(files(&dir), before);
+    let mut white = base.to_vec();
+    white.extend(["--noise", "white"]);
+    let w = json_of(&white);
+    assert_eq!(w["cells"][0]["noise"], "white");
+    assert!(files(&dir) > before);
+    // Against its own (white) SCE, not the conserved one: at g = 1, N = 2 nearly linear, so the
+    // excess is small; against the conserved S_SCE it would be off by |n|² (a factor 1–8).
+    assert!(
+        w["cells"][0]["excess_all"].as_f64().unwrap().abs() < 0.2,
+        "{w}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,7 +1,9 @@
 //! The lattice solution against the continuum along rays (THEORY.md §6), with the paper's S_n
 //! form (`eq:S_n`) fitted on each ray and f(θ) = B_fit/B_theory as in the paper's footnote.
 //!
-//! S_n = |n|²/(2Γ_n) (`eq:2pt 0 order`); the continuum's is |n|²/(2 n_max⁴ Γ(|n|/n_max)).
+//! S_n = |n|²/(2Γ_n) (`eq:2pt 0 order`); the continuum's is |n|²/(2 n_max⁴ Γ(|n|/n_max)). With
+//! white noise S_n = 1/(2Γ_n) against the white continuum, and no fit (the form is conserved
+//! noise's).
 
 use crate::error::Result;
 use crate::fit::{fit_s_form, Fit};
@@ -27,10 +29,13 @@ pub struct Ray {
     pub s_continuum: Vec<f64>,
     /// S/S_continuum − 1.
     pub rel_dev: Vec<f64>,
-    /// The S_n form fitted on this ray (`None` with fewer than 3 points, N ≤ 2).
+    /// The S_n form fitted on this ray (`None` with fewer than 3 points, N ≤ 2, and for white
+    /// noise, whose S does not have the form: then absent from the JSON).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub fit: Option<Fit>,
     /// f(θ) = B_fit / B_theory with B_theory the paper's eq:B theory (series to g³), as in the
-    /// paper's footnote.
+    /// paper's footnote; absent where `fit` is.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub f_theta: Option<f64>,
 }
 
@@ -95,7 +100,10 @@ pub fn compare_with(
             dev.push(si / sci - 1.0);
             max_dev = max_dev.max((si / sci - 1.0).abs());
         }
-        let fit = if n.len() >= 3 {
+        // eq:S_n is the conserved noise's form (S → |n|²/(2g|n|⁴) at large |n|, the paper's
+        // A and B): white noise's S has another shape (THEORY.md §10), and fitting it there
+        // would print numbers that mean nothing, so the white rays have no fit.
+        let fit = if n.len() >= 3 && problem.noise.is_conserved() {
             Some(fit_s_form(&n, &s, nm, a0, b0)?)
         } else {
             None

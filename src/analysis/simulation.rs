@@ -29,7 +29,9 @@ pub struct SimRay {
     #[serde(rename = "S_sce")]
     pub s_sce: Vec<f64>,
     /// `eq:S_n` fitted with A, B free (least squares on ln S, unweighted), with `A_err`,
-    /// `B_err` from the jackknife over runs (None below 3 points).
+    /// `B_err` from the jackknife over runs (None below 3 points, and for white noise, whose S
+    /// is not of that form: then absent from the JSON).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub fit: Option<Fit>,
 }
 
@@ -56,6 +58,8 @@ pub struct SimResult {
     pub integrator: Integrator,
     /// Cubic term dropped.
     pub linear: bool,
+    /// The forcing (always in the JSON, as `"noise"`).
+    pub noise: crate::model::Noise,
     /// Precision of the cubic term.
     pub precision: Precision,
     /// Steps per second summed over the runs in flight (this invocation only).
@@ -189,7 +193,9 @@ impl SimResult {
                 ray.s_err.push(m.s_err[j]);
                 ray.s_sce.push(pred.s[j]);
             }
-            if ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3 {
+            // eq:S_n is the conserved noise's form; a white run's rays are not fitted.
+            if ray.s.iter().all(|v| *v > 0.0) && ray.n.len() >= 3 && ck.config.noise.is_conserved()
+            {
                 ray.fit = Some(ray_fit(&u, &members, &ray, ms.n_max(), (a0, b0))?);
             }
             angles.push(ray);
@@ -213,6 +219,7 @@ impl SimResult {
             integrator: cfg.integrator,
             precision: cfg.precision,
             linear: cfg.linear,
+            noise: cfg.noise,
             steps_per_second,
             s,
             s_err: e,

@@ -494,7 +494,7 @@ fn simulate(a: SimulateArgs) -> Result<()> {
     let start = fvk_sce::theory::Theory::new()?.fit_start(g);
     let sce = plan.sce().expect("the plan holds the SCE it was given");
     let r = SimResult::from_parts(&ck, rate, sce, start)?;
-    print_sim(&r, ck.config.noise, a.output.json);
+    print_sim(&r, a.output.json);
     Ok(())
 }
 
@@ -538,21 +538,20 @@ fn merge(a: MergeArgs) -> Result<()> {
         return sample::merged(&ck, a.output.json);
     }
     let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
-    print_sim(&r, ck.config.noise, a.output.json);
+    print_sim(&r, a.output.json);
     Ok(())
 }
 
-fn print_sim(r: &fvk_sce::langevin::sim::SimResult, noise: fvk_sce::model::Noise, json: bool) {
+fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
     if json {
-        // SimResult does not carry the noise; the document gains it here, as "noise" beside
-        // the configuration's other fields.
-        let mut doc = serde_json::to_value(r).expect("result structs always serialise");
-        doc["noise"] = serde_json::Value::from(noise.name());
-        println!("{}", to_json(&doc));
+        println!("{}", to_json(r));
         return;
     }
-    if !noise.is_conserved() {
-        println!("{} noise", noise.name());
+    if !r.noise.is_conserved() {
+        println!(
+            "{} noise (no fits of eq:S_n: that form is the conserved noise's)",
+            r.noise.name()
+        );
     }
     tables::simulation(r);
 }

@@ -180,6 +180,28 @@ pub fn lattice(r: &LatticeReport) {
         r.residual,
         r.seconds
     );
+    if !r.noise.is_conserved() {
+        // The rays' fits are of eq:S_n, the conserved noise's form; tables::lattice says so
+        // instead of printing dashes without a reason.
+        let mut t = Table::new(["angle", "points", "max |S/S_cont - 1|"]);
+        for ray in &r.angles {
+            let dev = ray.rel_dev.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            t.push([
+                format!("{}", ray.degrees),
+                ray.n.len().to_string(),
+                format!("{dev:.3e}"),
+            ]);
+        }
+        print!("{}", t.render());
+        println!(
+            "max deviation from the white continuum: {:.3e} on the rays, {:.3e} over all modes",
+            r.max_rel_dev, r.max_rel_dev_all_modes
+        );
+        println!(
+            "no fits of eq:S_n: that form (A, B, f(theta)) is the conserved noise's; white noise's S is not of it (THEORY.md §10)"
+        );
+        return;
+    }
     let mut t = Table::new([
         "angle",
         "points",

@@ -158,6 +158,7 @@ def simulate(
     precision=None,
     checkpoint=False,
     progress=True,
+    noise="conserved",
 ):
     """Langevin simulation of the nondimensional overdamped FvK equation (eq:fvk fourier dmnless),
     dξ_n/dt = -g|n|⁴ξ_n - N_n(ξ) + η_n with conserved noise <η_n η_n'> = |n|² δ δ(t - t'),
@@ -209,6 +210,9 @@ def simulate(
         a Dask task can return it (python/examples/dask_ensemble.py).
     progress : bool
         Print a progress line on stderr.
+    noise : {"conserved", "white"}
+        The forcing: variance |n|² per mode (the paper's) or 1 (the thermal sheet, stationary
+        law exp(-2E), linear S_n = 1/(2g|n|⁴); its rays are not fitted).
 
     Returns
     -------
@@ -227,7 +231,7 @@ def simulate(
     raw = _native._simulate(
         g, n, dt, steps, runs, integrator, modes, burn_in, seed,
         bool(linear), bool(sce_start), first_run, corr_lags, precision, bool(checkpoint),
-        bool(progress),
+        bool(progress), noise,
     )
     return _arrays(raw)
 
@@ -307,6 +311,7 @@ def validity(
     seed=1,
     out="validity",
     progress=True,
+    noise="conserved",
 ):
     """Where the first-order SCE holds: the validity map of ``fvk-sce validity``, the same Rust
     underneath (docs/usage.md, docs/benchmarks.md).
@@ -327,6 +332,8 @@ def validity(
     runs : int >= 2.
     seed : int >= 0.
     out : str or path, the cache directory.
+    noise : "conserved" (the paper's; the cache of earlier sweeps stays valid) or "white" (each
+        cell against the white first-order SCE).
 
     Returns
     -------
@@ -344,6 +351,7 @@ def validity(
         int(seed),
         str(out),
         bool(progress),
+        noise,
     )
     raw["zero_d"] = {k: _columns(v) for k, v in raw["zero_d"].items()}
     return raw

@@ -40,6 +40,7 @@ def lattice(
     modes: Literal["square", "disk"] = "square",
     tol: float = 1e-12,
     iteration: Literal["anderson", "baseline"] = "anderson",
+    noise: Literal["conserved", "white"] = "conserved",
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
 def continuum(
     g: float,
@@ -70,6 +71,7 @@ def simulate(
     precision: Literal["f64", "f32"] | None = None,
     checkpoint: bool = False,
     progress: bool = True,
+    noise: Literal["conserved", "white"] = "conserved",
 ) -> dict[str, Any]: ...
 
 # What merge takes for one job: checkpoint bytes, simulate's result dict, or a file path.
@@ -89,4 +91,5 @@ def validity(
     seed: int = 1,
     out: str | PathLike[str] = "validity",
     progress: bool = True,
+    noise: Literal["conserved", "white"] = "conserved",
 ) -> dict[str, Any]: ...

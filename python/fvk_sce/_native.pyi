@@ -72,6 +72,7 @@ def lattice(
     modes: Literal["square", "disk"] = "square",
     tol: float = 1e-12,
     iteration: Literal["anderson", "baseline"] = "anderson",
+    noise: Literal["conserved", "white"] = "conserved",
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
 def _continuum(
     g: float,
@@ -99,6 +100,7 @@ def _simulate(
     precision: str | None,
     checkpoint: bool,
     progress: bool,
+    noise: str = "conserved",
 ) -> dict[str, Any]: ...
 def _merge(checkpoints: list[bytes]) -> dict[str, Any]: ...
 def _zero_d(field: str, points: int) -> list[dict[str, float]]: ...
@@ -111,6 +113,7 @@ def _validity(
     seed: int,
     out: str,
     progress: bool,
+    noise: str = "conserved",
 ) -> dict[str, Any]: ...
 def _bench_ab(g: float, reps: int) -> float: ...
 def _bench_gamma_exact(q: list[float], g: float, cutoff: float) -> float: ...

@@ -58,6 +58,16 @@ pub fn choice<T: Copy>(name: &str, s: &str, options: &[(&str, T)]) -> PyResult<T
         })
 }
 
+/// The `noise` keyword: "conserved" (the paper's, the default) or "white" (the thermal sheet).
+pub fn noise_kind(s: &str) -> PyResult<fvk_sce::model::Noise> {
+    use fvk_sce::model::Noise;
+    choice(
+        "noise",
+        s,
+        &[("conserved", Noise::Conserved), ("white", Noise::White)],
+    )
+}
+
 /// The `modes` keyword: "square" or "disk".
 pub fn mode_kind(s: &str) -> PyResult<ModeKind> {
     choice(

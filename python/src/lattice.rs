@@ -1,6 +1,6 @@
 //! The discrete self-consistency equation on the lattice (`eq:disc integ equ`): `lattice`.
 
-use crate::convert::{choice, count_usize, grid_to_array, mode_kind, to_py};
+use crate::convert::{choice, count_usize, grid_to_array, mode_kind, noise_kind, to_py};
 use crate::errors::to_pyerr;
 use fvk_sce::modes::ModeKind;
 use numpy::IntoPyArray;
@@ -23,6 +23,9 @@ use std::time::Instant;
 ///     Stop when max |T(Γ)/Γ - 1| <= tol, 0 < tol < 1.
 /// iteration : {"anderson", "baseline"}
 ///     Anderson acceleration in ln Γ, or the plain map Γ <- √(Γ T(Γ)).
+/// noise : {"conserved", "white"}
+///     The forcing: variance |n|² per mode (the paper's) or 1 (the thermal sheet, S = 1/(2Γ),
+///     against the white continuum, no fits of `eq:S_n`).
 ///
 /// Returns
 /// -------
@@ -30,7 +33,7 @@ use std::time::Instant;
 ///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
 ///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
 #[pyfunction]
-#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson"))]
+#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson", noise = "conserved"))]
 fn lattice(
     py: Python<'_>,
     g: f64,
@@ -38,10 +41,12 @@ fn lattice(
     modes: &str,
     tol: f64,
     iteration: &str,
+    noise: &str,
 ) -> PyResult<(PyObject, PyObject)> {
     use fvk_sce::lattice::solve::{Iteration, LatticeParams};
     let n = count_usize("n", n)?;
     let kind = mode_kind(modes)?;
+    let noise = noise_kind(noise)?;
     let iteration = choice(
         "iteration",
         iteration,
@@ -57,7 +62,8 @@ fn lattice(
     };
     let mut r = py
         .allow_threads(|| {
-            fvk_sce::model::Model::of(g, kind, n)
+            fvk_sce::modes::ModeSet::new(kind, n)
+                .and_then(|ms| fvk_sce::model::Model::with_noise(g, ms, noise))
                 .and_then(|m| fvk_sce::analysis::lattice_report::run(&m, params))
         })
         .map_err(to_pyerr)?;

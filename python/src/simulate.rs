@@ -25,7 +25,7 @@ fn chunk_steps(n: usize, runs: usize, steps: u64) -> u64 {
 /// `checkpoint`, the dict gains `"checkpoint"`: the finished checkpoint as JSON bytes, the same
 /// bytes `fvk-sce simulate --out` writes.
 #[pyfunction]
-#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, checkpoint, progress))]
+#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, checkpoint, progress, noise = "conserved"))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate(
     py: Python<'_>,
@@ -45,11 +45,12 @@ fn _simulate(
     precision: Option<&str>,
     checkpoint: bool,
     progress: bool,
+    noise: &str,
 ) -> PyResult<PyObject> {
     use fvk_sce::analysis::simulation::SimResult;
     use fvk_sce::langevin::config::DEFAULT_PRECISION;
     use fvk_sce::langevin::{
-        default_burn_in, Checkpoint, Integrator, LangevinSim, Precision, SimConfig,
+        burn_in_for, Checkpoint, Integrator, LangevinSim, Precision, SimConfig,
     };
     let precision = match precision {
         None => DEFAULT_PRECISION,
@@ -86,7 +87,7 @@ fn _simulate(
         sce_start,
         corr_lags: corr_lags.map(|p| count_usize("corr_lags", p)).transpose()?,
         precision,
-        noise: Default::default(),
+        noise: crate::convert::noise_kind(noise)?,
     };
     let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
     cfg.validate().map_err(to_pyerr)?;
@@ -96,12 +97,16 @@ fn _simulate(
     let mut line = Progress::new(progress, Duration::from_millis(500));
     let started = Instant::now();
     let result = py.allow_threads(|| {
+        // The SCE of this configuration's own noise, as `fvk-sce simulate` solves it: the
+        // default burn-in (20/Γ₁) and the exponential integrators' linear part.
+        let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
+        let ms = fvk_sce::modes::ModeSet::new(cfg.modes, cfg.n)?;
         cfg.burn_in = match burn_in {
             Some(b) => b,
-            None => default_burn_in(cfg.g, cfg.modes, cfg.n, cfg.dt, cfg.steps)?,
+            None => burn_in_for(sce[ms.index(1, 0)], cfg.dt, cfg.steps),
         };
         cfg.validate()?;
-        let sim = LangevinSim::new(&cfg, None)?;
+        let sim = LangevinSim::new(&cfg, Some(sce))?;
         let mut save = |ck: &Checkpoint| -> fvk_sce::Result<()> {
             Python::with_gil(|py| {
                 interrupt.check(py, || {

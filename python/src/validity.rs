@@ -27,7 +27,7 @@ fn _zero_d(py: Python<'_>, field: &str, points: &Bound<'_, PyAny>) -> PyResult<P
 
 /// Raw form of `fvk_sce.validity`: the library's `ValidityResult` as nested dicts and lists.
 #[pyfunction]
-#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress))]
+#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress, noise = "conserved"))]
 #[allow(clippy::too_many_arguments)]
 fn _validity(
     py: Python<'_>,
@@ -39,6 +39,7 @@ fn _validity(
     seed: u64,
     out: std::path::PathBuf,
     progress: bool,
+    noise: &str,
 ) -> PyResult<PyObject> {
     use fvk_sce::validity::{Cell, Plan, ValidityParams};
     let modes = modes
@@ -53,10 +54,11 @@ fn _validity(
         runs,
         seed,
     };
+    let noise = crate::convert::noise_kind(noise)?;
     let mut interrupt = Interrupt::default();
     let mut line = Progress::new(progress, Duration::ZERO);
     let result = py.allow_threads(|| {
-        let plan = Plan::new(&p)?;
+        let plan = Plan::with_noise(&p, noise)?;
         let total = plan.cells.len();
         let mut each = |k: usize, c: &Cell| {
             Python::with_gil(|py| {

@@ -29,7 +29,7 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 10] = [
+pub const SCENES: [&str; 11] = [
     "ab",
     "structure-theory",
     "ode",
@@ -40,6 +40,7 @@ pub const SCENES: [&str; 10] = [
     "dynamics",
     "validity",
     "work-precision",
+    "thermal",
 ];
 
 /// What to render.

@@ -10,6 +10,7 @@ pub mod lattice_ab;
 pub mod ode;
 pub mod simulation;
 pub mod structure_theory;
+pub mod thermal;
 pub mod validity;
 pub mod work_precision;
 
@@ -85,6 +86,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(dynamics::Dynamics),
         Box::new(validity::Validity),
         Box::new(work_precision::WorkPrecisionScene),
+        Box::new(thermal::Thermal),
     ]
 }
 

@@ -180,7 +180,9 @@ pub fn thermal_exponent(r: &crate::analysis::thermal::ThermalExponent) -> LineCh
         x_label: "|n| (log)".into(),
         y_label: "η = 4 + d ln S/d ln|n|".into(),
         x_range: (1.0, x_hi),
-        y_range: (lo.max(-1.0) - 0.05, hi.min(3.0) + 0.05),
+        // The last points of a ray, at the cut-off, climb to η ≈ 2.7; the bulk lies in
+        // 0.6–1.3, so the axis stops at 1.6 to keep it readable.
+        y_range: (lo.max(-1.0) - 0.05, hi.min(1.6) + 0.05),
         series,
         vlines: vec![],
         error_bars: vec![],

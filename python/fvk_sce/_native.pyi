@@ -73,6 +73,7 @@ def lattice(
     tol: float = 1e-12,
     iteration: Literal["anderson", "baseline"] = "anderson",
     closure: Literal["first", "screened"] = "first",
+    noise: Literal["conserved", "white"] = "conserved",
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
 def _continuum(
     g: float,
@@ -100,6 +101,7 @@ def _simulate(
     precision: str | None,
     checkpoint: bool,
     progress: bool,
+    noise: str = "conserved",
 ) -> dict[str, Any]: ...
 def _merge(checkpoints: list[bytes]) -> dict[str, Any]: ...
 def _zero_d(field: str, points: int) -> list[dict[str, float]]: ...
@@ -112,6 +114,7 @@ def _validity(
     seed: int,
     out: str,
     progress: bool,
+    noise: str = "conserved",
 ) -> dict[str, Any]: ...
 def _bench_ab(g: float, reps: int) -> float: ...
 def _bench_gamma_exact(q: list[float], g: float, cutoff: float) -> float: ...

@@ -1,6 +1,6 @@
 //! The discrete self-consistency equation on the lattice (`eq:disc integ equ`): `lattice`.
 
-use crate::convert::{choice, count_usize, grid_to_array, mode_kind, to_py};
+use crate::convert::{choice, count_usize, grid_to_array, mode_kind, noise_kind, to_py};
 use crate::errors::to_pyerr;
 use fvk_sce::modes::ModeKind;
 use numpy::IntoPyArray;
@@ -27,6 +27,9 @@ use std::time::Instant;
 ///     The paper's first order, or the response-screened SCE (THEORY.md §9: the stress
 ///     propagator 1/|m|⁴ screened to 1/(|m|⁴ + Π(m))), solved from the first order's solution;
 ///     `fvk-sce lattice --closure`. info["closure"] says which.
+/// noise : {"conserved", "white"}
+///     The forcing: variance |n|² per mode (the paper's) or 1 (the thermal sheet, S = 1/(2Γ),
+///     against the white continuum, no fits of `eq:S_n`).
 ///
 /// Returns
 /// -------
@@ -34,7 +37,7 @@ use std::time::Instant;
 ///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
 ///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
 #[pyfunction]
-#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson", closure = "first"))]
+#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson", closure = "first", noise = "conserved"))]
 fn lattice(
     py: Python<'_>,
     g: f64,
@@ -43,6 +46,7 @@ fn lattice(
     tol: f64,
     iteration: &str,
     closure: &str,
+    noise: &str,
 ) -> PyResult<(PyObject, PyObject)> {
     use fvk_sce::lattice::solve::{Iteration, LatticeParams};
     use fvk_sce::lattice::Closure;
@@ -53,6 +57,7 @@ fn lattice(
     )?;
     let n = count_usize("n", n)?;
     let kind = mode_kind(modes)?;
+    let noise = noise_kind(noise)?;
     let iteration = choice(
         "iteration",
         iteration,
@@ -68,7 +73,8 @@ fn lattice(
     };
     let mut r = py
         .allow_threads(|| {
-            let m = fvk_sce::model::Model::of(g, kind, n)?;
+            let m = fvk_sce::modes::ModeSet::new(kind, n)
+                .and_then(|ms| fvk_sce::model::Model::with_noise(g, ms, noise))?;
             let theory = fvk_sce::theory::Theory::new()?;
             fvk_sce::analysis::lattice_report::run_with(
                 &m,

@@ -29,7 +29,7 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 11] = [
+pub const SCENES: [&str; 12] = [
     "ab",
     "structure-theory",
     "ode",
@@ -41,6 +41,7 @@ pub const SCENES: [&str; 11] = [
     "screened",
     "validity",
     "work-precision",
+    "thermal",
 ];
 
 /// What to render.

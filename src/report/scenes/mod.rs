@@ -11,6 +11,7 @@ pub mod ode;
 pub mod screened;
 pub mod simulation;
 pub mod structure_theory;
+pub mod thermal;
 pub mod validity;
 pub mod work_precision;
 
@@ -87,6 +88,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(screened::Screened),
         Box::new(validity::Validity),
         Box::new(work_precision::WorkPrecisionScene),
+        Box::new(thermal::Thermal),
     ]
 }
 

@@ -11,6 +11,7 @@ pub type Curve = Vec<(f64, f64)>;
 
 pub mod continuum_errors;
 pub mod dynamics;
+pub mod dynamics_figures;
 pub mod jackknife;
 pub mod lattice_report;
 pub mod lattice_vs_continuum;

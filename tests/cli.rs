@@ -288,6 +288,21 @@ fn report_renders_the_selected_scenes_with_labelled_figures() {
 }
 
 #[test]
+fn report_help_names_every_scene_the_report_renders() {
+    let out = fvk().args(["report", "--help"]).output().unwrap();
+    assert!(out.status.success());
+    // clap wraps long help lines: read the list with the whitespace taken out.
+    let help = String::from_utf8_lossy(&out.stdout).replace(['\n', ' '], "");
+    let list = help
+        .split_once("comma-separated:")
+        .and_then(|(_, rest)| rest.split_once("--quick"))
+        .map(|(list, _)| list)
+        .expect("--only lists the scenes");
+    let listed: Vec<&str> = list.split(',').collect();
+    assert_eq!(listed, fvk_sce::report::SCENES, "report --help --only");
+}
+
+#[test]
 fn continuum_json_has_the_documented_shape() {
     let v = json_of(&["continuum", "--g", "0.1", "--points", "20", "--json"]);
     for key in [

@@ -2,11 +2,9 @@
 //! family. Parsing only; validation of ranges happens in the library's parameter types so that
 //! the messages name the valid range.
 //!
-//! - [`theory`]: `ab`, `fold`, `series`, `g`, `continuum` (the paper's algebra and continuum);
-//! - [`lattice`]: `lattice`;
-//! - [`simulate`]: `simulate`, `sample`, `merge`;
-//! - [`plot`]: `plot` and its figures;
-//! - [`studies`]: `validity`, `report`.
+//! `theory.rs` has `ab`, `fold`, `series`, `g` and `continuum` (the paper's algebra and
+//! continuum); `lattice.rs` `lattice`; `simulate.rs` `simulate`, `sample` and `merge`; `plot.rs`
+//! `plot` and its figures; `studies.rs` `validity` and `report`.
 
 mod lattice;
 mod plot;

@@ -1,0 +1,111 @@
+//! What a sweep covers: the grid of (g, N, mode set), the budget, the runs and the seed, validated
+//! once, and the cells in sweep order (the order every shard indexes).
+
+use crate::error::{Error, Param, Range, Result};
+use crate::modes::ModeKind;
+
+/// What to sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidityParams {
+    /// Couplings g ≥ 0.
+    pub gs: Vec<f64>,
+    /// Half-widths N ≥ 2.
+    pub ns: Vec<usize>,
+    /// Mode sets.
+    pub modes: Vec<ModeKind>,
+    /// Wall-time budget of a cell at N = 12 on this machine's two cores, seconds (other N
+    /// scale with the cost model); the default grid takes ≈ 14 cells × (1 + 0.3 + 0.1) × this.
+    pub seconds_at_12: f64,
+    /// Independent runs per cell (even, so both cores stay busy).
+    pub runs: usize,
+    /// Seed of every cell.
+    pub seed: u64,
+}
+
+impl Default for ValidityParams {
+    fn default() -> Self {
+        ValidityParams {
+            gs: vec![0.0, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0],
+            ns: vec![4, 8, 12],
+            modes: vec![ModeKind::Square, ModeKind::Disk],
+            seconds_at_12: 36.0,
+            runs: 4,
+            seed: 1,
+        }
+    }
+}
+
+impl ValidityParams {
+    /// Validate every list.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the list and its range.
+    pub fn validate(&self) -> Result<()> {
+        if self.gs.is_empty() {
+            return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
+        }
+        if let Some(g) = self.gs.iter().find(|g| !(g.is_finite() && **g >= 0.0)) {
+            return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
+        }
+        if self.ns.is_empty() {
+            return Err(Error::bad(Param::N, "(none)", Range::NonEmpty));
+        }
+        if let Some(n) = self.ns.iter().find(|n| !(2..=64).contains(*n)) {
+            return Err(Error::bad(Param::N, n, Range::Between { lo: 2, hi: 64 }));
+        }
+        if self.modes.is_empty() {
+            return Err(Error::bad(
+                Param::Modes,
+                "(none)",
+                Range::OneOf(&["square", "disk"]),
+            ));
+        }
+        if !(self.seconds_at_12.is_finite() && self.seconds_at_12 > 0.0) {
+            return Err(Error::bad(
+                Param::Budget,
+                self.seconds_at_12,
+                Range::FiniteAbove(0.0),
+            ));
+        }
+        if self.runs < 2 {
+            return Err(Error::bad(Param::Runs, self.runs, Range::AtLeast(2)));
+        }
+        // A repeated value would plan two cells of one configuration, one cache file: two
+        // shards would then run the same simulation side by side.
+        if let Some(g) = repeated(&self.gs) {
+            return Err(Error::bad(Param::G, g, Range::Distinct));
+        }
+        if let Some(n) = repeated(&self.ns) {
+            return Err(Error::bad(Param::N, n, Range::Distinct));
+        }
+        if let Some(m) = repeated(&self.modes) {
+            return Err(Error::bad(
+                Param::Modes,
+                format!("{m:?}").to_lowercase(),
+                Range::Distinct,
+            ));
+        }
+        Ok(())
+    }
+
+    /// Every cell, in sweep order (N, then mode set, then g).
+    pub fn cells(&self) -> Vec<(f64, usize, ModeKind)> {
+        let mut out = Vec::new();
+        for &n in &self.ns {
+            for &m in &self.modes {
+                for &g in &self.gs {
+                    out.push((g, n, m));
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The first value of `v` that occurs again later in it.
+fn repeated<T: PartialEq + Copy>(v: &[T]) -> Option<T> {
+    v.iter()
+        .enumerate()
+        .find(|(i, x)| v[i + 1..].contains(x))
+        .map(|(_, x)| *x)
+}

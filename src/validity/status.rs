@@ -1,0 +1,96 @@
+//! How far a sweep is, read from its cache without running anything ([`Plan::status`]).
+
+use super::plan::{halved, steps_per_second};
+use super::{Plan, Shard};
+use crate::langevin::SimConfig;
+use crate::modes::ModeKind;
+use serde::Serialize;
+use std::path::Path;
+
+/// How far a sweep is, read from its cache ([`Plan::status`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepStatus {
+    /// The shard asked about (`None`: the whole plan).
+    pub shard: Option<Shard>,
+    /// Cells whose simulation is finished in the cache.
+    pub cells_done: usize,
+    /// Cells asked about.
+    pub cells_total: usize,
+    /// Steps (summed over runs) in the cache.
+    pub steps_done: u64,
+    /// Steps (summed over runs) of every cell asked about (a retried cell counts its retry).
+    pub steps_total: u64,
+    /// The steps still to run at [`steps_per_second`], one process on two cores, seconds.
+    pub remaining_seconds: f64,
+    /// Per cell.
+    pub cells: Vec<CellStatus>,
+}
+
+/// One cell's state in the cache.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CellStatus {
+    /// Its index in the plan (sweep order).
+    pub index: usize,
+    /// Coupling.
+    pub g: f64,
+    /// Half-width.
+    pub n: usize,
+    /// Mode set.
+    pub modes: ModeKind,
+    /// Steps (summed over runs) in the cache.
+    pub steps_done: u64,
+    /// Steps (summed over runs) of the cell.
+    pub steps_total: u64,
+    /// Whether its simulation is finished.
+    pub done: bool,
+    /// Whether the cache holds its retry at half the step (the first attempt blew up).
+    pub retried: bool,
+}
+
+impl Plan {
+    /// How far the cells of `shard` (every cell for `None`) are in the cache under `out`,
+    /// without running anything: cells and steps done, and the time the rest takes at
+    /// [`steps_per_second`] (one process on two cores, as [`Plan::budget`]). A cell whose
+    /// retry at half the step is in the cache counts the retry; one that failed twice stays
+    /// "not done" (the sweep records it without a result).
+    pub fn status(&self, out: &Path, shard: Option<Shard>) -> SweepStatus {
+        use crate::report::cache::remaining_steps;
+        let rounds = self.runs.div_ceil(2) as f64;
+        let mut s = SweepStatus {
+            shard,
+            cells_done: 0,
+            cells_total: 0,
+            steps_done: 0,
+            steps_total: 0,
+            remaining_seconds: 0.0,
+            cells: Vec::new(),
+        };
+        for index in self.indices(shard) {
+            let cfg = &self.cells[index].0;
+            let total = |c: &SimConfig| c.steps * c.runs as u64;
+            let half = halved(cfg);
+            let (mut used, mut left, mut retried) = (cfg, remaining_steps(out, cfg), false);
+            if left > 0 && remaining_steps(out, &half) < total(&half) {
+                (used, left, retried) = (&half, remaining_steps(out, &half), true);
+            }
+            let all = total(used);
+            s.cells_total += 1;
+            s.cells_done += usize::from(left == 0);
+            s.steps_done += all - left;
+            s.steps_total += all;
+            s.remaining_seconds +=
+                left as f64 * rounds / (used.runs as f64 * steps_per_second(used.n));
+            s.cells.push(CellStatus {
+                index,
+                g: cfg.g,
+                n: cfg.n,
+                modes: cfg.modes,
+                steps_done: all - left,
+                steps_total: all,
+                done: left == 0,
+                retried,
+            });
+        }
+        s
+    }
+}

@@ -151,24 +151,38 @@ fn plot_dynamics_writes_both_figures_from_a_checkpoint() {
 fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
     let dir = tmp("validity");
     let csv = tmp("validity.csv");
-    let v = json_of(&[
-        "validity",
-        "--g",
-        "0,1",
-        "--n",
-        "2",
-        "--modes",
-        "square",
-        "--budget",
-        "0.5",
-        "--runs",
-        "2",
-        "--out",
+    let grid = [
+        "validity", "--g", "0,1", "--n", "2", "--modes", "square", "--budget", "0.5", "--runs",
+        "2", "--out",
+    ];
+    let status = |json: bool| {
+        let mut args: Vec<&str> = grid.to_vec();
+        args.extend([dir.to_str().unwrap(), "--status"]);
+        if json {
+            args.push("--json");
+        }
+        let out = fvk().args(&args).output().unwrap();
+        assert!(out.status.success());
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    // Before the sweep there is no cache, and the status says so instead of "0/2 done".
+    assert!(status(false).contains("no cache in"), "{}", status(false));
+    let mut args: Vec<&str> = grid.to_vec();
+    args.extend([
         dir.to_str().unwrap(),
         "--csv",
         csv.to_str().unwrap(),
         "--json",
     ]);
+    let v = json_of(&args);
+    assert!(
+        status(false).contains("2/2 cells done"),
+        "{}",
+        status(false)
+    );
+    let st: serde_json::Value = serde_json::from_str(&status(true)).unwrap();
+    assert_eq!(st["cache_found"], true);
+    assert_eq!(st["cells_failed"], 0);
     let cells = v["cells"].as_array().unwrap();
     assert_eq!(cells.len(), 2);
     for c in cells {

@@ -195,3 +195,100 @@ fn a_cell_is_planned_from_its_sce_and_a_tiny_sweep_resumes_from_its_cache() {
     assert_eq!(Plan::new(&bad).unwrap_err().exit_code(), 2);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Counts the simulator's steps: whether a sweep ran anything.
+#[derive(Default)]
+struct Steps(std::sync::atomic::AtomicU64);
+
+impl fvk_sce::langevin::Observe for Steps {
+    fn advance(&self, steps: u64) {
+        self.0
+            .fetch_add(steps, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+impl Steps {
+    fn ran(&self) -> u64 {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
+}
+
+#[test]
+fn a_cell_that_failed_twice_is_recorded_reported_and_rerun_only_when_asked() {
+    use fvk_sce::validity::cache::{failure_path, read_failure, write_failure};
+    let p = ValidityParams {
+        gs: vec![0.0, 1.0],
+        ns: vec![2],
+        modes: vec![ModeKind::Square],
+        seconds_at_12: 0.3,
+        runs: 2,
+        seed: 6,
+    };
+    let dir = std::env::temp_dir().join(format!("fvk-validity-failed-{}", std::process::id()));
+    std::fs::remove_dir_all(&dir).ok();
+    let mut plan = Plan::new(&p).unwrap();
+    // Cell 0 at 10⁴ times its planned step: the explicit cubic term blows up at dt and dt/2.
+    plan.cells[0].0.dt *= 1e4;
+    let (bad, good) = (plan.cells[0].0.clone(), plan.cells[1].0.clone());
+
+    let first = Steps::default();
+    let a = plan.sweep(&dir, &first, &mut |_, _| {}).unwrap();
+    let reason = a.cells[0].error.clone().expect("cell 0 failed");
+    assert!(first.ran() > 0 && a.cells[0].bands.is_empty() && a.cells[1].error.is_none());
+    assert!(failure_path(&dir, &bad).exists());
+    assert_eq!(read_failure(&dir, &bad).as_deref(), Some(reason.as_str()));
+
+    // The status says so and plans nothing more for it; with retries it plans the cell again.
+    let st = plan.status(&dir, None);
+    assert!(st.cache_found);
+    assert_eq!((st.cells_done, st.cells_failed, st.cells_total), (1, 1, 2));
+    assert_eq!(st.cells[0].failed.as_deref(), Some(reason.as_str()));
+    assert!(!st.cells[0].done && st.remaining_seconds == 0.0);
+    let retrying = plan.clone().retry_failed(true);
+    assert!(retrying.status(&dir, None).remaining_seconds > 0.0);
+
+    // A later sweep reads the record instead of rerunning the cell: with the record's reason
+    // replaced, that is the reason it reports (a rerun would report, and record, its own).
+    write_failure(&dir, &bad, "as recorded").unwrap();
+    let b = plan.sweep(&dir, &Steps::default(), &mut |_, _| {}).unwrap();
+    assert_eq!(b.cells[0].error.as_deref(), Some("as recorded"));
+    assert_eq!(b.cells[1], a.cells[1]);
+
+    // Asked to, it runs the cell again, which fails again with its own reason, recorded again.
+    let c = retrying
+        .sweep(&dir, &Steps::default(), &mut |_, _| {})
+        .unwrap();
+    assert_eq!(c.cells[0].error.as_deref(), Some(reason.as_str()));
+    assert_eq!(read_failure(&dir, &bad).as_deref(), Some(reason.as_str()));
+
+    // A record is dropped when a retried cell succeeds: record a failure for the good cell,
+    // which a plain sweep then reports without running it and a retrying sweep clears.
+    write_failure(&dir, &good, "recorded by the test").unwrap();
+    let d = plan.sweep(&dir, &Steps::default(), &mut |_, _| {}).unwrap();
+    assert_eq!(d.cells[1].error.as_deref(), Some("recorded by the test"));
+    let e = retrying
+        .sweep(&dir, &Steps::default(), &mut |_, _| {})
+        .unwrap();
+    assert!(e.cells[1].error.is_none() && !e.cells[1].bands.is_empty());
+    assert!(!failure_path(&dir, &good).exists());
+    assert_eq!(e.cells[1], a.cells[1], "the good cell is the cached one");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_status_of_a_directory_without_a_cache_says_so() {
+    let p = ValidityParams {
+        gs: vec![0.1],
+        ns: vec![2],
+        modes: vec![ModeKind::Disk],
+        seconds_at_12: 0.3,
+        runs: 2,
+        seed: 1,
+    };
+    let dir = std::env::temp_dir().join(format!("fvk-validity-nocache-{}", std::process::id()));
+    std::fs::remove_dir_all(&dir).ok();
+    let st = Plan::new(&p).unwrap().status(&dir, None);
+    assert!(!st.cache_found);
+    assert_eq!((st.cells_done, st.cells_total), (0, 1));
+    assert!(st.remaining_seconds > 0.0 && st.steps_done == 0);
+}

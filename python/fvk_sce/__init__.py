@@ -312,6 +312,7 @@ def validity(
     out="validity",
     progress=True,
     noise="conserved",
+    retry_failed=False,
 ):
     """Where the first-order SCE holds: the validity map of ``fvk-sce validity``, the same Rust
     underneath (docs/usage.md, docs/benchmarks.md).
@@ -334,6 +335,8 @@ def validity(
     out : str or path, the cache directory.
     noise : "conserved" (the paper's; the cache of earlier sweeps stays valid) or "white" (each
         cell against the white first-order SCE).
+    retry_failed : bool, run again the cells the cache records as failed twice (by default they
+        are returned with their recorded ``error`` and not rerun).
 
     Returns
     -------
@@ -352,6 +355,7 @@ def validity(
         str(out),
         bool(progress),
         noise,
+        bool(retry_failed),
     )
     raw["zero_d"] = {k: _columns(v) for k, v in raw["zero_d"].items()}
     return raw

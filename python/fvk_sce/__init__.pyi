@@ -73,6 +73,7 @@ def simulate(
     checkpoint: bool = False,
     progress: bool = True,
     noise: Literal["conserved", "white"] = "conserved",
+    retry_failed: bool = False,
 ) -> dict[str, Any]: ...
 
 # What merge takes for one job: checkpoint bytes, simulate's result dict, or a file path.

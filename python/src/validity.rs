@@ -27,7 +27,7 @@ fn _zero_d(py: Python<'_>, field: &str, points: &Bound<'_, PyAny>) -> PyResult<P
 
 /// Raw form of `fvk_sce.validity`: the library's `ValidityResult` as nested dicts and lists.
 #[pyfunction]
-#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress, noise = "conserved"))]
+#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress, noise = "conserved", retry_failed = false))]
 #[allow(clippy::too_many_arguments)]
 fn _validity(
     py: Python<'_>,
@@ -40,6 +40,7 @@ fn _validity(
     out: std::path::PathBuf,
     progress: bool,
     noise: &str,
+    retry_failed: bool,
 ) -> PyResult<PyObject> {
     use fvk_sce::validity::{Cell, Plan, ValidityParams};
     let modes = modes
@@ -58,7 +59,7 @@ fn _validity(
     let mut interrupt = Interrupt::default();
     let mut line = Progress::new(progress, Duration::ZERO);
     let result = py.allow_threads(|| {
-        let plan = Plan::with_noise(&p, noise)?;
+        let plan = Plan::with_noise(&p, noise)?.retry_failed(retry_failed);
         let total = plan.cells.len();
         let mut each = |k: usize, c: &Cell| {
             Python::with_gil(|py| {

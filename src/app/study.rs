@@ -42,7 +42,7 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
         runs: a.runs,
         seed: a.seed,
     };
-    let plan = Plan::with_noise(&p, super::noise_of(a.noise))?;
+    let plan = Plan::with_noise(&p, super::noise_of(a.noise))?.retry_failed(a.retry_failed);
     let st = plan.status(&a.out, shard);
     if a.status {
         if a.output.json {
@@ -135,14 +135,28 @@ fn status_line(st: &SweepStatus, plan_cells: usize, out: &std::path::Path) -> St
         ),
         None => "validity".into(),
     };
+    let cache = out.join("cache");
+    if !st.cache_found {
+        return format!(
+            "{whose}: no cache in {} yet: {} cells, {} steps, about {} on 2 cores",
+            cache.display(),
+            st.cells_total,
+            st.steps_total,
+            duration(st.remaining_seconds)
+        );
+    }
+    let failed = match st.cells_failed {
+        0 => String::new(),
+        k => format!(", {k} failed (rerun with --retry-failed)"),
+    };
     format!(
-        "{whose}: {}/{} cells done, {}/{} steps ({pct:.1} %), about {} left on 2 cores (cache {})",
+        "{whose}: {}/{} cells done{failed}, {}/{} steps ({pct:.1} %), about {} left on 2 cores (cache {})",
         st.cells_done,
         st.cells_total,
         st.steps_done,
         st.steps_total,
         duration(st.remaining_seconds),
-        out.join("cache").display()
+        cache.display()
     )
 }
 

@@ -55,6 +55,10 @@ pub struct ValidityArgs {
         allow_hyphen_values = true
     )]
     pub shard: Option<String>,
+    /// Run again the cells the cache records as failed (at their step and at half of it);
+    /// without it they are reported as failed with the recorded reason and not rerun.
+    #[arg(long, conflicts_with = "zero_d")]
+    pub retry_failed: bool,
     /// Print how far the sweep in --out is (cells and steps done, the time the rest takes)
     /// from its cache, without running anything.
     #[arg(long, conflicts_with = "zero_d")]

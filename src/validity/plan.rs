@@ -73,6 +73,8 @@ pub struct Plan {
     /// Per cell: its configuration and the SCE Γ of its mode set.
     pub cells: Vec<(SimConfig, Vec<f64>)>,
     pub(super) runs: usize,
+    /// Whether cells recorded as failed are run again ([`Plan::retry_failed`]).
+    pub(super) retry_failed: bool,
 }
 
 impl Plan {
@@ -105,7 +107,18 @@ impl Plan {
         Ok(Plan {
             cells,
             runs: p.runs,
+            retry_failed: false,
         })
+    }
+
+    /// Whether the sweep runs again the cells its cache records as failed (at their step and at
+    /// half of it). By default it does not: it reports them as failed, with the recorded reason,
+    /// so that every shard and collecting call does not spend a cell's time again on a cell
+    /// that will fail again. Ask for it after a change that might let them pass (more steps,
+    /// a fix).
+    pub fn retry_failed(mut self, yes: bool) -> Self {
+        self.retry_failed = yes;
+        self
     }
 
     /// Steps (summed over runs) and estimated seconds on two cores of the whole sweep, before
@@ -194,7 +207,9 @@ impl Plan {
     }
 
     /// Cell `k`: its simulation (from the cache when finished) read by bands; after a blow-up
-    /// the retry at half the step; after a second one the cell with its error.
+    /// the retry at half the step; after a second one the cell with its error, recorded in the
+    /// cache ([`super::cache`]) so that later sweeps report it without rerunning it, unless
+    /// they retry failed cells.
     fn cell(
         &self,
         k: usize,
@@ -202,37 +217,56 @@ impl Plan {
         obs: &dyn Observe,
         hook: &mut dyn FnMut() -> Result<()>,
     ) -> Result<Cell> {
+        use super::cache::{clear_failure, read_failure, write_failure};
         use crate::report::cache::simulation_hooked;
         let (cfg, sce) = &self.cells[k];
-        Ok(match simulation_hooked(out, cfg, obs, hook) {
+        if !self.retry_failed {
+            if let Some(reason) = read_failure(out, cfg) {
+                return Ok(failed(cfg, reason));
+            }
+        }
+        let cell = match simulation_hooked(out, cfg, obs, hook) {
             Ok((ck, _)) => read_cell(&ck, sce, false)?,
             Err(first) if first.exit_code() == 1 => {
                 let half = halved(cfg);
                 match simulation_hooked(out, &half, obs, hook) {
                     Ok((ck, _)) => read_cell(&ck, sce, true)?,
-                    Err(second) if second.exit_code() == 1 => Cell {
-                        g: cfg.g,
-                        n: cfg.n,
-                        modes: cfg.modes,
-                        dt: half.dt,
-                        runs: half.runs,
-                        time_units: (half.steps - half.burn_in) as f64 * half.dt,
-                        bands: vec![],
-                        excess_all: None,
-                        excess_all_err: None,
-                        excess_all_screened: None,
-                        excess_all_screened_err: None,
-                        screened_error: None,
-                        dof: half.runs - 1,
-                        retried: true,
-                        error: Some(format!("{first}; at half the step: {second}")),
-                        noise: cfg.noise,
-                    },
+                    Err(second) if second.exit_code() == 1 => {
+                        let reason = format!("{first}; at half the step: {second}");
+                        write_failure(out, cfg, &reason)?;
+                        return Ok(failed(cfg, reason));
+                    }
                     Err(e) => return Err(e),
                 }
             }
             Err(e) => return Err(e),
-        })
+        };
+        clear_failure(out, cfg)?;
+        Ok(cell)
+    }
+}
+
+/// The map's entry for the cell planned as `cfg` that failed twice: no bands, the retry's step
+/// and length, and why.
+fn failed(cfg: &SimConfig, reason: String) -> Cell {
+    let half = halved(cfg);
+    Cell {
+        g: cfg.g,
+        n: cfg.n,
+        modes: cfg.modes,
+        dt: half.dt,
+        runs: half.runs,
+        time_units: (half.steps - half.burn_in) as f64 * half.dt,
+        bands: vec![],
+        excess_all: None,
+        excess_all_err: None,
+        excess_all_screened: None,
+        excess_all_screened_err: None,
+        screened_error: None,
+        dof: half.runs - 1,
+        retried: true,
+        error: Some(reason),
+        noise: cfg.noise,
     }
 }
 

@@ -12,8 +12,14 @@ use std::path::Path;
 pub struct SweepStatus {
     /// The shard asked about (`None`: the whole plan).
     pub shard: Option<Shard>,
+    /// Whether there is a cache under the directory at all (`DIR/cache`); without one every
+    /// count below is that of a sweep not begun.
+    pub cache_found: bool,
     /// Cells whose simulation is finished in the cache.
     pub cells_done: usize,
+    /// Cells the cache records as failed twice (not rerun unless the plan retries them; their
+    /// steps then count as still to run).
+    pub cells_failed: usize,
     /// Cells asked about.
     pub cells_total: usize,
     /// Steps (summed over runs) in the cache.
@@ -45,20 +51,26 @@ pub struct CellStatus {
     pub done: bool,
     /// Whether the cache holds its retry at half the step (the first attempt blew up).
     pub retried: bool,
+    /// Why it failed twice, if the cache records that.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failed: Option<String>,
 }
 
 impl Plan {
     /// How far the cells of `shard` (every cell for `None`) are in the cache under `out`,
     /// without running anything: cells and steps done, and the time the rest takes at
     /// [`steps_per_second`] (one process on two cores, as [`Plan::budget`]). A cell whose
-    /// retry at half the step is in the cache counts the retry; one that failed twice stays
-    /// "not done" (the sweep records it without a result).
+    /// retry at half the step is in the cache counts the retry. One that the cache records as
+    /// failed twice ([`super::cache`]) is "failed", not "done": the steps it ran count, and
+    /// nothing is left of it unless the plan retries failed cells ([`Plan::retry_failed`]).
     pub fn status(&self, out: &Path, shard: Option<Shard>) -> SweepStatus {
         use crate::report::cache::remaining_steps;
         let rounds = self.runs.div_ceil(2) as f64;
         let mut s = SweepStatus {
             shard,
+            cache_found: out.join("cache").is_dir(),
             cells_done: 0,
+            cells_failed: 0,
             cells_total: 0,
             steps_done: 0,
             steps_total: 0,
@@ -73,9 +85,16 @@ impl Plan {
             if left > 0 && remaining_steps(out, &half) < total(&half) {
                 (used, left, retried) = (&half, remaining_steps(out, &half), true);
             }
-            let all = total(used);
+            let failed = super::cache::read_failure(out, cfg).filter(|_| left > 0);
+            let mut all = total(used);
+            if failed.is_some() && !self.retry_failed {
+                // What ran stays counted; nothing is left to run.
+                all -= left;
+                left = 0;
+            }
             s.cells_total += 1;
-            s.cells_done += usize::from(left == 0);
+            s.cells_done += usize::from(left == 0 && failed.is_none());
+            s.cells_failed += usize::from(failed.is_some());
             s.steps_done += all - left;
             s.steps_total += all;
             s.remaining_seconds +=
@@ -87,8 +106,9 @@ impl Plan {
                 modes: cfg.modes,
                 steps_done: all - left,
                 steps_total: all,
-                done: left == 0,
+                done: left == 0 && failed.is_none(),
                 retried,
+                failed,
             });
         }
         s

@@ -153,6 +153,7 @@ fn a_tolerance_below_rounding_reports_the_residual_reached() {
     let mut op = FftOperator::new(&p);
     let prm = LatticeParams {
         tol: 1e-19,
+        to_rounding: false,
         ..Default::default()
     };
     let e = solve(&p, &mut op, prm, Instant::now()).unwrap_err();
@@ -213,4 +214,137 @@ fn a_coupling_beyond_the_representable_range_is_refused_with_the_range() {
     )
     .unwrap();
     assert!(r.residual <= 1e-12);
+}
+
+/// Largest |a/b − 1| over the modes of `p`.
+fn worst(p: &LatticeProblem, a: &[f64], b: &[f64]) -> f64 {
+    p.modes
+        .modes()
+        .iter()
+        .map(|&(x, y)| {
+            let i = p.modes.index(x, y);
+            (a[i] / b[i] - 1.0).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_operators_rounding_estimate_bounds_their_error_against_the_direct_sums() {
+    use fvk_sce::lattice::screened::ScreenedOperator;
+    use fvk_sce::lattice::screened_naive::NaiveScreenedOperator;
+    use fvk_sce::lattice::{solve_with, Closure};
+    use fvk_sce::model::{Model, Noise};
+    // White noise at g = 0 is the hard case (Γ ~ |n|³ against the |n|⁴ of each harmonic term);
+    // conserved noise the easy one. The estimate must cover the error and not exceed it by
+    // more than a modest factor, or the floor it sets would be meaningless.
+    for (noise, n) in [
+        (Noise::White, 16),
+        (Noise::White, 24),
+        (Noise::Conserved, 24),
+    ] {
+        let m = Model::with_noise(0.0, ModeSet::new(ModeKind::Square, n).unwrap(), noise).unwrap();
+        for closure in [Closure::First, Closure::Screened] {
+            let prm = LatticeParams {
+                tol: 1e-10,
+                ..Default::default()
+            };
+            let gamma = solve_with(&m, closure, prm, Instant::now(), &fvk_sce::observe::Quiet)
+                .unwrap()
+                .gamma;
+            let (mut fast, mut direct) = (vec![0.0; gamma.len()], vec![0.0; gamma.len()]);
+            let estimate = match closure {
+                Closure::First => {
+                    let mut op = FftOperator::new(&m);
+                    op.apply(&gamma, &mut fast);
+                    NaiveOperator::new(&m).apply(&gamma, &mut direct);
+                    op.rounding()
+                }
+                Closure::Screened => {
+                    let mut op = ScreenedOperator::new(&m);
+                    op.apply(&gamma, &mut fast);
+                    NaiveScreenedOperator::new(&m).apply(&gamma, &mut direct);
+                    op.rounding()
+                }
+            };
+            let err = worst(&m, &fast, &direct);
+            assert!(
+                err <= estimate && estimate <= 30.0 * err.max(1e-15),
+                "{noise:?} N = {n} {closure:?}: error {err:.2e}, estimate {estimate:.2e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_default_solve_stops_at_the_rounding_where_it_exceeds_the_tolerance() {
+    use fvk_sce::lattice::screened::ScreenedOperator;
+    use fvk_sce::lattice::screened_naive::NaiveScreenedOperator;
+    use fvk_sce::lattice::{solve_with, Closure};
+    use fvk_sce::model::{Model, Noise};
+    let m = Model::with_noise(
+        0.0,
+        ModeSet::new(ModeKind::Square, 32).unwrap(),
+        Noise::White,
+    )
+    .unwrap();
+    let sol = solve_with(
+        &m,
+        Closure::Screened,
+        LatticeParams::default(),
+        Instant::now(),
+        &fvk_sce::observe::Quiet,
+    )
+    .unwrap();
+    // Here the rounding (~3e-12) is above the default 1e-12: the solve stopped within it...
+    assert!(sol.target > 1e-12 && sol.residual <= sol.target, "{sol:?}");
+    // ...and the solution is a fixed point of the direct sum to the same level: what it left
+    // is rounding, not an unfinished iteration.
+    let (mut fast, mut direct) = (vec![0.0; sol.gamma.len()], vec![0.0; sol.gamma.len()]);
+    ScreenedOperator::new(&m).apply(&sol.gamma, &mut fast);
+    NaiveScreenedOperator::new(&m).apply(&sol.gamma, &mut direct);
+    assert!(worst(&m, &direct, &sol.gamma) <= 2.0 * sol.target);
+    // Asked for 1e-13 exactly, the same solve says what it reached instead.
+    let strict = LatticeParams {
+        tol: 1e-13,
+        to_rounding: false,
+        ..Default::default()
+    };
+    let e = solve_with(
+        &m,
+        Closure::Screened,
+        strict,
+        Instant::now(),
+        &fvk_sce::observe::Quiet,
+    )
+    .unwrap_err();
+    assert_eq!(e.exit_code(), 1);
+}
+
+/// The defaults succeed where the transforms' rounding is largest (several CPU minutes:
+/// `cargo test --release --test lattice -- --ignored`).
+#[test]
+#[ignore]
+fn white_screened_defaults_succeed_at_n_128_and_256() {
+    for n in ["128", "256"] {
+        let out = assert_cmd::Command::cargo_bin("fvk-sce")
+            .unwrap()
+            .args([
+                "lattice",
+                "--g",
+                "0",
+                "--n",
+                n,
+                "--closure",
+                "screened",
+                "--noise",
+                "white",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "N = {n}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
 }

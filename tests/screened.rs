@@ -645,6 +645,7 @@ fn a_tolerance_below_rounding_names_the_screened_iteration_and_what_it_reached()
     let m = model(0.1, ModeKind::Square, 6, Noise::Conserved);
     let p = LatticeParams {
         tol: 1e-19,
+        to_rounding: false,
         ..Default::default()
     };
     // The first order cannot reach 1e-19 either: start the screened iteration by hand.

@@ -38,7 +38,7 @@ def lattice(
     n: int,
     *,
     modes: Literal["square", "disk"] = "square",
-    tol: float = 1e-12,
+    tol: float | None = None,
     iteration: Literal["anderson", "baseline"] = "anderson",
     closure: Literal["first", "screened"] = "first",
     noise: Literal["conserved", "white"] = "conserved",

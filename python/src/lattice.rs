@@ -19,8 +19,10 @@ use std::time::Instant;
 ///     Half-width N of the mode set, >= 1.
 /// modes : {"square", "disk"}
 ///     The square box [-N, N]² (n_max = N√2, the paper's) or the disk |n| <= N (n_max = N).
-/// tol : float
-///     Stop when max |T(Γ)/Γ - 1| <= tol, 0 < tol < 1.
+/// tol : float or None
+///     Stop when max |T(Γ)/Γ - 1| <= tol, 0 < tol < 1, exactly as asked. None (the default):
+///     1e-12, or the iteration's rounding where that is larger (white noise at large N);
+///     info["target"] says where it stopped.
 /// iteration : {"anderson", "baseline"}
 ///     Anderson acceleration in ln Γ, or the plain map Γ <- √(Γ T(Γ)).
 /// closure : {"first", "screened"}
@@ -37,13 +39,13 @@ use std::time::Instant;
 ///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
 ///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
 #[pyfunction]
-#[pyo3(signature = (g, n, *, modes = "square", tol = 1e-12, iteration = "anderson", closure = "first", noise = "conserved"))]
+#[pyo3(signature = (g, n, *, modes = "square", tol = None, iteration = "anderson", closure = "first", noise = "conserved"))]
 fn lattice(
     py: Python<'_>,
     g: f64,
     n: &Bound<'_, PyAny>,
     modes: &str,
-    tol: f64,
+    tol: Option<f64>,
     iteration: &str,
     closure: &str,
     noise: &str,
@@ -67,7 +69,8 @@ fn lattice(
         ],
     )?;
     let params = LatticeParams {
-        tol,
+        tol: tol.unwrap_or(LatticeParams::default().tol),
+        to_rounding: tol.is_none(),
         iteration,
         ..LatticeParams::default()
     };

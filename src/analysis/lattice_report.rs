@@ -28,6 +28,11 @@ pub struct LatticeReport {
     pub start_sweeps: usize,
     /// Final residual.
     pub residual: f64,
+    /// The residual the solve stopped at or below: the tolerance, or the iteration's rounding
+    /// where that was larger and the tolerance was not asked for exactly.
+    pub target: f64,
+    /// Whether that was the rounding (above the tolerance).
+    pub at_rounding: bool,
     /// Solve time, seconds.
     pub seconds: f64,
     /// Γ as `gamma[N+nx][N+ny]`, 0 off the mode set.
@@ -110,6 +115,8 @@ pub fn run_with(
         sweeps: sol.sweeps,
         start_sweeps: sol.start_sweeps,
         residual: sol.residual,
+        target: sol.target,
+        at_rounding: sol.target > params.tol,
         seconds: sol.seconds,
         gamma: sol.gamma.chunks(side).map(|c| c.to_vec()).collect(),
         angles: cmp.angles,

@@ -337,9 +337,9 @@ impl ThermalExponent {
     pub fn add(&mut self, g: f64, n: usize, closure: crate::lattice::Closure) -> Result<Vec<f64>> {
         let ms = ModeSet::new(self.modes, n)?;
         let model = Model::with_noise(g, ms.clone(), Noise::White)?;
-        // 1e-10, not the default 1e-12: at N ≥ 128 and g = 0 the screened iteration stalls
-        // at a residual of 3e-12 (round-off of Π's FFT route), and a local slope needs far
-        // less than either.
+        // 1e-10: a local slope needs far less than the default 1e-12, which at white noise and
+        // large N gives way to the iteration's rounding anyway (~1e-11 at N = 128–256), and
+        // the study's published η(|n|) were computed at this tolerance.
         let params = crate::lattice::solve::LatticeParams {
             tol: 1e-10,
             ..Default::default()

@@ -3,15 +3,15 @@
 //! [`tables`] prints results for people.
 
 mod sample;
+mod simulate;
 mod study;
 pub mod tables;
 pub mod words;
 
 use crate::cli::{
-    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IntegratorArg, IterationArg,
-    LatticeArgs, MergeArgs, MethodArg, ModesArg, NoiseArg, PlotAbArgs, PlotErrArgs,
-    PlotLatticeAbArgs, PlotLatticeArgs, PlotOdeArgs, PlotSimArgs, PrecisionArg, ReportArgs,
-    SeriesArgs, SimulateArgs,
+    AbArgs, Cli, Command, ContinuumArgs, CouplingArgs, Figure, IterationArg, LatticeArgs,
+    MethodArg, ModesArg, NoiseArg, PlotAbArgs, PlotErrArgs, PlotLatticeAbArgs, PlotLatticeArgs,
+    PlotOdeArgs, ReportArgs, SeriesArgs,
 };
 use fvk_sce::ab::{AbFigure, AbSeries, AbTable, Branch, SeriesParams, SeriesTrust};
 use fvk_sce::coupling::{Friction, Material};
@@ -33,9 +33,9 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::G(a) => coupling(a),
         Command::Continuum(a) => continuum(a),
         Command::Lattice(a) => lattice(a),
-        Command::Simulate(a) => simulate(a),
+        Command::Simulate(a) => simulate::simulate(a),
         Command::Sample(a) => sample::sample(a),
-        Command::Merge(a) => merge(a),
+        Command::Merge(a) => simulate::merge(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
             Figure::Ode(a) => plot_ode(a),
@@ -43,7 +43,7 @@ pub fn run(cli: Cli) -> Result<()> {
             Figure::LatticeHeatmap(a) => plot_lattice(a, true),
             Figure::LatticeRays(a) => plot_lattice(a, false),
             Figure::LatticeAb(a) => plot_lattice_ab(a),
-            Figure::Simulation(a) => plot_simulation(a),
+            Figure::Simulation(a) => simulate::plot_simulation(a),
             Figure::Dynamics(a) => study::plot_dynamics(a),
         },
         Command::Report(a) => run_report(a),
@@ -318,7 +318,8 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         ModesArg::Disk => ModeKind::Disk,
     };
     let params = LatticeParams {
-        tol: a.tol,
+        tol: a.tol.unwrap_or(LatticeParams::default().tol),
+        to_rounding: a.tol.is_none(),
         iteration: match a.iteration {
             IterationArg::Baseline => Iteration::Baseline,
             IterationArg::Anderson => Iteration::Anderson,
@@ -406,189 +407,4 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
     Ok(())
 }
 
-/// Progress on stderr through indicatif (it draws nothing when stderr is not a terminal).
-pub(crate) struct Bar(pub(crate) indicatif::ProgressBar);
-
-impl fvk_sce::observe::Observe for Bar {
-    fn advance(&self, steps: u64) {
-        self.0.inc(steps);
-    }
-}
-
-fn simulate(a: SimulateArgs) -> Result<()> {
-    use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::{self as sim, Checkpoint, Integrator, SimConfig};
-    let (g, n, kind) = (a.lattice.g, a.lattice.n, mode_kind(a.lattice.modes));
-    let integrator = match a.integrator {
-        IntegratorArg::Euler => Integrator::Euler,
-        IntegratorArg::Exp => Integrator::Exp,
-        IntegratorArg::Lm => Integrator::Lm,
-        IntegratorArg::ExpLm => Integrator::ExpLm,
-        IntegratorArg::Rock => Integrator::Rock,
-        IntegratorArg::ExpRock => Integrator::ExpRock,
-    };
-    // Validate the cheap fields before the burn-in default solves the lattice SCE.
-    let mut cfg = SimConfig {
-        g,
-        n,
-        modes: kind,
-        dt: a.dt,
-        steps: a.steps,
-        burn_in: 0,
-        runs: a.runs,
-        seed: a.seed,
-        integrator,
-        linear: a.linear,
-        first_run: a.first_run,
-        sce_start: a.sce_start,
-        // 16 lags per level: Ramírez et al.'s default, 8 points per octave of lag.
-        corr_lags: a.corr_lags.or(a.correlations.then_some(16)),
-        precision: match a.precision {
-            None => sim::config::DEFAULT_PRECISION,
-            Some(PrecisionArg::F64) => sim::Precision::F64,
-            Some(PrecisionArg::F32) => sim::Precision::F32,
-        },
-        noise: noise_of(a.lattice.noise),
-    };
-    cfg.validate()?;
-    // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
-    // integrators' linear part, the SCE start and the analysis all read it.
-    let ms = fvk_sce::modes::ModeSet::new(kind, n)?;
-    let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
-    cfg.burn_in = match a.burn_in {
-        Some(b) => b,
-        None => sim::burn_in_for(sce[ms.index(1, 0)], a.dt, a.steps),
-    };
-    cfg.validate()?;
-    let resume = match &a.resume {
-        Some(path) => {
-            let ck: Checkpoint = read_checkpoint(Param::Resume, path)?;
-            Some(ck)
-        }
-        None => None,
-    };
-    let every = a.checkpoint_every.unwrap_or((cfg.steps / 20).max(1000));
-    let done: u64 = resume
-        .as_ref()
-        .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
-    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
-            .expect("static template"),
-    );
-    bar.set_position(done);
-    let obs = Bar(bar);
-    let out = a.out.clone();
-    let mut save = |ck: &Checkpoint| -> Result<()> {
-        if let Some(path) = &out {
-            write_file(
-                path,
-                &serde_json::to_string(ck).expect("checkpoints serialise"),
-            )?;
-        }
-        Ok(())
-    };
-    let plan = fvk_sce::langevin::LangevinSim::new(&cfg, Some(sce))?;
-    let (ck, rate) = plan.run(resume, every, &obs, &mut save)?;
-    obs.0.finish_and_clear();
-    let start = fvk_sce::theory::Theory::new()?.fit_start(g);
-    let sce = plan.sce().expect("the plan holds the SCE it was given");
-    let r = SimResult::from_parts(&ck, rate, sce, start)?;
-    print_sim(&r, a.output.json);
-    Ok(())
-}
-
-pub(crate) fn read_checkpoint(
-    param: Param,
-    path: &std::path::Path,
-) -> Result<fvk_sce::langevin::sim::Checkpoint> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        Error::bad(
-            param,
-            path.display(),
-            Range::Readable {
-                reason: e.to_string(),
-            },
-        )
-    })?;
-    serde_json::from_str(&text).map_err(|e| {
-        Error::bad(
-            param,
-            path.display(),
-            Range::Checkpoint {
-                reason: e.to_string(),
-            },
-        )
-    })
-}
-
-fn merge(a: MergeArgs) -> Result<()> {
-    use fvk_sce::langevin::sim::{self, SimResult};
-    let parts = a
-        .inputs
-        .iter()
-        .map(|p| read_checkpoint(Param::Inputs, p))
-        .collect::<Result<Vec<_>>>()?;
-    let ck = sim::merge(parts)?;
-    write_file(
-        &a.out,
-        &serde_json::to_string(&ck).expect("checkpoints serialise"),
-    )?;
-    if ck.config.integrator.sampler() {
-        return sample::merged(&ck, a.output.json);
-    }
-    let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
-    print_sim(&r, a.output.json);
-    Ok(())
-}
-
-fn print_sim(r: &fvk_sce::langevin::sim::SimResult, json: bool) {
-    if json {
-        println!("{}", to_json(r));
-        return;
-    }
-    if !r.noise.is_conserved() {
-        println!(
-            "{} noise (no fits of eq:S_n: that form is the conserved noise's)",
-            r.noise.name()
-        );
-    }
-    tables::simulation(r);
-}
-
-fn plot_simulation(a: PlotSimArgs) -> Result<()> {
-    let theory = fvk_sce::theory::Theory::new()?;
-    use fvk_sce::langevin::sim::SimResult;
-    let mut results = Vec::new();
-    for p in &a.inputs {
-        let ck = read_checkpoint(Param::Inputs, p)?;
-        if ck.runs.iter().any(|r| r.step < ck.config.steps) {
-            return Err(Error::bad(Param::Inputs, p.display(), Range::Finished));
-        }
-        results.push(SimResult::with_theory(&ck, f64::NAN, &theory)?);
-    }
-    let (kind, n) = (results[0].modes, results[0].n);
-    let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
-    let sce = (n >= 3)
-        .then(|| fvk_sce::analysis::lattice_report::ab_scan(&gs, kind, n, &theory))
-        .transpose()?;
-    use fvk_sce::analysis::sim_vs_sce::{ab_theory_curve, fit_curves};
-    let fits: Vec<_> = results.iter().map(fit_curves).collect();
-    let ab = ab_theory_curve(&results, &theory);
-    let f1 = a.out_dir.join("sim_structure.svg");
-    write_file(
-        &f1,
-        &plot::LineChart::render_panels(&plot::sim_structure_panels(&results, &fits), 2)?,
-    )?;
-    let f2 = a.out_dir.join("sim_ab.svg");
-    write_file(
-        &f2,
-        &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref(), &ab), 2)?,
-    )?;
-    if a.output.json {
-        println!("{}", to_json(&json!({"results": results, "sce": sce})));
-    } else {
-        println!("wrote {}\nwrote {}", f1.display(), f2.display());
-    }
-    Ok(())
-}
+pub(crate) use simulate::{read_checkpoint, Bar};

@@ -1,14 +1,14 @@
 //! `fvk-sce sample`: the sampler's configuration from its arguments, the run (checkpoints,
 //! resume, progress) through the same ensemble as `simulate`, and its result as JSON or tables.
 
-use super::{read_checkpoint, tables, Bar};
+use super::simulate::run_ensemble;
+use super::tables;
 use crate::cli::{ProposalArg, SampleArgs};
 use fvk_sce::analysis::sampling::SampleResult;
-use fvk_sce::error::Param;
 use fvk_sce::langevin::{self as sim, Checkpoint, Integrator, LangevinSim, SimConfig};
 use fvk_sce::model::Noise;
 use fvk_sce::output::table::{sig, Table};
-use fvk_sce::output::{to_json, write_file};
+use fvk_sce::output::to_json;
 use fvk_sce::Result;
 
 pub(crate) fn sample(a: SampleArgs) -> Result<()> {
@@ -43,38 +43,17 @@ pub(crate) fn sample(a: SampleArgs) -> Result<()> {
     cfg.validate()?;
     let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
     let plan = LangevinSim::new(&cfg, Some(sce))?.with_autocorr(a.lags)?;
-    let resume = match &a.resume {
-        Some(path) => Some(read_checkpoint(Param::Resume, path)?),
-        None => None,
-    };
-    let every = a.checkpoint_every.unwrap_or((cfg.steps / 20).max(1000));
-    let done: u64 = resume
-        .as_ref()
-        .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
-    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} proposals  {per_sec}  eta {eta}",
-        )
-        .expect("static template"),
-    );
-    bar.set_position(done);
-    let obs = Bar(bar);
-    let out = a.out.clone();
-    let mut save = |ck: &Checkpoint| -> Result<()> {
-        if let Some(path) = &out {
-            write_file(
-                path,
-                &serde_json::to_string(ck).expect("checkpoints serialise"),
-            )?;
-        }
-        Ok(())
-    };
     let cpu0 = fvk_sce::sysinfo::cpu_seconds();
-    let (ck, _) = plan.run(resume, every, &obs, &mut save)?;
+    let ran = run_ensemble(
+        &plan,
+        a.resume.as_deref(),
+        a.out.as_deref(),
+        a.checkpoint_every,
+        "proposals",
+    )?;
     let cpu = fvk_sce::sysinfo::cpu_seconds() - cpu0;
-    obs.0.finish_and_clear();
-    let steps: u64 = ck.runs.iter().map(|r| r.step).sum::<u64>() - done;
+    let ck = ran.checkpoint;
+    let steps: u64 = ck.runs.iter().map(|r| r.step).sum::<u64>() - ran.resumed;
     let start = fvk_sce::theory::Theory::new()?.fit_start(cfg.g);
     let sce = plan.sce().expect("the plan holds the SCE it was given");
     let r = SampleResult::from_parts(&ck, sce, start, steps, cpu)?;

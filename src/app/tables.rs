@@ -4,8 +4,8 @@
 use fvk_sce::ab::{AbSeries, AbTable, Fold, SeriesTrust};
 use fvk_sce::analysis::dynamics::Correlations;
 use fvk_sce::analysis::lattice_report::LatticeReport;
+use fvk_sce::analysis::simulation::SimResult;
 use fvk_sce::continuum::Comparison;
-use fvk_sce::langevin::sim::SimResult;
 use fvk_sce::output::table::{sig, Table};
 use fvk_sce::report::ReportSummary;
 
@@ -173,8 +173,14 @@ pub fn lattice(r: &LatticeReport) {
             r.start_sweeps
         ),
     };
+    // Say when rounding, not the tolerance, set where the iteration stopped.
+    let at_rounding = if r.at_rounding {
+        format!(" (within the iteration's rounding, {:.1e})", r.target)
+    } else {
+        String::new()
+    };
     println!(
-        "g = {}, N = {}, modes = {:?}{}, n_max = {:.6}{closure}: {} sweeps, residual {:.2e}, {:.3} s",
+        "g = {}, N = {}, modes = {:?}{}, n_max = {:.6}{closure}: {} sweeps, residual {:.2e}{at_rounding}, {:.3} s",
         r.g,
         r.n,
         r.modes,

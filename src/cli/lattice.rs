@@ -19,9 +19,10 @@ pub struct LatticeArgs {
     /// g, N, mode set.
     #[command(flatten)]
     pub lattice: LatticeSelect,
-    /// Stop when max |T(Gamma)/Gamma - 1| <= tol (0 < tol < 1).
-    #[arg(long, default_value_t = 1e-12, allow_negative_numbers = true)]
-    pub tol: f64,
+    /// Stop when max |T(Gamma)/Gamma - 1| <= tol (0 < tol < 1), exactly as asked. Without it:
+    /// 1e-12, or the iteration's rounding where that is larger (white noise at large N).
+    #[arg(long, allow_negative_numbers = true)]
+    pub tol: Option<f64>,
     /// Iteration.
     #[arg(long, value_enum, default_value_t = IterationArg::Anderson)]
     pub iteration: IterationArg,

@@ -47,6 +47,10 @@ pub struct FftOperator {
     c2: Vec<C>,
     c4: Vec<C>,
     scratch: Vec<C>,
+    /// The relative rounding of the last apply (see [`Operator::rounding`]).
+    rounding: f64,
+    /// Per grid index, the absolute rounding of the last apply's T_n (0 off the modes).
+    scale: Vec<f64>,
 }
 
 impl std::fmt::Debug for FftOperator {
@@ -96,6 +100,8 @@ impl FftOperator {
             c2: vec![zero; l * l],
             c4: vec![zero; l * l],
             scratch: vec![zero; scratch_len],
+            rounding: 0.0,
+            scale: vec![0.0; problem.modes.side() * problem.modes.side()],
         };
         let norm = 1.0 / (l * l) as f64;
         for (k, which) in [(2, 0), (4, 1)] {
@@ -118,6 +124,13 @@ impl FftOperator {
             }
         }
         op
+    }
+
+    /// Per index of the (2N+1)² grid, the absolute rounding of the last apply's T_n (0 off the
+    /// modes): what [`Operator::rounding`] divides by T_n, and what an operator built on this
+    /// one adds its own part to.
+    pub fn rounding_scale(&self) -> &[f64] {
+        &self.scale
     }
 
     /// FFT length per axis.
@@ -158,6 +171,10 @@ impl FftOperator {
 }
 
 impl Operator for FftOperator {
+    fn rounding(&self) -> f64 {
+        self.rounding
+    }
+
     fn apply(&mut self, gamma: &[f64], out: &mut [f64]) {
         let zero = C::new(0.0, 0.0);
         self.f.iter_mut().for_each(|x| *x = zero);
@@ -195,6 +212,17 @@ impl Operator for FftOperator {
             self.l,
         );
         out.iter_mut().for_each(|x| *x = 0.0);
+        // A transform's rounding is ~ε log₂(L²) of its largest output (the convolutions C₂, C₄;
+        // C₀ is a plain sum), and the combination below multiplies it by |n|⁴: where T_n is
+        // much smaller than |n|⁴ max|C| (white noise, Γ ~ |n|³), rounding is relatively large.
+        let (mut m2, mut m4) = (0.0f64, 0.0f64);
+        for &(x, y) in &self.modes {
+            let w = self.wrap(x, y);
+            m2 = m2.max(self.f[w].norm());
+            m4 = m4.max(self.tmp[w].norm());
+        }
+        let eps = f64::EPSILON * 2.0 * (self.l as f64).log2();
+        self.rounding = 0.0;
         for &(x, y) in &self.modes {
             let w = self.wrap(x, y);
             let nn = C::new(x as f64, y as f64);
@@ -207,6 +235,9 @@ impl Operator for FftOperator {
             let s =
                 (6.0 * n2 * n2 * c0 + 2.0 * (nb2 * nb2 * c4).re - 8.0 * n2 * (nb2 * c2).re) / 16.0;
             out[idx(x, y)] = self.g * n2 * n2 + 0.5 * s;
+            let scale = eps * n2 * n2 * (8.0 * m2 + 2.0 * m4) / 32.0;
+            self.scale[idx(x, y)] = scale;
+            self.rounding = self.rounding.max(scale / out[idx(x, y)]);
         }
     }
 }

@@ -63,6 +63,13 @@ pub trait Operator {
     /// `gamma` and set to 0 in `out`).
     fn apply(&mut self, gamma: &[f64], out: &mut [f64]);
 
+    /// An estimate of the largest relative rounding error of the last [`Operator::apply`] over
+    /// the modes: what a residual max_n |T(Γ)_n/Γ_n − 1| cannot go below, whatever the
+    /// iteration does. 0 for operators that do not estimate it (the direct sums).
+    fn rounding(&self) -> f64 {
+        0.0
+    }
+
     /// The closure whose right-hand side this is (the iteration's name in errors and its
     /// solution say it).
     fn closure(&self) -> Closure {

@@ -54,6 +54,8 @@ pub struct ScreenedOperator {
     spec0: Vec<C>,
     spec2: Vec<C>,
     spec4: Vec<C>,
+    /// The relative rounding of the last apply (see [`Operator::rounding`]).
+    rounding: f64,
 }
 
 impl std::fmt::Debug for ScreenedOperator {
@@ -121,6 +123,7 @@ impl ScreenedOperator {
             spec0: vec![zero; l * l],
             spec2: vec![zero; l * l],
             spec4: vec![zero; l * l],
+            rounding: 0.0,
         }
     }
 
@@ -211,6 +214,18 @@ impl Operator for ScreenedOperator {
         self.plan.inverse(&mut self.spec2, &mut self.spec0);
         self.plan.inverse(&mut self.spec4, &mut self.spec2);
         let (dd0, dd2, dd4) = (&self.src, &self.spec0, &self.spec2);
+        // The rounding of each D_k is that of its transforms, ~ε log₂(L²) of its largest value,
+        // multiplied by |n|⁴ below (as in the first order's operator, whose own part adds).
+        let (mut m0, mut m2, mut m4) = (0.0f64, 0.0f64, 0.0f64);
+        for &(x, y) in &self.modes {
+            let w = self.wrap(x, y);
+            m0 = m0.max(dd0[w].re.abs());
+            m2 = m2.max(dd2[w].norm());
+            m4 = m4.max(dd4[w].norm());
+        }
+        let eps = f64::EPSILON * 2.0 * (self.l as f64).log2();
+        let first = self.first.rounding_scale();
+        self.rounding = 0.0;
         for &(x, y) in &self.modes {
             let w = self.wrap(x, y);
             let nn = C::new(x as f64, y as f64);
@@ -221,7 +236,13 @@ impl Operator for ScreenedOperator {
             let d =
                 (6.0 * n2 * n2 * d0 + 2.0 * (nb2 * nb2 * d4).re - 8.0 * n2 * (nb2 * d2).re) / 16.0;
             out[idx(x, y)] -= 0.5 * d;
+            let scale = first[idx(x, y)] + eps * n2 * n2 * (6.0 * m0 + 8.0 * m2 + 2.0 * m4) / 32.0;
+            self.rounding = self.rounding.max(scale / out[idx(x, y)]);
         }
+    }
+
+    fn rounding(&self) -> f64 {
+        self.rounding
     }
 
     fn closure(&self) -> super::Closure {

@@ -22,8 +22,15 @@ pub enum Iteration {
 /// Stopping rule and method.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LatticeParams {
-    /// Stop when max_n |T(Γ)_n/Γ_n − 1| ≤ tol.
+    /// Stop when max_n |T(Γ)_n/Γ_n − 1| ≤ tol, or ≤ the operator's rounding estimate
+    /// ([`Operator::rounding`]) if `to_rounding` and that is larger.
     pub tol: f64,
+    /// Whether `tol` gives way to the operator's rounding where that is larger: the default
+    /// (so that a default solve succeeds wherever rounding allows, e.g. white noise at g = 0,
+    /// where Γ ~ |n|³ and the transforms' rounding, multiplied by |n|⁴, reaches ~1e-12 from
+    /// N ≈ 32 on); `false` holds the iteration to `tol` exactly (an asked tolerance), and one
+    /// below rounding then fails, saying what was reached.
+    pub to_rounding: bool,
     /// Sweep cap.
     pub max_sweeps: usize,
     /// Method.
@@ -33,10 +40,11 @@ pub struct LatticeParams {
 }
 
 impl Default for LatticeParams {
-    /// tol 1e-12, 2000 sweeps, Anderson with m = 6.
+    /// tol 1e-12 (or the operator's rounding, if larger), 2000 sweeps, Anderson with m = 6.
     fn default() -> Self {
         LatticeParams {
             tol: 1e-12,
+            to_rounding: true,
             max_sweeps: 2000,
             iteration: Iteration::Anderson,
             depth: 6,
@@ -70,6 +78,9 @@ pub struct LatticeSolution {
     pub sweeps: usize,
     /// Final max_n |T(Γ)_n/Γ_n − 1|.
     pub residual: f64,
+    /// The residual the iteration stopped at or below: the asked tolerance, or the operator's
+    /// rounding estimate where that was larger (and allowed, [`LatticeParams::to_rounding`]).
+    pub target: f64,
     /// Residual after each sweep.
     pub history: Vec<f64>,
     /// Wall-clock time, operator construction included.
@@ -163,11 +174,17 @@ pub fn solve_from<O: Operator>(
         if !res.is_finite() {
             return Err(Error::not_converged(method, Reached::NonFinite { sweep }));
         }
-        if res <= params.tol {
+        let target = if params.to_rounding {
+            params.tol.max(op.rounding())
+        } else {
+            params.tol
+        };
+        if res <= target {
             return Ok(LatticeSolution {
                 gamma,
                 sweeps: sweep,
                 residual: res,
+                target,
                 history,
                 seconds: start.elapsed().as_secs_f64(),
                 closure,

@@ -1,0 +1,237 @@
+//! The simulator's commands: `simulate` (its configuration from the arguments), `merge` and
+//! `plot simulation`, and the run conventions `simulate` and `sample` share (resume, checkpoints,
+//! a progress bar: [`run_ensemble`]). Arguments in, library calls, results out: no physics here.
+
+use super::{mode_kind, noise_of, tables};
+use crate::cli::{IntegratorArg, MergeArgs, PlotSimArgs, PrecisionArg, SimulateArgs};
+use fvk_sce::error::{Param, Range};
+use fvk_sce::langevin::{Checkpoint, LangevinSim};
+use fvk_sce::output::{plot, to_json, write_file};
+use fvk_sce::{Error, Result};
+use serde_json::json;
+use std::path::Path;
+
+/// Progress on stderr through indicatif (it draws nothing when stderr is not a terminal).
+pub(crate) struct Bar(pub(crate) indicatif::ProgressBar);
+
+impl fvk_sce::observe::Observe for Bar {
+    fn advance(&self, steps: u64) {
+        self.0.inc(steps);
+    }
+}
+
+/// A finished run of [`run_ensemble`].
+pub(crate) struct Ran {
+    /// The checkpoint with every run at its last step.
+    pub checkpoint: Checkpoint,
+    /// Steps (or proposals) per second of this process.
+    pub rate: f64,
+    /// Steps (summed over runs) the resumed checkpoint already held (0 for a fresh start).
+    pub resumed: u64,
+}
+
+/// Run `plan` as `simulate` and `sample` do: from the checkpoint at `resume` if given, saving
+/// the whole checkpoint to `out` (if given) every `every` steps (default a twentieth of the run,
+/// at least 1000), with a progress bar of `unit` on stderr; finished work is in `out` whatever
+/// happens later.
+///
+/// # Errors
+/// An unreadable `resume`; the simulation's errors; [`Error::Io`] writing `out`.
+pub(crate) fn run_ensemble(
+    plan: &LangevinSim,
+    resume: Option<&Path>,
+    out: Option<&Path>,
+    every: Option<u64>,
+    unit: &str,
+) -> Result<Ran> {
+    let cfg = plan.config();
+    let resume = resume
+        .map(|path| read_checkpoint(Param::Resume, path))
+        .transpose()?;
+    let every = every.unwrap_or((cfg.steps / 20).max(1000));
+    let resumed: u64 = resume
+        .as_ref()
+        .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
+    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{pos}}/{{len}} {unit}  {{per_sec}}  eta {{eta}}"
+        ))
+        .expect("static template"),
+    );
+    bar.set_position(resumed);
+    let obs = Bar(bar);
+    let mut save = |ck: &Checkpoint| -> Result<()> {
+        if let Some(path) = out {
+            write_file(
+                path,
+                &serde_json::to_string(ck).expect("checkpoints serialise"),
+            )?;
+        }
+        Ok(())
+    };
+    let (checkpoint, rate) = plan.run(resume, every, &obs, &mut save)?;
+    obs.0.finish_and_clear();
+    Ok(Ran {
+        checkpoint,
+        rate,
+        resumed,
+    })
+}
+
+pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
+    use fvk_sce::analysis::simulation::SimResult;
+    use fvk_sce::langevin::{self as sim, Integrator, SimConfig};
+    let (g, n, kind) = (a.lattice.g, a.lattice.n, mode_kind(a.lattice.modes));
+    let integrator = match a.integrator {
+        IntegratorArg::Euler => Integrator::Euler,
+        IntegratorArg::Exp => Integrator::Exp,
+        IntegratorArg::Lm => Integrator::Lm,
+        IntegratorArg::ExpLm => Integrator::ExpLm,
+        IntegratorArg::Rock => Integrator::Rock,
+        IntegratorArg::ExpRock => Integrator::ExpRock,
+    };
+    // Validate the cheap fields before the burn-in default solves the lattice SCE.
+    let mut cfg = SimConfig {
+        g,
+        n,
+        modes: kind,
+        dt: a.dt,
+        steps: a.steps,
+        burn_in: 0,
+        runs: a.runs,
+        seed: a.seed,
+        integrator,
+        linear: a.linear,
+        first_run: a.first_run,
+        sce_start: a.sce_start,
+        // 16 lags per level: Ramírez et al.'s default, 8 points per octave of lag.
+        corr_lags: a.corr_lags.or(a.correlations.then_some(16)),
+        precision: match a.precision {
+            None => sim::config::DEFAULT_PRECISION,
+            Some(PrecisionArg::F64) => sim::Precision::F64,
+            Some(PrecisionArg::F32) => sim::Precision::F32,
+        },
+        noise: noise_of(a.lattice.noise),
+    };
+    cfg.validate()?;
+    // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
+    // integrators' linear part, the SCE start and the analysis all read it.
+    let ms = fvk_sce::modes::ModeSet::new(kind, n)?;
+    let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
+    cfg.burn_in = match a.burn_in {
+        Some(b) => b,
+        None => sim::burn_in_for(sce[ms.index(1, 0)], a.dt, a.steps),
+    };
+    cfg.validate()?;
+    let plan = LangevinSim::new(&cfg, Some(sce))?;
+    let ran = run_ensemble(
+        &plan,
+        a.resume.as_deref(),
+        a.out.as_deref(),
+        a.checkpoint_every,
+        "steps",
+    )?;
+    let (ck, rate) = (ran.checkpoint, ran.rate);
+    let start = fvk_sce::theory::Theory::new()?.fit_start(g);
+    let sce = plan.sce().expect("the plan holds the SCE it was given");
+    let r = SimResult::from_parts(&ck, rate, sce, start)?;
+    print_sim(&r, a.output.json);
+    Ok(())
+}
+
+pub(crate) fn read_checkpoint(
+    param: Param,
+    path: &std::path::Path,
+) -> Result<fvk_sce::langevin::sim::Checkpoint> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        Error::bad(
+            param,
+            path.display(),
+            Range::Readable {
+                reason: e.to_string(),
+            },
+        )
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        Error::bad(
+            param,
+            path.display(),
+            Range::Checkpoint {
+                reason: e.to_string(),
+            },
+        )
+    })
+}
+
+pub(crate) fn merge(a: MergeArgs) -> Result<()> {
+    use fvk_sce::analysis::simulation::SimResult;
+    use fvk_sce::langevin::sim;
+    let parts = a
+        .inputs
+        .iter()
+        .map(|p| read_checkpoint(Param::Inputs, p))
+        .collect::<Result<Vec<_>>>()?;
+    let ck = sim::merge(parts)?;
+    write_file(
+        &a.out,
+        &serde_json::to_string(&ck).expect("checkpoints serialise"),
+    )?;
+    if ck.config.integrator.sampler() {
+        return super::sample::merged(&ck, a.output.json);
+    }
+    let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
+    print_sim(&r, a.output.json);
+    Ok(())
+}
+
+fn print_sim(r: &fvk_sce::analysis::simulation::SimResult, json: bool) {
+    if json {
+        println!("{}", to_json(r));
+        return;
+    }
+    if !r.noise.is_conserved() {
+        println!(
+            "{} noise (no fits of eq:S_n: that form is the conserved noise's)",
+            r.noise.name()
+        );
+    }
+    tables::simulation(r);
+}
+
+pub(crate) fn plot_simulation(a: PlotSimArgs) -> Result<()> {
+    let theory = fvk_sce::theory::Theory::new()?;
+    use fvk_sce::analysis::simulation::SimResult;
+    let mut results = Vec::new();
+    for p in &a.inputs {
+        let ck = read_checkpoint(Param::Inputs, p)?;
+        if ck.runs.iter().any(|r| r.step < ck.config.steps) {
+            return Err(Error::bad(Param::Inputs, p.display(), Range::Finished));
+        }
+        results.push(SimResult::with_theory(&ck, f64::NAN, &theory)?);
+    }
+    let (kind, n) = (results[0].modes, results[0].n);
+    let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    let sce = (n >= 3)
+        .then(|| fvk_sce::analysis::lattice_report::ab_scan(&gs, kind, n, &theory))
+        .transpose()?;
+    use fvk_sce::analysis::sim_vs_sce::{ab_theory_curve, fit_curves};
+    let fits: Vec<_> = results.iter().map(fit_curves).collect();
+    let ab = ab_theory_curve(&results, &theory);
+    let f1 = a.out_dir.join("sim_structure.svg");
+    write_file(
+        &f1,
+        &plot::LineChart::render_panels(&plot::sim_structure_panels(&results, &fits), 2)?,
+    )?;
+    let f2 = a.out_dir.join("sim_ab.svg");
+    write_file(
+        &f2,
+        &plot::LineChart::render_panels(&plot::sim_ab_panels(&results, sce.as_ref(), &ab), 2)?,
+    )?;
+    if a.output.json {
+        println!("{}", to_json(&json!({"results": results, "sce": sce})));
+    } else {
+        println!("wrote {}\nwrote {}", f1.display(), f2.display());
+    }
+    Ok(())
+}

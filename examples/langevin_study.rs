@@ -12,9 +12,8 @@
 //! Run: `cargo run --release --example langevin_study` for (1) and (2) (about 15 minutes on 2
 //! cores); `-- --square-vs-disk` for part (2) alone (about 4 minutes); `-- --bands` for (3).
 
-use fvk_sce::langevin::sim::{
-    moments, simulate, Checkpoint, Integrator, Quiet, SimConfig, SimResult,
-};
+use fvk_sce::analysis::simulation::SimResult;
+use fvk_sce::langevin::sim::{moments, simulate, Checkpoint, Integrator, Quiet, SimConfig};
 use fvk_sce::modes::ModeKind;
 use fvk_sce::output::table::Table;
 use std::time::Instant;

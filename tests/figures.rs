@@ -103,7 +103,8 @@ fn lattice_figures_carry_their_labels_and_series() {
 
 #[test]
 fn simulation_figures_carry_their_labels_series_and_error_bars() {
-    use fvk_sce::langevin::sim::{simulate, Integrator, Quiet, SimConfig, SimResult};
+    use fvk_sce::analysis::simulation::SimResult;
+    use fvk_sce::langevin::sim::{simulate, Integrator, Quiet, SimConfig};
     let cfg = SimConfig {
         g: 0.3,
         n: 3,

@@ -374,8 +374,3 @@ fn mode_correlation(
         c_err,
     }
 }
-
-pub use super::dynamics_figures::{
-    decay_panel, figures, rate_or_shape, rate_panel, DecayPanel, DynamicsFigures, Mean,
-    RateOrShape, RatePanel, RateShape,
-};

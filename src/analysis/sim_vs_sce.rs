@@ -8,7 +8,7 @@ use crate::theory::Theory;
 use serde::Serialize;
 
 /// The result of one simulation (its statistics and fits), at the path the figures read it from.
-pub use crate::langevin::sim::SimResult;
+pub use super::simulation::SimResult;
 
 /// One simulation against the SCE prediction |n|²/(2Γ_n).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

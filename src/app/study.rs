@@ -5,7 +5,8 @@
 
 use super::{mode_kind, read_checkpoint, Bar};
 use crate::cli::{PlotSimArgs, ValidityArgs};
-use fvk_sce::analysis::dynamics::{figures, Correlations, DynamicsFigures};
+use fvk_sce::analysis::dynamics::Correlations;
+use fvk_sce::analysis::dynamics_figures::{figures, DynamicsFigures};
 use fvk_sce::analysis::simulation::SimResult;
 use fvk_sce::error::{Param, Range};
 use fvk_sce::modes::ModeSet;

@@ -3,11 +3,15 @@
 //! the bracketing of the shooting parameter and the bracketed solve, each reporting how far it
 //! got as [`Reached`] numbers.
 
-use super::shooting::MIN_TOL;
 use crate::error::{Error, Reached, Result};
 use crate::observe::Observe;
 use ode_solvers::{Dop853, OutputType, SVector, System};
 use roots::Convergency;
+
+/// The smallest tolerance the shooting solvers can honour in double precision: Dop853's error
+/// control stops working near 1e-15, and the bracket on γ cannot shrink below a few ulps.
+/// (Here, with the machinery that enforces it; `shooting` re-exports it.)
+pub const MIN_TOL: f64 = 1e-14;
 
 /// Step cap of one integration (ode_solvers' default is 100,000).
 const MAX_STEPS: u32 = 1_000_000;

@@ -20,6 +20,7 @@
 //! Both integrate in a shifted variable s ≥ 0 increasing from 0, since ode_solvers 0.6 hangs on
 //! backward or negative-x runs (../shared/DEPENDENCIES.md), and use Sparse output.
 
+pub use super::shoot_core::MIN_TOL;
 use super::shoot_core::{bracket, run, solve_bracketed, Shot};
 use super::ContinuumParams;
 use crate::error::{Error, Param, Range, Reached, Result};
@@ -41,10 +42,6 @@ pub struct ShootingParams {
     /// Cap on shooting-function evaluations (each is one ODE integration).
     pub max_evaluations: usize,
 }
-
-/// The smallest tolerance the shooting solvers can honour in double precision: Dop853's error
-/// control stops working near 1e-15, and the bracket on γ cannot shrink below a few ulps.
-pub const MIN_TOL: f64 = 1e-14;
 
 impl Default for ShootingParams {
     /// tol = 1e-10 (shoot-log reaches it in ~1 ms), q_stop = 1e-6 (the error from stopping

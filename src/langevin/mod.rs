@@ -48,5 +48,4 @@ pub mod sim {
     pub use super::config::{Integrator, Precision, SimConfig};
     pub use super::ensemble::{default_burn_in, simulate, Observe, Quiet};
     pub use super::stats::{moments, orbit, Moments};
-    pub use crate::analysis::simulation::{SimRay, SimResult};
 }

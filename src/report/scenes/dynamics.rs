@@ -4,9 +4,8 @@
 
 use super::simulation::simulation_configs;
 use super::{Context, Scene, SceneOutput};
-use crate::analysis::dynamics::{
-    figures, Correlations, DynamicsFigures, Mean, RateOrShape, RateShape,
-};
+use crate::analysis::dynamics::Correlations;
+use crate::analysis::dynamics_figures::{figures, DynamicsFigures, Mean, RateOrShape, RateShape};
 use crate::analysis::simulation::SimResult;
 use crate::error::{Error, Result};
 use crate::modes::ModeSet;

@@ -6,7 +6,7 @@
 
 use super::simulation::simulation_configs;
 use super::{Context, Scene, SceneOutput};
-use crate::analysis::dynamics::{rate_or_shape, Mean};
+use crate::analysis::dynamics_figures::{rate_or_shape, Mean};
 use crate::analysis::simulation::SimResult;
 use crate::error::Result;
 use crate::modes::ModeSet;

@@ -1,7 +1,7 @@
 //! The dynamics figures: C_n(t)/S_n against Γ_n t beside the SCE's e^{−Γ_n t}, and the measured
 //! decay rates over Γ_n against |n|, from the panels [`crate::analysis::dynamics`] computes.
 
-use crate::analysis::dynamics::{DecayPanel, RatePanel};
+use crate::analysis::dynamics_figures::{DecayPanel, RatePanel};
 use crate::output::plot::{LegendPos, LineChart, Series, Style};
 
 /// One log-y panel per run: C_n(t)/S_n against Γ_n t for each mode, with e^{−x} (the

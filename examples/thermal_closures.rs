@@ -17,13 +17,17 @@ use fvk_sce::model::{Model, Noise};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::sysinfo::cpu_seconds;
 
+#[path = "common/thermal.rs"]
+mod thermal;
+use thermal::sample_protocol;
+
 fn pct(x: f64) -> String {
     format!("{:+.2}", 100.0 * x)
 }
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
-    let scale = if quick { 10 } else { 1 };
+    let scale: u64 = if quick { 10 } else { 1 };
     let mut csv = String::from(
         "g,n,band_lo,band_hi,orbits,first_miss,first_err,screened_miss,screened_err,dof\n",
     );
@@ -40,21 +44,7 @@ fn main() {
             let t0 = cpu_seconds();
             let screened = sce_gamma_with(&model, Closure::Screened).unwrap();
             let cpu_screened = cpu_seconds() - t0;
-            // The steps of examples/thermal_exact.rs: acceptance near one half or above, ε
-            // smaller as the number of coordinates and the nonlinearity grow.
-            let eps = match (n, g >= 1.0) {
-                (4, false) => 0.25,
-                (8, false) => 0.15,
-                (_, false) => 0.1,
-                (4, true) => 1.0,
-                (8, true) => 0.6,
-                _ => 0.4,
-            };
-            let steps = match n {
-                4 => 400_000,
-                8 => 150_000,
-                _ => 100_000,
-            } / scale as u64;
+            let (eps, steps) = sample_protocol(g, n, scale);
             let cfg = SimConfig {
                 g,
                 n,

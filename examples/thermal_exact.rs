@@ -20,6 +20,10 @@ use fvk_sce::model::Noise;
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::sysinfo::cpu_seconds;
 
+#[path = "common/thermal.rs"]
+mod thermal;
+use thermal::sample_protocol;
+
 /// One method on one problem: its configuration (dt as given: ε for the sampler, time for
 /// Langevin) and a label.
 #[derive(Clone)]
@@ -147,7 +151,7 @@ fn pct(x: f64) -> String {
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
-    let scale = if quick { 10 } else { 1 };
+    let scale: u64 = if quick { 10 } else { 1 };
     let (runs, rounds) = (2usize, 3usize);
     println!("## (A), (B): white-noise Langevin against sample, N = 3, 4 (square)\n");
     println!(
@@ -161,7 +165,7 @@ fn main() {
             let model = fvk_sce::model::Model::with_noise(g, ms, Noise::White).unwrap();
             let sce = fvk_sce::lattice::sce_gamma(&model).unwrap();
             let gmax = sce.iter().copied().fold(0.0, f64::max);
-            let steps = 400_000 / scale as u64;
+            let steps = 400_000 / scale;
             let eps = if g >= 1.0 { 1.0 } else { 0.25 };
             let mut methods = vec![Method {
                 label: format!("sample (mala-exp, ε = {eps})"),
@@ -255,7 +259,7 @@ fn main() {
         let model = fvk_sce::model::Model::with_noise(g, ms, Noise::White).unwrap();
         let sce = fvk_sce::lattice::sce_gamma(&model).unwrap();
         let gmax = sce.iter().copied().fold(0.0, f64::max);
-        let steps = 100_000 / scale as u64;
+        let steps = 100_000 / scale;
         let eps = if g >= 1.0 { 0.6 } else { 0.15 };
         let methods = [
             Method {
@@ -291,20 +295,7 @@ fn main() {
             let ms = ModeSet::new(ModeKind::Square, n).unwrap();
             let model = fvk_sce::model::Model::with_noise(g, ms.clone(), Noise::White).unwrap();
             let sce = fvk_sce::lattice::sce_gamma(&model).unwrap();
-            // Smaller steps at larger N keep the acceptance near one half (d = 2·modes).
-            let eps = match (n, g >= 1.0) {
-                (4, false) => 0.25,
-                (8, false) => 0.15,
-                (_, false) => 0.1,
-                (4, true) => 1.0,
-                (8, true) => 0.6,
-                _ => 0.4,
-            };
-            let steps = match n {
-                4 => 400_000,
-                8 => 150_000,
-                _ => 100_000,
-            } / scale as u64;
+            let (eps, steps) = sample_protocol(g, n, scale);
             let m = Method {
                 label: "sample".into(),
                 integrator: Integrator::MalaExp,

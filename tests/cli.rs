@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{fvk, json_of, refuses};
+use common::{fvk, json_of, merged, refuses, svg_with, temp_dir};
 use serde_json::Value;
 
 #[test]
@@ -31,7 +31,7 @@ fn ab_json_has_the_documented_shape() {
 
 #[test]
 fn ab_prints_a_table_and_writes_csv() {
-    let dir = std::env::temp_dir().join(format!("fvk-cli-{}", std::process::id()));
+    let dir = temp_dir("cli");
     let csv = dir.join("t.csv");
     let out = fvk()
         .args([
@@ -215,31 +215,25 @@ fn coupling_refuses_unphysical_constants() {
 
 #[test]
 fn plot_ab_writes_an_svg_with_labelled_axes_and_legend() {
-    let dir = std::env::temp_dir().join(format!("fvk-plot-{}", std::process::id()));
-    let svg = dir.join("ab.svg");
-    fvk()
-        .args(["plot", "ab", "--points", "50", "--out"])
-        .arg(&svg)
-        .assert()
-        .success();
-    let body = std::fs::read_to_string(&svg).unwrap();
-    assert!(body.starts_with("<svg"));
-    for label in [
-        "A and B as functions of g",
-        "A(g), roots",
-        "B(g), roots",
-        "series, order 4",
-        "series, order 60",
-        "fold",
-    ] {
-        assert!(body.contains(label), "no {label:?} in the SVG");
-    }
+    let dir = temp_dir("plot");
+    svg_with(
+        &["plot", "ab", "--points", "50", "--out"],
+        &dir.join("ab.svg"),
+        &[
+            "A and B as functions of g",
+            "A(g), roots",
+            "B(g), roots",
+            "series, order 4",
+            "series, order 60",
+            "fold",
+        ],
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn report_renders_the_selected_scenes_with_labelled_figures() {
-    let dir = std::env::temp_dir().join(format!("fvk-report-{}", std::process::id()));
+    let dir = temp_dir("report");
     let v = json_of(&[
         "report",
         "--out",
@@ -448,41 +442,31 @@ fn continuum_too_tight_a_tolerance_fails_with_exit_code_1() {
 
 #[test]
 fn plot_ode_and_continuum_error_write_labelled_svgs() {
-    let dir = std::env::temp_dir().join(format!("fvk-plot2-{}", std::process::id()));
-    let ode = dir.join("ode.svg");
-    fvk()
-        .args(["plot", "ode", "--points", "40", "--out"])
-        .arg(&ode)
-        .assert()
-        .success();
-    let body = std::fs::read_to_string(&ode).unwrap();
-    for label in [
-        "Numerical solutions of eq. (ODE) and the theory",
-        "ODE (shooting), g = 0.1",
-        "ODE (shooting), g = 1",
-        "q / Λ",
-        "Γ(q)",
-    ] {
-        assert!(body.contains(label), "no {label:?} in ode.svg");
-    }
-    let err = dir.join("err.svg");
-    fvk()
-        .args(["plot", "continuum-error", "--g", "0", "0.5", "--out"])
-        .arg(&err)
-        .assert()
-        .success();
-    let body = std::fs::read_to_string(&err).unwrap();
+    let dir = temp_dir("plot2");
+    svg_with(
+        &["plot", "ode", "--points", "40", "--out"],
+        &dir.join("ode.svg"),
+        &[
+            "Numerical solutions of eq. (ODE) and the theory",
+            "ODE (shooting), g = 0.1",
+            "ODE (shooting), g = 1",
+            "q / Λ",
+            "Γ(q)",
+        ],
+    );
+    let body = svg_with(
+        &["plot", "continuum-error", "--g", "0", "0.5", "--out"],
+        &dir.join("err.svg"),
+        &[
+            "two-point, (A, B) roots",
+            "small-q form, A alone",
+            "relative error",
+        ],
+    );
     assert_eq!(
         body.matches("error against the exact Γ(q), g = ").count(),
         2
     );
-    for label in [
-        "two-point, (A, B) roots",
-        "small-q form, A alone",
-        "relative error",
-    ] {
-        assert!(body.contains(label), "no {label:?} in err.svg");
-    }
     refuses(&["plot", "ode", "--g", "-1"], &["--g"]);
     refuses(&["plot", "continuum-error", "--q-min", "2"], &["--q-min"]);
     std::fs::remove_dir_all(&dir).ok();
@@ -536,7 +520,7 @@ fn lattice_json_has_the_documented_shape() {
 
 #[test]
 fn lattice_prints_a_table_and_writes_csv() {
-    let dir = std::env::temp_dir().join(format!("fvk-lat-{}", std::process::id()));
+    let dir = temp_dir("lat");
     let csv = dir.join("l.csv");
     let out = fvk()
         .args(["lattice", "--g", "0.1", "--n", "4", "--csv"])
@@ -580,18 +564,14 @@ fn lattice_refuses_bad_input() {
 
 #[test]
 fn lattice_plots_are_written_with_their_labels() {
-    let dir = std::env::temp_dir().join(format!("fvk-lplot-{}", std::process::id()));
-    let hm = dir.join("hm.svg");
-    fvk()
-        .args(["plot", "lattice-heatmap", "--n", "6", "--out"])
-        .arg(&hm)
-        .assert()
-        .success();
-    let body = std::fs::read_to_string(&hm).unwrap();
-    assert!(body.contains("continuum") && body.contains("n_x") && body.contains("ratio"));
-    let rays = dir.join("rays.svg");
-    fvk()
-        .args([
+    let dir = temp_dir("lplot");
+    svg_with(
+        &["plot", "lattice-heatmap", "--n", "6", "--out"],
+        &dir.join("hm.svg"),
+        &["continuum", "n_x", "ratio"],
+    );
+    svg_with(
+        &[
             "plot",
             "lattice-rays",
             "--n",
@@ -599,22 +579,20 @@ fn lattice_plots_are_written_with_their_labels() {
             "--modes",
             "disk",
             "--out",
-        ])
-        .arg(&rays)
-        .assert()
-        .success();
-    let body = std::fs::read_to_string(&rays).unwrap();
-    for d in ["0°", "15°", "30°", "45°"] {
-        assert!(body.contains(&format!("lattice SCE, {d}")), "no ray {d}");
-    }
-    let lab = dir.join("lab.svg");
-    fvk()
-        .args(["plot", "lattice-ab", "--n", "5", "--g", "0", "0.5", "--out"])
-        .arg(&lab)
-        .assert()
-        .success();
-    let body = std::fs::read_to_string(&lab).unwrap();
-    assert!(body.contains("A(g), branch roots") && body.contains("B(g), branch roots"));
+        ],
+        &dir.join("rays.svg"),
+        &[
+            "lattice SCE, 0°",
+            "lattice SCE, 15°",
+            "lattice SCE, 30°",
+            "lattice SCE, 45°",
+        ],
+    );
+    svg_with(
+        &["plot", "lattice-ab", "--n", "5", "--g", "0", "0.5", "--out"],
+        &dir.join("lab.svg"),
+        &["A(g), branch roots", "B(g), branch roots"],
+    );
     refuses(&["plot", "lattice-ab", "--n", "2"], &["--n"]);
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -718,7 +696,7 @@ fn simulate_refuses_bad_input() {
 
 #[test]
 fn simulate_resume_refuses_corrupt_or_foreign_checkpoints_and_never_overwrites_them() {
-    let dir = std::env::temp_dir().join(format!("fvk-sim-{}", std::process::id()));
+    let dir = temp_dir("sim");
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.json");
     std::fs::write(&bad, "{ not json").unwrap();
@@ -769,7 +747,7 @@ fn simulate_resume_refuses_corrupt_or_foreign_checkpoints_and_never_overwrites_t
 
 #[test]
 fn a_killed_simulation_resumes_to_the_uninterrupted_result() {
-    let dir = std::env::temp_dir().join(format!("fvk-kill-{}", std::process::id()));
+    let dir = temp_dir("kill");
     std::fs::create_dir_all(&dir).unwrap();
     let args = |out: &std::path::Path| {
         vec![
@@ -823,7 +801,7 @@ fn a_killed_simulation_resumes_to_the_uninterrupted_result() {
 
 #[test]
 fn merge_of_array_jobs_equals_the_single_job() {
-    let dir = std::env::temp_dir().join(format!("fvk-merge-{}", std::process::id()));
+    let dir = temp_dir("merge");
     std::fs::create_dir_all(&dir).unwrap();
     let job = |runs: &str, first: &str, out: &std::path::Path| {
         let o = fvk()
@@ -855,20 +833,10 @@ fn merge_of_array_jobs_equals_the_single_job() {
     let whole = job("3", "0", &dir.join("whole.json"));
     job("2", "0", &dir.join("a.json"));
     job("1", "2", &dir.join("b.json"));
-    let merged = fvk()
-        .arg("merge")
-        .arg(dir.join("b.json"))
-        .arg(dir.join("a.json"))
-        .args(["--json", "--out"])
-        .arg(dir.join("all.json"))
-        .output()
-        .unwrap();
-    assert!(
-        merged.status.success(),
-        "{}",
-        String::from_utf8_lossy(&merged.stderr)
+    let m = merged(
+        &[dir.join("b.json"), dir.join("a.json")],
+        &dir.join("all.json"),
     );
-    let m: Value = serde_json::from_slice(&merged.stdout).unwrap();
     assert_eq!(m["S"], whole["S"]);
     assert_eq!(m["S_err"], whole["S_err"]);
     assert_eq!(m["runs"], 3);
@@ -881,7 +849,7 @@ fn merge_of_array_jobs_equals_the_single_job() {
 
 #[test]
 fn a_failing_scene_is_reported_and_the_others_are_still_written() {
-    let dir = std::env::temp_dir().join(format!("fvk-fail-{}", std::process::id()));
+    let dir = temp_dir("fail");
     // A directory where ab.svg should go makes the ab scene fail to write its figure.
     std::fs::create_dir_all(dir.join("ab.svg").join("blocker")).unwrap();
     let out = fvk()

@@ -1,36 +1,14 @@
 //! The thermal sheet from the command line: `--noise` on `lattice` and `simulate` (default
 //! conserved), "noise" in their JSON, `merge` refusing to mix noises, and `sample`.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{fvk, json_of, merged, refuses};
 use serde_json::Value;
 
-fn fvk() -> Command {
-    Command::cargo_bin("fvk-sce").unwrap()
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = fvk().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
-
-/// Runs the command, expects exit code 2 and exactly one stderr line containing every needle.
-fn refuses(args: &[&str], needles: &[&str]) {
-    let out = fvk().args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?} exit code");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
-    }
-}
-
+/// [`common::temp_dir`], created.
 fn temp_dir(tag: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("fvk-thermal-{tag}-{}", std::process::id()));
+    let d = common::temp_dir(&format!("thermal-{tag}"));
     std::fs::create_dir_all(&d).unwrap();
     d
 }
@@ -123,20 +101,10 @@ fn simulate_takes_the_noise_and_merge_refuses_to_mix_them() {
         e(&c1)
     );
     // Same noise merges, and the merged document still names it.
-    let merged = fvk()
-        .arg("merge")
-        .arg(dir.join("w0.json"))
-        .arg(dir.join("w1.json"))
-        .args(["--json", "--out"])
-        .arg(dir.join("w.json"))
-        .output()
-        .unwrap();
-    assert!(
-        merged.status.success(),
-        "{}",
-        String::from_utf8_lossy(&merged.stderr)
+    let m = merged(
+        &[dir.join("w0.json"), dir.join("w1.json")],
+        &dir.join("w.json"),
     );
-    let m: Value = serde_json::from_slice(&merged.stdout).unwrap();
     assert_eq!(m["noise"], "white");
     assert_eq!(m["runs"], 4);
     // White and conserved jobs are different configurations: one line, exit 2.
@@ -201,20 +169,10 @@ fn sample_reports_acceptance_autocorrelation_and_resumes_and_merges() {
     // The same three runs as two jobs, merged: the same statistics.
     run(&args("3000", "2", "0", &dir.join("a.json")));
     run(&args("3000", "1", "2", &dir.join("b.json")));
-    let out = fvk()
-        .arg("merge")
-        .arg(dir.join("a.json"))
-        .arg(dir.join("b.json"))
-        .args(["--json", "--out"])
-        .arg(dir.join("m.json"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let m = merged(
+        &[dir.join("a.json"), dir.join("b.json")],
+        &dir.join("m.json"),
     );
-    let m: Value = serde_json::from_slice(&out.stdout).unwrap();
     for k in ["S", "S_err", "acceptance", "autocorrelation"] {
         assert_eq!(m[k], whole[k], "{k}");
     }

@@ -36,3 +36,47 @@ pub fn refuses(args: &[&str], needles: &[&str]) {
         assert!(err.contains(n), "{args:?}: stderr {err:?} lacks {n:?}");
     }
 }
+
+/// A directory of this test's own under the system's temporary directory (`name` and the
+/// process id), so that tests running side by side never share files.
+pub fn temp_dir(name: &str) -> std::path::PathBuf {
+    std::env::temp_dir().join(format!("fvk-{name}-{}", std::process::id()))
+}
+
+/// Runs `fvk-sce args… file` (the command writes `file`, its last argument), expects success,
+/// and returns what it wrote.
+pub fn written(args: &[&str], file: &std::path::Path) -> String {
+    fvk().args(args).arg(file).assert().success();
+    std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{args:?} wrote no {file:?}: {e}"))
+}
+
+/// [`written`] for a figure: also checks that it is one SVG document, and that every label is in
+/// it.
+pub fn svg_with(args: &[&str], file: &std::path::Path, labels: &[&str]) -> String {
+    let body = written(args, file);
+    assert!(
+        body.starts_with("<svg") && body.trim_end().ends_with("</svg>"),
+        "{file:?} is not one SVG document"
+    );
+    for label in labels {
+        assert!(body.contains(label), "no {label:?} in {file:?}");
+    }
+    body
+}
+
+/// `fvk-sce merge inputs… --json --out out`, expected to succeed: its JSON.
+pub fn merged(inputs: &[std::path::PathBuf], out: &std::path::Path) -> Value {
+    let o = fvk()
+        .arg("merge")
+        .args(inputs)
+        .args(["--json", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "merge: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
+}

@@ -1,5 +1,5 @@
 //! Where the Langevin equation's stiffness sits, and what it costs the integrators that could
-//! lift Euler's step limit (issue 5's "better integrator"):
+//! lift Euler's step limit:
 //! (1) the Jacobian J of the drift −g|n|⁴ξ − N(ξ) at a stationary state, by central differences
 //!     on the real coordinates (Re ξ_n, Im ξ_n) of the independent modes: its symmetry, its
 //!     spectrum, its diagonal, against the SCE Γ_n that the exponential integrator treats exactly;

@@ -150,7 +150,7 @@ fn square_vs_disk() {
             Default::default(),
         )
         .unwrap();
-        // The ensemble's fit per ray with its jackknife errors over the runs (issue 18).
+        // The ensemble's fit per ray with its jackknife errors over the runs.
         let r = SimResult::from_checkpoint(&ck, f64::NAN).unwrap();
         for (j, deg) in fvk_sce::lattice::PAPER_ANGLES.iter().enumerate() {
             let f = r.angles[j].fit.expect("N = 8 has enough points per ray");

@@ -1,7 +1,7 @@
-//! The judgement of issue 19: both closures against the validity map's simulations, read from
+//! The judgement of the screened closure: both closures against the validity map's simulations, read from
 //! the map's CSV (`fvk-sce validity`, docs/validity_map.csv), whose every band carries the excess
 //! against the first order (`excess`) and against the screened closure (`excess_screened`), each
-//! with its between-run error. Per band the miss in the issue's measure is
+//! with its between-run error. Per band the miss, measured as
 //! S_pred/S_sim − 1 = 1/(1 + x) − 1 with x = S_sim/S_pred − 1, its error σ_x/(1 + x)²; per g
 //! the max and rms of |S_pred/S_sim − 1| over the bands with |n| ≥ 2 of every cell (N = 4, 8, 12,
 //! square and disk), the largest band error, and how many misses lie beyond the two-sided 95 %

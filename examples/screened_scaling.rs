@@ -1,4 +1,4 @@
-//! Speed of the screened closure (issue 19) against N, in CPU time of this process
+//! Speed of the screened closure against N, in CPU time of this process
 //! (`getrusage`: the machine is shared with other sessions, so wall time would count their work
 //! too; everything here is single-threaded):
 //! (1) one evaluation of the bubble Π by each route at the first-order Γ (square box, g = 0.1),

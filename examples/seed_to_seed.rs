@@ -1,7 +1,7 @@
-//! Seed against seed (issue 18): at the sizes the findings use, K independent seeds of one
+//! Seed against seed: at the sizes the findings use, K independent seeds of one
 //! configuration; for every band of |n| and every fitted A, B, the quoted error (rms over the
 //! seeds) against the observed scatter of the value between the seeds, and the same for the
-//! band errors of before issue 18 (an inverse-variance mean over the band's orbits, the orbits
+//! band errors of the older estimator (an inverse-variance mean over the band's orbits, the orbits
 //! taken as independent), recomputed here from the same runs.
 //!
 //! ```sh
@@ -19,7 +19,7 @@ use fvk_sce::modes::ModeKind;
 use fvk_sce::validity::{plan_cell, ValidityParams};
 use std::fmt::Write;
 
-/// The band excess of before issue 18: inverse-variance mean over the band's orbits.
+/// The older band excess: inverse-variance mean over the band's orbits.
 fn old_bands(r: &SimResult, ck: &fvk_sce::langevin::Checkpoint, sce: &[f64]) -> Vec<(f64, f64)> {
     let u = units(ck).unwrap();
     let m = moments_of(&u);

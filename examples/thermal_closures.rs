@@ -1,4 +1,4 @@
-//! The closures of the thermal sheet against its exact law (issue 20, "the exact check"): the
+//! The closures of the thermal sheet against its exact law (the exact check): the
 //! first-order SCE and the screened closure (with white noise the lattice SCSA, THEORY.md
 //! §9–10) against the exact S_n of `sample` (MALA with the exponential proposal, no step bias),
 //! band by band of |n|, at N = 4, 8, 12 (square box) and g = 0.01, 0.1, 1. Each cell samples 6

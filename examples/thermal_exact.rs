@@ -1,4 +1,4 @@
-//! The thermal sheet's exact check (issue 20): the Boltzmann weight exp(−2E) sampled by
+//! The thermal sheet's exact check: the Boltzmann weight exp(−2E) sampled by
 //! `sample` (MALA, no step bias) is the reference for
 //! (A) the white-noise Langevin simulator, exp-lm and Euler at several dt in units of 1/max Γ_n
 //!     (exp-lm's recommended step is 0.4/max Γ_n, langevin::advice), orbit by orbit at N = 3, 4

@@ -1,4 +1,4 @@
-//! The thermal sheet's exponent on the lattice (issue 20): the white-noise SCE solved large with
+//! The thermal sheet's exponent on the lattice: the white-noise SCE solved large with
 //! the first-order closure and the screened one (the lattice SCSA, THEORY.md §9–10) on the
 //! square box, N = 64 … 512, and its local exponent η(|n|) = 4 + d ln S/d ln|n| along the 0°
 //! ray (S ~ |n|^{−(4−η)}: THEORY.md §10's convention, η = 1 at first order, 0.821 in the

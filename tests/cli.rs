@@ -630,7 +630,7 @@ fn simulate_json_has_the_documented_shape() {
         assert!(!ray["fit"][key].is_null(), "missing angles[].fit.{key}");
     }
     assert!(v["burn_in"].as_u64().unwrap() < 2000);
-    // Issue 18: errors between the 2 runs, 1 degree of freedom, said next to them.
+    // Errors between the 2 runs, 1 degree of freedom, said next to them.
     assert_eq!(v["dof"], 1);
     assert_eq!(ray["fit"]["dof"], 1);
     assert_eq!(v["error_units"], "runs");

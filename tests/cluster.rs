@@ -1,4 +1,4 @@
-//! Beyond one machine (issue 22): the array scripts of docs/slurm run as M concurrent local
+//! Beyond one machine: the array scripts of docs/slurm run as M concurrent local
 //! processes, with the array variables Slurm would set, give the single-process results bit for
 //! bit; concurrent writers never corrupt a file; a shard killed mid-cell resumes from its last
 //! saved chunk; `validity --shard` and `--status` keep their contracts.

@@ -1,4 +1,4 @@
-//! Error bars that hold (issue 18): every statistic's error is the scatter between independent
+//! Error bars that hold: every statistic's error is the scatter between independent
 //! runs. Checked seed against seed: K independent seeds of one configuration, each giving a
 //! value x_k and its quoted error σ_k, must scatter as the σ_k say.
 //!

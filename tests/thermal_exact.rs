@@ -1,4 +1,4 @@
-//! The exact check of the white-noise Langevin simulator (issue 20): at N = 3 the sampler of
+//! The exact check of the white-noise Langevin simulator: at N = 3 the sampler of
 //! exp(−2E) (no step bias) against exp-lm at its recommended step 0.4/max Γ_n and against Euler
 //! at the same step, whose bias must show; the full table at N = 3, 4 with more steps is
 //! examples/thermal_exact.rs (docs/benchmarks.md). Also the first-order SCE's band table against

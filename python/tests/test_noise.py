@@ -1,4 +1,4 @@
-"""noise= on lattice, simulate and validity (issue 20, the thermal sheet): the default is the
+"""noise= on lattice, simulate and validity (the thermal sheet): the default is the
 paper's conserved noise bit for bit; white noise meets its exact linear limit
 S_n = 1/(2g|n|⁴) (THEORY.md §10), computed here from the formula, not from the library; the
 Python results equal the CLI's `--noise white`; a bad name is an InvalidArgument."""

@@ -73,7 +73,6 @@ def simulate(
     checkpoint: bool = False,
     progress: bool = True,
     noise: Literal["conserved", "white"] = "conserved",
-    retry_failed: bool = False,
 ) -> dict[str, Any]: ...
 
 # What merge takes for one job: checkpoint bytes, simulate's result dict, or a file path.
@@ -94,4 +93,5 @@ def validity(
     out: str | PathLike[str] = "validity",
     progress: bool = True,
     noise: Literal["conserved", "white"] = "conserved",
+    retry_failed: bool = False,
 ) -> dict[str, Any]: ...

@@ -77,3 +77,15 @@ def test_lattice_bad_closure_names_the_argument():
     with pytest.raises(fvk_sce.InvalidArgument) as e:
         fvk_sce.lattice(0.1, 4, closure="second")
     assert e.value.param == "closure" and "first" in e.value.valid and "screened" in e.value.valid
+
+
+def test_the_default_tolerance_gives_way_to_rounding_and_an_asked_one_does_not():
+    # White noise at g = 0, N = 32: the transforms' rounding (~3e-12) is above 1e-12. The
+    # default solve stops within it and says so; the same solve asked for 1e-13 exactly fails.
+    gamma, info = fvk_sce.lattice(0.0, 32, noise="white", closure="screened")
+    assert info["at_rounding"] and info["residual"] <= info["target"]
+    assert info["target"] > 1e-12
+    doc = cli_json("lattice", "--g", 0, "--n", 32, "--noise", "white", "--closure", "screened")
+    np.testing.assert_array_equal(gamma, np.array(doc["gamma"]))
+    with pytest.raises(fvk_sce.ConvergenceError):
+        fvk_sce.lattice(0.0, 32, noise="white", closure="screened", tol=1e-13)

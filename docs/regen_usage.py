@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerate the example outputs in docs/usage.md with the current build.
+"""Regenerate the example outputs in the guide's chapters (docs/guide/*.md) with the current build.
 
 Every ```text block that starts with `$ fvk-sce ...` is run (in a scratch directory, with the
 release binary) and the lines after the command are replaced by what it printed (stdout, then
@@ -8,10 +8,13 @@ old block elided lines (a line `...` or one starting with `…`), the new one ke
 before and after it; an old block cut without a mark is cut at its length and marked `…`; a line
 the old block cut with `...` is cut after the same prefix. A block whose command takes longer
 than --timeout seconds, or that is marked `<!-- keep -->` on the line before, is left as it is
-and listed. Usage: python3 docs/regen_usage.py [--timeout 120] [--bin PATH]
+and listed. Each file runs in a scratch directory of its own, its blocks in order (so a block may
+read what an earlier one of the same file wrote).
+Usage: python3 docs/regen_usage.py [--timeout 120] [--bin PATH] [FILE ...]
 """
 
 import argparse
+import glob
 import os
 import shlex
 import subprocess
@@ -48,9 +51,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "target", "release", "fvk-sce"))
-    ap.add_argument("--file", default=os.path.join(HERE, "usage.md"))
+    ap.add_argument("files", nargs="*", help="markdown files (default: every chapter of docs/guide)")
     a = ap.parse_args()
-    text = open(a.file).read()
+    files = a.files or sorted(glob.glob(os.path.join(HERE, "guide", "*.md")))
+    for f in files:
+        regen(f, a)
+
+
+def regen(path, a):
+    """Rerun every example block of `path` and write the file back."""
+    text = open(path).read()
     lines = text.split("\n")
     out, i, kept = [], 0, []
     scratch = tempfile.mkdtemp(prefix="fvk-usage-")
@@ -90,9 +100,9 @@ def main():
             out.extend(new)
         out.append(lines[j] if j < len(lines) else "```")
         i = j + 1
-    open(a.file, "w").write("\n".join(out))
+    open(path, "w").write("\n".join(out))
     for k in kept:
-        print(k, file=sys.stderr)
+        print(f"{os.path.basename(path)}: {k}", file=sys.stderr)
 
 
 if __name__ == "__main__":

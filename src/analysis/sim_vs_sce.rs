@@ -17,8 +17,8 @@ pub struct SimVsSce {
     pub g: f64,
     /// Mean of S/S_sce − 1 over every mode with |n| ≥ 2 ([`SimResult::excess_all`]).
     pub mean_rel_dev: f64,
-    /// Its standard error between runs (until issue 18: from the ray points' error bars taken
-    /// as independent, which they are not).
+    /// Its standard error between runs (not from the ray points' error bars taken as
+    /// independent, which they are not).
     pub std_err: f64,
     /// Degrees of freedom of `std_err`.
     pub dof: usize,

@@ -5,10 +5,10 @@
 //! between-run standard error), and the band's mean nonlinear fraction φ = 1 − g|n|⁴/Γ_n, the
 //! variable on which the 0-D analogue ([`crate::zero_d`]) is set beside it.
 //!
-//! Until issue 18 the band mean was an inverse-variance mean over the band's orbits with the
-//! orbits taken as independent: they are not (they share the run's slow modes), and weights from
-//! errors estimated on a few runs favour the orbits that fluctuated low. Both made the old band
-//! errors several times too small.
+//! Not an inverse-variance mean over the band's orbits with the orbits taken as independent:
+//! they are not (they share the run's slow modes), and weights from errors estimated on a few
+//! runs favour the orbits that fluctuated low. Both make such band errors several times too small
+//! (docs/guide/accuracy-and-speed.md, "Error bars that hold").
 
 use super::jackknife::{jackknife_many, t_quantile, Estimate};
 use crate::langevin::orbit;

@@ -1,4 +1,4 @@
-//! The closures against the simulation (issue 19): along the rays, S_pred/S_sim of the first
+//! The closures against the simulation: along the rays, S_pred/S_sim of the first
 //! order and of the screened closure (THEORY.md §9) with the simulation's relative error; by
 //! bands of |n|, S_sim/S_pred − 1 of both, one colour per g. Both read [`SimResult`]s only.
 

@@ -92,8 +92,8 @@ pub fn report(summary: &ReportSummary) {
     }
     print!("{}", t.render());
     println!(
-        "wrote {}/report.md and {}/summary.json",
-        summary.out, summary.out
+        "wrote {0}/index.html, {0}/report.md and {0}/summary.json",
+        summary.out
     );
 }
 

@@ -1,8 +1,10 @@
 //! Writers that read result structs: aligned text tables ([`table`]), CSV files ([`csv`]),
-//! JSON documents ([`json`]) and SVG figures ([`plot`]), and the atomic file write they share.
+//! JSON documents ([`json`]), SVG figures ([`plot`]) and the report's HTML page ([`html`]), and
+//! the atomic file write they share.
 //! Nothing here computes physics or calls a solver: every number and curve arrives in a result.
 
 pub mod csv;
+pub mod html;
 pub mod json;
 pub mod plot;
 pub mod table;

@@ -1,4 +1,5 @@
-//! Plain-text tables for people and CSV for programs, from rows of already formatted cells.
+//! Plain-text tables for people, markdown tables for the report and CSV for programs, from rows
+//! of already formatted cells.
 
 /// A table: a header and rows of cells.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -56,6 +57,37 @@ impl Table {
         out
     }
 
+    /// A GitHub-flavoured markdown table: columns of numbers right-aligned, the others (labels,
+    /// words) left-aligned; `|` in a cell is escaped so it cannot end the cell.
+    pub fn markdown(&self) -> String {
+        let cell = |c: &String| c.replace('|', "\\|");
+        let row = |r: &[String]| {
+            format!(
+                "| {} |\n",
+                r.iter().map(cell).collect::<Vec<_>>().join(" | ")
+            )
+        };
+        let mut out = row(&self.header);
+        let rule: Vec<&str> = (0..self.header.len())
+            .map(|k| {
+                let numbers = self
+                    .rows
+                    .iter()
+                    .all(|r| r.get(k).is_none_or(|c| numeric(c)));
+                if numbers && !self.rows.is_empty() {
+                    "---:"
+                } else {
+                    "---"
+                }
+            })
+            .collect();
+        out.push_str(&format!("|{}|\n", rule.join("|")));
+        for r in &self.rows {
+            out.push_str(&row(r));
+        }
+        out
+    }
+
     /// Comma-separated values with a header line (cells are numbers or simple words: no quoting).
     pub fn csv(&self) -> String {
         let mut out = self.header.join(",");
@@ -66,6 +98,12 @@ impl Table {
         }
         out
     }
+}
+
+/// Whether a cell holds a number (or nothing: empty, "–"), so its column aligns right.
+fn numeric(c: &str) -> bool {
+    let c = c.trim();
+    c.is_empty() || c == "–" || c.trim_start_matches('+').parse::<f64>().is_ok()
 }
 
 /// A float in the shortest form that reads back to the same double (Rust's `{:?}` for f64 is
@@ -88,5 +126,22 @@ pub fn sig(x: f64, digits: usize) -> String {
         format!("{x:.dec$}")
     } else {
         format!("{x:.prec$e}", prec = digits.saturating_sub(1))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markdown_table_aligns_numbers_and_escapes_bars() {
+        let mut t = Table::new(["band", "excess (%)", "note"]);
+        t.push(["|n| ≥ 2", "+24.3", "retried"]);
+        t.push(["|n| ≥ 3", "–", ""]);
+        assert_eq!(
+            t.markdown(),
+            "| band | excess (%) | note |\n|---|---:|---|\n| \\|n\\| ≥ 2 | +24.3 | retried |\n\
+             | \\|n\\| ≥ 3 | – |  |\n"
+        );
     }
 }

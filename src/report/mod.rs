@@ -1,6 +1,7 @@
 //! The report: every figure of the paper and ours, each a *scene* ([`scenes::Scene`]) that
 //! computes only what it needs, written into one directory with the tables behind it,
-//! `summary.json` and `report.md` ([`markdown`]). Simulations, the only expensive inputs, are
+//! `summary.json`, `report.md` ([`markdown`]) and `index.html`, the same page rendered
+//! self-contained by [`crate::output::html`]. Simulations, the only expensive inputs, are
 //! cached under `DIR/cache/` ([`cache`]) by a key made of their whole configuration and the
 //! crate version, so re-rendering never reruns them. A scene that fails is reported and the
 //! others are still written. The report times each scene; the statistics it quotes come from
@@ -127,9 +128,12 @@ pub struct SceneOutcome {
     pub error: Option<String>,
     /// The numbers that matter.
     pub numbers: serde_json::Value,
-    /// Markdown paragraph for report.md.
+    /// What the scene shows, in at most three sentences (report.md, index.html).
     #[serde(skip)]
     pub text: String,
+    /// Its numbers as captioned tables (report.md, index.html).
+    #[serde(skip)]
+    pub tables: Vec<scenes::SceneTable>,
 }
 
 /// What the report wrote.
@@ -144,11 +148,11 @@ pub struct ReportSummary {
 }
 
 /// Render the report: build the theory once, run each wanted scene (timed), write
-/// `summary.json` and `report.md`.
+/// `summary.json`, `report.md` and `index.html`.
 ///
 /// # Errors
 /// [`Error::Invalid`] for unknown scene names; the theory's errors; [`Error::Io`] if the
-/// summary cannot be written. Scene failures are recorded in the summary, not returned.
+/// summary, report.md or index.html cannot be written (or a figure the page shows read). Scene failures are recorded in the summary, not returned.
 pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSummary> {
     opts.validate()?;
     let theory = Theory::new()?;
@@ -176,6 +180,7 @@ pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSum
                 error: None,
                 numbers: s.numbers,
                 text: s.text,
+                tables: s.tables,
             },
             Err(e) => SceneOutcome {
                 name: name.into(),
@@ -185,6 +190,7 @@ pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSum
                 error: Some(e.to_string()),
                 numbers: json!({}),
                 text: String::new(),
+                tables: Vec::new(),
             },
         });
     }
@@ -194,6 +200,11 @@ pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSum
         scenes: outcomes,
     };
     write_file(&opts.out.join("summary.json"), &to_json(&summary))?;
-    write_file(&opts.out.join("report.md"), &markdown::report_md(&summary))?;
+    let md = markdown::report_md(&summary);
+    write_file(&opts.out.join("report.md"), &md)?;
+    write_file(
+        &opts.out.join("index.html"),
+        &crate::output::html::page("fvk-sce report", &md, &opts.out)?,
+    )?;
     Ok(summary)
 }

@@ -1,7 +1,7 @@
 //! Scene `ab`: the (A, B) table over the branch and the paper's figure "A and B as functions
 //! of g" (`fig:A B plot`), with the folds and the series' radius.
 
-use super::{Context, Scene, SceneOutput};
+use super::{Context, Scene, SceneOutput, SceneTable};
 use crate::ab::{AbFigure, AbTable};
 use crate::error::Result;
 use crate::output::{csv, plot};
@@ -33,12 +33,26 @@ impl Scene for Ab {
         o.save(ctx.out, "ab.svg", &plot::ab_figure(&fig).render()?)?;
         let (up, lo, p0) = (branch.upper_fold(), branch.lower_fold(), ctx.theory.root0());
         o.text = format!(
-            "The physical branch of `eq:A,B 1`, `eq:A,B 2`, continued from g = 0 (A = {:.4}, B = {:.4}), \
-             ends at a fold at g = {:.10} (the paper's \"roughly 0.912\") and at another at \
-             g = {:.10}. The Taylor series' radius of convergence is {:.6}, the lower fold's |g|: the \
-             order-4 series stays within 1 % of the roots up to g = 0.373.",
-            p0.a, p0.b, up.g, lo.g, fig.radius.unwrap_or(f64::NAN)
+            "The physical branch of `eq:A,B 1`, `eq:A,B 2`, continued from g = 0, ends at a fold at \
+             each end (the upper one is the paper's \"roughly 0.912\"). The Taylor series' radius \
+             of convergence is {:.6}, the lower fold's |g|; the order-4 series stays within 1 % of \
+             the roots up to g = 0.373.",
+            fig.radius.unwrap_or(f64::NAN)
         );
+        let mut t = SceneTable::new("The branch's start and its folds", ["point", "g", "A", "B"]);
+        for (name, g, a, b) in [
+            ("start", p0.g, p0.a, p0.b),
+            ("upper fold", up.g, up.a, up.b),
+            ("lower fold", lo.g, lo.a, lo.b),
+        ] {
+            t.push([
+                name.to_string(),
+                g.to_string(),
+                format!("{a:.10}"),
+                format!("{b:.10}"),
+            ]);
+        }
+        o.tables.push(t);
         o.numbers = json!({"g_fold": up.g, "A_fold": up.a, "B_fold": up.b, "g_end_negative": lo.g,
             "A0": p0.a, "B0": p0.b, "series_radius": fig.radius});
         Ok(o)

@@ -1,7 +1,7 @@
 //! Scene `continuum-error`: the relative error of each of the paper's approximations of Γ(q)
 //! against the exact solution (THEORY.md §3), with the comparisons as CSV.
 
-use super::{Context, Scene, SceneOutput};
+use super::{pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::continuum_errors::{compare, ErrorCurves};
 use crate::continuum::Comparison;
 use crate::error::Result;
@@ -45,21 +45,30 @@ impl Scene for ContinuumError {
             .iter()
             .map(|c| json!({"g": c.g, "max_rel_err": c.max_rel_err}))
             .collect();
-        let line = |c: &Comparison| {
-            format!(
-                "g = {}: two-point {:.1} %, small-q {:.1} %, shoot-log {:.0e}",
-                c.g,
-                100.0 * c.max_rel_err.two_point.unwrap_or(f64::NAN),
-                100.0 * c.max_rel_err.small_q,
-                c.max_rel_err.shoot_log.unwrap_or(f64::NAN)
-            )
-        };
-        o.text = format!(
-            "Relative error of each approximation of the paper against the exact Γ(q) \
-             (THEORY.md §3), q from 1e-6 to 1; maxima: {}.",
-            cs.iter().map(line).collect::<Vec<_>>().join("; ")
+        o.text = "Relative error of each approximation of the paper against the exact Γ(q) \
+                  (THEORY.md §3), q from 1e-6 to 1."
+            .into();
+        let mut t = SceneTable::new(
+            "Largest relative error against the exact Γ(q)",
+            ["g", "two-point (%)", "small-q (%)", "shoot-log"],
         );
+        for c in &cs {
+            t.push(row(c));
+        }
+        o.tables.push(t);
         o.numbers = json!({ "comparisons": nums });
         Ok(o)
     }
+}
+
+/// One g's maxima: the two-point form and the small-q form in per cent, shoot-log as a number.
+fn row(c: &Comparison) -> [String; 4] {
+    [
+        c.g.to_string(),
+        pct_abs(c.max_rel_err.two_point.unwrap_or(f64::NAN), 1),
+        pct_abs(c.max_rel_err.small_q, 1),
+        c.max_rel_err
+            .shoot_log
+            .map_or("–".into(), |e| format!("{e:.0e}")),
+    ]
 }

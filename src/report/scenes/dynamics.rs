@@ -3,7 +3,7 @@
 //! SCE's error is in the rate or in the shape of the decay.
 
 use super::simulation::simulation_configs;
-use super::{Context, Scene, SceneOutput};
+use super::{fixed, pct, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::dynamics::{
     figures, Correlations, DynamicsFigures, Mean, RateOrShape, RateShape,
 };
@@ -74,38 +74,18 @@ impl Scene for Dynamics {
                 "correlations": results.iter().map(|r| json!({"g": r.g, "correlations": r.correlations})).collect::<Vec<_>>() })),
         )?;
         o.numbers = json!({ "rate_or_shape": verdicts });
-        o.text = text(&verdicts, &results[0], ctx.quick);
+        let r0 = &results[0];
+        o.text = text(r0.modes, r0.n, r0.runs, r0.steps, r0.dt, ctx.quick);
+        o.tables = vec![rates_table(&verdicts), shape_table(&verdicts)];
         Ok(o)
     }
 }
 
-/// "x ± e" in percent of a ratio's distance from 1, or "-".
-fn pct(m: &Option<Mean>, minus_one: bool) -> String {
-    m.map_or("-".into(), |m| {
-        let v = if minus_one { m.mean - 1.0 } else { m.mean };
-        format!("{:+.1} % ± {:.1} %", 100.0 * v, 100.0 * m.err)
+/// A weighted mean's ratio minus one and its error, in per cent ("–" when absent).
+fn ratio(m: &Option<Mean>) -> [String; 2] {
+    m.map_or(["–".into(), "–".into()], |m| {
+        [pct(m.mean - 1.0, 1), pct_abs(m.err, 1)]
     })
-}
-
-/// One range of |n| in words: the three rates against the first order's Γ_n (Γ_half also against
-/// the screened closure's) and the non-exponentiality.
-fn range_text(x: &RateShape) -> String {
-    let ext = x.nonexp_extreme.map_or(String::new(), |(n, e, s)| {
-        format!(", largest {e:+.3} ± {s:.3} at |n| = {n:.2}")
-    });
-    format!(
-        "{:.1} ≤ |n| < {:.1}: Γ_half/Γ_n − 1 = {} (over the screened Γ_n: {}), 1/(τΓ_n) − 1 = {}, \
-         Γ_initial/Γ_n − 1 = {}, nonexp = {}{}",
-        x.n_lo,
-        x.n_hi,
-        pct(&x.half_over_sce, true),
-        pct(&x.half_over_screened, true),
-        pct(&x.inv_tau_over_sce, true),
-        pct(&x.initial_over_sce, true),
-        x.nonexp
-            .map_or("-".into(), |m| format!("{:+.3} ± {:.3}", m.mean, m.err)),
-        ext
-    )
 }
 
 /// Which of rate and shape carries the error in a range: the rate when 1/(τΓ_n) is further
@@ -118,39 +98,163 @@ fn verdict(x: &RateShape) -> &'static str {
     }
 }
 
-/// The scene's paragraph: per g the bulk's and the outer modes' rates and shape, and which of
-/// the two carries the SCE's error.
-fn text(v: &[RateOrShape], r: &SimResult, quick: bool) -> String {
-    let per_g: Vec<String> = v
-        .iter()
-        .map(|x| {
-            format!(
-                "g = {}: {} ({}); {} ({})",
-                x.g,
-                range_text(&x.bulk),
-                verdict(&x.bulk),
-                range_text(&x.outer),
-                verdict(&x.outer)
-            )
-        })
-        .collect();
+/// "2.0 ≤ |n| < 8.5".
+fn range(x: &RateShape) -> String {
+    format!("{:.1} ≤ |n| < {:.1}", x.n_lo, x.n_hi)
+}
+
+/// The rates over the first-order Γ_n per g and range of |n|, with the verdict.
+fn rates_table(v: &[RateOrShape]) -> SceneTable {
+    let mut t = SceneTable::new(
+        "Measured rates over the first-order Γ_n, minus 1 (weighted over the ray modes)",
+        [
+            "g",
+            "modes",
+            "Γ_half/Γ_n − 1 (%)",
+            "±",
+            "1/(τΓ_n) − 1 (%)",
+            "±",
+            "Γ_initial/Γ_n − 1 (%)",
+            "±",
+            "the SCE's error is in",
+        ],
+    );
+    for x in v {
+        for r in [&x.bulk, &x.outer] {
+            let mut row = vec![x.g.to_string(), range(r)];
+            row.extend(ratio(&r.half_over_sce));
+            row.extend(ratio(&r.inv_tau_over_sce));
+            row.extend(ratio(&r.initial_over_sce));
+            row.push(verdict(r).to_string());
+            t.push(row);
+        }
+    }
+    t
+}
+
+/// The decay's shape (nonexp and its largest value) and Γ_half over the screened Γ_n.
+fn shape_table(v: &[RateOrShape]) -> SceneTable {
+    let mut t = SceneTable::new(
+        "The decay's shape, and the rate over the screened closure's Γ_n",
+        [
+            "g",
+            "modes",
+            "nonexp",
+            "±",
+            "largest nonexp",
+            "±",
+            "at |n|",
+            "Γ_half/Γ_screened − 1 (%)",
+            "±",
+        ],
+    );
+    for x in v {
+        for r in [&x.bulk, &x.outer] {
+            let mut row = vec![x.g.to_string(), range(r)];
+            row.push(fixed(r.nonexp.map(|m| m.mean), 3));
+            row.push(fixed(r.nonexp.map(|m| m.err), 3));
+            row.push(fixed(r.nonexp_extreme.map(|e| e.1), 3));
+            row.push(fixed(r.nonexp_extreme.map(|e| e.2), 3));
+            row.push(fixed(r.nonexp_extreme.map(|e| e.0), 2));
+            row.extend(ratio(&r.half_over_screened));
+            t.push(row);
+        }
+    }
+    t
+}
+
+/// What the scene shows, in three sentences (two paragraphs): the runs and the averaging, the
+/// three rates and nonexp, and the step's share of the outer modes' nonexp.
+fn text(
+    modes: crate::modes::ModeKind,
+    n: usize,
+    runs: usize,
+    steps: u64,
+    dt: f64,
+    quick: bool,
+) -> String {
     format!(
-        "Time correlations C_n(t) = Re⟨ξ_n(s + t) conj ξ_n(s)⟩ of the simulation scene's runs \
-         ({:?} N = {}, {} runs, {} steps of {:e}{}), measured by a multiple-tau correlator and \
-         averaged over symmetry orbits, against the first-order SCE's e^{{−Γ_n t}}. Three rates \
-         per mode: Γ_initial = |n|²/(2S_n) (the exact initial slope), Γ_half = ln 2/t½ and 1/τ \
-         with τ = ∫C dt/S; nonexp = Γ_initial τ − 1 is 0 for a single exponential. Weighted means \
-         over the distinct ray modes of the bulk (2 ≤ |n| < n_max/2) and of the outer modes \
-         (errors: jackknife over runs); \"the rate\" where 1/(τΓ_n) is further from 1 than three \
-         times |nonexp|. {}. At the outer modes part of nonexp is the step's: at g = 0.1, N = 12 \
-         a third of the step (5e-6) lowers it from +0.16 to +0.11 at |n| = 12 while the bulk's \
-         rates move by less than 2 % (docs/benchmarks.md).",
-        r.modes,
-        r.n,
-        r.runs,
-        r.steps,
-        r.dt,
+        "Time correlations C_n(t) of the simulation scene's runs ({modes:?} N = {n}, {runs} runs × \
+         {steps} steps of {dt:e}{}) against the first-order SCE's e^{{−Γ_n t}}, averaged over \
+         symmetry orbits and weighted over the distinct ray modes of the bulk (2 ≤ |n| < n_max/2) \
+         and of the outer modes, with jackknife errors over runs.\n\n\
+         Γ_initial = |n|²/(2S_n) is the exact initial slope, Γ_half = ln 2/t½ and 1/τ has \
+         τ = ∫C dt/S; nonexp = Γ_initial τ − 1 is 0 for one exponential, and the error is in \
+         \"the rate\" where 1/(τΓ_n) is further from 1 than three times |nonexp|. In the outer \
+         modes part of nonexp is the step's: at g = 0.1, N = 12 a third of the step lowers it from \
+         +0.16 to +0.11 at |n| = 12, while the bulk's rates move by less than 2 % (the guide, dynamics).",
         if quick { ", --quick" } else { "" },
-        per_g.join("; ")
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn m(mean: f64, err: f64) -> Option<Mean> {
+        Some(Mean {
+            mean,
+            err,
+            count: 10,
+        })
+    }
+
+    fn shape(n_lo: f64, n_hi: f64, rate: f64, nonexp: f64) -> RateShape {
+        RateShape {
+            n_lo,
+            n_hi,
+            initial_over_sce: m(rate + 0.01, 0.001),
+            half_over_sce: m(rate, 0.001),
+            half_over_screened: m(rate + 0.15, 0.001),
+            inv_tau_over_sce: m(rate - 0.002, 0.001),
+            nonexp: m(nonexp, 0.001),
+            nonexp_extreme: Some((13.9, 3.0 * nonexp, 0.002)),
+        }
+    }
+
+    #[test]
+    fn one_row_per_g_and_range_with_errors_in_their_own_columns() {
+        let v = vec![RateOrShape {
+            g: 0.1,
+            bulk: shape(2.0, 8.5, 0.786, 0.016),
+            outer: shape(8.5, 17.0, 0.79, 0.143),
+        }];
+        let r = rates_table(&v);
+        assert_eq!(r.table.rows.len(), 2);
+        assert_eq!(r.table.rows[0][2], "-21.4");
+        assert_eq!(r.table.rows[0][3], "0.1");
+        assert_eq!(r.table.rows[0][8], "the rate");
+        // 1 − 0.788 = 0.212 < 3 × 0.143: both rate and shape in the outer modes.
+        assert_eq!(r.table.rows[1][8], "rate and shape alike");
+        let s = shape_table(&v);
+        assert_eq!(s.table.rows[1][2], "0.143");
+        assert_eq!(s.table.rows[1][6], "13.90");
+        for t in [&r, &s] {
+            assert!(t
+                .table
+                .rows
+                .iter()
+                .all(|row| row.len() == t.table.header.len()));
+        }
+    }
+
+    #[test]
+    fn the_text_is_three_sentences_in_paragraphs_under_600_characters() {
+        let s = text(
+            crate::modes::ModeKind::Square,
+            12,
+            8,
+            150_000,
+            1.5e-5,
+            false,
+        );
+        for p in s.split("\n\n") {
+            assert!(
+                p.chars().count() <= 600,
+                "{} characters: {p}",
+                p.chars().count()
+            );
+        }
+        assert_eq!(crate::report::markdown::sentences(&s), 3, "{s}");
+    }
 }

@@ -1,7 +1,7 @@
 //! Scene `lattice`: the discrete SCE per lattice point (N = 20, g = 0.1) on the square and the
 //! disk against the continuum: heat maps, S_n along rays, every mode as CSV, f(θ) per ray.
 
-use super::{Context, Scene, SceneOutput};
+use super::{fixed, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::lattice_vs_continuum::LatticeFigure;
 use crate::error::Result;
 use crate::modes::ModeKind;
@@ -28,9 +28,9 @@ impl Scene for Lattice {
     fn run(&self, ctx: &Context<'_>) -> Result<SceneOutput> {
         let mut o = SceneOutput::default();
         let mut nums = Vec::new();
-        let mut text = String::from(
-            "The discrete SCE solved per lattice point (N = 20, g = 0.1) against the continuum \
-             n_max⁴Γ(|n|/n_max): ",
+        let mut t = SceneTable::new(
+            "Largest deviation from the continuum over all modes, and f(θ) = B_fit/B_theory per ray",
+            ["modes", "largest deviation (%)", "f(0°)", "f(15°)", "f(30°)", "f(45°)"],
         );
         for kind in [ModeKind::Square, ModeKind::Disk] {
             let r = crate::analysis::lattice_report::run_with(
@@ -58,24 +58,26 @@ impl Scene for Lattice {
                 &csv::lattice_csv(&fig),
             )?;
             let f: Vec<Option<f64>> = r.angles.iter().map(|a| a.f_theta).collect();
-            text.push_str(&format!(
-                "{tag}: largest deviation {:.1} % over all modes, f(θ) = B_fit/B_theory = {} for 0°, 15°, 30°, 45°. ",
-                100.0 * r.max_rel_dev_all_modes,
-                f.iter().map(|v| v.map_or("-".into(), |x| format!("{x:.2}"))).collect::<Vec<_>>().join(", ")
-            ));
+            t.push(
+                [tag.clone(), pct_abs(r.max_rel_dev_all_modes, 1)]
+                    .into_iter()
+                    .chain(f.iter().map(|v| fixed(*v, 2))),
+            );
             nums.push(
                 json!({"modes": tag, "max_rel_dev_all_modes": r.max_rel_dev_all_modes, "f_theta": f}),
             );
         }
-        let paper: Vec<String> = PAPER_F_THETA
-            .iter()
-            .map(|f| format!("{f:.2}").replace('-', "−"))
-            .collect();
-        text.push_str(&format!(
-            "The paper's simulation found f = {}.",
-            paper.join(", ")
-        ));
-        o.text = text;
+        t.push(
+            ["the paper's simulation".to_string(), "–".to_string()]
+                .into_iter()
+                .chain(PAPER_F_THETA.iter().map(|f| format!("{f:.2}"))),
+        );
+        o.text =
+            "The discrete SCE solved per lattice point (N = 20, g = 0.1) on the square box and \
+                  the disk against the continuum n_max⁴Γ(|n|/n_max): heat maps of the ratio, S_n \
+                  along the rays, and the paper's footnote quantity f(θ) from fits of `eq:S_n`."
+                .into();
+        o.tables.push(t);
         o.numbers = json!({"lattice": nums});
         Ok(o)
     }

@@ -1,7 +1,7 @@
 //! Scene `lattice-ab`: A(θ), B(θ) fitted on each ray of the square-box SCE (N = 20) against g,
 //! with the branch's A(g), B(g) and the paper's f(θ)·B(g).
 
-use super::{Context, Scene, SceneOutput};
+use super::{fixed, Context, Scene, SceneOutput, SceneTable};
 use crate::error::Result;
 use crate::modes::ModeKind;
 use crate::output::{plot, to_json};
@@ -39,6 +39,23 @@ impl Scene for LatticeAb {
                branch's A(g), B(g) and the paper's f(θ)·B(g): the square mode set alone makes B \
                grow with the angle, and A too, unlike the simulation's isotropic A."
                 .into();
+        o.tables.push(b_table(&scan));
         Ok(o)
     }
+}
+
+/// B fitted per ray against the branch's B(g), one row per g.
+fn b_table(s: &crate::analysis::lattice_report::AbScan) -> SceneTable {
+    let mut header = vec!["g".to_string(), "B(g), branch".to_string()];
+    header.extend(s.degrees.iter().map(|d| format!("B fitted, {d}°")));
+    let mut t = SceneTable::new(
+        "B fitted on each ray of the square-box SCE (N = 20)",
+        header,
+    );
+    for (k, g) in s.g.iter().enumerate() {
+        let mut row = vec![g.to_string(), fixed(s.b_theory.get(k).copied(), 4)];
+        row.extend(s.b.iter().map(|b| fixed(b.get(k).copied(), 4)));
+        t.push(row);
+    }
+    t
 }

@@ -1,7 +1,7 @@
 //! Scene `ode`: the paper's figure "Comparison between numerical solutions of (ODE) and the
 //! theory" (`fig:ODE Sol`), with the theory's largest error against the exact Γ per g.
 
-use super::{Context, Scene, SceneOutput};
+use super::{pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::ode_figure::OdeFigure;
 use crate::error::Result;
 use crate::output::{plot, to_json};
@@ -32,19 +32,26 @@ impl Scene for Ode {
             .iter()
             .map(|c| json!({"g": c.g, "max_rel_err_theory_vs_exact": c.theory_error()}))
             .collect();
-        o.text = format!(
-            "The paper's Fig. \"Comparison between numerical solutions of (ODE) and the theory\": \
-             the downward shooting (lines) against `eq:ODE sol` with the order-4 series (markers). \
-             Largest relative error of the theory against the exact solution on q ∈ [0.005, 1]: {}.",
-            errs.iter()
-                .map(|e| format!(
-                    "{:.1} % at g = {}",
-                    100.0 * e["max_rel_err_theory_vs_exact"].as_f64().unwrap_or(f64::NAN),
-                    e["g"]
-                ))
-                .collect::<Vec<_>>()
-                .join(", ")
+        o.text = "The paper's figure \"Comparison between numerical solutions of (ODE) and the \
+                  theory\": the downward shooting (lines) against `eq:ODE sol` with the order-4 \
+                  series (markers), and the theory's error against the exact solution."
+            .into();
+        let mut t = SceneTable::new(
+            "Largest relative error of the theory against the exact Γ on q ∈ [0.005, 1]",
+            ["g", "error (%)"],
         );
+        for e in &errs {
+            t.push([
+                e["g"].as_f64().map_or("–".into(), |g| g.to_string()),
+                pct_abs(
+                    e["max_rel_err_theory_vs_exact"]
+                        .as_f64()
+                        .unwrap_or(f64::NAN),
+                    1,
+                ),
+            ]);
+        }
+        o.tables.push(t);
         o.numbers = json!({ "curves": errs });
         Ok(o)
     }

@@ -5,7 +5,7 @@
 //! decay rate Γ_half over both Γ's in the bulk.
 
 use super::simulation::simulation_configs;
-use super::{Context, Scene, SceneOutput};
+use super::{pct, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::dynamics::{rate_or_shape, Mean};
 use crate::analysis::simulation::SimResult;
 use crate::error::Result;
@@ -47,7 +47,9 @@ impl Scene for Screened {
                 .map(|r| json!({"g": r.g, "bands": r.bands})).collect::<Vec<_>>() })),
         )?;
         o.numbers = json!({ "per_g": per_g });
-        o.text = text(&per_g, &results[0], ctx.quick);
+        let r0 = &results[0];
+        o.text = text(r0.modes, r0.n, r0.runs, ctx.quick);
+        o.tables = vec![s_table(&per_g), rate_table(&per_g)];
         Ok(o)
     }
 }
@@ -141,51 +143,101 @@ fn per_g(r: &SimResult) -> PerG {
     }
 }
 
-/// The scene's paragraph.
-fn text(v: &[PerG], r: &SimResult, quick: bool) -> String {
-    let pct = |x: Option<f64>| x.map_or("-".into(), |x| format!("{:.1} %", 100.0 * x));
-    let rate = |m: &Option<Mean>| {
-        m.map_or("-".into(), |m| {
-            format!("{:+.1} % ± {:.1} %", 100.0 * (m.mean - 1.0), 100.0 * m.err)
+/// What the scene shows, in three sentences.
+fn text(modes: crate::modes::ModeKind, n: usize, runs: usize, quick: bool) -> String {
+    format!(
+        "The first-order SCE and the response-screened closure (THEORY.md §9) against the \
+         simulation scene's runs ({modes:?} N = {n}, {runs} runs{}): S_pred/S_sim along the rays \
+         (error bars from S_sim's), and S_sim/S_pred − 1 by band of |n| (errors between runs). \
+         The tables give per g the max and rms miss over the bands with |n| ≥ 2 and over the \
+         distinct ray modes' decay rates Γ_half = ln 2/t½, and Γ_half over each closure's Γ_n in \
+         the bulk (2 ≤ |n| < n_max/2, weighted over the ray modes). The whole validity map's \
+         judgement is in the guide (closures beyond first order).",
+        if quick { ", --quick" } else { "" },
+    )
+}
+
+/// "12.3" from a fraction, "–" when absent.
+fn p1(x: Option<f64>) -> String {
+    x.map_or("–".into(), |x| pct_abs(x, 1))
+}
+
+/// The miss of S_n per g, first order and screened (with a note where the screened solve failed).
+fn s_table(v: &[PerG]) -> SceneTable {
+    let noted = v.iter().any(|x| x.screened_error.is_some());
+    let mut header = vec![
+        "g",
+        "first order: max (%)",
+        "rms (%)",
+        "screened: max (%)",
+        "rms (%)",
+    ];
+    if noted {
+        header.push("note");
+    }
+    let mut t = SceneTable::new("|S_pred/S_sim − 1| over the bands with |n| ≥ 2", header);
+    for x in v {
+        let mut row = vec![
+            x.g.to_string(),
+            p1(Some(x.first_max)),
+            p1(Some(x.first_rms)),
+            p1(x.screened_max),
+            p1(x.screened_rms),
+        ];
+        if noted {
+            row.push(x.screened_error.clone().unwrap_or_default());
+        }
+        t.push(row);
+    }
+    t
+}
+
+/// The miss of the decay rates per g, and the bulk's Γ_half over each closure's Γ_n.
+fn rate_table(v: &[PerG]) -> SceneTable {
+    let mut t = SceneTable::new(
+        "Decay rates: |Γ_pred/Γ_half − 1| over the ray modes with |n| ≥ 2, and the bulk's Γ_half/Γ_n − 1",
+        [
+            "g",
+            "ray modes",
+            "first order: max (%)",
+            "rms (%)",
+            "screened: max (%)",
+            "rms (%)",
+            "bulk, first order (%)",
+            "±",
+            "bulk, screened (%)",
+            "±",
+        ],
+    );
+    let bulk = |m: &Option<Mean>| {
+        m.map_or(["–".to_string(), "–".to_string()], |m| {
+            [pct(m.mean - 1.0, 1), pct_abs(m.err, 1)]
         })
     };
-    let per_g: Vec<String> = v
-        .iter()
-        .map(|x| {
-            format!(
-                "g = {}: max/rms miss of S first order {}/{}, screened {}/{}; of the rate \
-                 ({} modes) first order {}/{}, screened {}/{}; bulk Γ_half/Γ − 1 first order \
-                 {}, screened {}{}",
-                x.g,
-                pct(Some(x.first_max)),
-                pct(Some(x.first_rms)),
-                pct(x.screened_max),
-                pct(x.screened_rms),
-                x.rate_modes,
-                pct(x.rate_first_max),
-                pct(x.rate_first_rms),
-                pct(x.rate_screened_max),
-                pct(x.rate_screened_rms),
-                rate(&x.half_over_first),
-                rate(&x.half_over_screened),
-                x.screened_error
-                    .as_ref()
-                    .map_or(String::new(), |e| format!(" ({e})"))
-            )
-        })
-        .collect();
-    format!(
-        "The first-order SCE against the response-screened closure (THEORY.md §9) against the \
-         simulation scene's runs ({:?} N = {}, {} runs{}): S_pred/S_sim along the rays (error \
-         bars from S_sim's), and S_sim/S_pred − 1 by band of |n| (errors between runs). Per g, \
-         the max and rms over the bands with |n| ≥ 2 of |S_pred/S_sim − 1|, the same over the \
-         distinct ray modes with |n| ≥ 2 of |Γ_pred/Γ_half − 1| (Γ_half = ln 2/t½), and Γ_half \
-         over each closure's Γ_n in the bulk (2 ≤ |n| < n_max/2, weighted over \
-         the ray modes): {}. The whole validity map's judgement is in docs/benchmarks.md.",
-        r.modes,
-        r.n,
-        r.runs,
-        if quick { ", --quick" } else { "" },
-        per_g.join("; ")
-    )
+    for x in v {
+        let mut row = vec![
+            x.g.to_string(),
+            x.rate_modes.to_string(),
+            p1(x.rate_first_max),
+            p1(x.rate_first_rms),
+            p1(x.rate_screened_max),
+            p1(x.rate_screened_rms),
+        ];
+        row.extend(bulk(&x.half_over_first));
+        row.extend(bulk(&x.half_over_screened));
+        t.push(row);
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_text_is_three_sentences_under_600_characters() {
+        let s = text(crate::modes::ModeKind::Square, 12, 8, false);
+        assert!(s.chars().count() <= 600, "{}", s.chars().count());
+        assert_eq!(crate::report::markdown::sentences(&s), 3, "{s}");
+    }
 }

@@ -3,7 +3,7 @@
 //! our simulations (cached), with the square-box SCE's own fits and the simulation against the
 //! SCE of the same mode set.
 
-use super::{Context, Scene, SceneOutput};
+use super::{fixed, pct, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::sim_vs_sce::{ab_theory_curve, fit_curves, SimResult, SimVsSce};
 use crate::error::Result;
 use crate::langevin::sim::{Integrator, SimConfig};
@@ -92,7 +92,8 @@ impl Scene for Simulation {
             )?,
         )?;
         o.numbers = json!({ "simulations": numbers(&results) });
-        o.text = text(&results, ctx.quick);
+        o.text = text(ctx.quick);
+        o.tables.push(table(&results));
         Ok(o)
     }
 }
@@ -126,40 +127,15 @@ fn numbers(results: &[SimResult]) -> Vec<serde_json::Value> {
         .collect()
 }
 
-/// The scene's paragraph: the configuration and, per g, S/S_sce − 1 and the fitted B.
-fn text(results: &[SimResult], quick: bool) -> String {
-    let per_g: Vec<String> = results
-        .iter()
-        .map(|r| {
-            let v = SimVsSce::of(r);
-            let bs: Vec<String> = r
-                .angles
-                .iter()
-                .map(|a| {
-                    a.fit.map_or("-".into(), |f| match f.b_err {
-                        Some(e) => format!("{:.3} ± {:.3}", f.b, e),
-                        None => format!("{:.3}", f.b),
-                    })
-                })
-                .collect();
-            format!(
-                "g = {}: S/S_sce − 1 = {:+.1} % ± {:.1} %, B(0°, 15°, 30°, 45°) = {}",
-                r.g,
-                100.0 * v.mean_rel_dev,
-                100.0 * v.std_err,
-                bs.join(", ")
-            )
-        })
-        .collect();
+/// What the scene shows: the configuration, in two sentences.
+fn text(quick: bool) -> String {
     let c = &simulation_configs(quick)[0];
     format!(
-        "The paper's Figs. \"Numerical results for the structure factor\" and \"Comparisons \
+        "The paper's figures \"Numerical results for the structure factor\" and \"Comparisons \
          between the theoretical values of A(g) and B(g) and the fitted values\", from our \
-         simulations ({:?} N = {}, integrator {}, dt = {:e}, {} runs × {} steps per g{}), \
-         with the square-box SCE's own fits added. Error bars are standard errors between runs \
-         of S averaged over each mode's symmetry orbit; the fits' errors are jackknife errors over \
-         runs. Simulation against the SCE prediction |n|²/(2Γ_n) of the same mode set (the mean \
-         over every mode with |n| ≥ 2, error between runs), and the fitted B: {}.",
+         simulations ({:?} N = {}, integrator {}, dt = {:e}, {} runs × {} steps per g{}), with the \
+         square-box SCE's own fits added. Errors are the scatter between runs: of S averaged over \
+         each mode's symmetry orbit, and jackknife errors of the fits.",
         c.modes,
         c.n,
         c.integrator.name(),
@@ -167,6 +143,53 @@ fn text(results: &[SimResult], quick: bool) -> String {
         c.runs,
         c.steps,
         if quick { ", --quick" } else { "" },
-        per_g.join("; ")
     )
+}
+
+/// Per g: the simulation against the SCE (the mean over every mode with |n| ≥ 2), the fitted B
+/// per ray with its error, and the stationarity check.
+fn table(results: &[SimResult]) -> SceneTable {
+    let mut header = vec![
+        "g".to_string(),
+        "S/S_SCE − 1 (%)".to_string(),
+        "± (%)".to_string(),
+    ];
+    if let Some(r) = results.first() {
+        for a in &r.angles {
+            header.push(format!("B, {}°", a.degrees));
+            header.push("±".to_string());
+        }
+    }
+    header.push("stationarity t".to_string());
+    let mut t = SceneTable::new(
+        "The simulation against the SCE of the same mode set, and eq:S_n fitted per ray",
+        header,
+    );
+    for r in results {
+        let v = SimVsSce::of(r);
+        let mut row = vec![
+            r.g.to_string(),
+            pct(v.mean_rel_dev, 1),
+            pct_abs(v.std_err, 1),
+        ];
+        for a in &r.angles {
+            row.push(fixed(a.fit.map(|f| f.b), 3));
+            row.push(fixed(a.fit.and_then(|f| f.b_err), 3));
+        }
+        row.push(fixed(r.stationarity_z, 2));
+        t.push(row);
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_text_is_two_sentences_under_600_characters() {
+        for quick in [false, true] {
+            let s = super::text(quick);
+            assert!(s.chars().count() <= 600, "{}", s.chars().count());
+            assert_eq!(crate::report::markdown::sentences(&s), 2, "{s}");
+        }
+    }
 }

@@ -38,7 +38,7 @@ impl Scene for StructureTheory {
         o.save(ctx.out, "sn_theory.svg", &chart.render()?)?;
         o.save(ctx.out, "sn_theory.csv", &tab.csv())?;
         o.numbers = json!({});
-        o.text = "The paper's Fig. \"The first order approximation for the structure factor\": \
+        o.text = "The paper's figure \"The first order approximation for the structure factor\": \
                `eq:S_n` with (A, B) from the roots for g = 0 … 0.5 against an n⁻² guide; the \
                logarithmic correction bends it at small n, the factor 1 + B n/n_max at large n."
             .into();

@@ -6,7 +6,7 @@
 //! computes only what it draws: the sample runs through the report's cache, the lattice solves
 //! take seconds.
 
-use super::{Context, Scene, SceneOutput};
+use super::{pct, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::thermal::{ClosureCheck, ThermalExponent, ThermalRegimes};
 use crate::error::Result;
 use crate::langevin::sim::{Integrator, SimConfig};
@@ -142,46 +142,98 @@ impl Scene for Thermal {
             "exponent": {"n": n, "g": 0.0, "first_eta_at_2": f.0, "screened_eta_at_2": s.0,
                 "first_eta_range_inner": [f.1, f.2], "screened_eta_range_inner": [s.1, s.2]},
         });
-        let misses: Vec<String> = checks
-            .iter()
-            .map(|c| {
-                let p = |x: Option<(f64, f64)>| {
-                    x.map_or("-".into(), |(v, e)| {
-                        format!("{:+.2} % ± {:.2} %", 100.0 * v, 100.0 * e)
-                    })
-                };
-                format!(
-                    "g = {}: first order {}, screened {}",
-                    c.g,
-                    p(c.first_order_all),
-                    p(c.screened_all)
-                )
-            })
-            .collect();
-        let c0 = &sample_configs(ctx.quick)[0];
-        o.text = format!(
-            "The thermal sheet (white noise, stationary law exp(−2E)). Regimes: the white first \
-             order's local ζ on the square box (N = 64) against |n| and g|n| (midway, ζ = 3/4, \
-             at g|n| = {:.3}). Closures against the exact S_n of `sample` (MALA, N = {}, {} runs \
-             × {} steps per g{}; jackknife errors between runs, {} dof), S_closure/S_exact − 1 \
-             over |n| ≥ 2: {}. Local exponent η = 4 + d ln S/d ln|n| along 0° at g = 0, N = {n}: \
-             first order {:.3} at |n| ≈ 2 ({:.3} … {:.3} for 2 ≤ |n| ≤ N/4), screened (SCSA) \
-             {:.3} ({:.3} … {:.3}); published η: SCSA continuum 0.821, Fourier Monte Carlo \
-             0.795 ± 0.010, first order 1.",
-            regimes.crossover_gn,
-            c0.n,
-            c0.runs,
-            c0.steps,
-            if ctx.quick { ", --quick" } else { "" },
-            c0.runs - 1,
-            misses.join("; "),
-            f.0,
-            f.1,
-            f.2,
-            s.0,
-            s.1,
-            s.2
-        );
+        o.text = text(regimes.crossover_gn, n, ctx.quick);
+        o.tables = vec![closures_table(&checks), exponent_table(f, s)];
         Ok(o)
+    }
+}
+
+/// What the scene shows, in two sentences: the regimes, the closures against the exact law and
+/// the exponent's lattice.
+fn text(crossover_gn: f64, n: usize, quick: bool) -> String {
+    let c0 = &sample_configs(quick)[0];
+    format!(
+        "The thermal sheet (white noise, stationary law exp(−2E)): the white first order's local ζ \
+         on the square box (N = 64) against |n| and g|n|, midway (ζ = 3/4) at g|n| = \
+         {crossover_gn:.3}. Both closures against the exact S_n of `sample` (MALA, N = {}, {} runs \
+         × {} steps per g{}; jackknife errors between runs, {} dof), and the local exponent \
+         η = 4 + d ln S/d ln|n| along 0° at g = 0, N = {n}.",
+        c0.n,
+        c0.runs,
+        c0.steps,
+        if quick { ", --quick" } else { "" },
+        c0.runs - 1,
+    )
+}
+
+/// Per g: each closure's miss of the exact S over |n| ≥ 2, with its error.
+fn closures_table(checks: &[ClosureCheck]) -> SceneTable {
+    let mut t = SceneTable::new(
+        "S_closure/S_exact − 1 over |n| ≥ 2",
+        ["g", "N", "first order (%)", "±", "screened, SCSA (%)", "±"],
+    );
+    let two = |x: Option<(f64, f64)>| {
+        x.map_or(["–".to_string(), "–".to_string()], |(v, e)| {
+            [pct(v, 2), pct_abs(e, 2)]
+        })
+    };
+    for c in checks {
+        let mut row = vec![c.g.to_string(), c.n.to_string()];
+        row.extend(two(c.first_order_all));
+        row.extend(two(c.screened_all));
+        t.push(row);
+    }
+    t
+}
+
+/// Each closure's η near |n| = 2 and its range over 2 ≤ |n| ≤ N/4, with the published values.
+fn exponent_table(first: (f64, f64, f64), screened: (f64, f64, f64)) -> SceneTable {
+    let mut t = SceneTable::new(
+        "The local exponent η",
+        [
+            "closure",
+            "η at |n| ≈ 2",
+            "lowest, 2 ≤ |n| ≤ N/4",
+            "highest",
+            "published",
+        ],
+    );
+    for (name, (at2, lo, hi), published) in [
+        ("first order", first, "1"),
+        (
+            "screened (SCSA)",
+            screened,
+            "SCSA continuum 0.821; Fourier Monte Carlo 0.795 ± 0.010",
+        ),
+    ] {
+        t.push([
+            name.to_string(),
+            format!("{at2:.3}"),
+            format!("{lo:.3}"),
+            format!("{hi:.3}"),
+            published.to_string(),
+        ]);
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_text_is_two_sentences_under_600_characters() {
+        for quick in [false, true] {
+            let s = text(1.286, exponent_n(quick), quick);
+            assert!(s.chars().count() <= 600, "{}", s.chars().count());
+            assert_eq!(crate::report::markdown::sentences(&s), 2, "{s}");
+        }
+    }
+
+    #[test]
+    fn the_exponent_table_has_a_row_per_closure_with_three_decimals() {
+        let t = exponent_table((0.988, 0.987, 1.070), (0.818, 0.817, 0.866));
+        assert_eq!(t.table.rows.len(), 2);
+        assert_eq!(t.table.rows[1][1..4], ["0.818", "0.817", "0.866"]);
     }
 }

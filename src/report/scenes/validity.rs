@@ -4,7 +4,7 @@
 //! `validity` command (docs/benchmarks.md).
 
 use super::simulation::simulation_configs;
-use super::{Context, Scene, SceneOutput};
+use super::{pct, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::validity::versus_zero_d;
 use crate::error::Result;
 use crate::modes::ModeKind;
@@ -77,58 +77,104 @@ impl Scene for Validity {
         o.numbers = json!({ "cells": res.cells.iter().map(|c| json!({"g": c.g, "n": c.n,
             "modes": c.modes, "excess_all": c.excess_all, "excess_all_err": c.excess_all_err,
             "retried": c.retried, "error": c.error})).collect::<Vec<_>>(), "versus_zero_d": vs });
-        o.text = text(&res, vs);
+        o.text = text();
+        o.tables = vec![cells_table(&res), zero_d_table(vs)];
         Ok(o)
     }
 }
 
-/// The paragraph: the excess per cell and where the bands fall against the 0-D curves.
-fn text(r: &ValidityResult, vs: Option<crate::analysis::validity::VersusZeroD>) -> String {
-    let cells: Vec<String> = r
-        .cells
-        .iter()
-        .map(|c| match (c.excess_all, c.excess_all_err, &c.error) {
-            (Some(e), Some(s), _) => format!(
-                "{:?} N = {}, g = {}: {:+.1} % ± {:.1} %{}",
-                c.modes,
-                c.n,
-                c.g,
-                100.0 * e,
-                100.0 * s,
-                if c.retried { " (retried at dt/2)" } else { "" }
-            ),
-            (_, _, Some(err)) => format!("{:?} N = {}, g = {}: failed ({err})", c.modes, c.n, c.g),
-            _ => format!("{:?} N = {}, g = {}: no bands", c.modes, c.n, c.g),
-        })
-        .collect();
-    let against = vs.map_or("no band with |n| ≥ 3 to compare".to_string(), |v| {
-        format!(
-            "Of the {} bands with |n| ≥ 3, {} lie above the complex 0-D curve by more than the \
-             95 % Student-t point of their errors (runs − 1 dof) and {} below it; on average the sheet's excess is {:+.1} points \
-             above the complex curve ({:+.1} above the real one) and {:.1} times the complex \
-             curve's value at the same φ: the sheet's error is {} a Gaussian closure's error on a \
-             single mode would be",
-            v.bands,
-            v.above_complex,
-            v.below_complex,
-            100.0 * v.mean_minus_complex,
-            100.0 * v.mean_minus_real,
-            v.mean_ratio_complex,
-            if v.above_complex > v.bands / 2 {
-                "larger than"
-            } else if v.below_complex > v.bands / 2 {
-                "smaller than"
-            } else {
-                "comparable to"
-            }
-        )
-    });
-    format!(
-        "Where the first-order SCE holds: S/S_SCE − 1 over the orbits with |n| ≥ 2 (errors between \
-         runs) per cell: {}. The collapse sets every band of |n| at its mean nonlinear fraction \
-         φ = 1 − g|n|⁴/Γ_n beside the exactly solvable 0-D analogue (THEORY.md §8: the same \
-         Gaussian closure on one real or complex mode). {}.",
-        cells.join("; "),
-        against
-    )
+/// What the scene shows, in three sentences.
+fn text() -> String {
+    "Where the first-order SCE holds: S/S_SCE − 1 over the modes with |n| ≥ 2 per cell (errors \
+     between runs), beside the same against the screened closure. The collapse sets every band \
+     of |n| at its mean nonlinear fraction φ = 1 − g|n|⁴/Γ_n beside the exactly solvable 0-D \
+     analogue (THEORY.md §8: the same Gaussian closure on one real or complex mode). The full \
+     map is the `validity` command (the guide, where the theory holds)."
+        .into()
+}
+
+/// One row per cell: its excess against each closure with their errors.
+fn cells_table(r: &ValidityResult) -> SceneTable {
+    let noted = r.cells.iter().any(|c| c.error.is_some() || c.retried);
+    let mut header = vec![
+        "modes",
+        "N",
+        "g",
+        "first order (%)",
+        "±",
+        "screened (%)",
+        "±",
+    ];
+    if noted {
+        header.push("note");
+    }
+    let mut t = SceneTable::new("S/S_pred − 1 over the modes with |n| ≥ 2, per cell", header);
+    let p = |x: Option<f64>| x.map_or("–".into(), |x| pct(x, 1));
+    let e = |x: Option<f64>| x.map_or("–".into(), |x| pct_abs(x, 1));
+    for c in &r.cells {
+        let note = match (&c.error, c.retried) {
+            (Some(err), _) => format!("failed: {err}"),
+            (None, true) => "retried at dt/2".into(),
+            (None, false) => String::new(),
+        };
+        let mut row = vec![
+            format!("{:?}", c.modes).to_lowercase(),
+            c.n.to_string(),
+            c.g.to_string(),
+            p(c.excess_all),
+            e(c.excess_all_err),
+            p(c.excess_all_screened),
+            e(c.excess_all_screened_err),
+        ];
+        if noted {
+            row.push(note);
+        }
+        t.push(row);
+    }
+    t
+}
+
+/// The bands with |n| ≥ 3 against the 0-D curves, one row.
+fn zero_d_table(v: Option<crate::analysis::validity::VersusZeroD>) -> SceneTable {
+    let mut t = SceneTable::new(
+        "The bands with |n| ≥ 3 against the 0-D curves (beyond the 95 % Student-t point of their errors)",
+        [
+            "bands",
+            "above the complex curve",
+            "below it",
+            "mean − complex (points)",
+            "mean − real (points)",
+            "mean / complex",
+            "the sheet's error is",
+        ],
+    );
+    if let Some(v) = v {
+        let verdict = if v.above_complex > v.bands / 2 {
+            "larger than a single mode's"
+        } else if v.below_complex > v.bands / 2 {
+            "smaller than a single mode's"
+        } else {
+            "comparable to a single mode's"
+        };
+        t.push([
+            v.bands.to_string(),
+            v.above_complex.to_string(),
+            v.below_complex.to_string(),
+            pct(v.mean_minus_complex, 1),
+            pct(v.mean_minus_real, 1),
+            format!("{:.2}", v.mean_ratio_complex),
+            verdict.to_string(),
+        ]);
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_text_is_three_sentences_under_600_characters() {
+        let s = super::text();
+        assert!(s.chars().count() <= 600, "{}", s.chars().count());
+        assert_eq!(crate::report::markdown::sentences(&s), 3, "{s}");
+    }
 }

@@ -2,7 +2,7 @@
 //! over their tolerance, the lattice solver over N, and the (A, B) Newton steps and Taylor
 //! series. The timing of the solvers is this scene's measurement, so it happens here.
 
-use super::{Context, Scene, SceneOutput};
+use super::{Context, Scene, SceneOutput, SceneTable};
 use crate::analysis::Curve;
 use crate::continuum::shooting::{shoot_log, shoot_q, ShootingParams};
 use crate::continuum::{log_grid, ContinuumParams, ExactGamma};
@@ -52,11 +52,16 @@ impl Scene for WorkPrecisionScene {
         o.save(ctx.out, "work_precision.csv", &tab.csv())?;
         o.numbers = json!({});
         o.text =
-            "Run time against achieved error: the continuum shooting solvers as the tolerance goes \
-               from 1e-4 to 1e-14, the lattice solver at N = 8 … 64, and the (A, B) Newton steps \
-               and Taylor series. The simulator's (S_n bias against dt, minutes of runs) is in \
-               docs/benchmarks.md and examples/langevin_study.rs."
+            "Run time against achieved error, timed in this run: the continuum shooting solvers as \
+               the tolerance goes from 1e-4 to 1e-14, the lattice solver at N = 8 … 64 (its error is \
+               the residual), and the (A, B) Newton steps and Taylor series. The simulator's (S_n \
+               bias against dt, minutes of runs) is in the guide (simulating) and \
+               examples/step_work_precision.rs."
                 .into();
+        o.tables.push(SceneTable {
+            caption: "Seconds and error per solver and setting".into(),
+            table: tab,
+        });
         Ok(o)
     }
 }

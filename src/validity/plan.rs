@@ -16,8 +16,8 @@ use std::path::Path;
 /// (the transforms), fitted to CPU time per step measured here at N = 4 and 12 (9.0 and
 /// 33.3 µs; N = 8 and 16 measured 13.5 and 58.6 µs against the model's 17.4 and 57.2). The
 /// cells' step counts are planned from this model, so the printed estimate is the sweep's time.
-/// (Until issue 18 the model was 8,000 steps/s at N = 12 from before the simulator's speed-up,
-/// 3.7× slow: cells ran 3.7× fewer steps than their budget allowed.)
+/// (A fixed 8,000 steps/s at N = 12, the Box–Muller simulator's rate, is 3.7× slow: cells would run
+/// 3.7× fewer steps than their budget allows.)
 pub fn steps_per_second(n: usize) -> f64 {
     let m = crate::langevin::cubic::grid_for(n) as f64;
     1e6 / (6.9 + 2.27e-3 * m * m * m.ln())

@@ -1,4 +1,4 @@
-//! Work-precision of every integrator (issue 21): S_n by band of |n| against a small-step
+//! Work-precision of every integrator: S_n by band of |n| against a small-step
 //! reference, and the decay rates Γ_half of the ray modes, against CPU seconds, at N = 12 and
 //! 20, g = 0.1 and 1.
 //!
@@ -15,7 +15,8 @@
 //! Run: `cargo run --release --example step_work_precision` (all four (N, g), tens of CPU
 //! minutes), or `-- --n 12 --g 0.1` for one; `--runs R --time T` override the defaults (N = 12:
 //! 4 × 1.5; N = 20: 4 × 0.15). Writes docs/step_work_precision.csv and
-//! docs/step_work_precision.svg (with every (N, g) that the CSV holds).
+//! docs/step_work_precision.svg (with every (N, g) that the CSV holds); `-- --figure-only` redraws
+//! the figure from the CSV without running anything.
 
 use fvk_sce::analysis::dynamics::correlations;
 use fvk_sce::analysis::validity::{bands, Band, Prediction};
@@ -163,7 +164,9 @@ fn rates(p: &Point, r: &Point, sce: &[f64]) -> Option<(f64, f64, usize)> {
 }
 
 fn main() {
+    let figure_only = std::env::args().any(|a| a == "--figure-only");
     let pairs: Vec<(usize, f64)> = match (arg("--n"), arg("--g")) {
+        _ if figure_only => vec![],
         (Some(n), Some(g)) => vec![(n.parse().expect("--n"), g.parse().expect("--g"))],
         _ => vec![(12, 0.1), (12, 1.0), (20, 0.1), (20, 1.0)],
     };

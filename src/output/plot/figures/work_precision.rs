@@ -86,8 +86,11 @@ pub fn step_work_precision(w: &StepWorkPrecision) -> LineChart {
     if !(x0.is_finite() && x1 > 0.0) {
         (x0, x1) = (1.0, 10.0);
     }
-    // A decade of margin on the right for the legend.
-    let x_range = (x0 / 1.5, x1 * 10.0);
+    // The legend takes the right half of the panel: the axis runs far enough right that the
+    // data stay in the left 45 % (at least a decade of margin), so no line passes under it.
+    let lo = x0 / 1.5;
+    let span = (x1 / lo).log10();
+    let x_range = (lo, lo * 10f64.powf((span / 0.45).max(span + 1.0)));
     let mut series: Vec<Series> = w
         .series
         .iter()

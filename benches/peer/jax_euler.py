@@ -12,26 +12,18 @@ with taskset and XLA_FLAGS="--xla_cpu_multi_thread_eigen=false intra_op_parallel
 Usage: jax_euler.py --n 20 --g 0.1 --dt 1e-6 --steps 2000 [--precision f32|f64] [--seed 1] [--json]
 """
 
-import argparse
 import json
 import os
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from peer_common import cubic_term, grid, parse, rays as ray_s  # noqa: E402
+
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--n", type=int, default=20)
-    ap.add_argument("--g", type=float, default=0.1)
-    ap.add_argument("--dt", type=float, default=1e-6)
-    ap.add_argument("--steps", type=int, default=2000)
-    ap.add_argument("--precision", choices=["f32", "f64"], default="f64")
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--json", action="store_true")
-    a = ap.parse_args()
-    if a.n < 1 or a.steps < 1 or not a.dt > 0 or not a.g >= 0:
-        print("jax_euler: --n, --steps >= 1, --dt > 0, --g >= 0", file=sys.stderr)
-        sys.exit(2)
+    a = parse("jax_euler", __doc__, lambda ap: ap.add_argument(
+        "--precision", choices=["f32", "f64"], default="f64"))
     t0 = time.perf_counter()
     import jax
     # The counter-based generator XLA runs fastest on CPU; threefry, the default, costs more
@@ -47,31 +39,12 @@ def main():
     cplx = jnp.complex128 if a.precision == "f64" else jnp.complex64
     n, g, dt = a.n, a.g, a.dt
     m = 4 * n + 1
-    kx = jnp.fft.fftfreq(m, 1.0 / m).astype(real)[:, None]
-    ky = jnp.arange(m // 2 + 1, dtype=real)[None, :]
-    k2 = kx**2 + ky**2
-    inv_k4 = jnp.where(k2 > 0, 1.0 / jnp.where(k2 > 0, k2, 1.0) ** 2, 0.0).astype(real)
-    dxx, dyy, dxy = -(kx**2) + 0 * ky, -(ky**2) + 0 * kx, -kx * ky
-    box = ((jnp.abs(kx) <= n) & (ky <= n) & (k2 > 0)).astype(real)
-    indep = (box > 0) & ((ky > 0) | (kx > 0))
-    lin = (g * k2**2).astype(real)
+    G = grid(jnp, n, m, g, real)
+    cubic = cubic_term(jnp, G)
+    lin, src, dst = G.lin, G.src, G.dst
     # Noise amplitude on the independent modes only; the k_x < 0 half of the k_y = 0 column
     # is set to the conjugate of the k_x > 0 half after every step.
-    amp = jnp.where(indep, jnp.sqrt(k2 * dt / 2.0), 0.0).astype(real)
-    src = jnp.arange(1, n + 1)
-    dst = (m - src) % m
-
-    def irfft2(s):
-        return jnp.fft.irfft2(s, s=(m, m), norm="forward")
-
-    def rfft2(f):
-        return jnp.fft.rfft2(f, norm="forward")
-
-    def cubic(xi):
-        xx, yy, xy = irfft2(dxx * xi), irfft2(dyy * xi), irfft2(dxy * xi)
-        phi = rfft2(2.0 * (xx * yy - xy * xy)) * inv_k4
-        pxx, pyy, pxy = irfft2(dxx * phi), irfft2(dyy * phi), irfft2(dxy * phi)
-        return 0.5 * rfft2(xx * pyy + yy * pxx - 2.0 * xy * pxy) * box
+    amp = jnp.where(G.indep, jnp.sqrt(G.k2 * dt / 2.0), 0.0).astype(real)
 
     def body(i, state):
         xi, sums, key, burn = state
@@ -102,7 +75,7 @@ def main():
         print("jax_euler: blew up; use a smaller --dt", file=sys.stderr)
         sys.exit(1)
     s = sums / (a.steps - burn)
-    rays = {f"({q},0)": float(s[q % m, 0]) for q in (1, 2, 4, 8) if q <= n}
+    rays = ray_s(s, n, m, diagonal=False)
     out = {
         "n": n,
         "grid": m,

@@ -12,61 +12,32 @@ conserved noise |n|√dt (a + ib)/√2 and the same Hermitian k_y = 0 column, so
 Usage: numpy_euler.py --n 20 --g 0.1 --dt 1e-6 --steps 2000 [--seed 1] [--json]
 """
 
-import argparse
 import json
+import os
 import sys
 import time
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from peer_common import cubic_term, grid, parse, rays as ray_s  # noqa: E402
+
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--n", type=int, default=20)
-    ap.add_argument("--g", type=float, default=0.1)
-    ap.add_argument("--dt", type=float, default=1e-6)
-    ap.add_argument("--steps", type=int, default=2000)
-    ap.add_argument("--burn-in", type=int, default=None)
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--grid", type=int, default=None, help="grid points per axis (default 4N+1)")
-    ap.add_argument("--json", action="store_true")
-    a = ap.parse_args()
-    if a.n < 1 or a.steps < 1 or not a.dt > 0 or not a.g >= 0:
-        print("numpy_euler: --n, --steps >= 1, --dt > 0, --g >= 0", file=sys.stderr)
-        sys.exit(2)
+    a = parse("numpy_euler", __doc__, lambda ap: (
+        ap.add_argument("--burn-in", type=int, default=None),
+        ap.add_argument("--grid", type=int, default=None,
+                        help="grid points per axis (default 4N+1)")))
     t0 = time.perf_counter()
     n, g, dt = a.n, a.g, a.dt
     m = a.grid or 4 * n + 1
     burn = a.burn_in if a.burn_in is not None else a.steps // 2
     rng = np.random.default_rng(a.seed)
-
-    # Half spectrum (rfft2 layout): axis 0 is k_x mod m, axis 1 is k_y in [0, m//2].
-    kx = np.fft.fftfreq(m, 1.0 / m)[:, None]
-    ky = np.arange(m // 2 + 1, dtype=float)[None, :]
-    k2 = kx**2 + ky**2
-    inv_k4 = np.where(k2 > 0, 1.0 / np.where(k2 > 0, k2, 1.0) ** 2, 0.0)
-    dxx, dyy, dxy = -(kx**2) + 0 * ky, -(ky**2) + 0 * kx, -kx * ky
-    box = (np.abs(kx) <= n) & (ky <= n) & (k2 > 0)
-    # Independent modes: k_y > 0, or k_y = 0 and k_x > 0; the k_x < 0 half of the k_y = 0
-    # column is their conjugate.
-    indep = box & ((ky > 0) | (kx > 0))
-    mirror_src = np.arange(1, n + 1)
-    mirror_dst = (m - mirror_src) % m
-    lin = g * k2**2
-    where = np.nonzero(indep)
-    amp = np.sqrt(k2 * dt / 2.0)[where]
-
-    def irfft2(s):
-        return np.fft.irfft2(s, s=(m, m), norm="forward")
-
-    def rfft2(f):
-        return np.fft.rfft2(f, norm="forward")
-
-    def cubic(xi):
-        xx, yy, xy = irfft2(dxx * xi), irfft2(dyy * xi), irfft2(dxy * xi)
-        phi = rfft2(2.0 * (xx * yy - xy * xy)) * inv_k4
-        pxx, pyy, pxy = irfft2(dxx * phi), irfft2(dyy * phi), irfft2(dxy * phi)
-        return 0.5 * rfft2(xx * pyy + yy * pxx - 2.0 * xy * pxy) * box
+    G = grid(np, n, m, g)
+    cubic = cubic_term(np, G)
+    lin, mirror_src, mirror_dst = G.lin, G.src, G.dst
+    where = np.nonzero(G.indep)
+    amp = np.sqrt(G.k2 * dt / 2.0)[where]
 
     xi = np.zeros((m, m // 2 + 1), dtype=complex)
     sums = np.zeros(xi.shape)
@@ -83,8 +54,7 @@ def main():
             sums += np.abs(xi) ** 2
     t2, c2 = time.perf_counter(), time.process_time()
     s = sums / (a.steps - burn)
-    rays = {f"({q},0)": s[q % m, 0] for q in (1, 2, 4, 8) if q <= n}
-    rays.update({f"({q},{q})": s[q % m, q] for q in (1, 2, 4) if q <= n})
+    rays = ray_s(s, n, m)
     out = {
         "n": n,
         "grid": m,

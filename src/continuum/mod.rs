@@ -7,6 +7,8 @@ pub mod exact;
 
 pub use exact::ExactGamma;
 pub mod residual;
+pub mod screened;
+mod screened_quad;
 mod shoot_core;
 pub mod shooting;
 pub mod white;

@@ -75,6 +75,10 @@ pub enum Param {
     Shard,
     /// Lags per level of the sampler's autocorrelation record.
     Lags,
+    /// Out-of-plane components d_c of the screened closure.
+    Components,
+    /// The closure of the SCE.
+    Closure,
 }
 
 impl Param {
@@ -116,6 +120,8 @@ impl Param {
             Param::Budget => "budget",
             Param::Shard => "shard",
             Param::Lags => "lags",
+            Param::Components => "components",
+            Param::Closure => "closure",
         }
     }
 }

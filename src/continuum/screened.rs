@@ -1,0 +1,472 @@
+//! The continuum limit of the response-screened SCE (THEORY.md §9; derived in docs/theory.md,
+//! "The screened continuum"), for conserved and white noise and d_c out-of-plane components.
+//! With Λ = 1, S(k) = w(k)/(2Γ(k)) (w = k² conserved, 1 white) and σ = P/(1 + P):
+//!
+//! ```text
+//! Γ(q) = q⁴ [ g + (3π/4)( q⁻⁴∫₀^q k⁵S dk + ∫_q^1 kS dk ) − ∫_{|m|≤1+q} d²m σ(m) sin⁴φ S(|q−m|) ],
+//! P(m) = Π(m)/m⁴ = d_c ∫_{|a|≤1, |m−a|≤1} d²a a⁴ sin⁴α S(a) / (Γ(a) + Γ(|m−a|)),
+//! ```
+//!
+//! φ the angle between q and m, α that between a and m; the second integral runs over
+//! |q − m| ≤ 1. The first bracket is the first order with its angular integral done exactly
+//! ((3π/4) min(q,k)⁴, THEORY.md §3); the screening's part and Π have no closed angular form and
+//! are Gauss–Legendre in angle ([`super::screened_quad`]). Γ lives on a uniform grid in ln q,
+//! P on one in ln m up to m = 2; the iteration is a damped fixed point on ln Γ from the first
+//! order's solution ([`super::ExactGamma`], white noise [`super::WhiteGamma`]). The geometry of
+//! every 2-D rule (nodes, weights, the distances |q − m|, |m − a|) is fixed by the grid and
+//! built once; a sweep only evaluates Γ at its nodes.
+//!
+//! Conserved noise is self-similar in Λ: Γ_Λ(q) = Γ₁(q/Λ) in the convention of
+//! [`super::ExactGamma`], and on the disk lattice Γ_n ≈ n_max⁴ Γ(|n|/n_max). White noise is
+//! not: as at first order only gΛ enters, Γ_Λ(q) = Λ³ Γ₁(q/Λ) at coupling gΛ (lattice units).
+
+use super::screened_quad::{angle_max, distance, gauss_legendre, Rule, Uniform};
+use crate::error::{Error, Param, Range, Reached, Result};
+use crate::model::Noise;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// The name errors give this solver.
+pub const METHOD: &str = "screened continuum iteration";
+
+/// Geometric panels of ratio 4 in the radial rules (integrands vary on the scale of r).
+const RATIO: f64 = 4.0;
+/// Below r = r_0·1e-4 the radial integrands (∝ r³ there) contribute < 1e-12 relative.
+const TAIL: f64 = 1e-4;
+
+/// One screened continuum problem (cut-off Λ = 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ScreenedProblem {
+    /// Coupling g ≥ 0 (for white noise: gΛ).
+    pub g: f64,
+    /// The noise.
+    pub noise: Noise,
+    /// Out-of-plane components d_c ≥ 1 (Π carries the factor d_c).
+    pub components: f64,
+    /// The factor on Π: 1 is the screened SCE, 0 the first order (a check).
+    pub screening: f64,
+    /// The grid's smallest q (0 < q_min < 1).
+    pub q_min: f64,
+    /// Grid points per e-fold of q.
+    pub per_efold: usize,
+    /// Stop when max |ln T(Γ) − ln Γ| ≤ tol.
+    pub tol: f64,
+    /// Sweep cap.
+    pub max_sweeps: usize,
+}
+
+impl ScreenedProblem {
+    /// The screened SCE at coupling `g` with `noise`, one component, on the default grid
+    /// (q_min = 1e-6, 16 points per e-fold, tol 1e-10).
+    pub fn new(g: f64, noise: Noise) -> Self {
+        ScreenedProblem {
+            g,
+            noise,
+            components: 1.0,
+            screening: 1.0,
+            q_min: 1e-6,
+            per_efold: 16,
+            tol: 1e-10,
+            max_sweeps: 400,
+        }
+    }
+
+    /// Check every field.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the field.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.g.is_finite() && self.g >= 0.0) {
+            return Err(Error::bad(Param::G, self.g, Range::FiniteAtLeast(0.0)));
+        }
+        if !(self.components.is_finite() && self.components >= 1.0) {
+            return Err(Error::bad(
+                Param::Components,
+                self.components,
+                Range::FiniteAtLeast(1.0),
+            ));
+        }
+        if !(self.q_min > 0.0 && self.q_min < 1.0) {
+            return Err(Error::bad(
+                Param::QMin,
+                self.q_min,
+                Range::Open { lo: 0.0, hi: 1.0 },
+            ));
+        }
+        if !(self.tol > 0.0 && self.tol < 1.0) {
+            return Err(Error::bad(Param::Tol, self.tol, Range::Open { lo: 0.0, hi: 1.0 }));
+        }
+        if self.per_efold < 4 {
+            return Err(Error::bad(Param::Points, self.per_efold, Range::AtLeast(4)));
+        }
+        Ok(())
+    }
+}
+
+/// A flat 2-D rule: radial nodes, each with a run of angular nodes.
+#[derive(Debug, Default)]
+struct Rule2 {
+    /// ln r and the radial weight of each radial node.
+    ln_r: Vec<f64>,
+    wr: Vec<f64>,
+    /// Where each radial node's angular nodes start in `ln_d`, `wa` (one extra at the end).
+    start: Vec<usize>,
+    /// ln of the distance |p − r| and the angular weight 2 sin⁴θ dθ.
+    ln_d: Vec<f64>,
+    wa: Vec<f64>,
+}
+
+impl Rule2 {
+    /// The rule of a point at radius `p`: `radial` in r, each node's angular range from
+    /// [`angle_max`] with `na(r)` Gauss nodes.
+    fn build<'a>(p: f64, radial: &Rule, gl_for: &dyn Fn(f64) -> &'a (Vec<f64>, Vec<f64>)) -> Self {
+        let mut s = Rule2::default();
+        for (&r, &w) in radial.x.iter().zip(&radial.w) {
+            let th = angle_max(p, r);
+            if th <= 0.0 {
+                continue;
+            }
+            s.ln_r.push(r.ln());
+            s.wr.push(w);
+            s.start.push(s.ln_d.len());
+            let gl = gl_for(r);
+            for (&x, &wx) in gl.0.iter().zip(&gl.1) {
+                let t = 0.5 * th * (x + 1.0);
+                let d = distance(p, r, (0.5 * t).sin()).min(1.0);
+                s.ln_d.push(d.max(1e-300).ln());
+                s.wa.push(th * wx * t.sin().powi(4));
+            }
+        }
+        s.start.push(s.ln_d.len());
+        s
+    }
+}
+
+/// Angular Gauss rules: 16 nodes, 32 where the two radii are within a factor 4 (the kink of
+/// the integrand where the distance vanishes).
+struct Angular {
+    coarse: (Vec<f64>, Vec<f64>),
+    fine: (Vec<f64>, Vec<f64>),
+}
+
+impl Angular {
+    fn new() -> Self {
+        Angular {
+            coarse: gauss_legendre(16),
+            fine: gauss_legendre(32),
+        }
+    }
+
+    fn for_pair(&self, p: f64, r: f64) -> &(Vec<f64>, Vec<f64>) {
+        if r > p / 4.0 && r < 4.0 * p {
+            &self.fine
+        } else {
+            &self.coarse
+        }
+    }
+}
+
+/// The radial rule of the screening integral at q: m from q·[`TAIL`] to 1 + q.
+fn correction_radial(gl: &(Vec<f64>, Vec<f64>), q: f64) -> Rule {
+    let mut r = Rule::default();
+    let band = 1.0 - q;
+    r.push_interval(gl, q * TAIL, q.min(band.max(0.0)).max(q * TAIL), RATIO);
+    if band > q {
+        r.push_interval(gl, q, band, RATIO);
+    }
+    r.push_cos_band(gl, q, q, 3);
+    r
+}
+
+/// The radial rule of P(m): a from m·[`TAIL`] to 1 (the pair's partner inside the disk).
+fn bubble_radial(gl: &(Vec<f64>, Vec<f64>), m: f64) -> Rule {
+    let mut r = Rule::default();
+    if m < 1.0 {
+        let edge = 1.0 - m;
+        let lo = m * TAIL;
+        r.push_interval(gl, lo, m.min(edge), RATIO);
+        if edge > m {
+            r.push_interval(gl, m, edge, RATIO);
+        }
+        r.push_sqrt_start(gl, edge, 1.0, m);
+    } else {
+        r.push_sqrt_start(gl, m - 1.0, 1.0, 2.0);
+    }
+    r
+}
+
+/// The screened continuum solution.
+#[derive(Debug, Clone, Serialize)]
+pub struct ScreenedGamma {
+    /// The problem solved.
+    pub problem: ScreenedProblem,
+    /// Sweeps of the iteration.
+    pub sweeps: usize,
+    /// The last max |ln T(Γ) − ln Γ|.
+    pub residual: f64,
+    /// ln Γ on the grid in ln q.
+    #[serde(skip)]
+    ln_gamma: Uniform,
+    /// P(m) = Π(m)/m⁴ on the grid in ln m (of the solution).
+    #[serde(skip)]
+    p: Uniform,
+}
+
+/// The grids and rules of one solve.
+struct Setup {
+    t: Uniform,
+    m: Uniform,
+    corr: Vec<Rule2>,
+    bub: Vec<Rule2>,
+}
+
+impl Setup {
+    fn new(p: &ScreenedProblem) -> Self {
+        let t0 = p.q_min.ln() - 1.0;
+        let n = ((-t0) * p.per_efold as f64).ceil() as usize + 1;
+        let h = -t0 / (n - 1) as f64;
+        let (mt0, mt1) = (t0 - 1.0, 2f64.ln());
+        let nm = ((mt1 - mt0) / h).ceil() as usize + 1;
+        let mh = (mt1 - mt0) / (nm - 1) as f64;
+        let gl = gauss_legendre(8);
+        let ang = Angular::new();
+        let t = Uniform {
+            t0,
+            h,
+            y: vec![0.0; n],
+        };
+        let m = Uniform {
+            t0: mt0,
+            h: mh,
+            y: vec![0.0; nm],
+        };
+        let corr = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let q = t.node(i).exp().min(1.0);
+                Rule2::build(q, &correction_radial(&gl, q), &|r| ang.for_pair(q, r))
+            })
+            .collect();
+        let bub = (0..nm)
+            .into_par_iter()
+            .map(|j| {
+                let mm = m.node(j).exp().min(2.0);
+                if mm >= 2.0 {
+                    return Rule2::default();
+                }
+                Rule2::build(mm, &bubble_radial(&gl, mm), &|r| ang.for_pair(mm, r))
+            })
+            .collect();
+        Setup { t, m, corr, bub }
+    }
+}
+
+/// ln S at ln k from ln Γ there.
+#[inline]
+fn ln_s(noise: Noise, ln_k: f64, ln_g: f64) -> f64 {
+    let w = match noise {
+        Noise::Conserved => 2.0 * ln_k,
+        Noise::White => 0.0,
+    };
+    w - std::f64::consts::LN_2 - ln_g
+}
+
+/// P(m) on the m grid for ln Γ `lg`.
+fn bubble(p: &ScreenedProblem, s: &Setup, lg: &Uniform) -> Vec<f64> {
+    s.bub
+        .par_iter()
+        .map(|r| {
+            let mut total = 0.0;
+            for i in 0..r.ln_r.len() {
+                let la = r.ln_r[i];
+                let lga = lg.at(la.min(0.0));
+                let ga = lga.exp();
+                let pre = r.wr[i] * (5.0 * la + ln_s(p.noise, la, lga)).exp();
+                let mut inner = 0.0;
+                for k in r.start[i]..r.start[i + 1] {
+                    inner += r.wa[k] / (ga + lg.at(r.ln_d[k]).exp());
+                }
+                total += pre * inner;
+            }
+            p.components * total
+        })
+        .collect()
+}
+
+/// T(Γ) as ln T on the q grid: the first order's part plus the screening's.
+fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, sigma: &Uniform) -> Vec<f64> {
+    let n = lg.y.len();
+    let h = lg.h;
+    let gl = gauss_legendre(6);
+    let f = |t: f64| (2.0 * t + ln_s(p.noise, t, lg.at(t))).exp();
+    let panel = |a: f64, w: &dyn Fn(f64) -> f64| -> f64 {
+        gl.0.iter()
+            .zip(&gl.1)
+            .map(|(&x, &wx)| {
+                let t = a + 0.5 * h * (x + 1.0);
+                0.5 * h * wx * w(t) * f(t)
+            })
+            .sum()
+    };
+    // ∫_t^0 f and ∫_{−∞}^t e^{4(s−t)} f, cumulative on the grid.
+    let mut outer = vec![0.0; n];
+    for i in (0..n - 1).rev() {
+        outer[i] = outer[i + 1] + panel(lg.node(i), &|_| 1.0);
+    }
+    let mut inner = vec![0.0; n];
+    let slope = 2.0 + (ln_s(p.noise, lg.node(1), lg.y[1]) - ln_s(p.noise, lg.node(0), lg.y[0])) / h;
+    inner[0] = f(lg.node(0)) / (4.0 + slope).max(0.5);
+    for i in 0..n - 1 {
+        let t1 = lg.node(i + 1);
+        inner[i + 1] = (-4.0 * h).exp() * inner[i] + panel(lg.node(i), &|t| (4.0 * (t - t1)).exp());
+    }
+    let screen = p.screening != 0.0;
+    (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let first = 0.75 * PI * (inner[i] + outer[i]);
+            let mut corr = 0.0;
+            if screen {
+                let r = &s.corr[i];
+                for j in 0..r.ln_r.len() {
+                    let lm = r.ln_r[j];
+                    let sg = sigma.at(lm).clamp(0.0, 1.0);
+                    if sg == 0.0 {
+                        continue;
+                    }
+                    let mut a = 0.0;
+                    for k in r.start[j]..r.start[j + 1] {
+                        let lk = r.ln_d[k];
+                        a += r.wa[k] * ln_s(p.noise, lk, lg.at(lk)).exp();
+                    }
+                    corr += r.wr[j] * lm.exp() * sg * a;
+                }
+            }
+            4.0 * lg.node(i) + (p.g + first - corr).ln()
+        })
+        .collect()
+}
+
+/// σ = P/(1 + P) on the m grid, Π scaled by the problem's screening factor.
+fn sigma_of(p: &ScreenedProblem, m: &Uniform, pm: &[f64]) -> Uniform {
+    Uniform {
+        t0: m.t0,
+        h: m.h,
+        y: pm
+            .iter()
+            .map(|&x| {
+                let x = x * p.screening;
+                (x / (1.0 + x)).clamp(0.0, 1.0)
+            })
+            .collect(),
+    }
+}
+
+impl ScreenedGamma {
+    /// Solve `p` from the first order's solution by the damped fixed point
+    /// ln Γ ← ln Γ + ½(ln T(Γ) − ln Γ).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for a bad field; [`Error::NotConverged`] naming [`METHOD`] when the
+    /// sweep cap is reached or T turns non-positive (no solution: the screening exceeds the
+    /// first order, seen with white noise at large d_c).
+    pub fn solve(p: ScreenedProblem) -> Result<Self> {
+        p.validate()?;
+        let setup = Setup::new(&p);
+        let mut lg = setup.t.clone();
+        match p.noise {
+            Noise::Conserved => {
+                let ex = super::ExactGamma::new(p.g, 1.0);
+                for i in 0..lg.y.len() {
+                    lg.y[i] = ex.ln_gamma(lg.node(i).exp().min(1.0));
+                }
+            }
+            Noise::White => {
+                let w = super::WhiteGamma::new(p.g, 1.0);
+                for i in 0..lg.y.len() {
+                    lg.y[i] = w.ln_gamma(lg.node(i).exp().min(1.0));
+                }
+            }
+        }
+        let mut pm = vec![0.0; setup.m.y.len()];
+        let mut residual = f64::INFINITY;
+        for sweep in 1..=p.max_sweeps {
+            if p.screening != 0.0 {
+                pm = bubble(&p, &setup, &lg);
+            }
+            let sigma = sigma_of(&p, &setup.m, &pm);
+            let lt = apply(&p, &setup, &lg, &sigma);
+            residual = lt
+                .iter()
+                .zip(&lg.y)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, |m: f64, x| if x.is_nan() { f64::NAN } else { m.max(x) });
+            if !residual.is_finite() {
+                return Err(Error::not_converged(METHOD, Reached::NonFinite { sweep }));
+            }
+            for (x, t) in lg.y.iter_mut().zip(&lt) {
+                *x += 0.5 * (t - *x);
+            }
+            if residual <= p.tol {
+                if p.screening != 0.0 {
+                    pm = bubble(&p, &setup, &lg);
+                }
+                let mut pu = setup.m.clone();
+                pu.y = pm.iter().map(|x| x * p.screening).collect();
+                return Ok(ScreenedGamma {
+                    problem: p,
+                    sweeps: sweep,
+                    residual,
+                    ln_gamma: lg,
+                    p: pu,
+                });
+            }
+        }
+        Err(Error::not_converged(
+            METHOD,
+            Reached::Residual {
+                value: residual,
+                sweeps: p.max_sweeps,
+            },
+        ))
+    }
+
+    /// ln Γ(q), 0 < q ≤ 1 (cubic in ln q on the grid; linear in ln q below it).
+    pub fn ln_gamma(&self, q: f64) -> f64 {
+        self.ln_gamma.at(q.ln().min(0.0))
+    }
+
+    /// Γ(q), 0 < q ≤ 1.
+    pub fn gamma(&self, q: f64) -> f64 {
+        self.ln_gamma(q).exp()
+    }
+
+    /// u(q) = Γ(q)/q⁴.
+    pub fn u(&self, q: f64) -> f64 {
+        (self.ln_gamma(q) - 4.0 * q.ln()).exp()
+    }
+
+    /// The local exponent d ln Γ/d ln q (4 − η at small q for white noise).
+    pub fn exponent(&self, q: f64) -> f64 {
+        let t = q.ln().min(0.0);
+        let d = 0.5 * self.ln_gamma.h;
+        let (a, b) = ((t - d).max(self.ln_gamma.t0), (t + d).min(0.0));
+        (self.ln_gamma.at(b) - self.ln_gamma.at(a)) / (b - a)
+    }
+
+    /// P(m) = Π(m)/m⁴ of the solution, 0 < m ≤ 2 (0 for the first order).
+    pub fn screening(&self, m: f64) -> f64 {
+        self.p.at(m.ln().min(2f64.ln())).max(0.0)
+    }
+
+    /// The grid's smallest q.
+    pub fn q_min(&self) -> f64 {
+        self.ln_gamma.t0.exp()
+    }
+
+    /// The grid: (ln q, ln Γ) at its nodes.
+    pub fn nodes(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        (0..self.ln_gamma.y.len()).map(|i| (self.ln_gamma.node(i), self.ln_gamma.y[i]))
+    }
+}

@@ -294,8 +294,9 @@ fn bubble(p: &ScreenedProblem, s: &Setup, lg: &Uniform) -> Vec<f64> {
         .collect()
 }
 
-/// T(Γ) as ln T on the q grid: the first order's part plus the screening's.
-fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, sigma: &Uniform) -> Vec<f64> {
+/// T(Γ) as ln T on the q grid: with `rho` (the table of [`rho_of`]) the screened kernel by the
+/// 2-D rule, without it the first order with its exact angular integral.
+fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, rho: Option<&Uniform>) -> Vec<f64> {
     let n = lg.y.len();
     let h = lg.h;
     let gl = gauss_legendre(6);
@@ -315,57 +316,114 @@ fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, sigma: &Uniform) -> Vec<f
         outer[i] = outer[i + 1] + panel(lg.node(i), &|_| 1.0);
     }
     let mut inner = vec![0.0; n];
-    let slope = 2.0 + (ln_s(p.noise, lg.node(1), lg.y[1]) - ln_s(p.noise, lg.node(0), lg.y[0])) / h;
+    let slope = 2.0
+        + match p.noise {
+            Noise::Conserved => 2.0,
+            Noise::White => 0.0,
+        }
+        - lg.start_slope();
     inner[0] = f(lg.node(0)) / (4.0 + slope).max(0.5);
     for i in 0..n - 1 {
         let t1 = lg.node(i + 1);
         inner[i + 1] = (-4.0 * h).exp() * inner[i] + panel(lg.node(i), &|t| (4.0 * (t - t1)).exp());
     }
-    let screen = p.screening != 0.0;
     (0..n)
         .into_par_iter()
         .map(|i| {
-            let first = 0.75 * PI * (inner[i] + outer[i]);
-            let mut corr = 0.0;
-            if screen {
+            let t = if let Some(rho) = rho {
+                // The screened kernel in one piece: first order minus the screening's part
+                // would cancel to a few per cent where P is large (white noise, P ~ m^{2η−2}).
                 let r = &s.corr[i];
+                let mut total = 0.0;
                 for j in 0..r.ln_r.len() {
                     let lm = r.ln_r[j];
-                    let sg = sigma.at(lm).clamp(0.0, 1.0);
-                    if sg == 0.0 {
-                        continue;
-                    }
                     let mut a = 0.0;
                     for k in r.start[j]..r.start[j + 1] {
                         let lk = r.ln_d[k];
                         a += r.wa[k] * ln_s(p.noise, lk, lg.at(lk)).exp();
                     }
-                    corr += r.wr[j] * lm.exp() * sg * a;
+                    total += r.wr[j] * (lm - rho.at(lm).max(0.0)).exp() * a;
                 }
-            }
-            4.0 * lg.node(i) + (p.g + first - corr).ln()
+                total
+            } else {
+                0.75 * PI * (inner[i] + outer[i])
+            };
+            4.0 * lg.node(i) + (p.g + t).ln()
         })
         .collect()
 }
 
-/// σ = P/(1 + P) on the m grid, Π scaled by the problem's screening factor.
-fn sigma_of(p: &ScreenedProblem, m: &Uniform, pm: &[f64]) -> Uniform {
+/// ln(1 + P) on the m grid (ρ = 1/(1 + P) = e^{−table}), Π scaled by the screening factor.
+fn rho_of(p: &ScreenedProblem, m: &Uniform, pm: &[f64]) -> Uniform {
     Uniform {
         t0: m.t0,
         h: m.h,
-        y: pm
-            .iter()
-            .map(|&x| {
-                let x = x * p.screening;
-                (x / (1.0 + x)).clamp(0.0, 1.0)
-            })
-            .collect(),
+        y: pm.iter().map(|&x| (x * p.screening).max(0.0).ln_1p()).collect(),
+    }
+}
+
+/// Anderson's history depth: the plain damped sweep slows to a crawl (over 400 sweeps at white
+/// noise with d_c = 6), where this converges in tens.
+const ANDERSON_DEPTH: usize = 6;
+
+/// Anderson acceleration of x ↦ x + β r(x), r = ln T − x.
+struct Anderson {
+    depth: usize,
+    beta: f64,
+    xs: Vec<Vec<f64>>,
+    rs: Vec<Vec<f64>>,
+}
+
+impl Anderson {
+    fn new(depth: usize, beta: f64) -> Self {
+        Anderson {
+            depth,
+            beta,
+            xs: Vec::new(),
+            rs: Vec::new(),
+        }
+    }
+
+    /// The next iterate from the current x and its residual r.
+    fn step(&mut self, x: &[f64], r: &[f64]) -> Vec<f64> {
+        self.xs.push(x.to_vec());
+        self.rs.push(r.to_vec());
+        if self.xs.len() > self.depth + 1 {
+            self.xs.remove(0);
+            self.rs.remove(0);
+        }
+        let k = self.xs.len() - 1;
+        let n = x.len();
+        let plain: Vec<f64> = x.iter().zip(r).map(|(x, r)| x + self.beta * r).collect();
+        if k == 0 {
+            return plain;
+        }
+        let dr = nalgebra::DMatrix::from_fn(n, k, |i, j| self.rs[j + 1][i] - self.rs[j][i]);
+        let rk = nalgebra::DVector::from_column_slice(r);
+        let Ok(gamma) = dr.clone().svd(true, true).solve(&rk, 1e-12) else {
+            return plain;
+        };
+        let mut out = plain;
+        for j in 0..k {
+            let c = gamma[j];
+            for i in 0..n {
+                let dx = self.xs[j + 1][i] - self.xs[j][i];
+                out[i] -= c * (dx + self.beta * dr[(i, j)]);
+            }
+        }
+        if out.iter().all(|v| v.is_finite()) {
+            out
+        } else {
+            self.xs.clear();
+            self.rs.clear();
+            x.iter().zip(r).map(|(x, r)| x + self.beta * r).collect()
+        }
     }
 }
 
 impl ScreenedGamma {
-    /// Solve `p` from the first order's solution by the damped fixed point
-    /// ln Γ ← ln Γ + ½(ln T(Γ) − ln Γ).
+    /// Solve `p` from the first order's solution: Anderson acceleration of the damped fixed
+    /// point ln Γ ← ln Γ + ½(ln T(Γ) − ln Γ).
     ///
     /// # Errors
     /// [`Error::Invalid`] for a bad field; [`Error::NotConverged`] naming [`METHOD`] when the
@@ -391,12 +449,16 @@ impl ScreenedGamma {
         }
         let mut pm = vec![0.0; setup.m.y.len()];
         let mut residual = f64::INFINITY;
+        let mut anderson = Anderson::new(ANDERSON_DEPTH, 0.5);
         for sweep in 1..=p.max_sweeps {
             if p.screening != 0.0 {
                 pm = bubble(&p, &setup, &lg);
             }
-            let sigma = sigma_of(&p, &setup.m, &pm);
-            let lt = apply(&p, &setup, &lg, &sigma);
+            let lt = if p.screening != 0.0 {
+                apply(&p, &setup, &lg, Some(&rho_of(&p, &setup.m, &pm)))
+            } else {
+                apply(&p, &setup, &lg, None)
+            };
             residual = lt
                 .iter()
                 .zip(&lg.y)
@@ -405,10 +467,11 @@ impl ScreenedGamma {
             if !residual.is_finite() {
                 return Err(Error::not_converged(METHOD, Reached::NonFinite { sweep }));
             }
-            for (x, t) in lg.y.iter_mut().zip(&lt) {
-                *x += 0.5 * (t - *x);
-            }
+            let r: Vec<f64> = lt.iter().zip(&lg.y).map(|(t, x)| t - x).collect();
             if residual <= p.tol {
+                for (x, t) in lg.y.iter_mut().zip(&lt) {
+                    *x += 0.5 * (t - *x);
+                }
                 if p.screening != 0.0 {
                     pm = bubble(&p, &setup, &lg);
                 }
@@ -422,6 +485,7 @@ impl ScreenedGamma {
                     p: pu,
                 });
             }
+            lg.y = anderson.step(&lg.y, &r);
         }
         Err(Error::not_converged(
             METHOD,

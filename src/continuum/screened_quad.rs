@@ -165,6 +165,13 @@ impl Uniform {
         self.t0 + i as f64 * self.h
     }
 
+    /// The slope below the grid: the chord over the first e-fold (a chord over one step would
+    /// feed a node-to-node wobble of the iterate back into the extrapolation and grow it).
+    pub fn start_slope(&self) -> f64 {
+        let k = ((1.0 / self.h).round() as usize).clamp(1, self.y.len() - 1);
+        (self.y[k] - self.y[0]) / (k as f64 * self.h)
+    }
+
     /// The interpolant at t: quintic Lagrange on the six nearest nodes (the error goes as h⁶;
     /// a cubic's h⁴ left 2e-5 at q = 1 with 20 points per e-fold, where Γ bends sharply).
     #[inline]
@@ -172,8 +179,7 @@ impl Uniform {
         let n = self.y.len();
         let x = (t - self.t0) / self.h;
         if x <= 0.0 {
-            let s = (self.y[1] - self.y[0]) / self.h;
-            return self.y[0] + s * (t - self.t0);
+            return self.y[0] + self.start_slope() * (t - self.t0);
         }
         let last = (n - 1) as f64;
         if x >= last {

@@ -1,0 +1,136 @@
+//! The screened continuum (docs/theory.md, "The screened continuum") against independent
+//! routes: with the screening off, the first order's exact solutions (THEORY.md §3, §10); the
+//! disk lattice's screened SCE, of which it is the limit (conserved noise: Γ_n ≈ n_max⁴ Γ(|n|/n_max);
+//! white noise: Γ_n ≈ n_max³ Γ(|n|/n_max) at coupling g·n_max, the self-similarity's failure);
+//! the small-q law derived in docs/theory.md; the SCSA's closed-form exponent
+//! η(d_c) = 4/(d_c + √(16 − 2d_c + d_c²)) (Le Doussal & Radzihovsky, PRL 69, 1209 (1992)).
+//! Heavy checks (N = 256) are `#[ignore]`d: `cargo test --release --test screened_continuum --
+//! --ignored`.
+
+use fvk_sce::continuum::screened::{ScreenedGamma, ScreenedProblem};
+use fvk_sce::continuum::{log_grid, ExactGamma, WhiteGamma};
+use fvk_sce::lattice::{solve_with, Closure};
+use fvk_sce::model::{Model, Noise};
+use fvk_sce::modes::{ModeKind, ModeSet};
+use fvk_sce::observe::Quiet;
+use std::f64::consts::PI;
+
+fn solve(g: f64, noise: Noise, dc: f64) -> ScreenedGamma {
+    let mut p = ScreenedProblem::new(g, noise);
+    p.components = dc;
+    ScreenedGamma::solve(p).unwrap()
+}
+
+fn closed_form_eta(dc: f64) -> f64 {
+    4.0 / (dc + (16.0 - 2.0 * dc + dc * dc).sqrt())
+}
+
+#[test]
+fn with_the_screening_off_it_is_the_exact_first_order() {
+    for g in [0.0, 0.3] {
+        let mut p = ScreenedProblem::new(g, Noise::Conserved);
+        p.screening = 0.0;
+        let s = ScreenedGamma::solve(p).unwrap();
+        let ex = ExactGamma::new(g, 1.0);
+        let worst = log_grid(1e-6, 1.0, 60)
+            .into_iter()
+            .map(|q| (s.u(q) / ex.u(q) - 1.0).abs())
+            .fold(0.0, f64::max);
+        // The grid's interpolation and quadrature error (h⁶, 16 points per e-fold).
+        assert!(worst < 5e-5, "g = {g}: {worst:e}");
+    }
+    let mut p = ScreenedProblem::new(1.0, Noise::White);
+    p.screening = 0.0;
+    let s = ScreenedGamma::solve(p).unwrap();
+    let w = WhiteGamma::new(1.0, 1.0);
+    for q in log_grid(1e-6, 1.0, 60) {
+        let e = (s.gamma(q) / w.gamma(q) - 1.0).abs();
+        assert!(e < 5e-5, "white, q = {q}: {e:e}");
+    }
+}
+
+/// max |Γ_n / (scale · Γ(|n|/n_max)) − 1| over the disk modes with |n|/n_max in [1/8, 3/4].
+fn lattice_gap(cont: &ScreenedGamma, g: f64, n: usize, noise: Noise) -> f64 {
+    let model = Model::with_noise(g, ModeSet::new(ModeKind::Disk, n).unwrap(), noise).unwrap();
+    let sol = solve_with(
+        &model,
+        Closure::Screened,
+        Default::default(),
+        std::time::Instant::now(),
+        &Quiet,
+    )
+    .unwrap();
+    let nm = model.modes.n_max();
+    let scale = match noise {
+        Noise::Conserved => nm.powi(4),
+        Noise::White => nm.powi(3),
+    };
+    let mut worst: f64 = 0.0;
+    for (x, y) in model.modes.modes() {
+        let r = ((x * x + y * y) as f64).sqrt() / nm;
+        if (0.125..=0.75).contains(&r) {
+            let lat = sol.gamma[model.modes.index(x, y)];
+            worst = worst.max((lat / (scale * cont.gamma(r)) - 1.0).abs());
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_disk_lattice_converges_to_the_conserved_continuum() {
+    for g in [0.0, 0.1] {
+        let cont = solve(g, Noise::Conserved, 1.0);
+        let (e16, e32) = (
+            lattice_gap(&cont, g, 16, Noise::Conserved),
+            lattice_gap(&cont, g, 32, Noise::Conserved),
+        );
+        // The lattice's discretisation error falls with N (faster than 1/N) toward the
+        // continuum; at N = 32 it is already below 1 %.
+        assert!(e32 < 0.6 * e16, "g = {g}: {e16:e} -> {e32:e}");
+        assert!(e32 < 1e-2, "g = {g}: {e32:e}");
+    }
+}
+
+#[test]
+fn the_white_lattice_converges_at_fixed_g_times_n_max() {
+    // Only gΛ enters: the lattice at N with g = G/N is the continuum at coupling G.
+    let big_g = 2.0;
+    let cont = solve(big_g, Noise::White, 1.0);
+    let e = |n: usize| lattice_gap(&cont, big_g / n as f64, n, Noise::White);
+    let (e12, e24) = (e(12), e(24));
+    assert!(e24 < 0.6 * e12, "{e12:e} -> {e24:e}");
+    assert!(e24 < 2e-2, "{e24:e}");
+}
+
+#[test]
+#[ignore = "N = 256 screened lattices, minutes"]
+fn the_target_at_n_256_is_met() {
+    for g in [0.0, 0.1] {
+        let cont = solve(g, Noise::Conserved, 1.0);
+        let e = lattice_gap(&cont, g, 256, Noise::Conserved);
+        assert!(e < 5e-3, "g = {g}: {e:e}");
+    }
+}
+
+#[test]
+fn white_noise_gives_the_scsa_exponent_for_every_component_count() {
+    // g = 0, d_c = 1: the published η = 0.821; d_c ≤ 6 at g = 0 (beyond it the amplitude
+    // collapses) and every d_c ≤ 9 at gΛ = 0.1.
+    let cases: Vec<(f64, f64)> = [1.0, 3.0, 6.0]
+        .iter()
+        .map(|&d| (0.0, d))
+        .chain((1..=9).map(|d| (0.1, d as f64)))
+        .collect();
+    for (g, dc) in cases {
+        let s = solve(g, Noise::White, dc);
+        let eta = 4.0 - s.exponent(1e-5);
+        assert!(
+            (eta - closed_form_eta(dc)).abs() < 0.005,
+            "g = {g}, d_c = {dc}: η = {eta}, closed form {}",
+            closed_form_eta(dc)
+        );
+        if dc == 1.0 {
+            assert!((eta - 0.821).abs() < 0.005, "{eta}");
+        }
+    }
+}

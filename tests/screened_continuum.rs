@@ -134,3 +134,49 @@ fn white_noise_gives_the_scsa_exponent_for_every_component_count() {
         }
     }
 }
+
+/// d P/d L at m (L = ln 1/m), by a centred difference of the interpolated table.
+fn dp_dl(s: &ScreenedGamma, m: f64) -> f64 {
+    let d: f64 = 0.05;
+    (s.screening(m * (-d).exp()) - s.screening(m * d.exp())) / (2.0 * d)
+}
+
+#[test]
+fn the_small_q_law_holds_in_the_numerics() {
+    // Small q reduces the equations to u′ = (3π/8)/(u(1 + P)), P′ = (3π/16) d_c/u² in
+    // L = ln(1/q) (docs/theory.md), up to terms O(1/L) from the region m ~ q.
+    for dc in [1.0, 2.0] {
+        let s = solve(0.0, Noise::Conserved, dc);
+        for q in [1e-6, 1e-5, 1e-4] {
+            let (u, p) = (s.u(q), s.screening(q));
+            let du = u * (4.0 - s.exponent(q));
+            let big_l = (1.0 / q).ln();
+            let r1 = du * u * (1.0 + p) / (3.0 * PI / 8.0);
+            let r2 = dp_dl(&s, q) * u * u / (3.0 * PI * dc / 16.0);
+            // Measured: 1.0–1.5 % (r1) and 0.3–0.7 % (r2), falling with L.
+            assert!((r1 - 1.0).abs() < 0.5 / big_l, "d_c {dc}, q {q:e}: u-law {r1}");
+            assert!((r2 - 1.0).abs() < 0.5 / big_l, "d_c {dc}, q {q:e}: P-law {r2}");
+        }
+        // The reduced system from the numerics' (u, P) at q = 1e-6 out to L = 1e20 (RK4 in
+        // ln L): its local exponent d ln u/d ln L tends to 2/(4 + d_c), approached like 1/P.
+        let (mut u, mut p) = (s.u(1e-6), s.screening(1e-6));
+        let f = |tau: f64, u: f64, p: f64| {
+            let l = tau.exp();
+            (l * 3.0 * PI / 8.0 / (u * (1.0 + p)), l * 3.0 * PI * dc / 16.0 / (u * u))
+        };
+        let (mut tau, end, h) = ((1e6f64).ln().ln(), (1e20f64).ln(), 1e-3);
+        while tau < end {
+            let k1 = f(tau, u, p);
+            let k2 = f(tau + h / 2.0, u + h / 2.0 * k1.0, p + h / 2.0 * k1.1);
+            let k3 = f(tau + h / 2.0, u + h / 2.0 * k2.0, p + h / 2.0 * k2.1);
+            let k4 = f(tau + h, u + h * k3.0, p + h * k3.1);
+            u += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            p += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            tau += h;
+        }
+        let slope = f(tau, u, p).0 / u;
+        let beta = 2.0 / (4.0 + dc);
+        println!("d_c {dc}: slope {slope} beta {beta} P {p}");
+        assert!((slope - beta).abs() < 1e-3, "d_c {dc}: {slope} against {beta}");
+    }
+}

@@ -15,14 +15,25 @@ fn main() {
         .skip(1)
         .map(|s| s.parse().expect("N"))
         .collect();
-    let ns = if ns.is_empty() { vec![64, 128, 256] } else { ns };
-    println!("{:>5} {:>5} {:>12} {:>10} {:>9}", "g", "N", "max rel", "at |n|/N", "lattice s");
+    let ns = if ns.is_empty() {
+        vec![64, 128, 256]
+    } else {
+        ns
+    };
+    println!(
+        "{:>5} {:>5} {:>12} {:>10} {:>9}",
+        "g", "N", "max rel", "at |n|/N", "lattice s"
+    );
     for g in [0.0, 0.1] {
-        let cont = ScreenedGamma::solve(ScreenedProblem::new(g, Noise::Conserved))
-            .expect("continuum");
+        let cont =
+            ScreenedGamma::solve(ScreenedProblem::new(g, Noise::Conserved)).expect("continuum");
         for &n in &ns {
-            let model = Model::with_noise(g, ModeSet::new(ModeKind::Disk, n).unwrap(), Noise::Conserved)
-                .unwrap();
+            let model = Model::with_noise(
+                g,
+                ModeSet::new(ModeKind::Disk, n).unwrap(),
+                Noise::Conserved,
+            )
+            .unwrap();
             let t = std::time::Instant::now();
             let sol = solve_with(
                 &model,

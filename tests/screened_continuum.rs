@@ -154,15 +154,24 @@ fn the_small_q_law_holds_in_the_numerics() {
             let r1 = du * u * (1.0 + p) / (3.0 * PI / 8.0);
             let r2 = dp_dl(&s, q) * u * u / (3.0 * PI * dc / 16.0);
             // Measured: 1.0–1.5 % (r1) and 0.3–0.7 % (r2), falling with L.
-            assert!((r1 - 1.0).abs() < 0.5 / big_l, "d_c {dc}, q {q:e}: u-law {r1}");
-            assert!((r2 - 1.0).abs() < 0.5 / big_l, "d_c {dc}, q {q:e}: P-law {r2}");
+            assert!(
+                (r1 - 1.0).abs() < 0.5 / big_l,
+                "d_c {dc}, q {q:e}: u-law {r1}"
+            );
+            assert!(
+                (r2 - 1.0).abs() < 0.5 / big_l,
+                "d_c {dc}, q {q:e}: P-law {r2}"
+            );
         }
         // The reduced system from the numerics' (u, P) at q = 1e-6 out to L = 1e20 (RK4 in
         // ln L): its local exponent d ln u/d ln L tends to 2/(4 + d_c), approached like 1/P.
         let (mut u, mut p) = (s.u(1e-6), s.screening(1e-6));
         let f = |tau: f64, u: f64, p: f64| {
             let l = tau.exp();
-            (l * 3.0 * PI / 8.0 / (u * (1.0 + p)), l * 3.0 * PI * dc / 16.0 / (u * u))
+            (
+                l * 3.0 * PI / 8.0 / (u * (1.0 + p)),
+                l * 3.0 * PI * dc / 16.0 / (u * u),
+            )
         };
         let (mut tau, end, h) = ((1e6f64).ln().ln(), (1e20f64).ln(), 1e-3);
         while tau < end {
@@ -177,6 +186,9 @@ fn the_small_q_law_holds_in_the_numerics() {
         let slope = f(tau, u, p).0 / u;
         let beta = 2.0 / (4.0 + dc);
         println!("d_c {dc}: slope {slope} beta {beta} P {p}");
-        assert!((slope - beta).abs() < 1e-3, "d_c {dc}: {slope} against {beta}");
+        assert!(
+            (slope - beta).abs() < 1e-3,
+            "d_c {dc}: {slope} against {beta}"
+        );
     }
 }

@@ -243,6 +243,19 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         shooting::ShootingParams, Comparison, ContinuumParams, Methods, OnFailure,
     };
     let p = ContinuumParams::new(a.g, a.cutoff)?;
+    if a.closure == crate::cli::ClosureArg::Screened {
+        return continuum_screened(&a, p);
+    }
+    if let Some(d) = a.components {
+        return Err(Error::bad(Param::Components, d, Range::ScreenedOnly));
+    }
+    if let Some(n) = a.noise {
+        return Err(Error::bad(
+            Param::Noise,
+            noise_of(n).name(),
+            Range::ScreenedOnly,
+        ));
+    }
     let shooting = ShootingParams {
         tol: a.tol,
         ..ShootingParams::default()
@@ -278,6 +291,21 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         return Ok(());
     }
     tables::continuum(&c);
+    Ok(())
+}
+
+fn continuum_screened(a: &ContinuumArgs, p: fvk_sce::continuum::ContinuumParams) -> Result<()> {
+    use fvk_sce::continuum::screened_table::ScreenedComparison;
+    let noise = a.noise.map(noise_of).unwrap_or_default();
+    let c = ScreenedComparison::compute(p, noise, a.components.unwrap_or(1.0), a.q_min, a.points)?;
+    if let Some(path) = &a.csv {
+        write_file(path, &fvk_sce::output::csv::screened_continuum_csv(&c))?;
+    }
+    if a.output.json {
+        println!("{}", to_json(&c));
+        return Ok(());
+    }
+    tables::continuum_screened(&c);
     Ok(())
 }
 

@@ -97,6 +97,49 @@ pub fn report(summary: &ReportSummary) {
     );
 }
 
+/// `continuum --closure screened`: at most ~25 rows of the screened Γ(q) beside the first
+/// order's exact solution.
+pub fn continuum_screened(c: &fvk_sce::continuum::screened_table::ScreenedComparison) {
+    let mut t = Table::new([
+        "q",
+        "exact (first order)",
+        "screened",
+        "screened/exact",
+        "P = Pi/m^4",
+    ]);
+    let stride = c.points.len().div_ceil(25).max(1);
+    for (i, r) in c.points.iter().enumerate() {
+        if i % stride != 0 && i + 1 != c.points.len() {
+            continue;
+        }
+        t.push([
+            sig(r.q, 6),
+            sig(r.exact, 10),
+            sig(r.screened, 10),
+            sig(r.screened / r.exact, 6),
+            sig(r.screening, 6),
+        ]);
+    }
+    println!(
+        "g = {}, cutoff = {}, noise = {}, components = {}, closure = screened: Gamma(cutoff) = {} \
+         (first order {}), {} sweeps, residual {:.1e}, {:.2} s",
+        fvk_sce::error::Short(c.g),
+        fvk_sce::error::Short(c.cutoff),
+        c.noise.name(),
+        fvk_sce::error::Short(c.components),
+        sig(c.gamma_at_cutoff, 10),
+        sig(c.exact_gamma_at_cutoff, 10),
+        c.sweeps,
+        c.residual,
+        c.seconds
+    );
+    print!("{}", t.render());
+    println!(
+        "local exponent d ln Gamma/d ln q at q_min: {:.5}; largest |screened/exact - 1|: {:.4}",
+        c.exponent_at_q_min, c.max_rel_diff
+    );
+}
+
 /// `continuum`: at most ~25 rows of Γ(q) by every route, the errors and the run times.
 pub fn continuum(c: &Comparison) {
     let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| sig(v, 10));

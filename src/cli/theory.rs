@@ -126,6 +126,17 @@ pub struct ContinuumArgs {
     /// Order of the (A, B) series used by the two-point-series column.
     #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub series_order: usize,
+    /// The closure: the paper's first order (exact solution, shooting, approximations) or the
+    /// response-screened SCE's continuum beside the first order's exact solution.
+    #[arg(long, value_enum, default_value_t = super::ClosureArg::First)]
+    pub closure: super::ClosureArg,
+    /// The forcing (screened closure only): conserved (the paper's) or white (the thermal
+    /// sheet; Γ in lattice units, only g*cutoff enters).
+    #[arg(long, value_enum)]
+    pub noise: Option<super::NoiseArg>,
+    /// Out-of-plane components d_c >= 1 of the screened closure (its bubble carries d_c).
+    #[arg(long, allow_negative_numbers = true, value_name = "D")]
+    pub components: Option<f64>,
     /// Also write the table as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,

@@ -2,6 +2,8 @@
 //! ([`exact`]), two shooting solvers ([`shooting`]), the integral-equation residual by quadrature
 //! ([`residual`]), and the paper's approximations measured against the exact answer. With white
 //! noise (the thermal sheet, THEORY.md §10) the equation is another one, solved in [`white`].
+//! The response-screened SCE's continuum (THEORY.md §9) is [`screened`], tabulated beside the
+//! first order by [`screened_table`].
 
 pub mod exact;
 
@@ -9,6 +11,7 @@ pub use exact::ExactGamma;
 pub mod residual;
 pub mod screened;
 mod screened_quad;
+pub mod screened_table;
 mod shoot_core;
 pub mod shooting;
 pub mod white;
@@ -149,6 +152,8 @@ pub struct PerSolver {
 /// with the relative error of each.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Comparison {
+    /// The closure: always "first" (the screened one is [`screened_table::ScreenedComparison`]).
+    pub closure: &'static str,
     /// Coupling.
     pub g: f64,
     /// Cut-off Λ.
@@ -279,6 +284,7 @@ impl Comparison {
         }
         let col = |k: usize| max_opt(errs.iter().map(|e| e[k]));
         Ok(Comparison {
+            closure: "first",
             g: p.g,
             cutoff: p.cutoff,
             gamma_at_cutoff: ex.gamma_at_cutoff(),

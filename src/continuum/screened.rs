@@ -95,7 +95,11 @@ impl ScreenedProblem {
             ));
         }
         if !(self.tol > 0.0 && self.tol < 1.0) {
-            return Err(Error::bad(Param::Tol, self.tol, Range::Open { lo: 0.0, hi: 1.0 }));
+            return Err(Error::bad(
+                Param::Tol,
+                self.tol,
+                Range::Open { lo: 0.0, hi: 1.0 },
+            ));
         }
         if self.per_efold < 4 {
             return Err(Error::bad(Param::Points, self.per_efold, Range::AtLeast(4)));
@@ -316,12 +320,11 @@ fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, rho: Option<&Uniform>) ->
         outer[i] = outer[i + 1] + panel(lg.node(i), &|_| 1.0);
     }
     let mut inner = vec![0.0; n];
-    let slope = 2.0
-        + match p.noise {
+    let slope =
+        2.0 + match p.noise {
             Noise::Conserved => 2.0,
             Noise::White => 0.0,
-        }
-        - lg.start_slope();
+        } - lg.start_slope();
     inner[0] = f(lg.node(0)) / (4.0 + slope).max(0.5);
     for i in 0..n - 1 {
         let t1 = lg.node(i + 1);
@@ -358,7 +361,10 @@ fn rho_of(p: &ScreenedProblem, m: &Uniform, pm: &[f64]) -> Uniform {
     Uniform {
         t0: m.t0,
         h: m.h,
-        y: pm.iter().map(|&x| (x * p.screening).max(0.0).ln_1p()).collect(),
+        y: pm
+            .iter()
+            .map(|&x| (x * p.screening).max(0.0).ln_1p())
+            .collect(),
     }
 }
 
@@ -463,7 +469,10 @@ impl ScreenedGamma {
                 .iter()
                 .zip(&lg.y)
                 .map(|(a, b)| (a - b).abs())
-                .fold(0.0, |m: f64, x| if x.is_nan() { f64::NAN } else { m.max(x) });
+                .fold(
+                    0.0,
+                    |m: f64, x| if x.is_nan() { f64::NAN } else { m.max(x) },
+                );
             if !residual.is_finite() {
                 return Err(Error::not_converged(METHOD, Reached::NonFinite { sweep }));
             }

@@ -222,7 +222,11 @@ mod tests {
         let gl = gauss_legendre(8);
         let mut r = Rule::default();
         r.push_sqrt_start(&gl, 0.3, 1.0, 0.5);
-        let s: f64 = r.x.iter().zip(&r.w).map(|(x, w)| w * (x - 0.3).sqrt()).sum();
+        let s: f64 =
+            r.x.iter()
+                .zip(&r.w)
+                .map(|(x, w)| w * (x - 0.3).sqrt())
+                .sum();
         assert!((s - 2.0 / 3.0 * 0.7f64.powf(1.5)).abs() < 1e-14, "{s}");
         let mut r = Rule::default();
         r.push_cos_band(&gl, 0.4, 0.9, 2);

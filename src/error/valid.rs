@@ -306,6 +306,8 @@ pub enum Range {
     ShardForm,
     /// A list without repeated values.
     Distinct,
+    /// Defined only for the screened closure (`--closure screened`).
+    ScreenedOnly,
 }
 
 impl Range {
@@ -420,6 +422,9 @@ impl Range {
                  and the number of tasks, e.g. 0/4 for the first of four)"
                 .into(),
             Range::Distinct => "must not repeat a value".into(),
+            Range::ScreenedOnly => {
+                "is defined only for the screened closure (closure = screened)".into()
+            }
         }
     }
 }

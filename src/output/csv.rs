@@ -41,6 +41,15 @@ pub fn continuum_csv(c: &Comparison) -> String {
     tab.csv()
 }
 
+/// The screened continuum's table as CSV: q, the first order's exact Γ, the screened Γ, P.
+pub fn screened_continuum_csv(c: &crate::continuum::screened_table::ScreenedComparison) -> String {
+    let mut tab = Table::new(["q", "exact", "screened", "screening"]);
+    for r in &c.points {
+        tab.push([r.q, r.exact, r.screened, r.screening].map(exact));
+    }
+    tab.csv()
+}
+
 /// Every mode of a lattice solution as CSV: nx, ny, |n|, Γ, the continuum's Γ, S.
 pub fn lattice_csv(r: &LatticeFigure) -> String {
     let mut tab = Table::new(["nx", "ny", "n", "gamma", "gamma_continuum", "S"]);

@@ -1,0 +1,106 @@
+//! `continuum --closure screened` from the command line: its JSON document, the first order's
+//! exact column beside it, the options defined only for the screened closure, and bad d_c.
+
+mod common;
+
+use common::{fvk, json_of, refuses};
+
+#[test]
+fn the_screened_continuum_json_sits_beside_the_exact_first_order() {
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "0.1",
+        "--closure",
+        "screened",
+        "--points",
+        "12",
+        "--json",
+    ]);
+    assert_eq!(v["closure"], "screened");
+    assert_eq!(v["noise"], "conserved");
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 12);
+    // The exact column is the first order's closed form at Λ (THEORY.md §3).
+    let ex = fvk_sce::continuum::ExactGamma::new(0.1, 1.0);
+    for p in pts {
+        let q = p["q"].as_f64().unwrap();
+        let (e, s) = (
+            p["exact"].as_f64().unwrap(),
+            p["screened"].as_f64().unwrap(),
+        );
+        assert!((e / ex.gamma(q) - 1.0).abs() < 1e-14);
+        // Screening only softens the stress: Γ below the first order's everywhere.
+        assert!(s < e && s > 0.0, "q = {q}: {s} against {e}");
+    }
+    // The first-order document names its closure too.
+    let f = json_of(&["continuum", "--g", "0.1", "--points", "5", "--json"]);
+    assert_eq!(f["closure"], "first");
+}
+
+#[test]
+fn white_noise_with_two_components_has_the_scsa_exponent() {
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "0.1",
+        "--closure",
+        "screened",
+        "--noise",
+        "white",
+        "--components",
+        "2",
+        "--points",
+        "8",
+        "--json",
+    ]);
+    // η(2) = 4/(2 + √16) = 2/3: Γ ~ q^{4 − η} at small q.
+    let z = v["exponent_at_q_min"].as_f64().unwrap();
+    assert!((z - (4.0 - 2.0 / 3.0)).abs() < 0.005, "{z}");
+}
+
+#[test]
+fn options_of_the_screened_closure_are_refused_with_the_first_order() {
+    refuses(
+        &["continuum", "--g", "0", "--components", "2"],
+        &["--components", "screened"],
+    );
+    refuses(
+        &["continuum", "--g", "0", "--noise", "white"],
+        &["--noise", "screened"],
+    );
+    refuses(
+        &[
+            "continuum",
+            "--g",
+            "0",
+            "--closure",
+            "screened",
+            "--components",
+            "0.5",
+        ],
+        &["--components", ">= 1"],
+    );
+}
+
+#[test]
+fn the_readable_table_names_the_closure() {
+    let out = fvk()
+        .args([
+            "continuum",
+            "--g",
+            "0",
+            "--closure",
+            "screened",
+            "--points",
+            "4",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let s = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        s.contains("closure = screened") && s.contains("screened/exact"),
+        "{s}"
+    );
+}

@@ -9,7 +9,7 @@
 
 use fvk_sce::continuum::screened::{ScreenedGamma, ScreenedProblem};
 use fvk_sce::continuum::{log_grid, ExactGamma, WhiteGamma};
-use fvk_sce::lattice::{solve_with, Closure};
+use fvk_sce::lattice::{solve_with_components, Closure};
 use fvk_sce::model::{Model, Noise};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::observe::Quiet;
@@ -52,10 +52,11 @@ fn with_the_screening_off_it_is_the_exact_first_order() {
 /// max |Γ_n / (scale · Γ(|n|/n_max)) − 1| over the disk modes with |n|/n_max in [1/8, 3/4].
 fn lattice_gap(cont: &ScreenedGamma, g: f64, n: usize, noise: Noise) -> f64 {
     let model = Model::with_noise(g, ModeSet::new(ModeKind::Disk, n).unwrap(), noise).unwrap();
-    let sol = solve_with(
+    let sol = solve_with_components(
         &model,
         Closure::Screened,
         Default::default(),
+        cont.problem.components,
         std::time::Instant::now(),
         &Quiet,
     )
@@ -89,6 +90,20 @@ fn the_disk_lattice_converges_to_the_conserved_continuum() {
         assert!(e32 < 0.6 * e16, "g = {g}: {e16:e} -> {e32:e}");
         assert!(e32 < 1e-2, "g = {g}: {e32:e}");
     }
+}
+
+#[test]
+fn the_lattice_with_two_components_converges_to_the_continuum_with_two() {
+    // The lattice's d_c scales its pair-summed Π; the continuum's its integral: two routes.
+    let cont = solve(0.1, Noise::Conserved, 2.0);
+    let (e16, e32) = (
+        lattice_gap(&cont, 0.1, 16, Noise::Conserved),
+        lattice_gap(&cont, 0.1, 32, Noise::Conserved),
+    );
+    assert!(e32 < 0.6 * e16 && e32 < 1e-2, "{e16:e} -> {e32:e}");
+    // And d_c moves Γ by more than that gap: the check sees the factor.
+    let one = solve(0.1, Noise::Conserved, 1.0);
+    assert!((cont.gamma(0.25) / one.gamma(0.25) - 1.0).abs() > 10.0 * e32);
 }
 
 #[test]

@@ -20,6 +20,9 @@ pub struct LatticeReport {
     pub noise: crate::model::Noise,
     /// The closure solved (THEORY.md §9 for "screened").
     pub closure: Closure,
+    /// Out-of-plane components d_c of the screened closure (absent from the JSON when 1).
+    #[serde(skip_serializing_if = "is_one")]
+    pub components: f64,
     /// n_max.
     pub n_max: f64,
     /// Operator applications.
@@ -82,6 +85,22 @@ pub fn run_with(
     theory: &Theory,
     obs: &dyn crate::observe::Observe,
 ) -> Result<LatticeReport> {
+    run_with_components(model, closure, params, 1.0, theory, obs)
+}
+
+/// [`run_with`] with d_c = `components` out-of-plane components (the screened closure's bubble
+/// carries d_c, [`crate::lattice::solve_with_components`]).
+///
+/// # Errors
+/// As [`run_with`]; a bad d_c names `components`.
+pub fn run_with_components(
+    model: &LatticeProblem,
+    closure: Closure,
+    params: solve::LatticeParams,
+    components: f64,
+    theory: &Theory,
+    obs: &dyn crate::observe::Observe,
+) -> Result<LatticeReport> {
     let start = std::time::Instant::now();
     params.validate()?;
     let n = model.modes.n;
@@ -102,7 +121,8 @@ pub fn run_with(
             },
         ));
     }
-    let sol = crate::lattice::solve_with(model, closure, params, start, obs)?;
+    let sol =
+        crate::lattice::solve_with_components(model, closure, params, components, start, obs)?;
     let cmp = super::rays::compare_with(model, &sol, &PAPER_ANGLES, theory)?;
     let side = model.modes.side();
     Ok(LatticeReport {
@@ -111,6 +131,7 @@ pub fn run_with(
         modes: model.modes.kind,
         noise: model.noise,
         closure: sol.closure,
+        components,
         n_max: model.modes.n_max(),
         sweeps: sol.sweeps,
         start_sweeps: sol.start_sweeps,
@@ -124,6 +145,10 @@ pub fn run_with(
         max_rel_dev_all_modes: cmp.max_rel_dev_all_modes,
         iteration: params.iteration,
     })
+}
+
+fn is_one(x: &f64) -> bool {
+    *x == 1.0
 }
 
 /// The fitted (A, B) per ray over a range of g: the data of "A(θ), B(θ) against g".

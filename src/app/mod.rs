@@ -358,7 +358,10 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         crate::cli::ClosureArg::First => fvk_sce::lattice::Closure::First,
         crate::cli::ClosureArg::Screened => fvk_sce::lattice::Closure::Screened,
     };
-    let r = fvk_sce::analysis::lattice_report::run_with(
+    if let (Some(d), fvk_sce::lattice::Closure::First) = (a.components, closure) {
+        return Err(Error::bad(Param::Components, d, Range::ScreenedOnly));
+    }
+    let r = fvk_sce::analysis::lattice_report::run_with_components(
         &fvk_sce::model::Model::with_noise(
             a.lattice.g,
             fvk_sce::modes::ModeSet::new(kind, a.lattice.n)?,
@@ -366,6 +369,7 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         )?,
         closure,
         params,
+        a.components.unwrap_or(1.0),
         &fvk_sce::theory::Theory::new()?,
         &fvk_sce::observe::Quiet,
     )?;

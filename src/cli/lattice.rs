@@ -31,6 +31,9 @@ pub struct LatticeArgs {
     /// response; solved from the first order's solution).
     #[arg(long, value_enum, default_value_t = ClosureArg::First)]
     pub closure: ClosureArg,
+    /// Out-of-plane components d_c >= 1 of the screened closure (its bubble carries d_c).
+    #[arg(long, allow_negative_numbers = true, value_name = "D")]
+    pub components: Option<f64>,
     /// Also write every mode (nx, ny, |n|, Gamma, continuum, S) as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,

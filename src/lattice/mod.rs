@@ -137,6 +137,31 @@ pub fn solve_with(
     start: std::time::Instant,
     obs: &dyn crate::observe::Observe,
 ) -> Result<solve::LatticeSolution> {
+    solve_with_components(model, closure, params, 1.0, start, obs)
+}
+
+/// [`solve_with`] with d_c = `components` out-of-plane components: the screened closure's
+/// bubble Π carries the factor d_c (docs/theory.md, "The screened continuum"); the first order
+/// does not depend on it.
+///
+/// # Errors
+/// As [`solve_with`]; [`crate::Error::Invalid`] naming `components` unless it is finite and
+/// ≥ 1.
+pub fn solve_with_components(
+    model: &LatticeProblem,
+    closure: Closure,
+    params: solve::LatticeParams,
+    components: f64,
+    start: std::time::Instant,
+    obs: &dyn crate::observe::Observe,
+) -> Result<solve::LatticeSolution> {
+    if !(components.is_finite() && components >= 1.0) {
+        return Err(crate::Error::bad(
+            crate::error::Param::Components,
+            components,
+            crate::error::Range::FiniteAtLeast(1.0),
+        ));
+    }
     params.validate()?;
     let mut op = fft::FftOperator::new(model);
     if closure == Closure::First {
@@ -155,7 +180,8 @@ pub fn solve_with(
         model,
         bubble::Route::for_n(model.modes.n),
         params.tol.max(1e-14),
-    );
+    )
+    .with_pi_scale(components);
     let mut sol = solve::solve_from(model, &mut op, params, &first.gamma, start, obs)?;
     sol.start_sweeps = first.sweeps;
     Ok(sol)

@@ -144,7 +144,7 @@ fn white_noise_gives_the_scsa_exponent_for_every_component_count() {
             "g = {g}, d_c = {dc}: η = {eta}, closed form {}",
             closed_form_eta(dc)
         );
-        if dc == 1.0 {
+        if (dc - 1.0).abs() < 0.5 {
             assert!((eta - 0.821).abs() < 0.005, "{eta}");
         }
     }

@@ -148,7 +148,7 @@ pub fn run_with_components(
 }
 
 fn is_one(x: &f64) -> bool {
-    *x == 1.0
+    x.to_bits() == 1f64.to_bits()
 }
 
 /// The fitted (A, B) per ray over a range of g: the data of "A(θ), B(θ) against g".

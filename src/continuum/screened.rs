@@ -1,20 +1,22 @@
 //! The continuum limit of the response-screened SCE (THEORY.md §9; derived in docs/theory.md,
 //! "The screened continuum"), for conserved and white noise and d_c out-of-plane components.
-//! With Λ = 1, S(k) = w(k)/(2Γ(k)) (w = k² conserved, 1 white) and σ = P/(1 + P):
+//! With Λ = 1, S(k) = w(k)/(2Γ(k)) (w = k² conserved, 1 white) and ρ = 1/(1 + P):
 //!
 //! ```text
-//! Γ(q) = q⁴ [ g + (3π/4)( q⁻⁴∫₀^q k⁵S dk + ∫_q^1 kS dk ) − ∫_{|m|≤1+q} d²m σ(m) sin⁴φ S(|q−m|) ],
+//! Γ(q) = q⁴ [ g + ∫_{|m|≤1+q} d²m ρ(m) sin⁴φ S(|q−m|) ],
 //! P(m) = Π(m)/m⁴ = d_c ∫_{|a|≤1, |m−a|≤1} d²a a⁴ sin⁴α S(a) / (Γ(a) + Γ(|m−a|)),
 //! ```
 //!
-//! φ the angle between q and m, α that between a and m; the second integral runs over
-//! |q − m| ≤ 1. The first bracket is the first order with its angular integral done exactly
-//! ((3π/4) min(q,k)⁴, THEORY.md §3); the screening's part and Π have no closed angular form and
-//! are Gauss–Legendre in angle ([`super::screened_quad`]). Γ lives on a uniform grid in ln q,
-//! P on one in ln m up to m = 2; the iteration is a damped fixed point on ln Γ from the first
-//! order's solution ([`super::ExactGamma`], white noise [`super::WhiteGamma`]). The geometry of
-//! every 2-D rule (nodes, weights, the distances |q − m|, |m − a|) is fixed by the grid and
-//! built once; a sweep only evaluates Γ at its nodes.
+//! φ the angle between q and m (the first integral runs over |q − m| ≤ 1), α that between a
+//! and m. Only the bare kernel's angular integral closes ((3π/4) min(q,k)⁴, THEORY.md §3): it
+//! is the first order's, used when the screening is off. Screened, both integrals are radial
+//! Gauss panels × Gauss–Legendre in angle ([`super::screened_quad`]), the kernel kept in one
+//! piece (first order minus the screening's part cancels to a few per cent where P is large).
+//! Γ lives on a uniform grid in ln q, P on one in ln m up to m = 2; the iteration is Anderson
+//! on the damped fixed point in ln Γ from the first order's solution ([`super::ExactGamma`],
+//! white noise [`super::WhiteGamma`]). The geometry of every 2-D rule (nodes, weights, the
+//! distances |q − m|, |m − a|) is fixed by the grid and built once; a sweep only evaluates Γ
+//! at its nodes.
 //!
 //! Conserved noise is self-similar in Λ: Γ_Λ(q) = Γ₁(q/Λ) in the convention of
 //! [`super::ExactGamma`], and on the disk lattice Γ_n ≈ n_max⁴ Γ(|n|/n_max). White noise is
@@ -44,7 +46,7 @@ pub struct ScreenedProblem {
     pub noise: Noise,
     /// Out-of-plane components d_c ≥ 1 (Π carries the factor d_c).
     pub components: f64,
-    /// The factor on Π: 1 is the screened SCE, 0 the first order (a check).
+    /// The factor on Π (≥ 0): 1 is the screened SCE, 0 the first order (a check).
     pub screening: f64,
     /// The grid's smallest q (0 < q_min < 1).
     pub q_min: f64,
@@ -85,6 +87,13 @@ impl ScreenedProblem {
                 Param::Components,
                 self.components,
                 Range::FiniteAtLeast(1.0),
+            ));
+        }
+        if !(self.screening.is_finite() && self.screening >= 0.0) {
+            return Err(Error::bad(
+                Param::Closure,
+                self.screening,
+                Range::FiniteAtLeast(0.0),
             ));
         }
         if !(self.q_min > 0.0 && self.q_min < 1.0) {
@@ -433,8 +442,8 @@ impl ScreenedGamma {
     ///
     /// # Errors
     /// [`Error::Invalid`] for a bad field; [`Error::NotConverged`] naming [`METHOD`] when the
-    /// sweep cap is reached or T turns non-positive (no solution: the screening exceeds the
-    /// first order, seen with white noise at large d_c).
+    /// sweep cap is reached (seen with white noise at g = 0 and d_c ≥ 8, where the amplitude
+    /// collapses) or the iterate turns non-finite.
     pub fn solve(p: ScreenedProblem) -> Result<Self> {
         p.validate()?;
         let setup = Setup::new(&p);
@@ -457,10 +466,10 @@ impl ScreenedGamma {
         let mut residual = f64::INFINITY;
         let mut anderson = Anderson::new(ANDERSON_DEPTH, 0.5);
         for sweep in 1..=p.max_sweeps {
-            if p.screening != 0.0 {
+            if p.screening > 0.0 {
                 pm = bubble(&p, &setup, &lg);
             }
-            let lt = if p.screening != 0.0 {
+            let lt = if p.screening > 0.0 {
                 apply(&p, &setup, &lg, Some(&rho_of(&p, &setup.m, &pm)))
             } else {
                 apply(&p, &setup, &lg, None)
@@ -481,7 +490,7 @@ impl ScreenedGamma {
                 for (x, t) in lg.y.iter_mut().zip(&lt) {
                     *x += 0.5 * (t - *x);
                 }
-                if p.screening != 0.0 {
+                if p.screening > 0.0 {
                     pm = bubble(&p, &setup, &lg);
                 }
                 let mut pu = setup.m.clone();

@@ -99,7 +99,19 @@ def lattice(g, n, **kwargs):
     return gamma, _arrays(info)
 
 
-def continuum(g, *, cutoff=1.0, points=200, q_min=1e-6, method="all", tol=1e-10, series_order=4):
+def continuum(
+    g,
+    *,
+    cutoff=1.0,
+    points=200,
+    q_min=1e-6,
+    method="all",
+    tol=1e-10,
+    series_order=4,
+    closure="first",
+    noise=None,
+    components=None,
+):
     """Γ(q) of the continuum self-consistency equation (eq:cont integ equ, eq:ODE) on a log grid
     of q from every route: the exact solution, the paper's shooting in q ("shoot-q"), the stable
     shooting in ln q ("shoot-log"), the two-point form eq:ODE sol with (A, B) from the roots and
@@ -131,7 +143,20 @@ def continuum(g, *, cutoff=1.0, points=200, q_min=1e-6, method="all", tol=1e-10,
         ``points``; scalars ``g``, ``cutoff``, ``gamma_at_cutoff``, ``AB_roots`` (tuple or
         None), ``AB_series``, ``series_order``, ``A_alone``; dicts ``max_rel_err``,
         ``shooting_gamma_at_cutoff``, ``seconds``.
+
+    With ``closure="screened"`` the response-screened SCE's continuum instead (``fvk-sce
+    continuum --closure screened``): ``noise`` ("conserved" or "white"; white Γ in lattice
+    units, only g·cutoff enters) and ``components`` (d_c >= 1) apply, ``method``, ``tol`` and
+    ``series_order`` do not; columns ``q``, ``exact`` (the first order's exact Γ),
+    ``screened``, ``screening`` (P = Π/m⁴), scalars as ``fvk-sce continuum --closure screened
+    --json``. ``noise`` or ``components`` with the first order raise InvalidArgument.
     """
+    if _native._continuum_closure(closure, noise, components):
+        raw = _native._continuum_screened(g, cutoff, points, q_min, noise, components)
+        pts = raw.pop("points")
+        out = dict(raw)
+        out.update(_columns(pts))
+        return out
     raw = _native._continuum(g, cutoff, points, q_min, method, tol, series_order)
     pts = raw.pop("points")
     out = dict(raw)

@@ -52,6 +52,9 @@ def continuum(
     method: Literal["all", "exact", "shoot-q", "shoot-log"] = "all",
     tol: float = 1e-10,
     series_order: int = 4,
+    closure: Literal["first", "screened"] = "first",
+    noise: Literal["conserved", "white"] | None = None,
+    components: float | None = None,
 ) -> dict[str, Any]: ...
 def simulate(
     g: float,

@@ -18,6 +18,8 @@ __all__ = [
     "_bench_gamma_exact",
     "_bench_lattice",
     "_continuum",
+    "_continuum_closure",
+    "_continuum_screened",
     "_merge",
     "_simulate",
     "_validity",
@@ -84,6 +86,15 @@ def _continuum(
     tol: float,
     series_order: int,
 ) -> dict[str, Any]: ...
+def _continuum_screened(
+    g: float,
+    cutoff: float,
+    points: int,
+    q_min: float,
+    noise: str | None,
+    components: float | None,
+) -> dict[str, Any]: ...
+def _continuum_closure(closure: str, noise: str | None, components: float | None) -> bool: ...
 def _simulate(
     g: float,
     n: int,

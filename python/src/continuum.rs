@@ -1,5 +1,5 @@
 //! The continuum self-consistency equation (`eq:cont integ equ`, `eq:ODE`): `gamma_exact` and
-//! the raw form of `continuum`.
+//! the raw forms of `continuum`, first order and screened.
 
 use crate::algebraic::branch;
 use crate::convert::{choice, count_usize, is_scalar, to_py};
@@ -131,6 +131,57 @@ fn _continuum(
     to_py(py, &c)
 }
 
+/// Raw form of `fvk_sce.continuum(..., closure="screened")`: the screened continuum beside the
+/// first order's exact solution (nested lists). `noise` and `components` are None for the
+/// defaults (conserved, 1).
+#[pyfunction]
+#[pyo3(signature = (g, cutoff, points, q_min, noise, components))]
+fn _continuum_screened(
+    py: Python<'_>,
+    g: f64,
+    cutoff: f64,
+    points: &Bound<'_, PyAny>,
+    q_min: f64,
+    noise: Option<&str>,
+    components: Option<f64>,
+) -> PyResult<PyObject> {
+    use fvk_sce::continuum::{screened_table::ScreenedComparison, ContinuumParams};
+    let p = ContinuumParams::new(g, cutoff).map_err(to_pyerr)?;
+    let points = count_usize("points", points)?;
+    let noise = match noise {
+        Some(n) => crate::convert::noise_kind(n)?,
+        None => fvk_sce::model::Noise::Conserved,
+    };
+    let c = py
+        .allow_threads(|| {
+            ScreenedComparison::compute(p, noise, components.unwrap_or(1.0), q_min, points)
+        })
+        .map_err(to_pyerr)?;
+    to_py(py, &c)
+}
+
+/// Check `closure` ("first" or "screened") and that `noise` and `components`, defined only for
+/// the screened closure, are absent with the first; true for the screened closure.
+#[pyfunction]
+#[pyo3(signature = (closure, noise, components))]
+fn _continuum_closure(
+    closure: &str,
+    noise: Option<&str>,
+    components: Option<f64>,
+) -> PyResult<bool> {
+    let screened = choice("closure", closure, &[("first", false), ("screened", true)])?;
+    let only = "is defined only for the screened closure (closure = screened)";
+    if !screened {
+        if let Some(n) = noise {
+            return Err(invalid("noise", n, only));
+        }
+        if let Some(d) = components {
+            return Err(invalid("components", Short(d), only));
+        }
+    }
+    Ok(screened)
+}
+
 // Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py).
 
 /// Seconds of a Rust loop of `ExactGamma::gamma` over `q` into a Vec.
@@ -147,6 +198,8 @@ fn _bench_gamma_exact(q: Vec<f64>, g: f64, cutoff: f64) -> f64 {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(gamma_exact, m)?)?;
     m.add_function(wrap_pyfunction!(_continuum, m)?)?;
+    m.add_function(wrap_pyfunction!(_continuum_screened, m)?)?;
+    m.add_function(wrap_pyfunction!(_continuum_closure, m)?)?;
     m.add_function(wrap_pyfunction!(_bench_gamma_exact, m)?)?;
     Ok(())
 }

@@ -86,3 +86,32 @@ def test_continuum_bad_input(kw, value):
     assert "--" not in str(e.value)
     if kw == "series_order":
         assert "1 <= series_order <= 1000" in str(e.value)
+
+
+def test_the_screened_closure_sits_beside_the_exact_first_order_and_equals_the_cli():
+    c = fvk_sce.continuum(0.1, points=8, closure="screened")
+    assert c["closure"] == "screened"
+    # The exact column is the first order's closed form; screening lowers Γ everywhere.
+    for q, e, s in zip(c["q"], c["exact"], c["screened"]):
+        assert abs(e / fvk_sce.gamma_exact(q, 0.1) - 1) < 1e-14
+        assert 0 < s < e
+    v = cli_json("continuum", "--g", "0.1", "--points", "8", "--closure", "screened")
+    assert [p["screened"] for p in v["points"]] == list(c["screened"])
+
+
+def test_the_white_screened_continuum_has_the_scsa_exponent():
+    # η(2) = 4/(2 + √16) = 2/3 (Le Doussal & Radzihovsky's closed form).
+    c = fvk_sce.continuum(0.1, points=4, closure="screened", noise="white", components=2)
+    assert abs(c["exponent_at_q_min"] - (4 - 2 / 3)) < 0.005
+
+
+def test_options_of_the_screened_closure_are_refused_with_the_first_order():
+    with pytest.raises(fvk_sce.InvalidArgument) as e:
+        fvk_sce.continuum(0.1, noise="white")
+    assert e.value.param == "noise"
+    with pytest.raises(fvk_sce.InvalidArgument) as e:
+        fvk_sce.continuum(0.1, components=2)
+    assert e.value.param == "components"
+    with pytest.raises(fvk_sce.InvalidArgument) as e:
+        fvk_sce.continuum(0.1, closure="third")
+    assert e.value.param == "closure"

@@ -1,5 +1,5 @@
 //! `continuum --closure screened` from the command line: its JSON document, the first order's
-//! exact column beside it, the options defined only for the screened closure, and bad d_c.
+//! exact column beside it, the options defined only for one closure, and bad d_c.
 
 mod common;
 

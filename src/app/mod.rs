@@ -257,19 +257,20 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         ));
     }
     let shooting = ShootingParams {
-        tol: a.tol,
+        tol: a.tol.unwrap_or(1e-10),
         ..ShootingParams::default()
     };
     shooting.validate()?;
+    let method = a.method.unwrap_or(MethodArg::All);
     let methods = Methods {
-        shoot_q: matches!(a.method, MethodArg::ShootQ | MethodArg::All),
-        shoot_log: matches!(a.method, MethodArg::ShootLog | MethodArg::All),
+        shoot_q: matches!(method, MethodArg::ShootQ | MethodArg::All),
+        shoot_log: matches!(method, MethodArg::ShootLog | MethodArg::All),
     };
     let branch = Branch::new()?;
     // With --method all a solver that fails is reported as failed beside the others (at
     // g = 1e300 both shots fail, the exact solution does not); a solver asked for alone fails
     // the command.
-    let on_failure = match a.method {
+    let on_failure = match method {
         MethodArg::All => OnFailure::Record,
         _ => OnFailure::Stop,
     };
@@ -279,7 +280,7 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
         a.points,
         methods,
         shooting,
-        a.series_order,
+        a.series_order.unwrap_or(4),
         &branch,
         on_failure,
     )?;
@@ -296,6 +297,20 @@ fn continuum(a: ContinuumArgs) -> Result<()> {
 
 fn continuum_screened(a: &ContinuumArgs, p: fvk_sce::continuum::ContinuumParams) -> Result<()> {
     use fvk_sce::continuum::screened_table::ScreenedComparison;
+    if let Some(m) = a.method {
+        let name = clap::ValueEnum::to_possible_value(&m).map(|v| v.get_name().to_string());
+        return Err(Error::bad(
+            Param::Method,
+            name.unwrap_or_default(),
+            Range::FirstOnly,
+        ));
+    }
+    if let Some(t) = a.tol {
+        return Err(Error::bad(Param::Tol, t, Range::FirstOnly));
+    }
+    if let Some(k) = a.series_order {
+        return Err(Error::bad(Param::SeriesOrder, k, Range::FirstOnly));
+    }
     let noise = a.noise.map(noise_of).unwrap_or_default();
     let c = ScreenedComparison::compute(p, noise, a.components.unwrap_or(1.0), a.q_min, a.points)?;
     if let Some(path) = &a.csv {

@@ -117,15 +117,16 @@ pub struct ContinuumArgs {
     /// Smallest q of the grid (0 < q-min < cutoff).
     #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     pub q_min: f64,
-    /// Solvers to run beside the exact solution.
-    #[arg(long, value_enum, default_value_t = MethodArg::All)]
-    pub method: MethodArg,
-    /// Relative tolerance of the shooting solvers (1e-14 <= tol < 1).
-    #[arg(long, default_value_t = 1e-10, allow_negative_numbers = true)]
-    pub tol: f64,
-    /// Order of the (A, B) series used by the two-point-series column.
-    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
-    pub series_order: usize,
+    /// Solvers to run beside the exact solution (first order; default all).
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
+    /// Relative tolerance of the shooting solvers (1e-14 <= tol < 1; first order; default
+    /// 1e-10).
+    #[arg(long, allow_negative_numbers = true)]
+    pub tol: Option<f64>,
+    /// Order of the (A, B) series used by the two-point-series column (first order; default 4).
+    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
+    pub series_order: Option<usize>,
     /// The closure: the paper's first order (exact solution, shooting, approximations) or the
     /// response-screened SCE's continuum beside the first order's exact solution.
     #[arg(long, value_enum, default_value_t = super::ClosureArg::First)]

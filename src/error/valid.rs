@@ -79,6 +79,10 @@ pub enum Param {
     Components,
     /// The closure of the SCE.
     Closure,
+    /// Which continuum solvers to run.
+    Method,
+    /// Order of the (A, B) series of the continuum's two-point-series column.
+    SeriesOrder,
 }
 
 impl Param {
@@ -122,6 +126,8 @@ impl Param {
             Param::Lags => "lags",
             Param::Components => "components",
             Param::Closure => "closure",
+            Param::Method => "method",
+            Param::SeriesOrder => "series_order",
         }
     }
 }
@@ -308,6 +314,8 @@ pub enum Range {
     Distinct,
     /// Defined only for the screened closure (`--closure screened`).
     ScreenedOnly,
+    /// Defined only for the first order (`--closure first`).
+    FirstOnly,
 }
 
 impl Range {
@@ -425,6 +433,7 @@ impl Range {
             Range::ScreenedOnly => {
                 "is defined only for the screened closure (closure = screened)".into()
             }
+            Range::FirstOnly => "is defined only for the first order (closure = first)".into(),
         }
     }
 }

@@ -24,6 +24,7 @@
 //! | f(θ) (the paper's footnote) | B_fit/B_theory per ray | [`theory::PAPER_F_THETA`] |
 //! | THEORY.md §7 | the time correlation C_n(t) and its rates | [`langevin::correlator::MultiTau`], [`analysis::dynamics`] |
 //! | THEORY.md §9 | the response-screened SCE: the bubble Π and the screened self-energy | [`lattice::Closure`], [`lattice::bubble`], [`lattice::screened`] (fast), [`lattice::screened_naive`] (oracle), [`lattice::solve_with`] |
+//! | THEORY.md §9, §10 | the screened SCE's continuum (both noises, d_c components; white noise = the SCSA) | [`continuum::screened`], [`continuum::screened_table`] |
 //! | THEORY.md §8 | the 0-D analogue of the SCE's closure | [`zero_d`]; the validity map [`validity`], [`analysis::validity`] |
 //! | THEORY.md §9 | the energy E₂ + E₄ whose gradient is the drift | [`langevin::cubic::Cubic::eval_with_energy`] |
 //! | THEORY.md §10 | the thermal sheet (white noise): its continuum, its exact law exp(−2E) sampled, its regimes | [`continuum::white`], [`langevin::mala`], [`analysis::sampling`], [`analysis::thermal`] |

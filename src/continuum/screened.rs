@@ -10,7 +10,7 @@
 //! φ the angle between q and m (the first integral runs over |q − m| ≤ 1), α that between a
 //! and m. Only the bare kernel's angular integral closes ((3π/4) min(q,k)⁴, THEORY.md §3): it
 //! is the first order's, used when the screening is off. Screened, both integrals are radial
-//! Gauss panels × Gauss–Legendre in angle ([`super::screened_quad`]), the kernel kept in one
+//! Gauss panels × Gauss–Legendre in angle (the private `screened_quad`), the kernel kept in one
 //! piece (first order minus the screening's part cancels to a few per cent where P is large).
 //! Γ lives on a uniform grid in ln q, P on one in ln m up to m = 2; the iteration is Anderson
 //! on the damped fixed point in ln Γ from the first order's solution ([`super::ExactGamma`],

@@ -75,6 +75,14 @@ pub enum Param {
     Shard,
     /// Lags per level of the sampler's autocorrelation record.
     Lags,
+    /// Out-of-plane components d_c of the screened closure.
+    Components,
+    /// The closure of the SCE.
+    Closure,
+    /// Which continuum solvers to run.
+    Method,
+    /// Order of the (A, B) series of the continuum's two-point-series column.
+    SeriesOrder,
 }
 
 impl Param {
@@ -116,6 +124,10 @@ impl Param {
             Param::Budget => "budget",
             Param::Shard => "shard",
             Param::Lags => "lags",
+            Param::Components => "components",
+            Param::Closure => "closure",
+            Param::Method => "method",
+            Param::SeriesOrder => "series_order",
         }
     }
 }
@@ -300,6 +312,10 @@ pub enum Range {
     ShardForm,
     /// A list without repeated values.
     Distinct,
+    /// Defined only for the screened closure (`--closure screened`).
+    ScreenedOnly,
+    /// Defined only for the first order (`--closure first`).
+    FirstOnly,
 }
 
 impl Range {
@@ -414,6 +430,10 @@ impl Range {
                  and the number of tasks, e.g. 0/4 for the first of four)"
                 .into(),
             Range::Distinct => "must not repeat a value".into(),
+            Range::ScreenedOnly => {
+                "is defined only for the screened closure (closure = screened)".into()
+            }
+            Range::FirstOnly => "is defined only for the first order (closure = first)".into(),
         }
     }
 }

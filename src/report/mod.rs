@@ -30,11 +30,12 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 12] = [
+pub const SCENES: [&str; 13] = [
     "ab",
     "structure-theory",
     "ode",
     "continuum-error",
+    "screened-continuum",
     "lattice",
     "lattice-ab",
     "simulation",

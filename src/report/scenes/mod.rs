@@ -12,6 +12,7 @@ pub mod lattice;
 pub mod lattice_ab;
 pub mod ode;
 pub mod screened;
+pub mod screened_continuum;
 pub mod simulation;
 pub mod structure_theory;
 pub mod thermal;
@@ -136,6 +137,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(structure_theory::StructureTheory),
         Box::new(ode::Ode),
         Box::new(continuum_error::ContinuumError),
+        Box::new(screened_continuum::ScreenedContinuum),
         Box::new(lattice::Lattice),
         Box::new(lattice_ab::LatticeAb),
         Box::new(simulation::Simulation),

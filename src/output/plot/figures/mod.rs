@@ -7,6 +7,7 @@ pub mod dynamics;
 pub mod lattice;
 pub mod ode;
 pub mod screened;
+pub mod screened_continuum;
 pub mod simulation;
 pub mod structure_theory;
 pub mod thermal;

@@ -8,7 +8,11 @@
 //! Run: `cargo run --release --example thermal_closures [-- --quick]` (full: about 5 CPU
 //! minutes). Writes docs/thermal_closures.csv and prints the markdown table of
 //! docs/benchmarks.md with the CPU time (getrusage, the machine is shared) of each sample and
-//! each screened solve.
+//! each screened solve, and each cell's acceptance.
+//!
+//! Larger sheets: `-- --n 16,32 --out docs/thermal_closures_large.csv` (`--g LIST` too; the
+//! protocol per N in examples/common/thermal.rs). The default output is only written with the
+//! default N and g; any other grid needs `--out`.
 
 use fvk_sce::analysis::thermal::ClosureCheck;
 use fvk_sce::langevin::{stats::units, Integrator, LangevinSim, Quiet, SimConfig};
@@ -25,9 +29,48 @@ fn pct(x: f64) -> String {
     format!("{:+.2}", 100.0 * x)
 }
 
+/// The value after `flag`, parsed as a comma-separated list (exit 2 on a bad one).
+fn list<T: std::str::FromStr>(args: &[String], flag: &str, default: &[T]) -> Vec<T>
+where
+    T: Clone,
+{
+    let Some(i) = args.iter().position(|a| a == flag) else {
+        return default.to_vec();
+    };
+    let parsed: Option<Vec<T>> = args
+        .get(i + 1)
+        .map(|v| v.split(',').map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or(None);
+    parsed.unwrap_or_else(|| {
+        eprintln!("{flag}: expected a comma-separated list of numbers");
+        std::process::exit(2)
+    })
+}
+
 fn main() {
-    let quick = std::env::args().any(|a| a == "--quick");
+    let args: Vec<String> = std::env::args().collect();
+    let quick = args.iter().any(|a| a == "--quick");
     let scale: u64 = if quick { 10 } else { 1 };
+    let ns: Vec<usize> = list(&args, "--n", &[4, 8, 12]);
+    let gs: Vec<f64> = list(&args, "--g", &[0.01, 0.1, 1.0]);
+    if ns.iter().any(|&n| !(2..=64).contains(&n)) || gs.iter().any(|&g| !(g >= 0.0)) {
+        eprintln!("--n: each N in 2..=64; --g: each g >= 0");
+        std::process::exit(2);
+    }
+    let out = args
+        .iter()
+        .position(|a| a == "--out")
+        .and_then(|i| args.get(i + 1).cloned());
+    let default_grid = ns == [4, 8, 12] && gs == [0.01, 0.1, 1.0];
+    let path = match (out, quick) {
+        (Some(p), _) => p,
+        (None, true) => "target/thermal_closures_quick.csv".into(),
+        (None, false) if default_grid => "docs/thermal_closures.csv".into(),
+        (None, false) => {
+            eprintln!("--out: needed with a grid other than --n 4,8,12 --g 0.01,0.1,1");
+            std::process::exit(2)
+        }
+    };
     let mut csv = String::from(
         "g,n,band_lo,band_hi,orbits,first_miss,first_err,screened_miss,screened_err,dof\n",
     );
@@ -36,8 +79,8 @@ fn main() {
     );
     println!("|---|---|---|---|---|---|---|");
     let mut costs = Vec::new();
-    for g in [0.01, 0.1, 1.0] {
-        for n in [4usize, 8, 12] {
+    for &g in &gs {
+        for &n in &ns {
             let ms = ModeSet::new(ModeKind::Square, n).unwrap();
             let model = Model::with_noise(g, ms.clone(), Noise::White).unwrap();
             let first = sce_gamma_with(&model, Closure::First).unwrap();
@@ -68,7 +111,14 @@ fn main() {
                 .run(None, steps, &Quiet, &mut |_| Ok(()))
                 .unwrap();
             let cpu_sample = cpu_seconds() - t0;
-            costs.push((g, n, cpu_sample, cpu_screened));
+            let (p, a) = ck
+                .runs
+                .iter()
+                .filter_map(|r| r.mh)
+                .fold((0u64, 0u64), |(p, a), c| (p + c.proposed, a + c.accepted));
+            let acc = a as f64 / p.max(1) as f64;
+            eprintln!("g = {g}, N = {n}: eps = {eps}, {steps} proposals x 6 runs, acceptance {acc:.3}, {cpu_sample:.1} CPU s");
+            costs.push((g, n, cpu_sample, cpu_screened, eps, steps, acc));
             let u = units(&ck).unwrap();
             let m = fvk_sce::langevin::stats::moments_of(&u);
             let check = ClosureCheck::new(&u, &ms, g, &first, Some(&screened));
@@ -118,16 +168,11 @@ fn main() {
             }
         }
     }
-    println!("\n| g | N | sample CPU s (6 runs) | screened solve CPU s |");
-    println!("|---|---|---|---|");
-    for (g, n, a, b) in &costs {
-        println!("| {g} | {n} | {a:.1} | {b:.3} |");
+    println!("\n| g | N | ε | proposals per run | acceptance | sample CPU s (6 runs) | screened solve CPU s |");
+    println!("|---|---|---|---|---|---|---|");
+    for (g, n, a, b, eps, steps, acc) in &costs {
+        println!("| {g} | {n} | {eps} | {steps} | {acc:.3} | {a:.1} | {b:.3} |");
     }
-    let path = if quick {
-        "target/thermal_closures_quick.csv"
-    } else {
-        "docs/thermal_closures.csv"
-    };
-    fvk_sce::output::write_file(std::path::Path::new(path), &csv).unwrap();
+    fvk_sce::output::write_file(std::path::Path::new(&path), &csv).unwrap();
     eprintln!("wrote {path}");
 }

@@ -19,8 +19,9 @@
 //! continuum's disk), so it gets none.
 //!
 //! Run: `cargo run --release --example miss_vs_n` (reads the four CSVs, a missing one is
-//! skipped with a warning; under a second) → docs/miss_vs_n.csv (per N), docs/miss_vs_n_fits.csv
-//! (per band group), docs/miss_vs_n.svg, and the tables as markdown on stdout.
+//! skipped with a warning; a few seconds) → docs/miss_vs_n.csv (per N), docs/miss_vs_n_fits.csv
+//! (per band group), docs/miss_vs_n_continuum.csv (c on the disk's scaled bands, N = 4 … 64),
+//! docs/miss_vs_n.svg, and the tables as markdown on stdout.
 
 use fvk_sce::analysis::trend::{fit_trend, Law, TrendFit};
 use fvk_sce::lattice::{sce_gamma, LatticeProblem};
@@ -251,15 +252,26 @@ fn groups(bands: &[Band]) -> Vec<Group> {
     out
 }
 
-/// The fits of one closure's miss over a group: (1/N at ∞, 1/N at 64, ln N at 64).
-fn fits(ns: &[f64], m: &[(f64, f64)]) -> Option<[TrendFit; 3]> {
+/// The fits of one closure's miss over a group: 1/N at ∞, ln N at 64, and (with four N or
+/// more) 1/N + 1/N² at ∞.
+fn fits(ns: &[f64], m: &[(f64, f64)]) -> Option<Vec<TrendFit>> {
     let y: Vec<f64> = m.iter().map(|x| x.0).collect();
     let s: Vec<f64> = m.iter().map(|x| x.1).collect();
-    Some([
+    let mut out = vec![
         fit_trend(Law::InverseN, ns, &y, &s, f64::INFINITY)?,
-        fit_trend(Law::InverseN, ns, &y, &s, 64.0)?,
         fit_trend(Law::LnN, ns, &y, &s, 64.0)?,
-    ])
+    ];
+    if ns.len() >= 4 {
+        out.extend(fit_trend(Law::InverseN2, ns, &y, &s, f64::INFINITY));
+    }
+    Some(out)
+}
+
+/// "χ²/dof, value ± error" of a fit, or "" without it.
+fn fit_cell(t: Option<&TrendFit>) -> String {
+    t.map_or(String::new(), |t| {
+        format!("{:.1}, {}", t.fit.chi2_per_dof(), pct(t.value, t.value_err))
+    })
 }
 
 fn pct(v: f64, e: f64) -> String {
@@ -368,8 +380,8 @@ fn main() {
         "value_err",
         "continuum_offset_per_n",
     ]);
-    println!("\n| noise, modes | g | band | closure | N | miss at the largest N (%) | 1/N: χ²/dof, at N = ∞ (%) | ln N: χ²/dof, at N = 64 (%) | continuum: c at the largest N (%); its miss, 1/N: χ²/dof, at N = ∞ (%) |");
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("\n| noise, modes | g | band | closure | N | miss at the largest N (%) | 1/N: χ²/dof, at N = ∞ (%) | 1/N + 1/N²: χ²/dof, at N = ∞ (%) | ln N: χ²/dof, at N = 64 (%) | continuum: c at the largest N (%); its miss fitted, χ²/dof, at N = ∞ (%) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     let mut drawn_fits = Vec::new();
     for gr in &groups {
         let ns: Vec<f64> = gr.bands.iter().map(|b| b.n as f64).collect();
@@ -403,13 +415,11 @@ fn main() {
                         .zip(c)
                         .map(|(&(v, e), &c)| ((1.0 + v) * (1.0 + c) - 1.0, e * (1.0 + c)))
                         .collect();
-                    let y: Vec<f64> = mc.iter().map(|x| x.0).collect();
-                    let s: Vec<f64> = mc.iter().map(|x| x.1).collect();
-                    fit_trend(Law::InverseN, &ns, &y, &s, f64::INFINITY).map(|t| (c.clone(), t))
+                    fits(&ns, &mc).map(|t| (c.clone(), t))
                 });
-            let mut rows: Vec<(&str, TrendFit)> = f.iter().map(|t| ("lattice", *t)).collect();
+            let mut rows: Vec<(&str, &TrendFit)> = f.iter().map(|t| ("lattice", t)).collect();
             if let Some((_, t)) = &cont {
-                rows.push(("continuum", *t));
+                rows.extend(t.iter().map(|t| ("continuum", t)));
             }
             for (against, t) in rows {
                 ftab.push([
@@ -423,9 +433,9 @@ fn main() {
                     against.to_string(),
                     ns_text.clone(),
                     t.law.name().to_string(),
-                    format!("{:.3}", t.line.chi2_per_dof()),
-                    t.line.dof.to_string(),
-                    format!("{:.3e}", t.line.p_value()),
+                    format!("{:.3}", t.fit.chi2_per_dof()),
+                    t.fit.dof.to_string(),
+                    format!("{:.3e}", t.fit.p_value()),
                     t.n_at.to_string(),
                     format!("{:.6}", t.value),
                     format!("{:.6}", t.value_err),
@@ -445,29 +455,75 @@ fn main() {
             if shown {
                 let (ml, el) = *m.last().unwrap();
                 println!(
-                    "| {noise}, {} | {} | {} | {closure} | {} | {} | {:.1}, {} | {:.1}, {} | {} |",
+                    "| {noise}, {} | {} | {} | {closure} | {} | {} | {} | {} | {} | {} |",
                     gr.modes,
                     gr.g,
                     gr.label(),
                     ns_text,
                     pct(ml, el),
-                    f[0].line.chi2_per_dof(),
-                    pct(f[0].value, f[0].value_err),
-                    f[2].line.chi2_per_dof(),
-                    pct(f[2].value, f[2].value_err),
+                    fit_cell(f.first()),
+                    fit_cell(f.get(2)),
+                    fit_cell(f.get(1)),
                     cont.as_ref().map_or(String::new(), |(c, t)| format!(
-                        "{:+.2}; {:.1}, {}",
+                        "{:+.2}; 1/N: {}; 1/N + 1/N²: {}",
                         100.0 * c.last().unwrap(),
-                        t.line.chi2_per_dof(),
-                        pct(t.value, t.value_err)
+                        fit_cell(t.first()),
+                        fit_cell(t.get(2))
                     ))
                 );
             }
             drawn_fits.push((gr, closure, ns.clone(), m.clone(), f));
         }
     }
+    // The lattice first order against the continuum on the disk's scaled bands, beyond the
+    // simulated N too: how fast the lattice's Γ reaches the continuum's at fixed |n|/N.
+    let mut ctab = Table::new(["g", "n", "lo", "hi", "continuum_offset"]);
+    let sizes = [4usize, 8, 12, 16, 20, 24, 32, 48, 64];
+    println!(
+        "\n| g | band |n|/N | {} |",
+        sizes.map(|n| format!("N = {n}")).join(" | ")
+    );
+    println!("|---|---|{}", "---|".repeat(sizes.len()));
+    for g in [0.0, 0.1, 1.0] {
+        for (lo, hi) in [(0.3, 0.5), (0.5, 0.75), (0.75, 1.0)] {
+            let mut cells = Vec::new();
+            for n in sizes {
+                let b = Band {
+                    white: false,
+                    modes: "disk".into(),
+                    g,
+                    n,
+                    lo: lo * n as f64,
+                    hi: if hi == 1.0 { n as f64 } else { hi * n as f64 },
+                    first: (0.0, 0.0),
+                    screened: None,
+                };
+                let c = if b.lo >= 3.0 - 1e-9 || lo >= 0.5 {
+                    continuum_offset(&b)
+                } else {
+                    None
+                };
+                if let Some(c) = c {
+                    ctab.push([
+                        g.to_string(),
+                        n.to_string(),
+                        lo.to_string(),
+                        hi.to_string(),
+                        format!("{c:.6}"),
+                    ]);
+                }
+                cells.push(c.map_or(String::new(), |c| format!("{:+.2} %", 100.0 * c)));
+            }
+            println!("| {g} | {lo}–{hi} | {} |", cells.join(" | "));
+        }
+    }
     std::fs::create_dir_all("docs").unwrap();
     fvk_sce::output::write_file(std::path::Path::new("docs/miss_vs_n.csv"), &tab.csv()).unwrap();
+    fvk_sce::output::write_file(
+        std::path::Path::new("docs/miss_vs_n_continuum.csv"),
+        &ctab.csv(),
+    )
+    .unwrap();
     fvk_sce::output::write_file(std::path::Path::new("docs/miss_vs_n_fits.csv"), &ftab.csv())
         .unwrap();
     let svg = LineChart::render_panels(&figure(&bands, &per_cell, &drawn_fits), 2).unwrap();
@@ -476,7 +532,7 @@ fn main() {
 }
 
 type CellRow = (bool, String, f64, usize, [f64; 5], [f64; 5]);
-type Drawn<'a> = (&'a Group, &'a str, Vec<f64>, Vec<(f64, f64)>, [TrendFit; 3]);
+type Drawn<'a> = (&'a Group, &'a str, Vec<f64>, Vec<(f64, f64)>, Vec<TrendFit>);
 
 /// The panels: miss per band against |n|/n_max per N (each noise and closure at its smallest
 /// g), max and rms against N, and the scaled bands against 1/N with their 1/N fits.
@@ -609,12 +665,12 @@ fn figure(bands: &[Band], cells: &[CellRow], drawn: &[Drawn]) -> Vec<LineChart> 
             color: k,
         });
         bars.push((k, pts));
-        let line = f[0].line;
+        let c = &f[0].fit.coef;
         series.push(Series {
             label: String::new(),
             points: [0.0, 0.25]
                 .iter()
-                .map(|&x| (x, 100.0 * (line.a + line.b * x)))
+                .map(|&x| (x, 100.0 * (c[0] + c[1] * x)))
                 .collect(),
             style: Style::Dashed,
             color: k,

@@ -30,10 +30,7 @@ fn pct(x: f64) -> String {
 }
 
 /// The value after `flag`, parsed as a comma-separated list (exit 2 on a bad one).
-fn list<T: std::str::FromStr>(args: &[String], flag: &str, default: &[T]) -> Vec<T>
-where
-    T: Clone,
-{
+fn list<T: std::str::FromStr + Clone>(args: &[String], flag: &str, default: &[T]) -> Vec<T> {
     let Some(i) = args.iter().position(|a| a == flag) else {
         return default.to_vec();
     };
@@ -53,7 +50,7 @@ fn main() {
     let scale: u64 = if quick { 10 } else { 1 };
     let ns: Vec<usize> = list(&args, "--n", &[4, 8, 12]);
     let gs: Vec<f64> = list(&args, "--g", &[0.01, 0.1, 1.0]);
-    if ns.iter().any(|&n| !(2..=64).contains(&n)) || gs.iter().any(|&g| !(g >= 0.0)) {
+    if ns.iter().any(|&n| !(2..=64).contains(&n)) || gs.iter().any(|&g| g.is_nan() || g < 0.0) {
         eprintln!("--n: each N in 2..=64; --g: each g >= 0");
         std::process::exit(2);
     }

@@ -12,7 +12,7 @@
 //!
 //! Larger sheets: `-- --n 16,32 --out docs/thermal_closures_large.csv` (`--g LIST` too; the
 //! protocol per N in examples/common/thermal.rs). The default output is only written with the
-//! default N and g; any other grid needs `--out`.
+//! default N and g; any other grid needs `--out`. The CSV is rewritten after every cell.
 
 use fvk_sce::analysis::thermal::ClosureCheck;
 use fvk_sce::langevin::{stats::units, Integrator, LangevinSim, Quiet, SimConfig};
@@ -163,6 +163,8 @@ fn main() {
                     f.0, f.1, s.0, s.1, check.dof
                 ));
             }
+            // After every cell, so a stopped run keeps what it finished.
+            fvk_sce::output::write_file(std::path::Path::new(&path), &csv).unwrap();
         }
     }
     println!("\n| g | N | ε | proposals per run | acceptance | sample CPU s (6 runs) | screened solve CPU s |");

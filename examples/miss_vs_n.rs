@@ -149,19 +149,20 @@ fn read_thermal(path: &str, out: &mut Vec<Band>) {
     }
 }
 
-/// max |m| with the error of its band, rms with its propagated error, largest band error.
-fn summary(v: &[(f64, f64)]) -> [f64; 5] {
+/// max |m| with the error of its band, rms with its propagated error, largest band error, and
+/// the index of the band attaining the max.
+fn summary(v: &[(f64, f64)]) -> [f64; 6] {
     let k = v.len().max(1) as f64;
-    let (mut max, mut max_err, mut worst) = (0.0f64, 0.0, 0.0f64);
-    for &(m, e) in v {
+    let (mut max, mut max_err, mut worst, mut at) = (0.0f64, 0.0, 0.0f64, 0usize);
+    for (i, &(m, e)) in v.iter().enumerate() {
         if m.abs() >= max {
-            (max, max_err) = (m.abs(), e);
+            (max, max_err, at) = (m.abs(), e, i);
         }
         worst = worst.max(e);
     }
     let rms = (v.iter().map(|x| x.0 * x.0).sum::<f64>() / k).sqrt();
     let rms_err = v.iter().map(|x| (x.0 * x.1).powi(2)).sum::<f64>().sqrt() / (k * rms);
-    [max, max_err, rms, rms_err, worst]
+    [max, max_err, rms, rms_err, worst, at as f64]
 }
 
 /// The lattice first order against the continuum over a band: ⟨Γ_lattice/Γ_continuum⟩ − 1.
@@ -274,6 +275,12 @@ fn fit_cell(t: Option<&TrendFit>) -> String {
     })
 }
 
+/// A band edge: up to two decimals, no trailing zeros.
+fn edge(v: f64) -> String {
+    let s = format!("{v:.2}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 fn pct(v: f64, e: f64) -> String {
     format!("{:+.1} ± {:.1}", 100.0 * v, 100.0 * e)
 }
@@ -313,9 +320,13 @@ fn main() {
         "screened_rms",
         "screened_rms_err",
         "screened_worst_err",
+        "max_band_lo",
+        "max_band_hi",
+        "all_bands_worst_err",
+        "all_bands_worst_lo",
     ]);
-    println!("| noise, modes | g | N | bands | first order: max | rms | screened: max | rms | largest band error (first; screened) |");
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("| noise, modes | g | N | bands | first order: max | rms | screened: max | rms | band of the first order's max | largest band error, \\|n\\| ≥ 2 (first; screened) | largest, any band (first) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut per_cell = Vec::new();
     for (white, modes, g, n) in &cells {
         let sel: Vec<&Band> = bands
@@ -333,7 +344,20 @@ fn main() {
             n.to_string(),
             sel.len().to_string(),
         ];
-        row.extend(f.iter().chain(&s).map(|v| format!("{v:.6}")));
+        row.extend(f[..5].iter().chain(&s[..5]).map(|v| format!("{v:.6}")));
+        let at = sel[f[5] as usize];
+        // Every band, |n| < 2 included: the slowest modes' error.
+        let all = bands
+            .iter()
+            .filter(|b| b.white == *white && &b.modes == modes && b.g == *g && b.n == *n)
+            .max_by(|a, b| a.first.1.total_cmp(&b.first.1))
+            .unwrap();
+        row.extend([
+            format!("{}", at.lo),
+            format!("{:.3}", at.hi.min(at.n_max())),
+            format!("{:.6}", all.first.1),
+            format!("{}", all.lo),
+        ]);
         tab.push(row);
         let shown = if *white {
             modes == "square"
@@ -342,7 +366,7 @@ fn main() {
         };
         if shown {
             println!(
-                "| {noise}, {modes} | {g} | {n} | {} | {:.1} ± {:.1} % | {:.1} ± {:.1} % | {:.1} ± {:.1} % | {:.1} ± {:.1} % | {:.2} %; {:.2} % |",
+                "| {noise}, {modes} | {g} | {n} | {} | {:.1} ± {:.1} % | {:.1} ± {:.1} % | {:.1} ± {:.1} % | {:.1} ± {:.1} % | {}–{} | {:.2} %; {:.2} % | {:.1} % ({}–{}) |",
                 sel.len(),
                 100.0 * f[0],
                 100.0 * f[1],
@@ -352,8 +376,13 @@ fn main() {
                 100.0 * s[1],
                 100.0 * s[2],
                 100.0 * s[3],
+                edge(at.lo),
+                edge(at.hi.min(at.n_max())),
                 100.0 * f[4],
-                100.0 * s[4]
+                100.0 * s[4],
+                100.0 * all.first.1,
+                edge(all.lo),
+                edge(all.hi.min(all.n_max())),
             );
         }
         per_cell.push((*white, modes.clone(), *g, *n, f, s));
@@ -447,11 +476,10 @@ fn main() {
                     }),
                 ]);
             }
-            let shown = if gr.white {
-                true
-            } else {
-                gr.modes == "disk" && [0.0, 0.1, 1.0].contains(&gr.g)
-            };
+            // The table shows the band groups the guide discusses; the CSV has every one.
+            let shown = (gr.white && [0.01, 0.1].contains(&gr.g)
+                || gr.modes == "disk" && [0.0, 0.1].contains(&gr.g))
+                && (!gr.scaled && gr.lo == 2.0 || gr.scaled && gr.lo >= 0.5);
             if shown {
                 let (ml, el) = *m.last().unwrap();
                 println!(
@@ -531,7 +559,7 @@ fn main() {
     eprintln!("wrote docs/miss_vs_n.csv, docs/miss_vs_n_fits.csv, docs/miss_vs_n.svg");
 }
 
-type CellRow = (bool, String, f64, usize, [f64; 5], [f64; 5]);
+type CellRow = (bool, String, f64, usize, [f64; 6], [f64; 6]);
 type Drawn<'a> = (&'a Group, &'a str, Vec<f64>, Vec<(f64, f64)>, Vec<TrendFit>);
 
 /// The panels: miss per band against |n|/n_max per N (each noise and closure at its smallest

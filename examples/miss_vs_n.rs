@@ -206,11 +206,13 @@ struct Group {
 }
 
 impl Group {
-    fn label(&self) -> String {
+    /// "|n|/N 0.50–0.75" or "|n| 2–3", the bars escaped for a markdown table when `md`.
+    fn label(&self, md: bool) -> String {
+        let n = if md { "\\|n\\|" } else { "|n|" };
         if self.scaled {
-            format!("|n|/N {:.2}–{:.2}", self.lo, self.hi)
+            format!("{n}/N {:.2}–{:.2}", self.lo, self.hi)
         } else {
-            format!("|n| {}–{}", self.lo, self.hi)
+            format!("{n} {}–{}", self.lo, self.hi)
         }
     }
 }
@@ -409,8 +411,9 @@ fn main() {
         "value_err",
         "continuum_offset_per_n",
     ]);
-    println!("\n| noise, modes | g | band | closure | N | miss at the largest N (%) | 1/N: χ²/dof, at N = ∞ (%) | 1/N + 1/N²: χ²/dof, at N = ∞ (%) | ln N: χ²/dof, at N = 64 (%) | continuum: c at the largest N (%); its miss fitted, χ²/dof, at N = ∞ (%) |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    // (white, leading cells, miss per N, trailing cells) of the groups the tables show.
+    type Printed = (bool, String, Vec<(usize, (f64, f64))>, String);
+    let mut printed: Vec<Printed> = Vec::new();
     let mut drawn_fits = Vec::new();
     for gr in &groups {
         let ns: Vec<f64> = gr.bands.iter().map(|b| b.n as f64).collect();
@@ -479,28 +482,56 @@ fn main() {
             // The table shows the band groups the guide discusses; the CSV has every one.
             let shown = (gr.white && [0.01, 0.1].contains(&gr.g)
                 || gr.modes == "disk" && [0.0, 0.1].contains(&gr.g))
-                && (!gr.scaled && gr.lo == 2.0 || gr.scaled && gr.lo >= 0.5);
+                && (!gr.scaled && gr.lo == 2.0 || gr.scaled && gr.lo >= 0.3 && gr.lo <= 0.75);
             if shown {
-                let (ml, el) = *m.last().unwrap();
-                println!(
-                    "| {noise}, {} | {} | {} | {closure} | {} | {} | {} | {} | {} | {} |",
-                    gr.modes,
-                    gr.g,
-                    gr.label(),
-                    ns_text,
-                    pct(ml, el),
-                    fit_cell(f.first()),
-                    fit_cell(f.get(2)),
-                    fit_cell(f.get(1)),
-                    cont.as_ref().map_or(String::new(), |(c, t)| format!(
-                        "{:+.2}; 1/N: {}; 1/N + 1/N²: {}",
-                        100.0 * c.last().unwrap(),
-                        fit_cell(t.first()),
-                        fit_cell(t.get(2))
-                    ))
-                );
+                printed.push((
+                    gr.white,
+                    format!("| {} | {} | {closure} |", gr.g, gr.label(true)),
+                    gr.bands
+                        .iter()
+                        .map(|b| b.n)
+                        .zip(m.iter().copied())
+                        .collect(),
+                    format!(
+                        " {} | {} | {} |",
+                        fit_cell(f.first()),
+                        fit_cell(f.get(2)),
+                        fit_cell(f.get(1)),
+                    ),
+                ));
             }
             drawn_fits.push((gr, closure, ns.clone(), m.clone(), f));
+        }
+    }
+    // One table per noise: the miss (%) at each N, then the fits (χ²/dof, extrapolation). The
+    // leading cells sort as g, then the fixed-|n| band, the scaled bands, first before screened.
+    printed.sort_by(|a, b| a.1.cmp(&b.1));
+    for (white, title) in [
+        (false, "conserved noise, disk"),
+        (true, "white noise, square"),
+    ] {
+        let mut ns: Vec<usize> = bands
+            .iter()
+            .filter(|b| b.white == white && (white || b.modes == "disk"))
+            .map(|b| b.n)
+            .collect();
+        ns.sort();
+        ns.dedup();
+        println!(
+            "\n{title}, S_pred/S − 1 (%) by N; fits: χ²/dof, extrapolation (%)\n\n| g | band | closure | {} | 1/N: at N = ∞ | 1/N + 1/N²: at N = ∞ | ln N: at N = 64 |",
+            ns.iter().map(|n| format!("N = {n}")).collect::<Vec<_>>().join(" | ")
+        );
+        println!("|---|---|---|{}---|---|---|", "---|".repeat(ns.len()));
+        for (_, lead, m, trail) in printed.iter().filter(|p| p.0 == white) {
+            let cells: Vec<String> = ns
+                .iter()
+                .map(|n| {
+                    m.iter()
+                        .find(|x| x.0 == *n)
+                        .map_or(String::new(), |x| pct(x.1 .0, x.1 .1))
+                })
+                .collect();
+            println!("{lead} {} |{trail}", cells.join(" | "));
         }
     }
     // The lattice first order against the continuum on the disk's scaled bands, beyond the
@@ -672,12 +703,14 @@ fn figure(bands: &[Band], cells: &[CellRow], drawn: &[Drawn]) -> Vec<LineChart> 
         x_log: false,
         y_log: false,
     });
-    // The scaled bands of the conserved disk at g = 0 against 1/N, with their 1/N lines.
+    // The conserved disk at g = 0 against 1/N: the scaled bands with their 1/N lines (to the
+    // limit at 1/N = 0), the band 2–3 with its ln N curve (to N = 64).
     let mut series = Vec::new();
     let mut bars = Vec::new();
     let mut k = 0;
     for (gr, closure, ns, m, f) in drawn {
-        if gr.white || gr.modes != "disk" || gr.g != 0.0 || !gr.scaled {
+        let wanted = gr.scaled && gr.lo >= 0.5 || !gr.scaled && gr.lo == 2.0;
+        if gr.white || gr.modes != "disk" || gr.g != 0.0 || !wanted {
             continue;
         }
         k += 1;
@@ -687,34 +720,47 @@ fn figure(bands: &[Band], cells: &[CellRow], drawn: &[Drawn]) -> Vec<LineChart> 
             .map(|(n, v)| (1.0 / n, 100.0 * v.0, 100.0 * v.1))
             .collect();
         series.push(Series {
-            label: format!("{closure}, {}", gr.label()),
+            label: format!("{closure}, {}", gr.label(false)),
             points: pts.iter().map(|p| (p.0, p.1)).collect(),
-            style: Style::Circles,
+            style: if *closure == "first" {
+                Style::Circles
+            } else {
+                Style::Crosses
+            },
             color: k,
         });
         bars.push((k, pts));
         let c = &f[0].fit.coef;
-        series.push(Series {
-            label: String::new(),
-            points: [0.0, 0.25]
+        let curve: Vec<(f64, f64)> = if gr.scaled {
+            bars.push((k, vec![(0.0, 100.0 * f[0].value, 100.0 * f[0].value_err)]));
+            [0.0, 0.25]
                 .iter()
                 .map(|&x| (x, 100.0 * (c[0] + c[1] * x)))
-                .collect(),
+                .collect()
+        } else {
+            let l = &f[1].fit.coef;
+            (0..=40)
+                .map(|i| 4.0 * 16f64.powf(i as f64 / 40.0))
+                .map(|n| (1.0 / n, 100.0 * (l[0] + l[1] * n.ln())))
+                .collect()
+        };
+        series.push(Series {
+            label: String::new(),
+            points: curve,
             style: Style::Dashed,
             color: k,
         });
-        bars.push((k, vec![(0.0, 100.0 * f[0].value, 100.0 * f[0].value_err)]));
     }
     panels.push(LineChart {
-        title: "conserved disk, g = 0: bands at fixed |n|/N against 1/N".into(),
+        title: "conserved disk, g = 0, against 1/N: fits dashed".into(),
         x_label: "1/N".into(),
         y_label: "S_pred/S − 1 (%)".into(),
         x_range: (0.0, 0.26),
-        y_range: (-35.0, 5.0),
+        y_range: (-45.0, 25.0),
         series,
         vlines: vec![],
         error_bars: bars,
-        legend: LegendPos::LowerRight,
+        legend: LegendPos::UpperRight,
         x_log: false,
         y_log: false,
     });

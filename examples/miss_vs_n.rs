@@ -30,6 +30,9 @@ use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::output::plot::{LegendPos, LineChart, Series, Style};
 use fvk_sce::output::table::Table;
 
+#[path = "common/map.rs"]
+mod map;
+
 /// One band of one cell, both closures' misses S_pred/S_ref − 1 with errors.
 #[derive(Clone)]
 struct Band {
@@ -75,43 +78,23 @@ fn columns(path: &str) -> Option<(Vec<String>, Vec<Vec<String>>)> {
 
 /// The validity map's bands (conserved noise), misses from the excesses.
 fn read_map(path: &str, out: &mut Vec<Band>) {
-    let Some((head, rows)) = columns(path) else {
-        return;
+    let bands = match map::read_map(path) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!("skipping {path}: {e}");
+            return;
+        }
     };
-    let c = |name: &str| {
-        head.iter()
-            .position(|h| h == name)
-            .unwrap_or_else(|| panic!("{path} has no column {name}"))
-    };
-    let miss = |x: f64, e: f64| (1.0 / (1.0 + x) - 1.0, e / ((1.0 + x) * (1.0 + x)));
-    let [cg, cn, cm, clo, chi, cx, ce, csx, cse] = [
-        "g",
-        "n",
-        "modes",
-        "n_lo",
-        "n_hi",
-        "excess",
-        "excess_err",
-        "excess_screened",
-        "excess_screened_err",
-    ]
-    .map(c);
-    for f in rows {
-        let num = |k: usize| f[k].parse::<f64>().ok();
-        let (Some(x), Some(e)) = (num(cx), num(ce)) else {
-            continue; // a failed cell: no bands
-        };
-        out.push(Band {
-            white: false,
-            modes: f[cm].clone(),
-            g: num(cg).unwrap(),
-            n: f[cn].parse().unwrap(),
-            lo: num(clo).unwrap(),
-            hi: num(chi).unwrap(),
-            first: miss(x, e),
-            screened: num(csx).zip(num(cse)).map(|(x, e)| miss(x, e)),
-        });
-    }
+    out.extend(bands.into_iter().map(|b| Band {
+        white: false,
+        modes: b.modes,
+        g: b.g,
+        n: b.n,
+        lo: b.n_lo,
+        hi: b.n_hi,
+        first: map::miss(b.first),
+        screened: b.screened.map(map::miss),
+    }));
 }
 
 /// The thermal closures' bands (white noise, square box), the "all" rows left out.

@@ -13,64 +13,18 @@
 use fvk_sce::analysis::jackknife::t_quantile;
 use fvk_sce::output::table::Table;
 
-/// One band of the map with both misses.
-struct Row {
-    g: f64,
-    n: usize,
-    modes: String,
-    n_lo: f64,
-    n_hi: f64,
-    dof: usize,
-    first: (f64, f64),
-    screened: Option<(f64, f64)>,
-}
+#[path = "common/map.rs"]
+mod map;
+use map::{miss, read_map, MapBand};
 
-/// x ± σ (an excess S_sim/S_pred − 1) as the miss S_pred/S_sim − 1 ± its error.
-fn miss((x, e): (f64, f64)) -> (f64, f64) {
-    (1.0 / (1.0 + x) - 1.0, e / ((1.0 + x) * (1.0 + x)))
-}
-
-fn read(path: &str) -> Vec<Row> {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let mut lines = text.lines();
-    let head: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    let col = |name: &str| {
-        head.iter()
-            .position(|h| *h == name)
-            .unwrap_or_else(|| panic!("{path} has no column {name} (rerun fvk-sce validity)"))
-    };
-    let c = [
-        "g",
-        "n",
-        "modes",
-        "n_lo",
-        "n_hi",
-        "dof",
-        "excess",
-        "excess_err",
-        "excess_screened",
-        "excess_screened_err",
-    ]
-    .map(col);
-    let mut out = Vec::new();
-    for l in lines {
-        let f: Vec<&str> = l.split(',').collect();
-        let num = |k: usize| f[c[k]].parse::<f64>().ok();
-        let (Some(x), Some(e)) = (num(6), num(7)) else {
-            continue; // a failed cell: no bands
-        };
-        out.push(Row {
-            g: num(0).unwrap(),
-            n: f[c[1]].parse().unwrap(),
-            modes: f[c[2]].to_string(),
-            n_lo: num(3).unwrap(),
-            n_hi: num(4).unwrap(),
-            dof: f[c[5]].parse().unwrap(),
-            first: miss((x, e)),
-            screened: num(8).zip(num(9)).map(miss),
-        });
+/// The map's bands with both excesses turned into misses.
+fn read(path: &str) -> Vec<MapBand> {
+    let mut bands = read_map(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    for b in &mut bands {
+        b.first = miss(b.first);
+        b.screened = b.screened.map(miss);
     }
-    out
+    bands
 }
 
 /// max |m|, rms of m, largest error, and how many lie beyond t₀.₉₇₅·σ from 0.
@@ -124,7 +78,7 @@ fn main() {
     );
     println!("|---|---|---|---|---|---|");
     for g in gs {
-        let sel: Vec<&Row> = rows
+        let sel: Vec<&MapBand> = rows
             .iter()
             .filter(|r| r.g == g && r.n_lo >= 2.0 - 1e-9)
             .collect();

@@ -315,6 +315,15 @@ impl Comparison {
 
 /// q_min in (0, Λ), at least 2 points, a valid series order.
 fn check_grid(p: ContinuumParams, q_min: f64, points: usize, series_order: usize) -> Result<()> {
+    check_q_grid(p, q_min, points)?;
+    crate::ab::SeriesParams {
+        order: series_order,
+    }
+    .validate()
+}
+
+/// q_min in (0, Λ) and at least 2 points: the grid every continuum table is put on.
+pub(crate) fn check_q_grid(p: ContinuumParams, q_min: f64, points: usize) -> Result<()> {
     if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
         return Err(Error::bad(
             Param::QMin,
@@ -328,10 +337,7 @@ fn check_grid(p: ContinuumParams, q_min: f64, points: usize, series_order: usize
     if points < 2 {
         return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
     }
-    crate::ab::SeriesParams {
-        order: series_order,
-    }
-    .validate()
+    Ok(())
 }
 
 /// The shooting solvers `methods` asks for, each `None` when not asked for or (with

@@ -67,19 +67,7 @@ impl ScreenedComparison {
         q_min: f64,
         points: usize,
     ) -> Result<Self> {
-        if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
-            return Err(Error::bad(
-                Param::QMin,
-                q_min,
-                Range::OpenBelow {
-                    other: Param::Cutoff,
-                    bound: p.cutoff,
-                },
-            ));
-        }
-        if points < 2 {
-            return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
-        }
+        super::check_q_grid(p, q_min, points)?;
         let lam = p.cutoff;
         let g1 = match noise {
             Noise::Conserved => p.g,

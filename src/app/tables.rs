@@ -97,6 +97,17 @@ pub fn report(summary: &ReportSummary) {
     );
 }
 
+/// At most ~25 evenly spaced rows of `points`, the last always among them: a table for people
+/// (--json or --csv give every point).
+fn for_people<T>(points: &[T]) -> impl Iterator<Item = &T> {
+    let stride = points.len().div_ceil(25).max(1);
+    points
+        .iter()
+        .enumerate()
+        .filter(move |(i, _)| i % stride == 0 || i + 1 == points.len())
+        .map(|(_, r)| r)
+}
+
 /// `continuum --closure screened`: at most ~25 rows of the screened Γ(q) beside the first
 /// order's exact solution.
 pub fn continuum_screened(c: &fvk_sce::continuum::screened_table::ScreenedComparison) {
@@ -107,11 +118,7 @@ pub fn continuum_screened(c: &fvk_sce::continuum::screened_table::ScreenedCompar
         "screened/exact",
         "P = Pi/m^4",
     ]);
-    let stride = c.points.len().div_ceil(25).max(1);
-    for (i, r) in c.points.iter().enumerate() {
-        if i % stride != 0 && i + 1 != c.points.len() {
-            continue;
-        }
+    for r in for_people(&c.points) {
         t.push([
             sig(r.q, 6),
             sig(r.exact, 10),
@@ -152,12 +159,7 @@ pub fn continuum(c: &Comparison) {
         "two_point_series",
         "small_q",
     ]);
-    // At most ~25 rows for people; --json or --csv give every point.
-    let stride = c.points.len().div_ceil(25).max(1);
-    for (i, r) in c.points.iter().enumerate() {
-        if i % stride != 0 && i + 1 != c.points.len() {
-            continue;
-        }
+    for r in for_people(&c.points) {
         t.push([
             sig(r.q, 6),
             sig(r.exact, 12),

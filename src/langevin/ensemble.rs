@@ -300,10 +300,14 @@ impl LangevinSim {
         let done0: u64 = ck.runs.iter().map(|r| r.step).sum();
         let every = every.max(1);
         while ck.runs.iter().any(|r| r.step < cfg.steps) {
+            // Every run finishes its chunk and the first failure in run order is reported, so
+            // the error does not depend on which thread failed first.
             ck.runs
                 .par_iter_mut()
                 .zip(steppers.par_iter_mut())
                 .map(|(st, sp)| self.advance(sp, st, every, obs))
+                .collect::<Vec<Result<()>>>()
+                .into_iter()
                 .collect::<Result<Vec<()>>>()?;
             save(&ck)?;
         }

@@ -94,13 +94,20 @@ fn couplings(a: &AbArgs) -> Result<Vec<f64>> {
 }
 
 fn ab(a: AbArgs) -> Result<()> {
-    SeriesParams { order: a.order }.validate()?;
+    if a.closure == crate::cli::ClosureArg::Screened {
+        return ab_screened(&a);
+    }
+    if let Some(d) = a.components {
+        return Err(Error::bad(Param::Components, d, Range::ScreenedOnly));
+    }
+    let order = a.order.unwrap_or(4);
+    SeriesParams { order }.validate()?;
     let gs = couplings(&a)?;
     if gs.is_empty() {
         return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
     }
     let branch = Branch::new()?;
-    let table = AbTable::compute(&branch, &gs, a.order)?;
+    let table = AbTable::compute(&branch, &gs, order)?;
     if let Some(path) = &a.csv {
         write_file(path, &fvk_sce::output::csv::ab_csv(&table))?;
     }
@@ -108,7 +115,33 @@ fn ab(a: AbArgs) -> Result<()> {
         println!("{}", to_json(&table));
         return Ok(());
     }
-    tables::ab(&table, a.order);
+    tables::ab(&table, order);
+    Ok(())
+}
+
+fn ab_screened(a: &AbArgs) -> Result<()> {
+    use fvk_sce::ab::screened::ScreenedAbTable;
+    if let Some(k) = a.order {
+        return Err(Error::bad(Param::Order, k, Range::FirstOnly));
+    }
+    let gs = couplings(a)?;
+    if gs.is_empty() {
+        return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
+    }
+    let d = a.components.unwrap_or(1.0);
+    eprintln!(
+        "ab --closure screened: the fold, then {} coupling(s) (about 1 s each)",
+        gs.len()
+    );
+    let table = ScreenedAbTable::compute(&gs, d)?;
+    if let Some(path) = &a.csv {
+        write_file(path, &fvk_sce::output::csv::screened_ab_csv(&table))?;
+    }
+    if a.output.json {
+        println!("{}", to_json(&table));
+        return Ok(());
+    }
+    tables::ab_screened(&table);
     Ok(())
 }
 

@@ -35,6 +35,42 @@ pub fn ab(table: &AbTable, order: usize) {
     println!("(branch ends at the fold g = {:.16})", table.g_fold);
 }
 
+/// `ab --closure screened`: the constants, their error, the first order's beside them.
+pub fn ab_screened(t: &fvk_sce::ab::screened::ScreenedAbTable) {
+    let o = |x: Option<f64>| x.map(|v| sig(v, 8)).unwrap_or_else(|| "-".into());
+    let mut tab = Table::new([
+        "g",
+        "C",
+        "A",
+        "B",
+        "max err vs screened",
+        "A (first order)",
+        "B (first order)",
+    ]);
+    for r in &t.points {
+        tab.push([
+            sig(r.g, 6),
+            sig(r.c, 10),
+            sig(r.a, 10),
+            sig(r.b, 10),
+            format!("{:.2} %", 100.0 * r.max_rel_err),
+            o(r.a_first),
+            o(r.b_first),
+        ]);
+    }
+    println!(
+        "Γ(q) ≈ q⁴ √C (A − ln q)^{} (1 + Bq), the screened equation held at q/Λ = 1, 1/2, 1/8 \
+         (d_c = {}); error over q ∈ [1e-6, 1] against the screened continuum solution",
+        sig(t.beta, 6),
+        t.components
+    );
+    print!("{}", tab.render());
+    println!(
+        "(branch ends at the fold g = {:.8}: C = {:.6}, A = {:.6}, B = {:.6})",
+        t.fold.g, t.fold.c, t.fold.a, t.fold.b
+    );
+}
+
 /// `fold`: both ends of the branch.
 pub fn fold(up: Fold, lo: Fold) {
     let mut t = Table::new(["end", "g", "A", "B", "residual"]);

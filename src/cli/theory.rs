@@ -37,9 +37,17 @@ pub struct AbArgs {
     /// Range form: step (> 0).
     #[arg(long, allow_negative_numbers = true, requires = "from")]
     pub step: Option<f64>,
-    /// Order of the Taylor series columns (the paper's is 4; 1 ≤ order ≤ 1000).
-    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
-    pub order: usize,
+    /// Order of the Taylor series columns (first order; the paper's is 4, the default;
+    /// 1 ≤ order ≤ 1000).
+    #[arg(long, value_parser = parse_count, allow_negative_numbers = true)]
+    pub order: Option<usize>,
+    /// The closure: the paper's first order (eq:A,B 1, eq:A,B 2) or the screened two-point
+    /// approximation Γ ≈ q⁴ √C (A − ln q)^β (1 + Bq), fixed by collocation (conserved noise).
+    #[arg(long, value_enum, default_value_t = super::ClosureArg::First)]
+    pub closure: super::ClosureArg,
+    /// Out-of-plane components d_c >= 1 of the screened closure (β = 2/(4 + d_c)).
+    #[arg(long, allow_negative_numbers = true, value_name = "D")]
+    pub components: Option<f64>,
     /// Also write the table as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,

@@ -436,6 +436,65 @@ impl Anderson {
     }
 }
 
+/// The screened map T on trial functions: one bubble and one kernel sweep on the grid of a
+/// problem, its geometry built once. What the two-point approximation's collocation evaluates
+/// (Γ there is a closed form, not a grid solution).
+pub struct ScreenedMap {
+    problem: ScreenedProblem,
+    setup: Setup,
+}
+
+impl ScreenedMap {
+    /// The map of `p` (its g, noise, components, screening and grid; tol and sweeps unused).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for a bad field.
+    pub fn new(p: ScreenedProblem) -> Result<Self> {
+        p.validate()?;
+        Ok(ScreenedMap {
+            setup: Setup::new(&p),
+            problem: p,
+        })
+    }
+
+    /// The ln q of the grid's nodes, from below q_min up to 0.
+    pub fn ln_q(&self) -> Vec<f64> {
+        (0..self.setup.t.y.len())
+            .map(|i| self.setup.t.node(i))
+            .collect()
+    }
+
+    /// ln T(Γ) − ln Γ at each of `ln_q` (≤ 0; interpolated between nodes) for
+    /// Γ = exp(`ln_gamma`(ln q)) at coupling `g` (the map's own g is not used).
+    pub fn residual_at(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64, ln_q: &[f64]) -> Vec<f64> {
+        let r = Uniform {
+            y: self.residual_g(g, ln_gamma),
+            ..self.setup.t.clone()
+        };
+        ln_q.iter().map(|&t| r.at(t.min(0.0))).collect()
+    }
+
+    /// ln T(Γ) − ln Γ at every node for Γ = exp(`ln_gamma`(ln q)).
+    pub fn residual(&self, ln_gamma: &dyn Fn(f64) -> f64) -> Vec<f64> {
+        self.residual_g(self.problem.g, ln_gamma)
+    }
+
+    fn residual_g(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64) -> Vec<f64> {
+        let p = &ScreenedProblem { g, ..self.problem };
+        let mut lg = self.setup.t.clone();
+        for i in 0..lg.y.len() {
+            lg.y[i] = ln_gamma(lg.node(i));
+        }
+        let lt = if p.screening > 0.0 {
+            let pm = bubble(p, &self.setup, &lg);
+            apply(p, &self.setup, &lg, Some(&rho_of(p, &self.setup.m, &pm)))
+        } else {
+            apply(p, &self.setup, &lg, None)
+        };
+        lt.iter().zip(&lg.y).map(|(t, x)| t - x).collect()
+    }
+}
+
 impl ScreenedGamma {
     /// Solve `p` from the first order's solution: Anderson acceleration of the damped fixed
     /// point ln Γ ← ln Γ + ½(ln T(Γ) − ln Γ).

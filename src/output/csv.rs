@@ -14,6 +14,35 @@ pub fn ab_csv(t: &AbTable) -> String {
     tab.csv()
 }
 
+/// `ab --closure screened` as CSV: the constants, their error against the screened continuum
+/// and the first order's A, B (empty past its fold).
+pub fn screened_ab_csv(t: &crate::ab::screened::ScreenedAbTable) -> String {
+    let o = |x: Option<f64>| x.map(exact).unwrap_or_default();
+    let mut tab = Table::new([
+        "g",
+        "C",
+        "A",
+        "B",
+        "residual",
+        "max_rel_err",
+        "A_first",
+        "B_first",
+    ]);
+    for r in &t.points {
+        tab.push([
+            exact(r.g),
+            exact(r.c),
+            exact(r.a),
+            exact(r.b),
+            exact(r.residual),
+            exact(r.max_rel_err),
+            o(r.a_first),
+            o(r.b_first),
+        ]);
+    }
+    tab.csv()
+}
+
 /// The continuum comparison as CSV: q and Γ from every route (empty where a route does not
 /// apply).
 pub fn continuum_csv(c: &Comparison) -> String {

@@ -104,3 +104,71 @@ fn the_readable_table_names_the_closure() {
         "{s}"
     );
 }
+
+#[test]
+fn the_screened_continuum_carries_its_two_point_approximation() {
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "0.1",
+        "--closure",
+        "screened",
+        "--points",
+        "40",
+        "--json",
+    ]);
+    let e = v["max_rel_err"]["screened_two_point"].as_f64().unwrap();
+    let mut worst: f64 = 0.0;
+    for p in v["points"].as_array().unwrap() {
+        let (s, a) = (
+            p["screened"].as_f64().unwrap(),
+            p["screened_two_point"].as_f64().unwrap(),
+        );
+        worst = worst.max((a / s - 1.0).abs());
+    }
+    assert!((worst - e).abs() < 1e-15 && e < 0.06, "{worst} {e}");
+    // White noise has no two-point form (its Γ is the SCSA's power law): null, not a number.
+    let w = json_of(&[
+        "continuum",
+        "--g",
+        "0.1",
+        "--closure",
+        "screened",
+        "--noise",
+        "white",
+        "--points",
+        "4",
+        "--json",
+    ]);
+    assert!(w["max_rel_err"]["screened_two_point"].is_null());
+    assert!(w["points"][0]["screened_two_point"].is_null());
+}
+
+#[test]
+fn ab_with_the_screened_closure_gives_constants_the_fold_and_refuses_what_it_lacks() {
+    let v = json_of(&["ab", "--closure", "screened", "--g", "0", "0.5", "--json"]);
+    assert_eq!(v["closure"], "screened");
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 2);
+    for p in pts {
+        assert!(p["max_rel_err"].as_f64().unwrap() < 0.06);
+        // The first order's A, B beside them are its own branch's roots.
+        let g = p["g"].as_f64().unwrap();
+        let f = fvk_sce::ab::Branch::new().unwrap().solve(g).unwrap();
+        assert_eq!(p["A_first"].as_f64().unwrap(), f.a);
+    }
+    let gf = v["fold"]["g"].as_f64().unwrap();
+    assert!(gf > 0.5 && gf < 1.0);
+    refuses(
+        &["ab", "--closure", "screened", "--g", "2"],
+        &["--g", "fold"],
+    );
+    refuses(
+        &["ab", "--closure", "screened", "--g", "0", "--order", "6"],
+        &["--order", "first"],
+    );
+    refuses(
+        &["ab", "--g", "0", "--components", "2"],
+        &["--components", "screened"],
+    );
+}

@@ -16,7 +16,6 @@
 //! roots the Newton continuation finds.
 
 pub mod branch;
-pub mod screened;
 pub mod series;
 
 pub use branch::{Branch, Fold};

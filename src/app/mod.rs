@@ -120,7 +120,7 @@ fn ab(a: AbArgs) -> Result<()> {
 }
 
 fn ab_screened(a: &AbArgs) -> Result<()> {
-    use fvk_sce::ab::screened::ScreenedAbTable;
+    use fvk_sce::continuum::screened_two_point::ScreenedAbTable;
     if let Some(k) = a.order {
         return Err(Error::bad(Param::Order, k, Range::FirstOnly));
     }
@@ -129,10 +129,6 @@ fn ab_screened(a: &AbArgs) -> Result<()> {
         return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
     }
     let d = a.components.unwrap_or(1.0);
-    eprintln!(
-        "ab --closure screened: the fold, then {} coupling(s) (about 1 s each)",
-        gs.len()
-    );
     let table = ScreenedAbTable::compute(&gs, d)?;
     if let Some(path) = &a.csv {
         write_file(path, &fvk_sce::output::csv::screened_ab_csv(&table))?;

@@ -36,7 +36,7 @@ pub fn ab(table: &AbTable, order: usize) {
 }
 
 /// `ab --closure screened`: the constants, their error, the first order's beside them.
-pub fn ab_screened(t: &fvk_sce::ab::screened::ScreenedAbTable) {
+pub fn ab_screened(t: &fvk_sce::continuum::screened_two_point::ScreenedAbTable) {
     let o = |x: Option<f64>| x.map(|v| sig(v, 8)).unwrap_or_else(|| "-".into());
     let mut tab = Table::new([
         "g",
@@ -153,14 +153,21 @@ pub fn continuum_screened(c: &fvk_sce::continuum::screened_table::ScreenedCompar
         "screened",
         "screened/exact",
         "P = Pi/m^4",
+        "two-point",
+        "two-point err",
     ]);
     for r in for_people(&c.points) {
+        let tp = r.screened_two_point;
         t.push([
             sig(r.q, 6),
             sig(r.exact, 10),
             sig(r.screened, 10),
             sig(r.screened / r.exact, 6),
             sig(r.screening, 6),
+            tp.map_or("-".into(), |v| sig(v, 8)),
+            tp.map_or("-".into(), |v| {
+                format!("{:.2} %", 100.0 * (v / r.screened - 1.0))
+            }),
         ]);
     }
     println!(
@@ -181,6 +188,20 @@ pub fn continuum_screened(c: &fvk_sce::continuum::screened_table::ScreenedCompar
         "local exponent d ln Gamma/d ln q at q_min: {:.5}; largest |screened/exact - 1|: {:.4}",
         c.exponent_at_q_min, c.max_rel_diff
     );
+    match (c.two_point, c.max_rel_err.screened_two_point) {
+        (Some(tp), Some(e)) => println!(
+            "screened two-point q⁴√C(A − ln q)^{:.4}(1 + Bq): C = {:.6}, A = {:.6}, B = {:.6}; \
+             largest error {:.2} %",
+            tp.beta,
+            tp.c,
+            tp.a,
+            tp.b,
+            100.0 * e
+        ),
+        _ => println!(
+            "screened two-point: not defined here (white noise, or g past its branch's fold: 0.883 at d_c = 1)"
+        ),
+    }
 }
 
 /// `continuum`: at most ~25 rows of Γ(q) by every route, the errors and the run times.

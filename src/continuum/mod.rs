@@ -3,7 +3,8 @@
 //! ([`residual`]), and the paper's approximations measured against the exact answer. With white
 //! noise (the thermal sheet, THEORY.md §10) the equation is another one, solved in [`white`].
 //! The response-screened SCE's continuum (THEORY.md §9) is [`screened`], tabulated beside the
-//! first order by [`screened_table`].
+//! first order by [`screened_table`], and approximated in the paper's two-point form by
+//! [`screened_two_point`].
 
 pub mod exact;
 
@@ -12,6 +13,7 @@ pub mod residual;
 pub mod screened;
 mod screened_quad;
 pub mod screened_table;
+pub mod screened_two_point;
 mod shoot_core;
 pub mod shooting;
 pub mod white;

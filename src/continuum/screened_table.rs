@@ -20,6 +20,15 @@ pub struct ScreenedPoint {
     pub screened: f64,
     /// P = Π/m⁴ of the screened solution at m = q/Λ (the screening's strength there).
     pub screening: f64,
+    /// The screened two-point approximation (conserved noise, g below its fold; else `None`).
+    pub screened_two_point: Option<f64>,
+}
+
+/// The largest relative errors over the grid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ScreenedMaxRelErr {
+    /// |screened two-point/screened − 1| (`None` where the approximation is not defined).
+    pub screened_two_point: Option<f64>,
 }
 
 /// The screened continuum on a grid, with the first order beside it.
@@ -50,7 +59,12 @@ pub struct ScreenedComparison {
     pub points: Vec<ScreenedPoint>,
     /// max over the grid of |screened/exact − 1|: how far the screening moves Γ.
     pub max_rel_diff: f64,
-    /// Wall time of the screened solve, seconds.
+    /// The approximations' largest errors against the screened solution.
+    pub max_rel_err: ScreenedMaxRelErr,
+    /// The constants of the screened two-point approximation (`None` for white noise or past
+    /// the fold).
+    pub two_point: Option<super::screened_two_point::ScreenedTwoPoint>,
+    /// Wall time of the screened solve and the two-point constants, seconds.
     pub seconds: f64,
 }
 
@@ -81,6 +95,12 @@ impl ScreenedComparison {
         prob.q_min = prob.q_min.min(q_min / lam);
         let t = std::time::Instant::now();
         let s = ScreenedGamma::solve(prob)?;
+        // The two-point form is the conserved noise's (white noise's Γ is a power law, the SCSA);
+        // past the fold there is none.
+        let two_point = match noise {
+            Noise::Conserved => super::screened_two_point::screened_two_point(p.g, components).ok(),
+            Noise::White => None,
+        };
         let seconds = t.elapsed().as_secs_f64();
         let scale = match noise {
             Noise::Conserved => 1.0,
@@ -105,6 +125,7 @@ impl ScreenedComparison {
                     exact: exact(q),
                     screened: scale * s.gamma(x),
                     screening: s.screening(x),
+                    screened_two_point: two_point.map(|tp| tp.gamma(q, lam)),
                 }
             })
             .collect();
@@ -113,6 +134,13 @@ impl ScreenedComparison {
             .filter(|p| p.exact > 0.0)
             .map(|p| (p.screened / p.exact - 1.0).abs())
             .fold(0.0, f64::max);
+        let max_rel_err = ScreenedMaxRelErr {
+            screened_two_point: two_point.map(|_| {
+                pts.iter()
+                    .filter_map(|p| p.screened_two_point.map(|a| (a / p.screened - 1.0).abs()))
+                    .fold(0.0, f64::max)
+            }),
+        };
         Ok(ScreenedComparison {
             closure: "screened",
             noise,
@@ -126,6 +154,8 @@ impl ScreenedComparison {
             residual: s.residual,
             points: pts,
             max_rel_diff,
+            max_rel_err,
+            two_point,
             seconds,
         })
     }

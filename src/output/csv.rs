@@ -16,7 +16,7 @@ pub fn ab_csv(t: &AbTable) -> String {
 
 /// `ab --closure screened` as CSV: the constants, their error against the screened continuum
 /// and the first order's A, B (empty past its fold).
-pub fn screened_ab_csv(t: &crate::ab::screened::ScreenedAbTable) -> String {
+pub fn screened_ab_csv(t: &crate::continuum::screened_two_point::ScreenedAbTable) -> String {
     let o = |x: Option<f64>| x.map(exact).unwrap_or_default();
     let mut tab = Table::new([
         "g",
@@ -72,9 +72,15 @@ pub fn continuum_csv(c: &Comparison) -> String {
 
 /// The screened continuum's table as CSV: q, the first order's exact Γ, the screened Γ, P.
 pub fn screened_continuum_csv(c: &crate::continuum::screened_table::ScreenedComparison) -> String {
-    let mut tab = Table::new(["q", "exact", "screened", "screening"]);
+    let mut tab = Table::new(["q", "exact", "screened", "screening", "screened_two_point"]);
     for r in &c.points {
-        tab.push([r.q, r.exact, r.screened, r.screening].map(exact));
+        tab.push([
+            exact(r.q),
+            exact(r.exact),
+            exact(r.screened),
+            exact(r.screening),
+            r.screened_two_point.map(exact).unwrap_or_default(),
+        ]);
     }
     tab.csv()
 }

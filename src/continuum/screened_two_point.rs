@@ -13,7 +13,7 @@
 //! forward-difference Jacobian, each residual one sweep of [`ScreenedMap`] (a grid to q = 1e-3:
 //! T at q ≥ 1/8 depends on Γ below it only through integrals that converge like q⁴ there).
 
-use crate::continuum::screened::{ScreenedMap, ScreenedProblem};
+use super::screened::{ScreenedGamma, ScreenedMap, ScreenedProblem};
 use crate::error::{Error, Param, Range, Reached, Result};
 use crate::model::Noise;
 use serde::Serialize;
@@ -301,7 +301,7 @@ impl ScreenedBranch {
 }
 
 /// The screened two-point approximation of `g` on its own: Newton from the default start, and
-/// where that stalls continued from g = 0 in steps of ≤ 0.1.
+/// where that stalls continued from g = 0 in steps of ≤ 0.25.
 ///
 /// # Errors
 /// As [`ScreenedBranch::solve`] (past the fold, g ≈ 0.883 at d_c = 1, there is no root).
@@ -310,7 +310,7 @@ pub fn screened_two_point(g: f64, components: f64) -> Result<ScreenedTwoPoint> {
     if let Ok(r) = br.solve(g, None) {
         return Ok(r.constants);
     }
-    let steps = (g / 0.1).ceil().max(1.0) as usize;
+    let steps = (g / 0.25).ceil().max(1.0) as usize;
     let mut last = None;
     for k in 1..=steps {
         let gk = g * k as f64 / steps as f64;
@@ -320,13 +320,8 @@ pub fn screened_two_point(g: f64, components: f64) -> Result<ScreenedTwoPoint> {
 }
 
 /// max over `points` log-spaced q ∈ [`q_min`, 1] of |approximation/solution − 1|.
-pub fn max_rel_err(
-    tp: &ScreenedTwoPoint,
-    sol: &crate::continuum::screened::ScreenedGamma,
-    q_min: f64,
-    points: usize,
-) -> f64 {
-    crate::continuum::log_grid(q_min, 1.0, points)
+pub fn max_rel_err(tp: &ScreenedTwoPoint, sol: &ScreenedGamma, q_min: f64, points: usize) -> f64 {
+    super::log_grid(q_min, 1.0, points)
         .into_iter()
         .map(|q| (tp.gamma(q, 1.0) / sol.gamma(q) - 1.0).abs())
         .fold(0.0, f64::max)
@@ -348,7 +343,7 @@ pub struct ScreenedAbRow {
     pub b: f64,
     /// Newton's last max |ln T − ln Γ| at the collocation points.
     pub residual: f64,
-    /// max over q ∈ [1e-6, 1] (61 points) of |approximation/solution − 1| against the screened
+    /// max over q ∈ [1e-6, 1] (200 log-spaced points, as `continuum`) of |approximation/solution − 1| against the screened
     /// continuum solution.
     pub max_rel_err: f64,
     /// The first order's A on its branch (`None` past its fold, g > 0.912).
@@ -403,14 +398,14 @@ impl ScreenedAbTable {
                 g_end: fold.g,
             });
         }
-        let first = super::Branch::new()?;
+        let first = crate::ab::Branch::new()?;
         let mut rows = Vec::new();
         for (g, root) in br.trace(gs) {
             let root = root?;
             let tp = root.constants;
             let mut p = ScreenedProblem::new(g, Noise::Conserved);
             p.components = components;
-            let sol = crate::continuum::screened::ScreenedGamma::solve(p)?;
+            let sol = ScreenedGamma::solve(p)?;
             let f = first.solve(g).ok();
             rows.push(ScreenedAbRow {
                 g,
@@ -418,7 +413,7 @@ impl ScreenedAbTable {
                 a: tp.a,
                 b: tp.b,
                 residual: root.residual,
-                max_rel_err: max_rel_err(&tp, &sol, 1e-6, 61),
+                max_rel_err: max_rel_err(&tp, &sol, 1e-6, 200),
                 a_first: f.map(|f| f.a),
                 b_first: f.map(|f| f.b),
             });

@@ -4,7 +4,8 @@ random forcing (overdamped dynamic Föppl-von Kármán), from Python.
 The same Rust library as the ``fvk-sce`` command-line tool, called in-process: numpy arrays in
 and out, no second implementation. Functions:
 
-    ab(g)                    (A, B) of the two-point approximation (eq:A,B 1, eq:A,B 2)
+    ab(g, closure=)          (A, B) of the two-point approximation (eq:A,B 1, eq:A,B 2);
+                             (C, A, B) of the screened one
     fold()                   the ends of the physical (A, B) branch (g = 0.91197, -0.55931)
     series(order)            Taylor coefficients of A(g), B(g) and their radius
     coupling(...)            g from a sheet's material constants (SI)

@@ -23,61 +23,153 @@ pub fn branch() -> PyResult<&'static Branch> {
     Ok(BRANCH.get_or_init(|| b))
 }
 
-/// The two-point approximation's (A, B) at coupling g on the physical branch: the root of the
-/// paper's (A, B) system (`eq:A,B 1`, `eq:A,B 2`) continued from g = 0 (`fig:A B plot`).
+/// The two-point approximation's constants at coupling g on the physical branch.
+///
+/// With ``closure="first"`` (the default) the paper's (A, B): the root of `eq:A,B 1`,
+/// `eq:A,B 2` continued from g = 0 (`fig:A B plot`). With ``closure="screened"`` the screened
+/// two-point approximation Γ ≈ q⁴ √C (A − ln q)^β (1 + Bq), β = 2/(4 + d_c), its constants
+/// fixed by collocation of the screened continuum equation at q/Λ = 1, 1/2, 1/8 (as
+/// ``fvk-sce ab --closure screened``; conserved noise); about 0.3 s per g.
 ///
 /// Parameters
 /// ----------
 /// g : float or array_like
-///     Dimensionless coupling, g_end_negative <= g <= g_fold, i.e. about
+///     Dimensionless coupling. First order: g_end_negative <= g <= g_fold, i.e. about
 ///     -0.5593055140119653 <= g <= 0.9119693725168053 (see `fold()`); the branch ends at its
-///     two folds.
+///     two folds. Screened: 0 <= g <= its fold (0.8834 at d_c = 1).
+/// closure : {"first", "screened"}
+///     Which closure's approximation.
+/// components : float, optional
+///     Out-of-plane components d_c >= 1 (screened closure only; default 1).
 ///
 /// Returns
 /// -------
-/// (A, B) : tuple of floats, or of ndarrays of g's shape when g is an array.
+/// (A, B) : tuple of floats, or of ndarrays of g's shape when g is an array (first order).
 ///     A(0) = 0.13741176714709583, B(0) = -0.26540883991488907.
+/// (C, A, B) : the same for the screened closure.
 ///
 /// Raises
 /// ------
 /// ValueError
-///     g not finite or beyond the branch (the message gives the valid range).
+///     g not finite or beyond the branch (the message gives the valid range); components with
+///     the first order, or d_c < 1.
 #[pyfunction]
-#[pyo3(signature = (g))]
-fn ab(py: Python<'_>, g: &Bound<'_, PyAny>) -> PyResult<PyObject> {
-    let br = branch()?;
-    if is_scalar(g) {
-        let x: f64 = g.extract()?;
-        let p = br.solve(x).map_err(to_pyerr)?;
-        return (p.a, p.b).into_py_any(py);
-    }
-    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = g.extract().map_err(|_| {
-        invalid(
-            "g",
-            g.repr().map(|r| r.to_string()).unwrap_or_default(),
-            "must be a real number or an array of them",
-        )
-    })?;
-    let view = arr.as_array();
-    let shape = view.raw_dim();
-    let res: fvk_sce::Result<(Vec<f64>, Vec<f64>)> = py.allow_threads(|| {
-        let mut a = Vec::with_capacity(view.len());
-        let mut b = Vec::with_capacity(view.len());
-        for &x in view.iter() {
-            let p = br.solve(x)?;
-            a.push(p.a);
-            b.push(p.b);
+#[pyo3(signature = (g, closure = "first", components = None))]
+fn ab(
+    py: Python<'_>,
+    g: &Bound<'_, PyAny>,
+    closure: &str,
+    components: Option<f64>,
+) -> PyResult<PyObject> {
+    let screened =
+        crate::convert::choice("closure", closure, &[("first", false), ("screened", true)])?;
+    if !screened {
+        if let Some(d) = components {
+            return Err(invalid(
+                "components",
+                fvk_sce::error::Short(d),
+                "is defined only for the screened closure (closure = screened)",
+            ));
         }
-        Ok((a, b))
-    });
-    let (a, b) = res.map_err(to_pyerr)?;
-    let a = ArrayD::from_shape_vec(shape.clone(), a)
-        .expect("shape")
-        .into_pyarray(py);
-    let b = ArrayD::from_shape_vec(shape, b)
-        .expect("shape")
-        .into_pyarray(py);
-    (a, b).into_py_any(py)
+    }
+    let scalar = is_scalar(g);
+    let (xs, shape): (Vec<f64>, Option<numpy::ndarray::IxDyn>) = if scalar {
+        (vec![g.extract()?], None)
+    } else {
+        let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = g.extract().map_err(|_| {
+            invalid(
+                "g",
+                g.repr().map(|r| r.to_string()).unwrap_or_default(),
+                "must be a real number or an array of them",
+            )
+        })?;
+        let view = arr.as_array();
+        (view.iter().copied().collect(), Some(view.raw_dim()))
+    };
+    let cols: Vec<Vec<f64>> = if screened {
+        let d = components.unwrap_or(1.0);
+        let t = py
+            .allow_threads(|| screened_constants(&xs, d))
+            .map_err(to_pyerr)?;
+        vec![t.0, t.1, t.2]
+    } else {
+        let br = branch()?;
+        let res: fvk_sce::Result<(Vec<f64>, Vec<f64>)> = py.allow_threads(|| {
+            let mut a = Vec::with_capacity(xs.len());
+            let mut b = Vec::with_capacity(xs.len());
+            for &x in &xs {
+                let p = br.solve(x)?;
+                a.push(p.a);
+                b.push(p.b);
+            }
+            Ok((a, b))
+        });
+        let (a, b) = res.map_err(to_pyerr)?;
+        vec![a, b]
+    };
+    let Some(shape) = shape else {
+        return match cols.as_slice() {
+            [a, b] => (a[0], b[0]).into_py_any(py),
+            [c, a, b] => (c[0], a[0], b[0]).into_py_any(py),
+            _ => unreachable!("two or three columns"),
+        };
+    };
+    let arrays: Vec<_> = cols
+        .into_iter()
+        .map(|c| {
+            ArrayD::from_shape_vec(shape.clone(), c)
+                .expect("shape")
+                .into_pyarray(py)
+        })
+        .collect();
+    match arrays.as_slice() {
+        [a, b] => (a, b).into_py_any(py),
+        [c, a, b] => (c, a, b).into_py_any(py),
+        _ => unreachable!("two or three columns"),
+    }
+}
+
+/// (C, A, B) of the screened two-point approximation at every g, continued along the branch in
+/// increasing g; a g past the fold is reported as beyond the branch.
+fn screened_constants(gs: &[f64], d: f64) -> fvk_sce::Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    use fvk_sce::continuum::screened_two_point::ScreenedBranch;
+    use fvk_sce::error::{Error, Param, Range};
+    if let Some(&g) = gs.iter().find(|g| !(g.is_finite() && **g >= 0.0)) {
+        return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
+    }
+    let br = ScreenedBranch::new(d)?;
+    let mut traced = Vec::new();
+    for (g, r) in br.trace(gs) {
+        match r {
+            Ok(r) => traced.push((g, r.constants)),
+            Err(e) => {
+                let fold = br.fold()?.constants.g;
+                return Err(if g > fold {
+                    Error::BeyondBranch {
+                        g,
+                        g_min: 0.0,
+                        g_max: fold,
+                        end: "upper fold",
+                        g_end: fold,
+                    }
+                } else {
+                    e
+                });
+            }
+        }
+    }
+    let at = |g: f64| {
+        traced
+            .iter()
+            .find(|(x, _)| x.to_bits() == g.to_bits())
+            .map(|(_, c)| *c)
+            .expect("traced every g")
+    };
+    Ok((
+        gs.iter().map(|&g| at(g).c).collect(),
+        gs.iter().map(|&g| at(g).a).collect(),
+        gs.iter().map(|&g| at(g).b).collect(),
+    ))
 }
 
 /// The two ends of the physical (A, B) branch, where its Jacobian is singular: the upper fold

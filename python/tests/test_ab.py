@@ -102,3 +102,30 @@ def test_docstrings():
         assert doc and len(doc) > 100, name
     assert "eq:A,B 1" in fvk_sce.ab.__doc__
     assert "eq:disc integ equ" in fvk_sce.lattice.__doc__
+
+
+def test_screened_constants_match_cli_and_approximate_the_screened_continuum():
+    gs = [0.0, 0.3]
+    doc = cli_json("ab", "--closure", "screened", "--g", *gs)
+    c, a, b = fvk_sce.ab(np.array(gs), closure="screened")
+    assert list(c) == [r["C"] for r in doc["points"]]
+    assert list(a) == [r["A"] for r in doc["points"]]
+    assert list(b) == [r["B"] for r in doc["points"]]
+    # The approximation they define, against the screened continuum solved on its own grid.
+    cont = fvk_sce.continuum(0.3, closure="screened", points=30)
+    q = cont["q"]
+    beta = 2.0 / 5.0
+    approx = q**4 * np.sqrt(c[1]) * (a[1] - np.log(q)) ** beta * (1.0 + b[1] * q)
+    assert np.max(np.abs(approx / cont["screened"] - 1.0)) < 0.06
+    assert np.allclose(approx, cont["screened_two_point"], rtol=1e-12)
+
+
+def test_screened_ab_refuses_what_it_lacks():
+    with pytest.raises(fvk_sce.InvalidArgument) as e:
+        fvk_sce.ab(0.1, components=2.0)
+    assert e.value.param == "components"
+    with pytest.raises(ValueError, match="fold"):
+        fvk_sce.ab(2.0, closure="screened")
+    with pytest.raises(fvk_sce.InvalidArgument) as e:
+        fvk_sce.ab(0.1, closure="third")
+    assert e.value.param == "closure"

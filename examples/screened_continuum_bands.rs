@@ -1,0 +1,161 @@
+//! The screened continuum against the simulation, band by band: how much of the screened
+//! lattice's accuracy survives the continuum limit (the question the paper asked of its first
+//! order). For every disk cell of the validity map (docs/validity_map.csv and
+//! docs/validity_map_large.csv, conserved noise) and each band, the miss S_pred/S_sim − 1 of
+//!
+//! - the lattice closures (first order, screened), from the map;
+//! - their continua, n_max⁴ Γ(|n|/n_max): the exact first order and the screened continuum;
+//! - the screened two-point approximation (g below its fold).
+//!
+//! A continuum's miss is (1 + m)(1 + c) − 1, m the lattice closure's miss and
+//! c = ⟨Γ_lattice/Γ_continuum⟩ − 1 over the band's modes (S ∝ 1/Γ), its error m's times (1 + c).
+//! Writes docs/screened_continuum_bands.csv and prints the table.
+//!
+//! `cargo run --release --example screened_continuum_bands` (about 10 s).
+
+use fvk_sce::continuum::screened::{ScreenedGamma, ScreenedProblem};
+use fvk_sce::continuum::screened_two_point::{screened_two_point, ScreenedTwoPoint};
+use fvk_sce::continuum::ExactGamma;
+use fvk_sce::lattice::{sce_gamma_with, Closure, LatticeProblem};
+use fvk_sce::model::{Model, Noise};
+use fvk_sce::modes::{ModeKind, ModeSet};
+use fvk_sce::output::table::Table;
+use std::collections::BTreeMap;
+
+#[path = "common/map.rs"]
+mod map;
+
+/// ⟨Γ_lattice/Γ_continuum⟩ − 1 over the modes with lo ≤ |n| < hi (hi included at n_max).
+fn offset(ms: &ModeSet, lat: &[f64], cont: &dyn Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+    let last = (hi - ms.n_max()).abs() < 1e-6;
+    let (mut s, mut k) = (0.0, 0usize);
+    for (x, y) in ms.modes() {
+        let r = ((x * x + y * y) as f64).sqrt();
+        if r >= lo - 1e-9 && (r < hi || last) {
+            s += lat[ms.index(x, y)] / cont(r);
+            k += 1;
+        }
+    }
+    s / k as f64 - 1.0
+}
+
+fn main() {
+    let mut bands = map::read_map("docs/validity_map.csv").expect("docs/validity_map.csv");
+    bands.extend(map::read_map("docs/validity_map_large.csv").expect("the larger cells"));
+    bands.retain(|b| b.modes == "disk" && [0.0, 0.1, 1.0].contains(&b.g) && b.screened.is_some());
+    // One continuum solve (and two-point constants) per g.
+    let mut conts: BTreeMap<u64, (ScreenedGamma, Option<ScreenedTwoPoint>)> = BTreeMap::new();
+    for b in &bands {
+        conts.entry(b.g.to_bits()).or_insert_with(|| {
+            let s = ScreenedGamma::solve(ScreenedProblem::new(b.g, Noise::Conserved)).unwrap();
+            (s, screened_two_point(b.g, 1.0).ok())
+        });
+    }
+    // One lattice solve per cell and closure.
+    // (g, N) → max |miss| over bands with |n| ≥ 2 of the five predictions.
+    let mut worst: BTreeMap<(u64, usize), [f64; 5]> = BTreeMap::new();
+    let mut lats: BTreeMap<(u64, usize), (ModeSet, Vec<f64>, Vec<f64>)> = BTreeMap::new();
+    let mut tab = Table::new([
+        "g",
+        "n",
+        "n_lo",
+        "n_hi",
+        "first_lattice",
+        "first_continuum",
+        "screened_lattice",
+        "screened_continuum",
+        "screened_two_point",
+        "err",
+    ]);
+    println!(
+        "| g | N | band | first: lattice | first: continuum | screened: lattice | screened: continuum | screened two-point |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for b in &bands {
+        let (ms, lf, ls) = lats.entry((b.g.to_bits(), b.n)).or_insert_with(|| {
+            let ms = ModeSet::new(ModeKind::Disk, b.n).unwrap();
+            let model: LatticeProblem =
+                Model::with_noise(b.g, ms.clone(), Noise::Conserved).unwrap();
+            let f = sce_gamma_with(&model, Closure::First).unwrap();
+            let s = sce_gamma_with(&model, Closure::Screened).unwrap();
+            (ms, f, s)
+        });
+        let nm = ms.n_max();
+        let (sc, tp) = &conts[&b.g.to_bits()];
+        let ex = ExactGamma::new(b.g, 1.0);
+        let (mf, ef) = map::miss(b.first);
+        let (msc, es) = map::miss(b.screened.unwrap());
+        let cf = offset(ms, lf, &|r| nm.powi(4) * ex.gamma(r / nm), b.n_lo, b.n_hi);
+        let cs = offset(ms, ls, &|r| nm.powi(4) * sc.gamma(r / nm), b.n_lo, b.n_hi);
+        let ct = tp.map(|t| {
+            offset(
+                ms,
+                ls,
+                &|r| nm.powi(4) * t.gamma(r / nm, 1.0),
+                b.n_lo,
+                b.n_hi,
+            )
+        });
+        let cont = |m: f64, c: f64| (1.0 + m) * (1.0 + c) - 1.0;
+        let (first_c, scr_c) = (cont(mf, cf), cont(msc, cs));
+        let tp_c = ct.map(|c| cont(msc, c));
+        if b.n_lo >= 2.0 - 1e-9 {
+            let w = worst.entry((b.g.to_bits(), b.n)).or_insert([0.0; 5]);
+            for (k, x) in [mf, first_c, msc, scr_c, tp_c.unwrap_or(f64::NAN)]
+                .into_iter()
+                .enumerate()
+            {
+                w[k] = w[k].max(x.abs());
+            }
+            if tp_c.is_none() {
+                w[4] = f64::NAN; // past the two-point branch's fold
+            }
+        }
+        let pc = |x: f64, e: f64| format!("{:+.1} ± {:.1} %", 100.0 * x, 100.0 * e);
+        println!(
+            "| {} | {} | {}–{} | {} | {} | {} | {} | {} |",
+            b.g,
+            b.n,
+            b.n_lo,
+            b.n_hi,
+            pc(mf, ef),
+            pc(first_c, ef * (1.0 + cf)),
+            pc(msc, es),
+            pc(scr_c, es * (1.0 + cs)),
+            tp_c.map_or("–".into(), |x| pc(x, es * (1.0 + ct.unwrap()))),
+        );
+        tab.push([
+            b.g.to_string(),
+            b.n.to_string(),
+            b.n_lo.to_string(),
+            b.n_hi.to_string(),
+            format!("{mf:.6}"),
+            format!("{first_c:.6}"),
+            format!("{msc:.6}"),
+            format!("{scr_c:.6}"),
+            tp_c.map_or(String::new(), |x| format!("{x:.6}")),
+            format!("{es:.6}"),
+        ]);
+    }
+    println!("\nmax |miss| over bands |n| ≥ 2, %:\n");
+    println!("| g | N | first: lattice | first: continuum | screened: lattice | screened: continuum | screened two-point |");
+    println!("|---|---|---|---|---|---|---|");
+    for ((g, n), w) in &worst {
+        let c: Vec<String> = w
+            .iter()
+            .map(|x| {
+                if x.is_nan() {
+                    "–".into()
+                } else {
+                    format!("{:.1}", 100.0 * x)
+                }
+            })
+            .collect();
+        println!("| {} | {n} | {} |", f64::from_bits(*g), c.join(" | "));
+    }
+    fvk_sce::output::write_file(
+        std::path::Path::new("docs/screened_continuum_bands.csv"),
+        &tab.csv(),
+    )
+    .unwrap();
+}

@@ -25,6 +25,9 @@ use std::collections::BTreeMap;
 #[path = "common/map.rs"]
 mod map;
 
+/// A cell's mode set with its first-order and screened lattice Γ.
+type Cell = (ModeSet, Vec<f64>, Vec<f64>);
+
 /// ⟨Γ_lattice/Γ_continuum⟩ − 1 over the modes with lo ≤ |n| < hi (hi included at n_max).
 fn offset(ms: &ModeSet, lat: &[f64], cont: &dyn Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
     let last = (hi - ms.n_max()).abs() < 1e-6;
@@ -54,7 +57,7 @@ fn main() {
     // One lattice solve per cell and closure.
     // (g, N) → max |miss| over bands with |n| ≥ 2 of the five predictions.
     let mut worst: BTreeMap<(u64, usize), [f64; 5]> = BTreeMap::new();
-    let mut lats: BTreeMap<(u64, usize), (ModeSet, Vec<f64>, Vec<f64>)> = BTreeMap::new();
+    let mut lats: BTreeMap<(u64, usize), Cell> = BTreeMap::new();
     let mut tab = Table::new([
         "g",
         "n",

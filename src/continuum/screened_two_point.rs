@@ -352,6 +352,9 @@ pub struct ScreenedAbRow {
     /// The first order's B.
     #[serde(rename = "B_first")]
     pub b_first: Option<f64>,
+    /// The paper's two-point form with the first order's A, B against the exact first order, on
+    /// the same grid (`None` past its fold).
+    pub max_rel_err_first: Option<f64>,
 }
 
 /// `ab --closure screened`: the screened constants at each g, their error against the screened
@@ -416,6 +419,15 @@ impl ScreenedAbTable {
                 max_rel_err: max_rel_err(&tp, &sol, 1e-6, 200),
                 a_first: f.map(|f| f.a),
                 b_first: f.map(|f| f.b),
+                max_rel_err_first: f.map(|f| {
+                    let ex = super::ExactGamma::new(g, 1.0);
+                    super::log_grid(1e-6, 1.0, 200)
+                        .into_iter()
+                        .map(|q| {
+                            (q.powi(4) * super::two_point_u(f.a, f.b, q) / ex.gamma(q) - 1.0).abs()
+                        })
+                        .fold(0.0, f64::max)
+                }),
             });
         }
         let points = gs

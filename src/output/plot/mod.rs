@@ -14,7 +14,7 @@ pub use figures::dynamics::{decay_panels, rate_panels};
 pub use figures::lattice::{lattice_ab_panels, lattice_heatmap, lattice_rays};
 pub use figures::ode::ode_figure;
 pub use figures::screened::{screened_band_chart, screened_ray_panels};
-pub use figures::screened_continuum::screened_continuum_panels;
+pub use figures::screened_continuum::{screened_ab_panels, screened_continuum_panels};
 pub use figures::simulation::{sim_ab_panels, sim_structure_panels};
 pub use figures::structure_theory::structure_theory;
 pub use figures::thermal::{thermal_closures, thermal_exponent, thermal_regimes};

@@ -1,10 +1,12 @@
 //! Scene `screened-continuum`: the response-screened SCE in the continuum (docs/theory.md, "The
 //! screened continuum") beside the first order's exact solution, for conserved noise at three
 //! couplings and white noise (the SCSA), with how far the screening moves Γ and the white
-//! exponent against the published SCSA value.
+//! exponent against the published SCSA value; and the two-point approximations of both closures
+//! against g with their folds and errors.
 
-use super::{fixed, pct, Context, Scene, SceneOutput, SceneTable};
+use super::{fixed, pct, pct_abs, Context, Scene, SceneOutput, SceneTable};
 use crate::continuum::screened_table::ScreenedComparison;
+use crate::continuum::screened_two_point::ScreenedAbTable;
 use crate::continuum::ContinuumParams;
 use crate::error::Result;
 use crate::model::Noise;
@@ -21,6 +23,9 @@ const CASES: [(Noise, f64); 4] = [
     (Noise::Conserved, 1.0),
     (Noise::White, 0.1),
 ];
+/// The couplings of the two-point constants against g (the quick report: three of them).
+const AB_GS: [f64; 9] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8];
+const AB_GS_QUICK: [f64; 3] = [0.0, 0.4, 0.8];
 /// The grid's lower end, q/Λ, and its points.
 const Q_MIN: f64 = 1e-6;
 const POINTS: usize = 121;
@@ -35,12 +40,14 @@ impl Scene for ScreenedContinuum {
         "screened-continuum"
     }
 
-    fn inputs(&self, _quick: bool) -> serde_json::Value {
+    fn inputs(&self, quick: bool) -> serde_json::Value {
         let cases: Vec<_> = CASES
             .iter()
             .map(|(n, g)| json!({"noise": n, "g": g}))
             .collect();
-        json!({"cases": cases, "q_min": Q_MIN, "points": POINTS, "components": 1})
+        let ab_gs: &[f64] = if quick { &AB_GS_QUICK } else { &AB_GS };
+        json!({"cases": cases, "q_min": Q_MIN, "points": POINTS, "components": 1,
+               "two_point_gs": ab_gs})
     }
 
     fn run(&self, ctx: &Context<'_>) -> Result<SceneOutput> {
@@ -54,7 +61,15 @@ impl Scene for ScreenedContinuum {
                 POINTS,
             )?);
         }
+        let ab_gs: &[f64] = if ctx.quick { &AB_GS_QUICK } else { &AB_GS };
+        let ab = ScreenedAbTable::compute(ab_gs, 1.0)?;
         let mut o = SceneOutput::default();
+        o.save(
+            ctx.out,
+            "screened_ab.svg",
+            &plot::LineChart::render_panels(&plot::screened_ab_panels(&ab), 3)?,
+        )?;
+        o.save(ctx.out, "screened_ab.csv", &csv::screened_ab_csv(&ab))?;
         o.save(
             ctx.out,
             "screened_continuum.svg",
@@ -122,7 +137,46 @@ impl Scene for ScreenedContinuum {
             }));
         }
         o.tables.push(t);
-        o.numbers = json!({ "cases": nums });
+        let mut t2 = SceneTable::new(
+            "The two-point approximations: screened q⁴√C(A − ln q)^{2/5}(1 + Bq) by collocation \
+             at q/Λ = 1, 1/2, 1/8, and the paper's; largest error over q/Λ ∈ [1e-6, 1] against \
+             each one's own continuum",
+            [
+                "g",
+                "C",
+                "A",
+                "B",
+                "error (screened)",
+                "A (first)",
+                "B (first)",
+                "error (first)",
+            ],
+        );
+        for r in &ab.points {
+            t2.push([
+                r.g.to_string(),
+                format!("{:.4}", r.c),
+                format!("{:.4}", r.a),
+                format!("{:.4}", r.b),
+                format!("{} %", pct_abs(r.max_rel_err, 2)),
+                fixed(r.a_first, 4),
+                fixed(r.b_first, 4),
+                r.max_rel_err_first
+                    .map_or("–".into(), |e| format!("{} %", pct_abs(e, 2))),
+            ]);
+        }
+        t2.push([
+            format!("fold {:.4}", ab.fold.g),
+            format!("{:.4}", ab.fold.c),
+            format!("{:.4}", ab.fold.a),
+            format!("{:.4}", ab.fold.b),
+            "–".into(),
+            "–".into(),
+            "–".into(),
+            "–".into(),
+        ]);
+        o.tables.push(t2);
+        o.numbers = json!({ "cases": nums, "two_point": ab.points, "fold": ab.fold });
         Ok(o)
     }
 }

@@ -13,7 +13,7 @@ fn label(c: &ScreenedComparison) -> String {
 }
 
 /// Two panels: Γ(q)/q⁴ of both closures for the conserved cases (solid: screened, dashed:
-/// first order), and Γ_screened/Γ_first − 1 in per cent for every case.
+/// first order, dotted: the screened two-point approximation), and Γ_screened/Γ_first − 1 in per cent for every case.
 pub fn screened_continuum_panels(cs: &[ScreenedComparison]) -> Vec<LineChart> {
     let q_lo = cs
         .iter()
@@ -48,6 +48,19 @@ pub fn screened_continuum_panels(cs: &[ScreenedComparison]) -> Vec<LineChart> {
             style: Style::Dashed,
             color: i % 6,
         });
+        let tp: Vec<(f64, f64)> = c
+            .points
+            .iter()
+            .filter_map(|p| p.screened_two_point.map(|y| (p.q, y / p.q.powi(4))))
+            .collect();
+        if !tp.is_empty() {
+            u.push(Series {
+                label: format!("{}: screened two-point", label(c)),
+                points: tp,
+                style: Style::Dotted,
+                color: i % 6,
+            });
+        }
     }
     if !(u_lo.is_finite() && u_hi > u_lo) {
         (u_lo, u_hi) = (0.1, 10.0);
@@ -99,5 +112,89 @@ pub fn screened_continuum_panels(cs: &[ScreenedComparison]) -> Vec<LineChart> {
             x_log: true,
             y_log: false,
         },
+    ]
+}
+
+/// The two-point approximations of both closures against g: A, B (solid: screened, dashed:
+/// first order) and each one's largest error against its own continuum solution.
+pub fn screened_ab_panels(
+    t: &crate::continuum::screened_two_point::ScreenedAbTable,
+) -> Vec<LineChart> {
+    let col = |f: &dyn Fn(&crate::continuum::screened_two_point::ScreenedAbRow) -> Option<f64>| {
+        t.points
+            .iter()
+            .filter_map(|r| f(r).map(|y| (r.g, y)))
+            .collect::<Vec<_>>()
+    };
+    let g_hi = t
+        .fold
+        .g
+        .max(t.points.iter().map(|r| r.g).fold(0.0, f64::max));
+    let range = |s: &[Series]| {
+        let ys = s.iter().flat_map(|s| s.points.iter().map(|p| p.1));
+        let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+            (a.min(y), b.max(y))
+        });
+        let pad = 0.08 * (hi - lo).max(1e-3);
+        (lo - pad, hi + 3.0 * pad)
+    };
+    // Labelled in the legend's words: the chart draws a label right of its line.
+    let fold = vec![super::super::VLine {
+        x: t.fold.g,
+        label: "fold".into(),
+    }];
+    let pair = |name: &str, s: Vec<(f64, f64)>, f: Vec<(f64, f64)>| {
+        vec![
+            Series {
+                label: format!("{name}: screened (β = {:.2}, fold g = {:.3})", t.beta, t.fold.g),
+                points: s,
+                style: Style::LineCircles,
+                color: 1,
+            },
+            Series {
+                label: format!("{name}: first order (eq:A,B 1, eq:A,B 2)"),
+                points: f,
+                style: Style::Dashed,
+                color: 0,
+            },
+        ]
+    };
+    let a = pair("A", col(&|r| Some(r.a)), col(&|r| r.a_first));
+    let b = pair("B", col(&|r| Some(r.b)), col(&|r| r.b_first));
+    let e = vec![
+        Series {
+            label: "screened two-point vs screened continuum".into(),
+            points: col(&|r| Some(100.0 * r.max_rel_err)),
+            style: Style::LineCircles,
+            color: 1,
+        },
+        Series {
+            label: "paper's two-point vs exact first order".into(),
+            points: col(&|r| r.max_rel_err_first.map(|x| 100.0 * x)),
+            style: Style::Dashed,
+            color: 0,
+        },
+    ];
+    let chart = |title: &str, y_label: &str, series: Vec<Series>| LineChart {
+        title: title.into(),
+        x_label: "g".into(),
+        y_label: y_label.into(),
+        x_range: (0.0, (1.15 * g_hi).max(1.0)),
+        y_range: range(&series),
+        series,
+        vlines: fold.clone(),
+        error_bars: vec![],
+        legend: LegendPos::UpperLeft,
+        x_log: false,
+        y_log: false,
+    };
+    vec![
+        chart("A(g) of both two-point forms", "A", a),
+        chart("B(g)", "B", b),
+        chart(
+            "Largest error over q/Λ ∈ [1e-6, 1] against its own continuum",
+            "%",
+            e,
+        ),
     ]
 }

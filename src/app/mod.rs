@@ -157,6 +157,9 @@ fn fold(as_json: bool) -> Result<()> {
 }
 
 fn series(a: SeriesArgs) -> Result<()> {
+    if a.closure == crate::cli::ClosureArg::Screened {
+        return Err(Error::bad(Param::Closure, "screened", Range::FirstOnly));
+    }
     let params = SeriesParams { order: a.order };
     params.validate()?;
     let branch = Branch::new()?;

@@ -62,6 +62,10 @@ pub struct SeriesArgs {
     /// Highest order K (1 ≤ K ≤ 1000).
     #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub order: usize,
+    /// The closure: only the first order has a series (the screened constants come from Newton
+    /// on quadratures, not algebraic equations; use `ab --closure screened`).
+    #[arg(long, value_enum, default_value_t = super::ClosureArg::First)]
+    pub closure: super::ClosureArg,
     /// `--json`.
     #[command(flatten)]
     pub output: OutputArgs,

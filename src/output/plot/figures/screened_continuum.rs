@@ -146,7 +146,10 @@ pub fn screened_ab_panels(
     let pair = |name: &str, s: Vec<(f64, f64)>, f: Vec<(f64, f64)>| {
         vec![
             Series {
-                label: format!("{name}: screened (β = {:.2}, fold g = {:.3})", t.beta, t.fold.g),
+                label: format!(
+                    "{name}: screened (β = {:.2}, fold g = {:.3})",
+                    t.beta, t.fold.g
+                ),
                 points: s,
                 style: Style::LineCircles,
                 color: 1,

@@ -21,7 +21,7 @@ use serde::Serialize;
 /// Where the screened equation is imposed, in q/Λ.
 pub const COLLOCATION: [f64; 3] = [1.0, 0.5, 0.125];
 
-/// The collocation map's grid: its smallest q (moves C, A, B by < 3e-4 against q_min = 1e-6).
+/// The collocation map's grid: its smallest q (C, A, B within 1e-7 relative of a grid to 1e-6, g = 0 and 0.5).
 const MAP_Q_MIN: f64 = 1e-3;
 /// Newton stops when max |ln T − ln Γ| at the collocation points is below this.
 const NEWTON_TOL: f64 = 1e-10;

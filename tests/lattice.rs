@@ -348,3 +348,48 @@ fn white_screened_defaults_succeed_at_n_128_and_256() {
         );
     }
 }
+
+/// The lattice SCSA's exponent against Le Doussal & Radzihovsky's closed form
+/// η(d_c) = 4/(d_c + √(16 − 2d_c + d_c²)) for d_c = 1 … 9: white noise, the screened closure on
+/// the disk at N = 512 and g·n_max = 0.1, the local slope η = 4 + d ln S/d ln|n| between
+/// |n| = 12 and 13 on the axis (|n|/n_max ≈ 0.024: far from the cut-off, whose bend reaches
+/// 0.8231 at |n| = 32 for d_c = 1, and from the smallest |n|, where the lattice's own
+/// discreteness moves it by 3e-3). At g = 0 the amplitude collapses for large d_c, as in the
+/// continuum, so gΛ > 0. About 10 CPU minutes: `cargo test --release --test lattice -- --ignored`.
+#[test]
+#[ignore]
+fn the_lattice_scsa_exponent_is_the_closed_form_for_every_component_count() {
+    use fvk_sce::analysis::thermal::local_eta;
+    use fvk_sce::lattice::{solve_with_components, Closure};
+    use fvk_sce::model::{Model, Noise};
+    let n = 512;
+    let ms = ModeSet::new(ModeKind::Disk, n).unwrap();
+    let model: LatticeProblem =
+        Model::with_noise(0.1 / n as f64, ms.clone(), Noise::White).unwrap();
+    let params = LatticeParams {
+        tol: 1e-10,
+        ..LatticeParams::default()
+    };
+    for d in 1..=9 {
+        let d = d as f64;
+        let s = solve_with_components(
+            &model,
+            Closure::Screened,
+            params,
+            d,
+            Instant::now(),
+            &fvk_sce::observe::Quiet,
+        )
+        .unwrap();
+        let eta = local_eta(&ms, &s.gamma, 0.0);
+        let (_, at) = *eta
+            .iter()
+            .min_by(|a, b| (a.0 - 12.49).abs().total_cmp(&(b.0 - 12.49).abs()))
+            .unwrap();
+        let closed = 4.0 / (d + (16.0 - 2.0 * d + d * d).sqrt());
+        assert!(
+            (at - closed).abs() < 0.005,
+            "d_c = {d}: η = {at} against {closed}"
+        );
+    }
+}

@@ -9,7 +9,10 @@
 //!
 //! A continuum's miss is (1 + m)(1 + c) − 1, m the lattice closure's miss and
 //! c = ⟨Γ_lattice/Γ_continuum⟩ − 1 over the band's modes (S ∝ 1/Γ), its error m's times (1 + c).
-//! Writes docs/screened_continuum_bands.csv and prints the table.
+//! Writes docs/screened_continuum_bands.csv and prints the table, and draws
+//! docs/screened_continuum_sim.svg: Γ/Γ_first of the screened continuum and its two-point form
+//! against q/Λ with the simulation's bands as points, Γ_sim/Γ_first = 1 + the first-order
+//! continuum's miss (S ∝ 1/Γ), at the band's mid |n|/n_max.
 //!
 //! `cargo run --release --example screened_continuum_bands` (about 10 s).
 
@@ -19,6 +22,7 @@ use fvk_sce::continuum::ExactGamma;
 use fvk_sce::lattice::{sce_gamma_with, Closure, LatticeProblem};
 use fvk_sce::model::{Model, Noise};
 use fvk_sce::modes::{ModeKind, ModeSet};
+use fvk_sce::output::plot::{ErrorBar, LegendPos, LineChart, Series, Style};
 use fvk_sce::output::table::Table;
 use std::collections::BTreeMap;
 
@@ -54,6 +58,8 @@ fn main() {
             (s, screened_two_point(b.g, 1.0).ok())
         });
     }
+    // (g, N) → the simulation's points for the figure: (q, Γ_sim/Γ_first, σ).
+    let mut sim_pts: BTreeMap<(u64, usize), Vec<ErrorBar>> = BTreeMap::new();
     // One lattice solve per cell and closure.
     // (g, N) → max |miss| over bands with |n| ≥ 2 of the five predictions.
     let mut worst: BTreeMap<(u64, usize), [f64; 5]> = BTreeMap::new();
@@ -102,6 +108,14 @@ fn main() {
         let cont = |m: f64, c: f64| (1.0 + m) * (1.0 + c) - 1.0;
         let (first_c, scr_c) = (cont(mf, cf), cont(msc, cs));
         let tp_c = ct.map(|c| cont(msc, c));
+        if [12, 24].contains(&b.n) && b.n_lo >= 2.0 - 1e-9 {
+            let q = 0.5 * (b.n_lo + b.n_hi) / nm;
+            sim_pts.entry((b.g.to_bits(), b.n)).or_default().push((
+                q,
+                1.0 + first_c,
+                ef * (1.0 + cf),
+            ));
+        }
         if b.n_lo >= 2.0 - 1e-9 {
             let w = worst.entry((b.g.to_bits(), b.n)).or_insert([0.0; 5]);
             for (k, x) in [mf, first_c, msc, scr_c, tp_c.unwrap_or(f64::NAN)]
@@ -156,6 +170,72 @@ fn main() {
             .collect();
         println!("| {} | {n} | {} |", f64::from_bits(*g), c.join(" | "));
     }
+    let mut panels = Vec::new();
+    for (&gb, (sc, tp)) in &conts {
+        let g = f64::from_bits(gb);
+        let ex = ExactGamma::new(g, 1.0);
+        let qs: Vec<f64> = (0..=80)
+            .map(|k| 10f64.powf(-1.6 * (1.0 - k as f64 / 80.0)))
+            .collect();
+        let mut series = vec![
+            Series {
+                label: "first order (exact continuum)".into(),
+                points: qs.iter().map(|&q| (q, 1.0)).collect(),
+                style: Style::Dashed,
+                color: 0,
+            },
+            Series {
+                label: "screened continuum".into(),
+                points: qs.iter().map(|&q| (q, sc.gamma(q) / ex.gamma(q))).collect(),
+                style: Style::Solid,
+                color: 1,
+            },
+        ];
+        if let Some(t) = tp {
+            series.push(Series {
+                label: "screened two-point".into(),
+                points: qs
+                    .iter()
+                    .map(|&q| (q, t.gamma(q, 1.0) / ex.gamma(q)))
+                    .collect(),
+                style: Style::Dotted,
+                color: 1,
+            });
+        }
+        let mut bars = Vec::new();
+        for (k, (n, style)) in [(12usize, Style::Circles), (24, Style::Crosses)]
+            .into_iter()
+            .enumerate()
+        {
+            let pts = sim_pts.get(&(gb, n)).cloned().unwrap_or_default();
+            series.push(Series {
+                label: format!("simulation, disk N = {n}"),
+                points: pts.iter().map(|p| (p.0, p.1)).collect(),
+                style,
+                color: 2 + k,
+            });
+            bars.push((2 + k, pts));
+        }
+        panels.push(LineChart {
+            title: format!("g = {g}: Γ/Γ_first against q/Λ"),
+            x_label: "q/Λ = |n|/n_max".into(),
+            y_label: "Γ/Γ_first".into(),
+            x_range: (10f64.powf(-1.6), 1.0),
+            y_range: (0.5, 1.4),
+            series,
+            vlines: vec![],
+            error_bars: bars,
+            legend: LegendPos::UpperLeft,
+            x_log: true,
+            y_log: false,
+        });
+    }
+    let svg = LineChart::render_panels(&panels, 3).unwrap();
+    fvk_sce::output::write_file(
+        std::path::Path::new("docs/screened_continuum_sim.svg"),
+        &svg,
+    )
+    .unwrap();
     fvk_sce::output::write_file(
         std::path::Path::new("docs/screened_continuum_bands.csv"),
         &tab.csv(),

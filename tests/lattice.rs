@@ -393,3 +393,30 @@ fn the_lattice_scsa_exponent_is_the_closed_form_for_every_component_count() {
         );
     }
 }
+
+/// White noise at g = 0 with six components: the SCSA amplitude collapses (as in the
+/// continuum, docs/theory.md), the transforms' rounding relative to Γ grows past any meaningful
+/// tolerance, and a default solve must fail saying so rather than return the collapsed Γ. With
+/// g·n_max = 0.1 the same solve succeeds at the default tolerance.
+#[test]
+fn a_collapsed_white_screened_solve_fails_instead_of_meeting_its_rounding() {
+    use fvk_sce::lattice::{solve_with_components, Closure};
+    use fvk_sce::model::{Model, Noise};
+    let ms = ModeSet::new(ModeKind::Disk, 16).unwrap();
+    let run = |g: f64| {
+        let model: LatticeProblem = Model::with_noise(g, ms.clone(), Noise::White).unwrap();
+        solve_with_components(
+            &model,
+            Closure::Screened,
+            LatticeParams::default(),
+            6.0,
+            Instant::now(),
+            &fvk_sce::observe::Quiet,
+        )
+    };
+    let e = run(0.0).unwrap_err();
+    assert_eq!(e.exit_code(), 1);
+    assert!(e.to_string().contains("collapsed"), "{e}");
+    let ok = run(0.1 / 16.0).unwrap();
+    assert!(ok.target <= 1e-8 && ok.gamma.iter().all(|g| g.is_finite()));
+}

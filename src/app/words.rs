@@ -164,6 +164,9 @@ fn advice(reached: &Reached) -> Option<String> {
         }
         Reached::Residual { .. } => "raise the sweep cap or loosen --tol".into(),
         Reached::NonFinite { .. } => "use --iteration baseline".into(),
+        Reached::RoundingFloor { .. } => "the amplitude collapses for white noise at g = 0 with \
+             several components (the SCSA's, as in the continuum); use --g > 0"
+            .into(),
         Reached::Bracket { tol, min_tol, .. } => format!(
             "a tolerance of {tol:e} is below what the shooting function resolves; \
              use --tol >= {min_tol:e}"

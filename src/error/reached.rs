@@ -29,6 +29,16 @@ pub enum Reached {
         /// A tolerance rounding allows here.
         min_tol: f64,
     },
+    /// The iteration met a tolerance only because its rounding estimate had grown past any
+    /// meaningful one: Γ collapsed toward 0 where the transforms' output did not.
+    RoundingFloor {
+        /// The operator's rounding estimate at the would-be solution.
+        rounding: f64,
+        /// The largest estimate a solution is accepted at.
+        limit: f64,
+        /// At this sweep.
+        sweep: usize,
+    },
     /// A residual turned non-finite.
     NonFinite {
         /// At this sweep.
@@ -164,6 +174,15 @@ impl fmt::Display for Reached {
                  best {best:.3e})"
             ),
             Reached::NonFinite { sweep } => write!(f, "a non-finite residual at sweep {sweep}"),
+            Reached::RoundingFloor {
+                rounding,
+                limit,
+                sweep,
+            } => write!(
+                f,
+                "a residual within the transforms' rounding at sweep {sweep}, but that rounding \
+                 ({rounding:.1e} relative) is above {limit:.0e}: Γ has collapsed toward 0"
+            ),
             Reached::Bracket { lo, hi, evals, .. } => write!(
                 f,
                 "bracket [{lo:.17e}, {hi:.17e}] (relative width {:.1e}) after {evals} evaluations",

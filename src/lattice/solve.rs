@@ -109,6 +109,11 @@ pub fn solve<O: Operator>(
     solve_observed(problem, op, params, start, &Quiet)
 }
 
+/// The largest rounding estimate a default solve stops at. Healthy solves reach at most ~1e-10
+/// (white screened N = 256: 1.1e-10); estimates of 1e-4 were seen where Γ collapses (white noise,
+/// g = 0, d_c = 6), and a solution accepted there is meaningless.
+const ROUNDING_LIMIT: f64 = 1e-8;
+
 /// Sweeps without halving the best residual after which the iteration gives up: rounding has
 /// won (Anderson's residual wanders within a factor ~2 once it has reached ~1e-15).
 const STALL_WINDOW: usize = 40;
@@ -180,6 +185,16 @@ pub fn solve_from<O: Operator>(
             params.tol
         };
         if res <= target {
+            if target > ROUNDING_LIMIT {
+                return Err(Error::not_converged(
+                    method,
+                    Reached::RoundingFloor {
+                        rounding: target,
+                        limit: ROUNDING_LIMIT,
+                        sweep,
+                    },
+                ));
+            }
             return Ok(LatticeSolution {
                 gamma,
                 sweeps: sweep,

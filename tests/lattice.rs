@@ -355,7 +355,8 @@ fn white_screened_defaults_succeed_at_n_128_and_256() {
 /// |n| = 12 and 13 on the axis (|n|/n_max ≈ 0.024: far from the cut-off, whose bend reaches
 /// 0.8231 at |n| = 32 for d_c = 1, and from the smallest |n|, where the lattice's own
 /// discreteness moves it by 3e-3). At g = 0 the amplitude collapses for large d_c, as in the
-/// continuum, so gΛ > 0. About 10 CPU minutes: `cargo test --release --test lattice -- --ignored`.
+/// continuum, so gΛ > 0. 20 minutes on the loaded 2-core machine:
+/// `cargo test --release --test lattice -- --ignored`.
 #[test]
 #[ignore]
 fn the_lattice_scsa_exponent_is_the_closed_form_for_every_component_count() {

@@ -22,6 +22,7 @@
 //! The transforms and products run in the precision `T` (f64, or f32 where rustfft's AVX code
 //! does twice the lanes per instruction); the field and the result are f64 either way.
 
+use super::pairs;
 use crate::modes::{cross, ModeSet};
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftNum, FftPlanner};
@@ -38,6 +39,18 @@ pub trait SpectralFloat: FftNum {
     fn of(x: f64) -> Self;
     /// To f64 (exact).
     fn wide(self) -> f64;
+    /// Two grid rows' half spectra (`src[k·M]`, `src[k·M + 1]`, k < kc) packed into one complex
+    /// row `dst` of length M, as the row transforms along k_y take them.
+    #[inline]
+    fn pack_pair(src: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
+        pairs::pack(src, m, kc, dst)
+    }
+    /// The transformed packed row `z` back to the two rows' values, each times 2, at
+    /// `dst[k·M]`, `dst[k·M + 1]` for k < kc.
+    #[inline]
+    fn unpack_pair(z: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
+        pairs::unpack(z, m, kc, dst)
+    }
 }
 
 impl SpectralFloat for f64 {
@@ -59,6 +72,16 @@ impl SpectralFloat for f32 {
     #[inline]
     fn wide(self) -> f64 {
         self as f64
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    fn pack_pair(src: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
+        pairs::pack_f32(src, m, kc, dst)
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    fn unpack_pair(z: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
+        pairs::unpack_f32(z, m, kc, dst)
     }
 }
 
@@ -293,15 +316,7 @@ impl<T: SpectralFloat> Cubic<T> {
         } else {
             &mut self.rows[d][..]
         };
-        // The row's imaginary DC part is rounding (the k_y = 0 column is Hermitian in k_x): the
-        // real transform's input convention drops it.
-        dst[0] = Complex::new(base[x].re, base[x + 1].re);
-        for k in 1..kc {
-            let (a, b) = (base[k * m + x], base[k * m + x + 1]);
-            dst[k] = Complex::new(a.re - b.im, a.im + b.re);
-            dst[m - k] = Complex::new(a.re + b.im, b.re - a.im);
-        }
-        dst[kc..=m - kc].fill(Complex::new(T::zero(), T::zero()));
+        T::pack_pair(&base[x..kc * m], m, kc, dst);
         self.ci.process_with_scratch(dst, &mut self.scratch_c);
     }
 
@@ -314,13 +329,7 @@ impl<T: SpectralFloat> Cubic<T> {
         let x = 2 * p;
         self.cf
             .process_with_scratch(&mut self.rows[0], &mut self.scratch_c);
-        let z = &self.rows[0];
-        for k in 0..kc {
-            let (zk, zm) = (z[k], z[(m - k) % m].conj());
-            let (s, d) = (zk + zm, zk - zm);
-            self.acc[k * m + x] = s;
-            self.acc[k * m + x + 1] = Complex::new(d.im, -d.re);
-        }
+        T::unpack_pair(&self.rows[0], m, kc, &mut self.acc[x..]);
     }
 
     /// The eight pruned transforms of one [`Self::eval`] and nothing else (no derivatives, no

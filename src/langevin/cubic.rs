@@ -20,70 +20,22 @@
 //! so no real-space field but ξ's three derivatives is ever stored.
 //!
 //! The transforms and products run in the precision `T` (f64, or f32 where rustfft's AVX code
-//! does twice the lanes per instruction); the field and the result are f64 either way.
+//! does twice the lanes per instruction); the field and the result are f64 either way. In f32
+//! the code around the transforms is compiled a second time for AVX2 and used where the
+//! processor has it, so that it too does twice the lanes of the baseline x86-64 build; the
+//! row-pair kernels are SSE2 in f32 ([`super::pairs`]).
 
-use super::pairs;
+use super::pairs::avx2_for;
+pub use super::pairs::SpectralFloat;
 use crate::modes::{cross, ModeSet};
 use rustfft::num_complex::Complex;
-use rustfft::{Fft, FftNum, FftPlanner};
+use rustfft::{Fft, FftPlanner};
 use std::sync::Arc;
 
 type C = Complex<f64>;
 
 /// A spectral field on the half spectrum: index kx_mod_M · (M/2 + 1) + ky, ky ∈ [0, M/2].
 pub type Spectrum = Vec<C>;
-
-/// The floating-point types the cubic term can be evaluated in (f64 and f32).
-pub trait SpectralFloat: FftNum {
-    /// From f64 (rounded for f32).
-    fn of(x: f64) -> Self;
-    /// To f64 (exact).
-    fn wide(self) -> f64;
-    /// Two grid rows' half spectra (`src[k·M]`, `src[k·M + 1]`, k < kc) packed into one complex
-    /// row `dst` of length M, as the row transforms along k_y take them.
-    #[inline]
-    fn pack_pair(src: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
-        pairs::pack(src, m, kc, dst)
-    }
-    /// The transformed packed row `z` back to the two rows' values, each times 2, at
-    /// `dst[k·M]`, `dst[k·M + 1]` for k < kc.
-    #[inline]
-    fn unpack_pair(z: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
-        pairs::unpack(z, m, kc, dst)
-    }
-}
-
-impl SpectralFloat for f64 {
-    #[inline]
-    fn of(x: f64) -> Self {
-        x
-    }
-    #[inline]
-    fn wide(self) -> f64 {
-        self
-    }
-}
-
-impl SpectralFloat for f32 {
-    #[inline]
-    fn of(x: f64) -> Self {
-        x as f32
-    }
-    #[inline]
-    fn wide(self) -> f64 {
-        self as f64
-    }
-    #[cfg(target_arch = "x86_64")]
-    #[inline]
-    fn pack_pair(src: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
-        pairs::pack_f32(src, m, kc, dst)
-    }
-    #[cfg(target_arch = "x86_64")]
-    #[inline]
-    fn unpack_pair(z: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
-        pairs::unpack_f32(z, m, kc, dst)
-    }
-}
 
 /// The grid of the cubic term at half-width `n`: the smallest even M ≥ 4N + 2 whose factors are
 /// 2s and 3s and at most one 7. Any M ≥ 4N + 1 gives the same N(ξ) to rounding; the rule is
@@ -141,6 +93,10 @@ pub struct Cubic<T: SpectralFloat = f64> {
     /// Three packed rows (Φ's derivatives in pass 2; the product in slot 0).
     rows: [Vec<Complex<T>>; 3],
     scratch_c: Vec<Complex<T>>,
+    /// Whether the evaluation runs compiled for AVX2: in f32, when the processor has it. The
+    /// build targets baseline x86-64, whose 128-bit registers hold half the f32 lanes that
+    /// rustfft's AVX code uses; f64 keeps the baseline code.
+    avx2: bool,
 }
 
 impl<T: SpectralFloat> std::fmt::Debug for Cubic<T> {
@@ -249,6 +205,7 @@ impl<T: SpectralFloat> Cubic<T> {
             ],
             rows: [vec![zero; m], vec![zero; m], vec![zero; m]],
             scratch_c: vec![zero; sc],
+            avx2: avx2_for::<T>(),
         }
     }
 
@@ -274,8 +231,18 @@ impl<T: SpectralFloat> Cubic<T> {
     }
 
     /// The three derivatives −k_a k_b·`src` of a column-layout spectrum with `kc` columns into
-    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call.
+    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call. The baseline
+    /// build calls the three steps of a pass out of line, the AVX2 build inlines them (so that
+    /// they are compiled for AVX2): inlined into the baseline build they made the f64
+    /// evaluation 3 % longer by instruction count.
+    #[inline(never)]
     fn derivatives_along_x(&mut self, from_phi: bool, kc: usize) {
+        self.derivatives_inline(from_phi, kc)
+    }
+
+    /// [`Self::derivatives_along_x`], inlined.
+    #[inline(always)]
+    fn derivatives_inline(&mut self, from_phi: bool, kc: usize) {
         let len = self.fac[0].len();
         let k = kc * self.m;
         for d in 0..3 {
@@ -306,8 +273,14 @@ impl<T: SpectralFloat> Cubic<T> {
     /// Rows 2p and 2p + 1 of derivative `d` to real space, as one complex row (into row p of
     /// `self.real[d]` if `keep`, else into `self.rows[d]`), from the k_x-transformed columns
     /// 0..kc of `self.cols`.
-    #[inline]
+    #[inline(never)]
     fn pair_to_real(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
+        self.pair_to_real_inline(d, p, kc, keep)
+    }
+
+    /// [`Self::pair_to_real`], inlined.
+    #[inline(always)]
+    fn pair_to_real_inline(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
         let (m, len) = (self.m, self.fac[0].len());
         let x = 2 * p;
         let base = &self.cols[d * len..];
@@ -323,8 +296,14 @@ impl<T: SpectralFloat> Cubic<T> {
     /// Real rows 2p, 2p + 1 packed in `self.rows[0]` to their spectra along k_y, columns 0..kc,
     /// into `self.acc` (each times 2: A_k = (Z_k + conj Z_{M−k})/2, B_k = (Z_k − conj
     /// Z_{M−k})/2i; the normalisations absorb the ½).
-    #[inline]
+    #[inline(never)]
     fn pair_to_spectrum(&mut self, p: usize, kc: usize) {
+        self.pair_to_spectrum_inline(p, kc)
+    }
+
+    /// [`Self::pair_to_spectrum`], inlined.
+    #[inline(always)]
+    fn pair_to_spectrum_inline(&mut self, p: usize, kc: usize) {
         let m = self.m;
         let x = 2 * p;
         self.cf
@@ -363,7 +342,7 @@ impl<T: SpectralFloat> Cubic<T> {
     /// N(ξ) of `eq:fvk fourier dmnless` into `out` (both half spectra; `out` is zero off the
     /// mode set).
     pub fn eval(&mut self, xi: &[C], out: &mut [C]) {
-        self.evaluate(xi, out, false);
+        self.dispatch(xi, out, false);
     }
 
     /// N(ξ) into `out` as [`Cubic::eval`], and the quartic energy it is the gradient of,
@@ -373,12 +352,33 @@ impl<T: SpectralFloat> Cubic<T> {
     /// E₂ = Σ_{n in one half} g|n|⁴|ξ_n|², white noise (variance 1 per mode) has the stationary
     /// law exp(−2(E₂ + E₄)). Costs one pass over Φ's columns more than `eval`.
     pub fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
-        self.evaluate(xi, out, true)
+        self.dispatch(xi, out, true)
+    }
+
+    /// [`Self::evaluate`] in the AVX2 build when [`Self::avx2`] says so. Only the width of the
+    /// compiled loops differs: Rust neither fuses a multiply and an add nor reorders sums, so
+    /// both builds give the same bits.
+    fn dispatch(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is set only when the processor was found to have AVX2.
+            return unsafe { self.evaluate_avx2(xi, out, energy) };
+        }
+        self.evaluate::<false>(xi, out, energy)
+    }
+
+    /// [`Self::evaluate`] compiled for AVX2 (everything it inlines, i.e. all but the
+    /// transforms, which rustfft dispatches itself).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn evaluate_avx2(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+        self.evaluate::<true>(xi, out, energy)
     }
 
     /// The body of [`Cubic::eval`]; with `energy`, E₄ is summed while Φ is formed (else 0).
+    /// `INLINE`: the steps of each pass inlined (the AVX2 build) or called.
     #[inline(always)]
-    fn evaluate(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+    fn evaluate<const INLINE: bool>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
         let n = self.n as usize;
         let m = self.m;
         let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
@@ -388,10 +388,18 @@ impl<T: SpectralFloat> Cubic<T> {
         let two = T::of(2.0);
         // Pass 1: ξ_xx, ξ_yy, ξ_xy to real space two rows at a time, kept; P = 2(ξ_xx ξ_yy −
         // ξ_xy²) of the rows formed and transformed along k_y at once.
-        self.derivatives_along_x(false, k1);
+        if INLINE {
+            self.derivatives_inline(false, k1);
+        } else {
+            self.derivatives_along_x(false, k1);
+        }
         for p in 0..m / 2 {
             for d in 0..3 {
-                self.pair_to_real(d, p, k1, true);
+                if INLINE {
+                    self.pair_to_real_inline(d, p, k1, true);
+                } else {
+                    self.pair_to_real(d, p, k1, true);
+                }
             }
             let row = p * m..(p + 1) * m;
             let (a, b, c) = (
@@ -405,7 +413,11 @@ impl<T: SpectralFloat> Cubic<T> {
                     two * (a.im * b.im - c.im * c.im),
                 );
             }
-            self.pair_to_spectrum(p, k2);
+            if INLINE {
+                self.pair_to_spectrum_inline(p, k2);
+            } else {
+                self.pair_to_spectrum(p, k2);
+            }
         }
         // Φ = P̂/(M²|k|⁴) on |k_x|, k_y ≤ 2N.
         self.cf
@@ -433,10 +445,18 @@ impl<T: SpectralFloat> Cubic<T> {
         }
         // Pass 2: Φ's derivatives two rows at a time, the bracket [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx
         // − 2 ξ_xy Φ_xy of the rows, transformed along k_y at once.
-        self.derivatives_along_x(true, k2);
+        if INLINE {
+            self.derivatives_inline(true, k2);
+        } else {
+            self.derivatives_along_x(true, k2);
+        }
         for p in 0..m / 2 {
             for d in 0..3 {
-                self.pair_to_real(d, p, k2, false);
+                if INLINE {
+                    self.pair_to_real_inline(d, p, k2, false);
+                } else {
+                    self.pair_to_real(d, p, k2, false);
+                }
             }
             let row = p * m..(p + 1) * m;
             let (xx, yy, xy) = (
@@ -452,7 +472,11 @@ impl<T: SpectralFloat> Cubic<T> {
                     xx[i].im * b.im + yy[i].im * a.im - two * xy[i].im * c.im,
                 );
             }
-            self.pair_to_spectrum(p, k1);
+            if INLINE {
+                self.pair_to_spectrum_inline(p, k1);
+            } else {
+                self.pair_to_spectrum(p, k1);
+            }
         }
         self.cf
             .process_with_scratch(&mut self.acc[..k1 * m], &mut self.scratch_c);

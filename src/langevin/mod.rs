@@ -7,7 +7,7 @@
 //! |---|---|
 //! | [`config`] | [`Integrator`], [`Precision`], [`SimConfig`] and its validation |
 //! | [`cubic`] | the pseudo-spectral cubic term N_n and its triple-sum oracle |
-//! | `pairs` | moving two grid rows in and out of the cubic term's packed rows (scalar; SSE2 for f32) |
+//! | `pairs` | the cubic term's precisions ([`cubic::SpectralFloat`]); moving two grid rows in and out of its packed rows (scalar; SSE2 for f32) |
 //! | [`rng`] | xoshiro256++ streams and normals |
 //! | [`stepper`] | one run's integrator (Euler, exp, lm, exp-lm, rock, exp-rock) |
 //! | [`rock`] | the stabilised steps: Chebyshev stages, the spectral-radius estimate |

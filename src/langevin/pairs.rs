@@ -1,4 +1,5 @@
-//! Moving two grid rows between the cubic term's column layout and one packed complex row
+//! The precisions of the cubic term ([`SpectralFloat`]) and the kernels that differ between
+//! them: moving two grid rows between the cubic term's column layout and one packed complex row
 //! ([`super::cubic`]: rows x and x + 1 travel as z = A + iB). Going in, the row pair's half
 //! spectra A_k, B_k (k < kc) sit at `src[k·M]`, `src[k·M + 1]` and become z_k = A_k + iB_k and
 //! z_{M−k} = conj(A_k − iB_k); coming out, z's transform gives back 2A_k = Z_k + conj Z_{M−k} and
@@ -12,6 +13,71 @@
 
 use rustfft::num_complex::Complex;
 use rustfft::FftNum;
+
+/// The floating-point types the cubic term can be evaluated in (f64 and f32).
+pub trait SpectralFloat: FftNum {
+    /// From f64 (rounded for f32).
+    fn of(x: f64) -> Self;
+    /// To f64 (exact).
+    fn wide(self) -> f64;
+    /// Two grid rows' half spectra (`src[k·M]`, `src[k·M + 1]`, k < kc) packed into one complex
+    /// row `dst` of length M, as the row transforms along k_y take them.
+    #[inline]
+    fn pack_pair(src: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
+        pack(src, m, kc, dst)
+    }
+    /// The transformed packed row `z` back to the two rows' values, each times 2, at
+    /// `dst[k·M]`, `dst[k·M + 1]` for k < kc.
+    #[inline]
+    fn unpack_pair(z: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
+        unpack(z, m, kc, dst)
+    }
+}
+
+impl SpectralFloat for f64 {
+    #[inline]
+    fn of(x: f64) -> Self {
+        x
+    }
+    #[inline]
+    fn wide(self) -> f64 {
+        self
+    }
+}
+
+impl SpectralFloat for f32 {
+    #[inline]
+    fn of(x: f64) -> Self {
+        x as f32
+    }
+    #[inline]
+    fn wide(self) -> f64 {
+        self as f64
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    fn pack_pair(src: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
+        pack_f32(src, m, kc, dst)
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    fn unpack_pair(z: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
+        unpack_f32(z, m, kc, dst)
+    }
+}
+
+/// Whether [`super::cubic::Cubic`] in precision `T` evaluates in its AVX2 build: f32 on a processor with AVX2.
+pub(crate) fn avx2_for<T: SpectralFloat>() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>()
+            && std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
 
 /// The lengths [`pack`] relies on: kc ≥ 1, `dst` one row, the mirrored writes above the direct
 /// ones (2kc ≤ M + 1), and `src` reaching column kc − 1's second row.
@@ -34,6 +100,7 @@ fn check_unpack(z: usize, m: usize, kc: usize, dst: usize) {
 /// Packs columns 0..kc of rows x, x + 1 (`src` starts at row x of column 0) into the complex
 /// row `dst` (length M), zero between kc and M − kc. The imaginary part of z_0 is dropped: the
 /// k_y = 0 column is Hermitian in k_x, so it is rounding.
+#[inline]
 pub(crate) fn pack<T: FftNum>(src: &[Complex<T>], m: usize, kc: usize, dst: &mut [Complex<T>]) {
     check_pack(src.len(), m, kc, dst.len());
     let (lo, hi) = dst.split_at_mut(kc);
@@ -54,6 +121,7 @@ pub(crate) fn pack<T: FftNum>(src: &[Complex<T>], m: usize, kc: usize, dst: &mut
 
 /// Unpacks the transformed row `z` (length M) into columns 0..kc of rows x, x + 1 (`dst`
 /// starts at row x of column 0), each value twice the row's: 2A_k, 2B_k.
+#[inline]
 pub(crate) fn unpack<T: FftNum>(z: &[Complex<T>], m: usize, kc: usize, dst: &mut [Complex<T>]) {
     check_unpack(z.len(), m, kc, dst.len());
     // Z_{M−k} for k = 0, 1, …: Z_0, then z from its end.
@@ -71,6 +139,7 @@ pub(crate) fn unpack<T: FftNum>(z: &[Complex<T>], m: usize, kc: usize, dst: &mut
 /// [`pack`] for f32 in SSE2: one load of A_k, B_k, two shuffles, one sign flip and one add
 /// give z_k and z_{M−k} together.
 #[cfg(target_arch = "x86_64")]
+#[inline]
 pub(crate) fn pack_f32(src: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
     use std::arch::x86_64::*;
     check_pack(src.len(), m, kc, dst.len());
@@ -101,6 +170,7 @@ pub(crate) fn pack_f32(src: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Com
 /// [`unpack`] for f32 in SSE2: Z_k and Z_{M−k} in one register, two shuffles, one sign flip
 /// and one add give 2A_k, 2B_k, stored together (they are adjacent).
 #[cfg(target_arch = "x86_64")]
+#[inline]
 pub(crate) fn unpack_f32(z: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Complex<f32>]) {
     use std::arch::x86_64::*;
     check_unpack(z.len(), m, kc, dst.len());

@@ -231,11 +231,10 @@ impl<T: SpectralFloat> Cubic<T> {
     }
 
     /// The three derivatives −k_a k_b·`src` of a column-layout spectrum with `kc` columns into
-    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call. The baseline
-    /// build calls the three steps of a pass out of line, the AVX2 build inlines them (so that
-    /// they are compiled for AVX2): inlined into the baseline build they made the f64
-    /// evaluation 3 % longer by instruction count.
-    #[inline(never)]
+    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call. The AVX2 build
+    /// calls the `_inline` bodies of the steps of a pass, so that they are compiled for AVX2;
+    /// the baseline build leaves inlining to the compiler (forcing it there made the f64
+    /// evaluation 3 % longer by instruction count).
     fn derivatives_along_x(&mut self, from_phi: bool, kc: usize) {
         self.derivatives_inline(from_phi, kc)
     }
@@ -273,7 +272,7 @@ impl<T: SpectralFloat> Cubic<T> {
     /// Rows 2p and 2p + 1 of derivative `d` to real space, as one complex row (into row p of
     /// `self.real[d]` if `keep`, else into `self.rows[d]`), from the k_x-transformed columns
     /// 0..kc of `self.cols`.
-    #[inline(never)]
+    #[inline]
     fn pair_to_real(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
         self.pair_to_real_inline(d, p, kc, keep)
     }
@@ -296,7 +295,7 @@ impl<T: SpectralFloat> Cubic<T> {
     /// Real rows 2p, 2p + 1 packed in `self.rows[0]` to their spectra along k_y, columns 0..kc,
     /// into `self.acc` (each times 2: A_k = (Z_k + conj Z_{M−k})/2, B_k = (Z_k − conj
     /// Z_{M−k})/2i; the normalisations absorb the ½).
-    #[inline(never)]
+    #[inline]
     fn pair_to_spectrum(&mut self, p: usize, kc: usize) {
         self.pair_to_spectrum_inline(p, kc)
     }

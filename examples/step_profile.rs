@@ -6,7 +6,7 @@
 //! Run: `valgrind --tool=callgrind --toggle-collect='*run_steps*'
 //! target/release/examples/step_profile 20 euler f32 200`, then `callgrind_annotate`; the
 //! collected total over `steps` is the cost of a step. Arguments: N, integrator, precision
-//! (f32 or f64), steps; without valgrind it prints the wall-clock time per step.
+//! (f32 or f64), steps; without valgrind it prints the wall-clock and CPU time per step.
 
 use fvk_sce::langevin::rng::Rng;
 use fvk_sce::langevin::stepper::Stepper;
@@ -69,13 +69,17 @@ fn main() {
     let mut sp = sim.stepper();
     sp.load(&start.runs[0]);
     let mut rng = Rng::new(3);
-    let t = Instant::now();
+    let (t, cpu) = (Instant::now(), fvk_sce::sysinfo::cpu_seconds());
     let ok = run_steps(&mut sp, &mut rng, steps);
     let per = t.elapsed().as_secs_f64() / steps as f64;
+    let per_cpu = (fvk_sce::sysinfo::cpu_seconds() - cpu) / steps as f64;
+    // CPU time leaves out the time the process waited for a core, which wall time on a shared
+    // machine includes.
     println!(
-        "N = {n}, {}, {}: {:.2} us per step (finite: {ok})",
+        "N = {n}, {}, {}: {:.2} us per step wall, {:.2} us CPU (finite: {ok})",
         integrator.name(),
         precision.name(),
-        per * 1e6
+        per * 1e6,
+        per_cpu * 1e6
     );
 }

@@ -23,7 +23,7 @@
 //! does twice the lanes per instruction); the field and the result are f64 either way. In f32
 //! the code around the transforms is compiled a second time for AVX2 and used where the
 //! processor has it, so that it too does twice the lanes of the baseline x86-64 build; the
-//! row-pair kernels are SSE2 in f32 ([`super::pairs`]).
+//! row-pair kernels are SSE2 in f32 (`pairs.rs`).
 
 use super::pairs::avx2_for;
 pub use super::pairs::SpectralFloat;

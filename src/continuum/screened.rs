@@ -22,6 +22,7 @@
 //! [`super::ExactGamma`], and on the disk lattice Γ_n ≈ n_max⁴ Γ(|n|/n_max). White noise is
 //! not: as at first order only gΛ enters, Γ_Λ(q) = Λ³ Γ₁(q/Λ) at coupling gΛ (lattice units).
 
+use super::screened_anderson::{Anderson, ANDERSON_DEPTH};
 use super::screened_quad::{angle_max, distance, gauss_legendre, Rule, Uniform};
 use crate::error::{Error, Param, Range, Reached, Result};
 use crate::model::Noise;
@@ -374,65 +375,6 @@ fn rho_of(p: &ScreenedProblem, m: &Uniform, pm: &[f64]) -> Uniform {
             .iter()
             .map(|&x| (x * p.screening).max(0.0).ln_1p())
             .collect(),
-    }
-}
-
-/// Anderson's history depth: the plain damped sweep slows to a crawl (over 400 sweeps at white
-/// noise with d_c = 6), where this converges in tens.
-const ANDERSON_DEPTH: usize = 6;
-
-/// Anderson acceleration of x ↦ x + β r(x), r = ln T − x.
-struct Anderson {
-    depth: usize,
-    beta: f64,
-    xs: Vec<Vec<f64>>,
-    rs: Vec<Vec<f64>>,
-}
-
-impl Anderson {
-    fn new(depth: usize, beta: f64) -> Self {
-        Anderson {
-            depth,
-            beta,
-            xs: Vec::new(),
-            rs: Vec::new(),
-        }
-    }
-
-    /// The next iterate from the current x and its residual r.
-    fn step(&mut self, x: &[f64], r: &[f64]) -> Vec<f64> {
-        self.xs.push(x.to_vec());
-        self.rs.push(r.to_vec());
-        if self.xs.len() > self.depth + 1 {
-            self.xs.remove(0);
-            self.rs.remove(0);
-        }
-        let k = self.xs.len() - 1;
-        let n = x.len();
-        let plain: Vec<f64> = x.iter().zip(r).map(|(x, r)| x + self.beta * r).collect();
-        if k == 0 {
-            return plain;
-        }
-        let dr = nalgebra::DMatrix::from_fn(n, k, |i, j| self.rs[j + 1][i] - self.rs[j][i]);
-        let rk = nalgebra::DVector::from_column_slice(r);
-        let Ok(gamma) = dr.clone().svd(true, true).solve(&rk, 1e-12) else {
-            return plain;
-        };
-        let mut out = plain;
-        for j in 0..k {
-            let c = gamma[j];
-            for i in 0..n {
-                let dx = self.xs[j + 1][i] - self.xs[j][i];
-                out[i] -= c * (dx + self.beta * dr[(i, j)]);
-            }
-        }
-        if out.iter().all(|v| v.is_finite()) {
-            out
-        } else {
-            self.xs.clear();
-            self.rs.clear();
-            x.iter().zip(r).map(|(x, r)| x + self.beta * r).collect()
-        }
     }
 }
 

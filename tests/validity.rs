@@ -292,3 +292,32 @@ fn the_status_of_a_directory_without_a_cache_says_so() {
     assert_eq!((st.cells_done, st.cells_total), (0, 1));
     assert!(st.remaining_seconds > 0.0 && st.steps_done == 0);
 }
+
+#[test]
+fn the_time_estimate_is_the_measured_step_cost_where_measured_and_between_it_elsewhere() {
+    use fvk_sce::validity::{step_seconds, steps_per_second, MEASURED_STEP_US};
+    // Where measured, the measured cost, or the model where the steps alone ran faster.
+    for &(n, us) in &MEASURED_STEP_US {
+        let want = us.max(1e6 / steps_per_second(n));
+        assert!(
+            (step_seconds(n) * 1e6 - want).abs() < 1e-9 * want,
+            "N = {n}"
+        );
+    }
+    // Between measured half-widths the ratio to the model is interpolated, so the estimate
+    // lies between the model scaled by the two neighbours' ratios (at least 1).
+    for w in MEASURED_STEP_US.windows(2) {
+        let r = |(n, us): (usize, f64)| (us * 1e-6 * steps_per_second(n)).max(1.0);
+        let (lo, hi) = (r(w[0]).min(r(w[1])), r(w[0]).max(r(w[1])));
+        for n in w[0].0 + 1..w[1].0 {
+            let ratio = step_seconds(n) * steps_per_second(n);
+            assert!(
+                ratio >= lo - 1e-12 && ratio <= hi + 1e-12,
+                "N = {n}: {ratio}"
+            );
+        }
+    }
+    // Outside the table the end ratios hold: N = 1 and 40 are planned like N = 4 and 24.
+    let end = |n: usize| step_seconds(n) * steps_per_second(n);
+    assert!((end(1) - end(4)).abs() < 1e-12 && (end(40) - end(24)).abs() < 1e-12);
+}

@@ -23,6 +23,51 @@ pub fn steps_per_second(n: usize) -> f64 {
     1e6 / (6.9 + 2.27e-3 * m * m * m.ln())
 }
 
+/// The per-step cost measured against [`steps_per_second`]'s model: (half-width, measured CPU
+/// µs per step of one exp-lm run on the disk in f32, the median of two to four runs here on a
+/// quiet machine, one core and two cores alike within their ±15 % scatter). The model's
+/// 2.27e-3·M² ln M treats every grid alike, but at N = 20 the grid M = 84 = 2²·3·7 has a
+/// factor 7 and its transforms are slower than the fit (ratio 1.28).
+pub const MEASURED_STEP_US: [(usize, f64); 6] = [
+    (4, 7.0),
+    (8, 14.3),
+    (12, 33.0),
+    (16, 54.0),
+    (20, 100.0),
+    (24, 152.0),
+];
+
+/// Estimated CPU seconds of one step of one run at half-width `n`, for the budget a sweep
+/// prints ([`Plan::budget`]) and the time `--status` says is left: [`steps_per_second`]'s
+/// model times the measured/model ratio of [`MEASURED_STEP_US`], interpolated linearly in
+/// `n` between the measured half-widths, held at the ends, and never below 1. The ratios
+/// under 1 (N ≤ 16) time the steps alone, while a sweep's wall time also holds each cell's
+/// SCE, analysis and checkpoints: the default grid (N = 4–12) swept quietly in 16.4 min
+/// against the model's 15.1. The cells' step counts stay planned from the model alone, so
+/// the cache keys of cells already run do not move.
+pub fn step_seconds(n: usize) -> f64 {
+    let model_us = |n: usize| 1e6 / steps_per_second(n);
+    let ratio = |k: usize| MEASURED_STEP_US[k].1 / model_us(MEASURED_STEP_US[k].0);
+    let last = MEASURED_STEP_US.len() - 1;
+    let r = if n <= MEASURED_STEP_US[0].0 {
+        ratio(0)
+    } else if n >= MEASURED_STEP_US[last].0 {
+        ratio(last)
+    } else {
+        let k = MEASURED_STEP_US
+            .iter()
+            .position(|&(m, _)| m >= n)
+            .unwrap_or(last);
+        let (n0, n1) = (
+            MEASURED_STEP_US[k - 1].0 as f64,
+            MEASURED_STEP_US[k].0 as f64,
+        );
+        let t = (n as f64 - n0) / (n1 - n0);
+        ratio(k - 1) * (1.0 - t) + ratio(k) * t
+    };
+    r.max(1.0) * model_us(n) * 1e-6
+}
+
 /// The configuration of one cell, from its lattice SCE `sce` (on [`ModeSet::index`]).
 pub fn plan_cell(g: f64, n: usize, kind: ModeKind, sce: &[f64], p: &ValidityParams) -> SimConfig {
     let ms = ModeSet { kind, n };
@@ -122,12 +167,14 @@ impl Plan {
     }
 
     /// Steps (summed over runs) and estimated seconds on two cores of the whole sweep, before
-    /// it starts: the progress bar's total and the budget printed before the first cell.
+    /// it starts: the progress bar's total and the budget printed before the first cell. The
+    /// seconds are at the measured cost of a step ([`step_seconds`]), not at the model the
+    /// cells are planned with, so they can differ from the cells' budget by the measured ratio.
     pub fn budget(&self) -> (u64, f64) {
         let (mut steps, mut secs) = (0u64, 0.0);
         for (c, _) in &self.cells {
             steps += c.steps * c.runs as u64;
-            secs += c.steps as f64 * self.runs.div_ceil(2) as f64 / steps_per_second(c.n);
+            secs += c.steps as f64 * self.runs.div_ceil(2) as f64 * step_seconds(c.n);
         }
         (steps, secs)
     }

@@ -1,6 +1,6 @@
 //! How far a sweep is, read from its cache without running anything ([`Plan::status`]).
 
-use super::plan::{halved, steps_per_second};
+use super::plan::{halved, step_seconds};
 use super::{Plan, Shard};
 use crate::langevin::SimConfig;
 use crate::modes::ModeKind;
@@ -26,7 +26,7 @@ pub struct SweepStatus {
     pub steps_done: u64,
     /// Steps (summed over runs) of every cell asked about (a retried cell counts its retry).
     pub steps_total: u64,
-    /// The steps still to run at [`steps_per_second`], one process on two cores, seconds.
+    /// The steps still to run at [`step_seconds`], one process on two cores, seconds.
     pub remaining_seconds: f64,
     /// Per cell.
     pub cells: Vec<CellStatus>,
@@ -59,7 +59,7 @@ pub struct CellStatus {
 impl Plan {
     /// How far the cells of `shard` (every cell for `None`) are in the cache under `out`,
     /// without running anything: cells and steps done, and the time the rest takes at
-    /// [`steps_per_second`] (one process on two cores, as [`Plan::budget`]). A cell whose
+    /// [`step_seconds`] (one process on two cores, as [`Plan::budget`]). A cell whose
     /// retry at half the step is in the cache counts the retry. One that the cache records as
     /// failed twice ([`super::cache`]) is "failed", not "done": the steps it ran count, and
     /// nothing is left of it unless the plan retries failed cells ([`Plan::retry_failed`]).
@@ -97,8 +97,7 @@ impl Plan {
             s.cells_failed += usize::from(failed.is_some());
             s.steps_done += all - left;
             s.steps_total += all;
-            s.remaining_seconds +=
-                left as f64 * rounds / (used.runs as f64 * steps_per_second(used.n));
+            s.remaining_seconds += left as f64 * rounds * step_seconds(used.n) / used.runs as f64;
             s.cells.push(CellStatus {
                 index,
                 g: cfg.g,

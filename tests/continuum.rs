@@ -332,6 +332,6 @@ fn a_failing_shooting_solver_is_recorded_and_the_others_compared() {
     assert!(c
         .points
         .iter()
-        .all(|r| r.exact.is_finite() && r.shoot_q.is_none()));
+        .all(|r| r.exact.is_finite() && r.routes.shoot_q.is_none()));
     assert!(Comparison::compute(p, 1e-6, 5, m, ShootingParams::default(), 4, &branch).is_err());
 }

@@ -75,14 +75,14 @@ impl ErrorCurves {
             cutoff: c.cutoff,
             series_order: c.series_order,
             q_min: c.points.first().map_or(1e-6, |p| p.q),
-            two_point: pick(&|p| p.two_point),
-            two_point_series: pick(&|p| Some(p.two_point_series)),
-            small_q: pick(&|p| Some(p.small_q)),
+            two_point: pick(&|p| p.routes.two_point),
+            two_point_series: pick(&|p| Some(p.routes.two_point_series)),
+            small_q: pick(&|p| Some(p.routes.small_q)),
             shoot_log: c
                 .points
                 .iter()
-                .any(|p| p.shoot_log.is_some())
-                .then(|| pick(&|p| p.shoot_log)),
+                .any(|p| p.routes.shoot_log.is_some())
+                .then(|| pick(&|p| p.routes.shoot_log)),
         }
     }
 }

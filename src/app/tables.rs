@@ -220,11 +220,11 @@ pub fn continuum(c: &Comparison) {
         t.push([
             sig(r.q, 6),
             sig(r.exact, 12),
-            opt(r.shoot_q),
-            opt(r.shoot_log),
-            opt(r.two_point),
-            sig(r.two_point_series, 10),
-            sig(r.small_q, 10),
+            opt(r.routes.shoot_q),
+            opt(r.routes.shoot_log),
+            opt(r.routes.two_point),
+            sig(r.routes.two_point_series, 10),
+            sig(r.routes.small_q, 10),
         ]);
     }
     // Huge or tiny values in exponent form: `{:.16}` of 1e300 is 301 digits.

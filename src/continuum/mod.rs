@@ -109,10 +109,19 @@ pub struct ComparisonPoint {
     pub q: f64,
     /// The exact Γ(q) (underflows to 0 below q/Λ ≈ 1e-77; errors are computed on Γ/x⁴).
     pub exact: f64,
-    /// Γ from the paper's shooting.
+    /// Γ(q) from each route (in the JSON beside `q` and `exact`).
+    #[serde(flatten)]
+    pub routes: Routes,
+}
+
+/// One number per route of a [`Comparison`] beside the exact solution: Γ at a grid point
+/// ([`ComparisonPoint::routes`]) or the largest relative error over the grid ([`MaxRelErr`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Routes {
+    /// The paper's shooting (a largest error is over the points it reaches).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shoot_q: Option<f64>,
-    /// Γ from the stable shooting.
+    /// The stable shooting.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shoot_log: Option<f64>,
     /// `eq:ODE sol` with (A, B) from the roots (absent beyond the fold).
@@ -124,21 +133,7 @@ pub struct ComparisonPoint {
 }
 
 /// Largest relative error over the grid of each route (relative to the exact solution).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct MaxRelErr {
-    /// shoot-q, over the points it reaches.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub shoot_q: Option<f64>,
-    /// shoot-log.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub shoot_log: Option<f64>,
-    /// Two-point form with the roots.
-    pub two_point: Option<f64>,
-    /// Two-point form with the series.
-    pub two_point_series: f64,
-    /// Small-q form with "A alone".
-    pub small_q: f64,
-}
+pub type MaxRelErr = Routes;
 
 /// One number per shooting solver (a run time, a Γ(Λ)); absent for a solver not run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -278,11 +273,13 @@ impl Comparison {
             pts.push(ComparisonPoint {
                 q,
                 exact: ex.gamma(q),
-                shoot_q: u_sq.filter(|u| u.is_finite()).map(|u| x4 * u),
-                shoot_log: u_sl.map(|u| x4 * u),
-                two_point: u_tp.map(|u| x4 * u),
-                two_point_series: x4 * u_ts,
-                small_q: x4 * u_sm,
+                routes: Routes {
+                    shoot_q: u_sq.filter(|u| u.is_finite()).map(|u| x4 * u),
+                    shoot_log: u_sl.map(|u| x4 * u),
+                    two_point: u_tp.map(|u| x4 * u),
+                    two_point_series: x4 * u_ts,
+                    small_q: x4 * u_sm,
+                },
             });
         }
         let col = |k: usize| max_opt(errs.iter().map(|e| e[k]));
@@ -296,7 +293,7 @@ impl Comparison {
             series_order,
             a_alone,
             points: pts,
-            max_rel_err: MaxRelErr {
+            max_rel_err: Routes {
                 shoot_q: sq.as_ref().and(col(0)),
                 shoot_log: sl.as_ref().and(col(1)),
                 two_point: col(2),

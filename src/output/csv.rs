@@ -60,11 +60,11 @@ pub fn continuum_csv(c: &Comparison) -> String {
         tab.push([
             exact(r.q),
             exact(r.exact),
-            o(r.shoot_q),
-            o(r.shoot_log),
-            o(r.two_point),
-            exact(r.two_point_series),
-            exact(r.small_q),
+            o(r.routes.shoot_q),
+            o(r.routes.shoot_log),
+            o(r.routes.two_point),
+            exact(r.routes.two_point_series),
+            exact(r.routes.small_q),
         ]);
     }
     tab.csv()

@@ -16,7 +16,9 @@
 //! minutes), or `-- --n 12 --g 0.1` for one; `--runs R --time T` override the defaults (N = 12:
 //! 4 × 1.5; N = 20: 4 × 0.15). Writes docs/step_work_precision.csv and
 //! docs/step_work_precision.svg (with every (N, g) that the CSV holds); `-- --figure-only` redraws
-//! the figure from the CSV without running anything.
+//! the figure from the CSV without running anything. `-- --advised` instead runs exp-lm at the
+//! validity sweep's step (`langevin::advice::sweep_dt`) and twice it against a quarter of it, at
+//! N = 12 (g = 0, 0.1, 1, 3, 10) and N = 20 (g = 0.1, 1, 3), into docs/step_advice.csv.
 
 use fvk_sce::analysis::dynamics::correlations;
 use fvk_sce::analysis::validity::{bands, Band, Prediction};
@@ -144,6 +146,105 @@ fn against(p: &Point, r: &Point) -> Vec<(f64, f64, f64, f64)> {
         .collect()
 }
 
+/// The largest |error| over the bands whose error is below a third of the target (NaN if
+/// none is), its error, and every band as `lo-hi:err+-σ`.
+fn judge(rows: &[(f64, f64, f64, f64)]) -> (f64, f64, String) {
+    let judged: Vec<_> = rows.iter().filter(|r| r.3 < TARGET / 3.0).collect();
+    let w = if judged.is_empty() {
+        (f64::NAN, f64::NAN)
+    } else {
+        judged.iter().fold((0.0f64, 0.0), |m, r| {
+            if r.2.abs() > m.0 {
+                (r.2.abs(), r.3)
+            } else {
+                m
+            }
+        })
+    };
+    let list = rows
+        .iter()
+        .map(|r| format!("{:.1}-{:.1}:{:+.2}+-{:.2}", r.0, r.1, r.2, r.3))
+        .collect::<Vec<_>>()
+        .join(" ");
+    (w.0, w.1, list)
+}
+
+/// exp-lm at the validity sweep's step (`langevin::advice::sweep_dt`) and at twice it (what
+/// `langevin::advice::advised_dt` takes where the linear part dominates), against exp-lm at a quarter of it with twice the runs: the reference is the
+/// advised step's own, since the small-step reference of the ladder (0.17/max Γ_n) would take
+/// 7–700× the steps where g|n|⁴ dominates max Γ_n. Writes docs/step_advice.csv.
+fn advised() {
+    const ADVICE_CSV: &str = "docs/step_advice.csv";
+    let pairs: Vec<(usize, f64)> = match (arg("--n"), arg("--g")) {
+        (Some(n), Some(g)) => vec![(n.parse().expect("--n"), g.parse().expect("--g"))],
+        _ => vec![
+            (12, 0.0),
+            (12, 0.1),
+            (12, 1.0),
+            (12, 3.0),
+            (12, 10.0),
+            (20, 0.1),
+            (20, 1.0),
+            (20, 3.0),
+        ],
+    };
+    let header = "n,g,multiple_of_sweep_dt,dt,dt_gamma_max,dt_gamma_nl_max,cpu_s_per_time_unit,\
+                  worst_band_pct,worst_band_err_pct,bands,gamma_half_rms_pct,blew_up\n";
+    let mut rows = Vec::new();
+    for &(n, g) in &pairs {
+        let (runs, t) = if n >= 20 { (4, 0.15) } else { (4, 1.5) };
+        let ms = ModeSet::new(ModeKind::Square, n).unwrap();
+        let model = fvk_sce::model::Model::new(g, ms.clone()).unwrap();
+        let sce = fvk_sce::lattice::sce_gamma(&model).expect("lattice SCE");
+        let gmax = sce.iter().copied().fold(0.0, f64::max);
+        let nl = ms
+            .modes()
+            .into_iter()
+            .map(|(x, y)| sce[ms.index(x, y)] - g * ((x * x + y * y) as f64).powi(2))
+            .fold(0.0, f64::max);
+        let adv = fvk_sce::langevin::advice::sweep_dt(g, &ms, &sce);
+        eprintln!(
+            "N = {n}, g = {g}: sweep dt = {adv:.3e} = {:.3}/max Γ_n = {:.3}/max(Γ_n − g|n|⁴)",
+            adv * gmax,
+            adv * nl
+        );
+        let reference = run(
+            n,
+            g,
+            Integrator::ExpLm,
+            adv * gmax / 4.0,
+            gmax,
+            2 * runs,
+            t,
+            &sce,
+        );
+        for k in [1.0, 2.0] {
+            let p = run(n, g, Integrator::ExpLm, k * adv * gmax, gmax, runs, t, &sce);
+            let blew = p.ck.is_none();
+            let (w, we, list) = if blew {
+                (f64::NAN, f64::NAN, String::new())
+            } else {
+                judge(&against(&p, &reference))
+            };
+            let (hr, _, _) = rates(&p, &reference, &sce).unwrap_or((f64::NAN, f64::NAN, 0));
+            eprintln!(
+                "  {k}× sweep dt: worst band {w:.2} ± {we:.2} %, Γ_half rms {hr:.2} %{}",
+                if blew { " BLEW UP" } else { "" }
+            );
+            rows.push(format!(
+                "{n},{g},{k},{:e},{:.4},{:.4},{:.4},{w:.3},{we:.3},{list},{hr:.3},{blew}",
+                p.dt,
+                p.dt * gmax,
+                p.dt * nl,
+                p.cpu / p.time_units
+            ));
+            std::fs::write(ADVICE_CSV, format!("{header}{}\n", rows.join("\n")))
+                .expect("write CSV");
+        }
+    }
+    eprintln!("wrote {ADVICE_CSV}");
+}
+
 /// (rms, largest) relative difference of Γ_half from the reference's over the ray modes both
 /// resolve, %, and how many.
 fn rates(p: &Point, r: &Point, sce: &[f64]) -> Option<(f64, f64, usize)> {
@@ -164,6 +265,9 @@ fn rates(p: &Point, r: &Point, sce: &[f64]) -> Option<(f64, f64, usize)> {
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "--advised") {
+        return advised();
+    }
     let figure_only = std::env::args().any(|a| a == "--figure-only");
     let pairs: Vec<(usize, f64)> = match (arg("--n"), arg("--g")) {
         _ if figure_only => vec![],
@@ -219,25 +323,7 @@ fn main() {
                 let (worst, worst_err, list) = if blew {
                     (f64::NAN, f64::NAN, String::new())
                 } else {
-                    let rows = against(&p, &reference);
-                    let judged: Vec<_> = rows.iter().filter(|r| r.3 < TARGET / 3.0).collect();
-                    let w = if judged.is_empty() {
-                        (f64::NAN, f64::NAN)
-                    } else {
-                        judged.iter().fold((0.0f64, 0.0), |m, r| {
-                            if r.2.abs() > m.0 {
-                                (r.2.abs(), r.3)
-                            } else {
-                                m
-                            }
-                        })
-                    };
-                    let list = rows
-                        .iter()
-                        .map(|r| format!("{:.1}-{:.1}:{:+.2}+-{:.2}", r.0, r.1, r.2, r.3))
-                        .collect::<Vec<_>>()
-                        .join(" ");
-                    (w.0, w.1, list)
+                    judge(&against(&p, &reference))
                 };
                 let (hr, hw, hm) = rates(&p, &reference, &sce).unwrap_or((f64::NAN, f64::NAN, 0));
                 eprintln!(

@@ -897,3 +897,100 @@ fn continuum_at_a_huge_coupling_reports_the_failed_solvers_and_prints_the_rest()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
 }
+
+#[test]
+fn simulate_dt_auto_is_set_by_the_nonlinear_part_of_the_lattice_sce() {
+    // The advised step from the lattice's own output, a second route: c/max(Γ_n − g|n|⁴) with
+    // c = 0.5 where max Γ_n ≥ 10× that, else 0.25, at most 0.25/Γ₁.
+    let mut doubled = 0;
+    for (g, modes) in [
+        ("3", "square"),
+        ("1", "square"),
+        ("0.1", "disk"),
+        ("0", "square"),
+    ] {
+        let lat = json_of(&["lattice", "--g", g, "--n", "4", "--modes", modes, "--json"]);
+        let gf: f64 = g.parse().unwrap();
+        let rows = lat["gamma"].as_array().unwrap();
+        let (mut nl, mut gamma1, mut gmax) = (0.0f64, 0.0, 0.0f64);
+        for (i, row) in rows.iter().enumerate() {
+            for (j, v) in row.as_array().unwrap().iter().enumerate() {
+                let (x, y) = (i as f64 - 4.0, j as f64 - 4.0);
+                let gamma = v.as_f64().unwrap();
+                if gamma > 0.0 {
+                    nl = nl.max(gamma - gf * (x * x + y * y).powi(2));
+                    gmax = gmax.max(gamma);
+                }
+                if (x, y) == (1.0, 0.0) {
+                    gamma1 = gamma;
+                }
+            }
+        }
+        let c = if gmax >= 10.0 * nl { 0.5 } else { 0.25 };
+        doubled += usize::from(c == 0.5);
+        let want = (c / nl).min(0.25 / gamma1);
+        let sim = json_of(&[
+            "simulate",
+            "--g",
+            g,
+            "--n",
+            "4",
+            "--modes",
+            modes,
+            "--dt",
+            "auto",
+            "--steps",
+            "1200",
+            "--runs",
+            "2",
+            "--integrator",
+            "exp-lm",
+            "--json",
+        ]);
+        let dt = sim["dt"].as_f64().unwrap();
+        assert!(
+            (dt / want - 1.0).abs() < 1e-9,
+            "g = {g} {modes}: {dt} vs {want}"
+        );
+    }
+    assert!(
+        (1..4).contains(&doubled),
+        "both regimes are exercised: {doubled}"
+    );
+    // Other integrators have no advised step (their linear part is not exact).
+    for integ in ["euler", "exp", "lm", "rock"] {
+        refuses(
+            &[
+                "simulate",
+                "--g",
+                "1",
+                "--n",
+                "4",
+                "--dt",
+                "auto",
+                "--steps",
+                "100",
+                "--integrator",
+                integ,
+            ],
+            &["dt", "auto", "exp-lm"],
+        );
+    }
+    refuses(
+        &[
+            "simulate",
+            "--g",
+            "1",
+            "--n",
+            "4",
+            "--dt",
+            "auto",
+            "--steps",
+            "100",
+            "--integrator",
+            "exp-lm",
+            "--linear",
+        ],
+        &["dt", "auto", "cubic model"],
+    );
+}

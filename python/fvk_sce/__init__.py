@@ -201,8 +201,10 @@ def simulate(
         Coupling, finite and >= 0 (> 0 with linear=True).
     n : int
         Half-width N of the mode set, >= 1.
-    dt : float
+    dt : float or "auto"
         Time step, > 0 (dimensionless time). For N = 20, g = 0.1, exp-lm is stable below ~5e-6.
+        "auto" (exp-lm only, not with ``linear``): the advised step 0.25/max(Γ_n − g|n|⁴), at most
+        0.25/Γ_1, as ``fvk-sce simulate --dt auto`` and the validity sweep choose it.
     steps : int
         Steps per run, >= 1 (1e6 is accepted).
     runs : int

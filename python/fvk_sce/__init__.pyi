@@ -59,7 +59,7 @@ def continuum(
 def simulate(
     g: float,
     n: int,
-    dt: float,
+    dt: float | Literal["auto"],
     steps: float,
     *,
     runs: int = 10,

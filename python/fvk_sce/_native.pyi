@@ -102,7 +102,7 @@ def _continuum_closure(closure: str, noise: str | None, components: float | None
 def _simulate(
     g: float,
     n: int,
-    dt: float,
+    dt: float | Literal["auto"],
     steps: float,
     runs: int,
     integrator: str,

@@ -40,6 +40,7 @@ use std::time::Instant;
 ///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
 #[pyfunction]
 #[pyo3(signature = (g, n, *, modes = "square", tol = None, iteration = "anderson", closure = "first", noise = "conserved"))]
+#[allow(clippy::too_many_arguments)]
 fn lattice(
     py: Python<'_>,
     g: f64,

@@ -31,7 +31,7 @@ fn _simulate(
     py: Python<'_>,
     g: f64,
     n: &Bound<'_, PyAny>,
-    dt: f64,
+    dt: &Bound<'_, PyAny>,
     steps: &Bound<'_, PyAny>,
     runs: &Bound<'_, PyAny>,
     integrator: &str,
@@ -72,6 +72,23 @@ fn _simulate(
             ("exp-rock", Integrator::ExpRock),
         ],
     )?;
+    // "auto": exp-lm's advised step, set from the SCE below (1 stands in for the checks).
+    let bad_dt = |v: String| {
+        to_pyerr(fvk_sce::Error::bad(
+            fvk_sce::error::Param::Dt,
+            v,
+            fvk_sce::error::Range::PositiveOrAuto,
+        ))
+    };
+    let (dt, auto) = match dt.extract::<f64>() {
+        Ok(v) => (v, false),
+        Err(_) if dt.extract::<String>().is_ok_and(|s| s == "auto") => (1.0, true),
+        Err(_) => {
+            return Err(bad_dt(
+                dt.repr().map_or_else(|_| "?".into(), |r| r.to_string()),
+            ))
+        }
+    };
     let mut cfg = SimConfig {
         g,
         n: count_usize("n", n)?,
@@ -91,6 +108,9 @@ fn _simulate(
     };
     let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
     cfg.validate().map_err(to_pyerr)?;
+    if auto && (cfg.integrator != Integrator::ExpLm || cfg.linear) {
+        return Err(bad_dt("auto".into()));
+    }
     let every = chunk_steps(cfg.n, cfg.runs, cfg.steps);
     let total = cfg.steps * cfg.runs as u64;
     let mut interrupt = Interrupt::default();
@@ -101,6 +121,9 @@ fn _simulate(
         // default burn-in (20/Γ₁) and the exponential integrators' linear part.
         let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
         let ms = fvk_sce::modes::ModeSet::new(cfg.modes, cfg.n)?;
+        if auto {
+            cfg.dt = fvk_sce::langevin::advice::advised_dt(cfg.g, &ms, &sce);
+        }
         cfg.burn_in = match burn_in {
             Some(b) => b,
             None => burn_in_for(sce[ms.index(1, 0)], cfg.dt, cfg.steps),

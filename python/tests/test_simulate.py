@@ -100,6 +100,22 @@ def test_simulate_bad_input(kw, value):
         fvk_sce.simulate(**args)
 
 
+def test_simulate_dt_auto_is_the_cli_advised_step_bit_for_bit():
+    kw = dict(SHORT, dt="auto", integrator="exp-lm")
+    r = fvk_sce.simulate(**kw, progress=False)
+    doc = cli_sim(**kw)
+    assert r["dt"] == doc["dt"] and 0 < r["dt"] < 1
+    np.testing.assert_array_equal(r["S"], np.array(doc["S"]))
+
+
+@pytest.mark.parametrize("kw", [dict(integrator="euler"), dict(linear=True), dict(dt="fast")])
+def test_simulate_dt_auto_only_for_exp_lm_on_the_cubic_model(kw):
+    args = dict(SHORT, dt="auto", integrator="exp-lm", progress=False)
+    args.update(kw)
+    with pytest.raises(ValueError, match=r"^invalid dt = .*auto with integrator exp-lm"):
+        fvk_sce.simulate(**args)
+
+
 def test_simulate_linear_needs_positive_g():
     with pytest.raises(ValueError, match=r"^invalid g = 0"):
         fvk_sce.simulate(0.0, 2, 1e-3, 100, linear=True, progress=False)

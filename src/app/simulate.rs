@@ -3,7 +3,7 @@
 //! a progress bar: [`run_ensemble`]). Arguments in, library calls, results out: no physics here.
 
 use super::{mode_kind, noise_of, tables};
-use crate::cli::{IntegratorArg, MergeArgs, PlotSimArgs, PrecisionArg, SimulateArgs};
+use crate::cli::{IntegratorArg, MergeArgs, PlotSimArgs, PrecisionArg, SimulateArgs, StepArg};
 use fvk_sce::error::{Param, Range};
 use fvk_sce::langevin::{Checkpoint, LangevinSim};
 use fvk_sce::output::{plot, to_json, write_file};
@@ -96,7 +96,11 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
         g,
         n,
         modes: kind,
-        dt: a.dt,
+        // `auto` is set from the SCE below; 1 stands in for the checks that precede it.
+        dt: match a.dt {
+            StepArg::Fixed(dt) => dt,
+            StepArg::Auto => 1.0,
+        },
         steps: a.steps,
         burn_in: 0,
         runs: a.runs,
@@ -115,13 +119,23 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
         noise: noise_of(a.lattice.noise),
     };
     cfg.validate()?;
+    if a.dt == StepArg::Auto && (integrator != Integrator::ExpLm || a.linear) {
+        return Err(Error::bad(
+            fvk_sce::error::Param::Dt,
+            "auto",
+            fvk_sce::error::Range::PositiveOrAuto,
+        ));
+    }
     // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
     // integrators' linear part, the SCE start and the analysis all read it.
     let ms = fvk_sce::modes::ModeSet::new(kind, n)?;
     let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
+    if a.dt == StepArg::Auto {
+        cfg.dt = sim::advice::advised_dt(g, &ms, &sce);
+    }
     cfg.burn_in = match a.burn_in {
         Some(b) => b,
-        None => sim::burn_in_for(sce[ms.index(1, 0)], a.dt, a.steps),
+        None => sim::burn_in_for(sce[ms.index(1, 0)], cfg.dt, a.steps),
     };
     cfg.validate()?;
     let plan = LangevinSim::new(&cfg, Some(sce))?;

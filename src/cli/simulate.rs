@@ -43,15 +43,35 @@ pub enum PrecisionArg {
     F32,
 }
 
+/// `--dt`: a step, or the advised one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepArg {
+    /// This step.
+    Fixed(f64),
+    /// exp-lm's advised step ([`fvk_sce::langevin::advice::advised_dt`]).
+    Auto,
+}
+
+fn parse_dt(s: &str) -> Result<StepArg, String> {
+    if s == "auto" {
+        return Ok(StepArg::Auto);
+    }
+    s.parse::<f64>()
+        .map(StepArg::Fixed)
+        .map_err(|_| format!("'{s}' is neither a number nor auto"))
+}
+
 /// Arguments of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     /// g, N, mode set.
     #[command(flatten)]
     pub lattice: LatticeSelect,
-    /// Time step (> 0).
-    #[arg(long, allow_negative_numbers = true)]
-    pub dt: f64,
+    /// Time step (> 0), or `auto`: exp-lm's advised step from the lattice SCE,
+    /// c/max(Gamma_n - g|n|^4) with c = 0.5 where max Gamma_n is >= 10x that nonlinear part
+    /// (g >~ 1), else 0.25, and at most 0.25/Gamma_1 (exp-lm only: it takes g|n|^4 exactly).
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_dt)]
+    pub dt: StepArg,
     /// Steps per run (>= 1).
     #[arg(long, allow_negative_numbers = true, value_parser = parse_steps)]
     pub steps: u64,

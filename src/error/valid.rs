@@ -316,6 +316,8 @@ pub enum Range {
     ScreenedOnly,
     /// Defined only for the first order (`--closure first`).
     FirstOnly,
+    /// A number > 0, or `auto` with exp-lm on the cubic model (the advised step is exp-lm's).
+    PositiveOrAuto,
 }
 
 impl Range {
@@ -434,6 +436,9 @@ impl Range {
                 "is defined only for the screened closure (closure = screened)".into()
             }
             Range::FirstOnly => "is defined only for the first order (closure = first)".into(),
+            Range::PositiveOrAuto => "must be a number > 0, or auto with integrator exp-lm and \
+                 the cubic model (the advised step is exp-lm's)"
+                .into(),
         }
     }
 }

@@ -1,5 +1,6 @@
-//! The step limit after a blow-up, as numbers: the integrator's approximate stable step here
-//! and a step to try.
+//! Steps from the SCE's stiffness: the limit after a blow-up, as numbers (the integrator's
+//! approximate stable step there and a step to try), and exp-lm's step before a run
+//! ([`sweep_dt`] for the validity sweep, [`advised_dt`] for `simulate --dt auto`).
 //!
 //! With the linear model, Euler's bound is exactly 2/max g|n|⁴ (and exp is exact for any dt).
 //! With the cubic term the limit is set by the drift's Jacobian, whose largest eigenvalue is
@@ -135,4 +136,77 @@ pub fn step_limit(cfg: &SimConfig, sce: Option<&[f64]>) -> StepLimit {
             exp_lm_dt: Some(0.4 / gmax),
         }
     }
+}
+
+/// The stiffness of a mode set as its SCE Γ_n gives it: what the step rules read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stiffness {
+    /// max Γ_n.
+    pub gamma_max: f64,
+    /// The largest nonlinear part, max(Γ_n − g|n|⁴) (0 if Γ_n is linear throughout).
+    pub nonlinear_max: f64,
+    /// Γ at n = (1, 0), the slowest rate.
+    pub gamma1: f64,
+}
+
+impl Stiffness {
+    /// From the SCE `sce` (on [`ModeSet::index`]) of `modes` at coupling `g`.
+    pub fn new(g: f64, modes: &ModeSet, sce: &[f64]) -> Self {
+        let (mut nl, mut gmax) = (0.0f64, 0.0f64);
+        for (x, y) in modes.modes() {
+            let n2 = (x * x + y * y) as f64;
+            let gamma = sce[modes.index(x, y)];
+            nl = nl.max(gamma - g * n2 * n2);
+            gmax = gmax.max(gamma);
+        }
+        Stiffness {
+            gamma_max: gmax,
+            nonlinear_max: nl,
+            gamma1: sce[modes.index(1, 0)],
+        }
+    }
+
+    /// `c` over the nonlinear part (over max Γ_n if there is none), at most 0.25/Γ₁.
+    fn over_nonlinear(&self, c: f64) -> f64 {
+        let stiff = if self.nonlinear_max > 0.0 {
+            c / self.nonlinear_max
+        } else {
+            c / self.gamma_max
+        };
+        stiff.min(0.25 / self.gamma1)
+    }
+}
+
+/// The validity sweep's exp-lm step: 0.25/max(Γ_n − g|n|⁴), at most 0.25/Γ₁. exp-lm takes the
+/// linear part g|n|⁴ exactly, so only the nonlinear part limits its step: at g ≥ 1 this is
+/// 2.7–185 over max Γ_n (N = 12), where a step from max Γ_n (0.4/max Γ_n, [`step_limit`]'s
+/// suggestion) is 7–460× smaller. Measured against a quarter of it (examples/step_work_precision
+/// `--advised`, docs/step_advice.csv), every judged band is within 0.28–0.76 % at N = 12 and
+/// 0.34–0.46 % at N = 20 for g = 0 … 10. The sweep keeps this rule where [`advised_dt`] allows
+/// twice it, so the cells already in a cache keep their keys.
+pub fn sweep_dt(g: f64, modes: &ModeSet, sce: &[f64]) -> f64 {
+    Stiffness::new(g, modes, sce).over_nonlinear(0.25)
+}
+
+/// Where the linear part dominates the stiffness enough for [`advised_dt`] to double the step:
+/// max Γ_n at least this many times its nonlinear part. Measured: 11–11.5 at g = 1 (N = 12, 20),
+/// where twice [`sweep_dt`] holds every band within 0.53 %; 1.4 at g = 0.1, where it is 1.3–1.5 %
+/// off. Between the two nothing was measured, and the rule keeps the smaller step.
+pub const LINEAR_DOMINANT: f64 = 10.0;
+
+/// exp-lm's advised step (`simulate --dt auto`): [`sweep_dt`], doubled where max Γ_n is at least
+/// [`LINEAR_DOMINANT`] times its nonlinear part, always at most 0.25/Γ₁. Against a step four times
+/// [`sweep_dt`]'s smaller (docs/step_advice.csv): at g ≥ 1 the doubled step holds every judged
+/// band within 0.23–0.53 % (N = 12, 20; g = 1, 3, 10), at dt·max Γ_n = 5.5–370; at g ≤ 0.1 the
+/// single step holds 0.41–0.76 % and twice it would not (1.3–1.8 %). With the bias linear in dt,
+/// the single step's at g = 0 (0.76 % against a quarter step) is about 1.0 % against dt → 0: the
+/// limit of the 1 % target.
+pub fn advised_dt(g: f64, modes: &ModeSet, sce: &[f64]) -> f64 {
+    let s = Stiffness::new(g, modes, sce);
+    let c = if s.gamma_max >= LINEAR_DOMINANT * s.nonlinear_max {
+        0.5
+    } else {
+        0.25
+    };
+    s.over_nonlinear(c)
 }

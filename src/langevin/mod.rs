@@ -18,7 +18,7 @@
 //! | [`checkpoint`] | [`RunState`], [`Checkpoint`], [`merge`] |
 //! | [`correlator`] | the multiple-tau correlator of C_n(t) |
 //! | [`stats`] | S_n with errors over symmetry orbits, the stationarity check |
-//! | [`advice`] | the step limit after a blow-up, as numbers |
+//! | [`advice`] | the step limit after a blow-up, and the advised steps from the SCE stiffness |
 //!
 //! What a finished run means physically (rays, fits, the SCE beside it, decay rates) is
 //! analysis: [`crate::analysis::simulation`] and [`crate::analysis::dynamics`].

@@ -71,20 +71,8 @@ pub fn step_seconds(n: usize) -> f64 {
 /// The configuration of one cell, from its lattice SCE `sce` (on [`ModeSet::index`]).
 pub fn plan_cell(g: f64, n: usize, kind: ModeKind, sce: &[f64], p: &ValidityParams) -> SimConfig {
     let ms = ModeSet { kind, n };
-    let (mut nl_max, mut g_max) = (0.0f64, 0.0f64);
-    for (x, y) in ms.modes() {
-        let n2 = (x * x + y * y) as f64;
-        let gamma = sce[ms.index(x, y)];
-        nl_max = nl_max.max(gamma - g * n2 * n2);
-        g_max = g_max.max(gamma);
-    }
     let gamma1 = sce[ms.index(1, 0)];
-    let dt_stiff = if nl_max > 0.0 {
-        0.25 / nl_max
-    } else {
-        0.25 / g_max
-    };
-    let dt = dt_stiff.min(0.25 / gamma1);
+    let dt = crate::langevin::advice::sweep_dt(g, &ms, sce);
     // Wall time of the cell: the N = 12 budget scaled by the cost ratio, at most 4× smaller.
     let rate = steps_per_second(n);
     let seconds = p.seconds_at_12 * (steps_per_second(12) / rate).max(0.25);
@@ -195,7 +183,7 @@ impl Plan {
     }
 
     /// [`Plan::sweep`] with `hook` called after every saved chunk of every cell: an error from
-    /// it (e.g. [`Error::Interrupted`]) stops the sweep at once, finished chunks cached.
+    /// it (e.g. [`crate::Error::Interrupted`]) stops the sweep at once, finished chunks cached.
     ///
     /// # Errors
     /// As [`Plan::sweep`], and whatever `hook` returns.

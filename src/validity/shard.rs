@@ -4,7 +4,7 @@ use super::Cell;
 use crate::error::{Error, Param, Range, Result};
 use serde::Serialize;
 
-/// One task's share of a sweep: the cells whose index in [`ValidityParams::cells`] (sweep
+/// One task's share of a sweep: the cells whose index in [`super::ValidityParams::cells`] (sweep
 /// order) is ≡ `index` (mod `count`). Round robin, so every shard gets cells of every N.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Shard {

@@ -420,6 +420,7 @@ fn an_interrupted_shard_keeps_every_saved_chunk_and_resumes_to_the_same_cells() 
         seconds_at_12: 0.5,
         runs: 2,
         seed: 3,
+        ..ValidityParams::default()
     };
     let plan = Plan::new(&p).unwrap();
     let shard = Shard::new(1, 2).unwrap();

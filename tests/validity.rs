@@ -137,6 +137,7 @@ fn a_cell_is_planned_from_its_sce_and_a_tiny_sweep_resumes_from_its_cache() {
         seconds_at_12: 0.5,
         runs: 2,
         seed: 4,
+        ..ValidityParams::default()
     };
     let ms = ModeSet::new(ModeKind::Square, 2).unwrap();
     let sce =
@@ -223,6 +224,7 @@ fn a_cell_that_failed_twice_is_recorded_reported_and_rerun_only_when_asked() {
         seconds_at_12: 0.3,
         runs: 2,
         seed: 6,
+        ..ValidityParams::default()
     };
     let dir = std::env::temp_dir().join(format!("fvk-validity-failed-{}", std::process::id()));
     std::fs::remove_dir_all(&dir).ok();
@@ -284,6 +286,7 @@ fn the_status_of_a_directory_without_a_cache_says_so() {
         seconds_at_12: 0.3,
         runs: 2,
         seed: 1,
+        ..ValidityParams::default()
     };
     let dir = std::env::temp_dir().join(format!("fvk-validity-nocache-{}", std::process::id()));
     std::fs::remove_dir_all(&dir).ok();

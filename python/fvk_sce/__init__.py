@@ -341,6 +341,7 @@ def validity(
     progress=True,
     noise="conserved",
     retry_failed=False,
+    step="sweep",
 ):
     """Where the first-order SCE holds: the validity map of ``fvk-sce validity``, the same Rust
     underneath (docs/usage.md, docs/benchmarks.md).
@@ -365,6 +366,8 @@ def validity(
         cell against the white first-order SCE).
     retry_failed : bool, run again the cells the cache records as failed twice (by default they
         are returned with their recorded ``error`` and not rerun).
+    step : "sweep" (the map's step, 0.25/max(Γ_n − g|n|⁴): cached cells keep their keys) or
+        "advised" (``simulate(dt="auto")``'s: twice that where the linear part dominates, g ≳ 1).
 
     Returns
     -------
@@ -384,6 +387,7 @@ def validity(
         bool(progress),
         noise,
         bool(retry_failed),
+        step,
     )
     raw["zero_d"] = {k: _columns(v) for k, v in raw["zero_d"].items()}
     return raw

@@ -97,4 +97,5 @@ def validity(
     progress: bool = True,
     noise: Literal["conserved", "white"] = "conserved",
     retry_failed: bool = False,
+    step: Literal["sweep", "advised"] = "sweep",
 ) -> dict[str, Any]: ...

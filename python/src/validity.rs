@@ -27,7 +27,7 @@ fn _zero_d(py: Python<'_>, field: &str, points: &Bound<'_, PyAny>) -> PyResult<P
 
 /// Raw form of `fvk_sce.validity`: the library's `ValidityResult` as nested dicts and lists.
 #[pyfunction]
-#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress, noise = "conserved", retry_failed = false))]
+#[pyo3(signature = (g, n, modes, budget, runs, seed, out, progress, noise = "conserved", retry_failed = false, step = "sweep"))]
 #[allow(clippy::too_many_arguments)]
 fn _validity(
     py: Python<'_>,
@@ -41,8 +41,9 @@ fn _validity(
     progress: bool,
     noise: &str,
     retry_failed: bool,
+    step: &str,
 ) -> PyResult<PyObject> {
-    use fvk_sce::validity::{Cell, Plan, ValidityParams};
+    use fvk_sce::validity::{Cell, Plan, StepRule, ValidityParams};
     let modes = modes
         .iter()
         .map(|m| mode_kind(m))
@@ -54,6 +55,11 @@ fn _validity(
         seconds_at_12: budget,
         runs,
         seed,
+        step: crate::convert::choice(
+            "step",
+            step,
+            &[("sweep", StepRule::Sweep), ("advised", StepRule::Advised)],
+        )?,
     };
     let noise = crate::convert::noise_kind(noise)?;
     let mut interrupt = Interrupt::default();

@@ -33,6 +33,22 @@ def test_validity_matches_the_cli_bit_for_bit(tmp_path):
     assert e0 > 0.05 and abs(e1) < 0.05
 
 
+def test_the_advised_step_matches_the_cli_and_only_moves_the_linear_dominated_cells(tmp_path):
+    grid = dict(GRID, g=[0.0, 3.0], n=[4])
+    sweep = fvk_sce.validity(**grid, out=tmp_path / "sweep", progress=False)
+    adv = fvk_sce.validity(**grid, out=tmp_path / "adv", progress=False, step="advised")
+    cli = cli_json(
+        "validity", "--g", "0,3", "--n", "4", "--modes", "square", "--budget", "0.5",
+        "--runs", "2", "--seed", "3", "--step", "advised", "--out", tmp_path / "cli",
+    )
+    assert adv["cells"] == cli["cells"]
+    (s0, s3), (a0, a3) = sweep["cells"], adv["cells"]
+    # g = 0 has no linear part: the same step. g = 3 is linear-dominated: twice it, and with the
+    # same budget twice the time.
+    assert a0["dt"] == s0["dt"] and a3["dt"] == 2 * s3["dt"]
+    assert a3["time_units"] == pytest.approx(2 * s3["time_units"], rel=1e-9)
+
+
 def test_a_second_call_reads_the_cache(tmp_path):
     a = fvk_sce.validity(**GRID, out=tmp_path, progress=False)
     t = time.perf_counter()
@@ -44,7 +60,7 @@ def test_a_second_call_reads_the_cache(tmp_path):
 @pytest.mark.parametrize(
     "kw,value",
     [("g", [-1.0]), ("g", []), ("n", [1]), ("n", [65]), ("modes", ["cube"]), ("budget", 0.0),
-     ("runs", 1)],
+     ("runs", 1), ("step", "fast")],
 )
 def test_validity_bad_input(tmp_path, kw, value):
     args = dict(GRID, out=tmp_path, progress=False)

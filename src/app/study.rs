@@ -4,7 +4,7 @@
 //! out: no physics here.
 
 use super::{mode_kind, read_checkpoint, Bar};
-use crate::cli::{PlotSimArgs, ValidityArgs};
+use crate::cli::{PlotSimArgs, StepRuleArg, ValidityArgs};
 use fvk_sce::analysis::dynamics::Correlations;
 use fvk_sce::analysis::dynamics_figures::{figures, DynamicsFigures};
 use fvk_sce::analysis::simulation::SimResult;
@@ -13,7 +13,7 @@ use fvk_sce::modes::ModeSet;
 use fvk_sce::output::table::{sig, Table};
 use fvk_sce::output::{plot, to_json, write_file};
 use fvk_sce::validity::{
-    zero_d_curves, Cell, Plan, Shard, SweepStatus, ValidityParams, ValidityResult,
+    zero_d_curves, Cell, Plan, Shard, StepRule, SweepStatus, ValidityParams, ValidityResult,
 };
 use fvk_sce::{Error, Result};
 use serde_json::json;
@@ -42,6 +42,10 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
         seconds_at_12: a.budget,
         runs: a.runs,
         seed: a.seed,
+        step: match a.step {
+            StepRuleArg::Sweep => StepRule::Sweep,
+            StepRuleArg::Advised => StepRule::Advised,
+        },
     };
     let plan = Plan::with_noise(&p, super::noise_of(a.noise))?.retry_failed(a.retry_failed);
     let st = plan.status(&a.out, shard);

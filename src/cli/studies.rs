@@ -4,6 +4,15 @@ use super::{ModesArg, NoiseArg, OutputArgs};
 use clap::Args;
 use std::path::PathBuf;
 
+/// `validity --step`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum StepRuleArg {
+    /// 0.25/max(Gamma_n - g|n|^4), at most 0.25/Gamma_1: the map's step.
+    Sweep,
+    /// `simulate --dt auto`'s step: twice that where the linear part dominates.
+    Advised,
+}
+
 /// Arguments of `validity`.
 #[derive(Debug, Args)]
 pub struct ValidityArgs {
@@ -59,6 +68,11 @@ pub struct ValidityArgs {
     /// without it they are reported as failed with the recorded reason and not rerun.
     #[arg(long, conflicts_with = "zero_d")]
     pub retry_failed: bool,
+    /// Each cell's exp-lm step: `sweep`, 0.25/max(Gamma_n - g|n|^4) (the map's step, so cached
+    /// cells keep their keys), or `advised`, twice that where max Gamma_n >= 10x its nonlinear
+    /// part (g >~ 1), as `simulate --dt auto`.
+    #[arg(long, value_enum, default_value_t = StepRuleArg::Sweep)]
+    pub step: StepRuleArg,
     /// Print how far the sweep in --out is (cells and steps done, the time the rest takes)
     /// from its cache, without running anything.
     #[arg(long, conflicts_with = "zero_d")]

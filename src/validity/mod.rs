@@ -32,7 +32,7 @@ pub mod shard;
 pub mod status;
 
 pub use cell::{read_cell, zero_d_curves, Cell, ValidityResult, ZeroD};
-pub use params::ValidityParams;
+pub use params::{StepRule, ValidityParams};
 pub use plan::{plan_cell, step_seconds, steps_per_second, Plan, MEASURED_STEP_US};
 pub use shard::{Shard, ShardCell, ShardResult};
 pub use status::{CellStatus, SweepStatus};

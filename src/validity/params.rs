@@ -20,6 +20,21 @@ pub struct ValidityParams {
     pub runs: usize,
     /// Seed of every cell.
     pub seed: u64,
+    /// How each cell's exp-lm step is chosen.
+    pub step: StepRule,
+}
+
+/// How a sweep chooses each cell's exp-lm step from the cell's SCE.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StepRule {
+    /// 0.25/max(Γ_n − g|n|⁴), at most 0.25/Γ₁ ([`crate::langevin::advice::sweep_dt`]): the
+    /// map's own step, so every cell already in a cache keeps its key.
+    #[default]
+    Sweep,
+    /// [`crate::langevin::advice::advised_dt`]: twice that where the linear part dominates
+    /// (g ≳ 1), the same elsewhere. At g ≥ 1 a cell then covers twice the time for its budget;
+    /// its cache key differs from the sweep rule's.
+    Advised,
 }
 
 impl Default for ValidityParams {
@@ -31,6 +46,7 @@ impl Default for ValidityParams {
             seconds_at_12: 36.0,
             runs: 4,
             seed: 1,
+            step: StepRule::Sweep,
         }
     }
 }

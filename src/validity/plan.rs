@@ -72,7 +72,10 @@ pub fn step_seconds(n: usize) -> f64 {
 pub fn plan_cell(g: f64, n: usize, kind: ModeKind, sce: &[f64], p: &ValidityParams) -> SimConfig {
     let ms = ModeSet { kind, n };
     let gamma1 = sce[ms.index(1, 0)];
-    let dt = crate::langevin::advice::sweep_dt(g, &ms, sce);
+    let dt = match p.step {
+        super::StepRule::Sweep => crate::langevin::advice::sweep_dt(g, &ms, sce),
+        super::StepRule::Advised => crate::langevin::advice::advised_dt(g, &ms, sce),
+    };
     // Wall time of the cell: the N = 12 budget scaled by the cost ratio, at most 4× smaller.
     let rate = steps_per_second(n);
     let seconds = p.seconds_at_12 * (steps_per_second(12) / rate).max(0.25);

@@ -25,6 +25,7 @@ pub fn small_grid(quick: bool) -> ValidityParams {
         seconds_at_12: if quick { 4.0 } else { 16.0 },
         runs: 4,
         seed: 1,
+        step: crate::validity::StepRule::Sweep,
     }
 }
 

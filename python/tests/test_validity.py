@@ -51,10 +51,12 @@ def test_the_advised_step_matches_the_cli_and_only_moves_the_linear_dominated_ce
 
 def test_a_second_call_reads_the_cache(tmp_path):
     a = fvk_sce.validity(**GRID, out=tmp_path, progress=False)
-    t = time.perf_counter()
+    cache = tmp_path / "cache"
+    before = {p.name: p.stat().st_mtime_ns for p in cache.iterdir()}
     b = fvk_sce.validity(**GRID, out=tmp_path, progress=False)
     assert a["cells"] == b["cells"]
-    assert time.perf_counter() - t < 5.0
+    # Read, not rerun: no cache file was written again.
+    assert {p.name: p.stat().st_mtime_ns for p in cache.iterdir()} == before
 
 
 @pytest.mark.parametrize(

@@ -957,40 +957,24 @@ fn simulate_dt_auto_is_set_by_the_nonlinear_part_of_the_lattice_sce() {
         (1..4).contains(&doubled),
         "both regimes are exercised: {doubled}"
     );
-    // Other integrators have no advised step (their linear part is not exact).
+    // Other integrators have no advised step (their linear part is not exact), nor has the
+    // linear model.
+    let base = [
+        "simulate",
+        "--g",
+        "1",
+        "--n",
+        "4",
+        "--dt",
+        "auto",
+        "--steps",
+        "100",
+        "--integrator",
+    ];
     for integ in ["euler", "exp", "lm", "rock"] {
-        refuses(
-            &[
-                "simulate",
-                "--g",
-                "1",
-                "--n",
-                "4",
-                "--dt",
-                "auto",
-                "--steps",
-                "100",
-                "--integrator",
-                integ,
-            ],
-            &["dt", "auto", "exp-lm"],
-        );
+        let args: Vec<&str> = base.iter().copied().chain([integ]).collect();
+        refuses(&args, &["dt", "auto", "exp-lm"]);
     }
-    refuses(
-        &[
-            "simulate",
-            "--g",
-            "1",
-            "--n",
-            "4",
-            "--dt",
-            "auto",
-            "--steps",
-            "100",
-            "--integrator",
-            "exp-lm",
-            "--linear",
-        ],
-        &["dt", "auto", "cubic model"],
-    );
+    let args: Vec<&str> = base.iter().copied().chain(["exp-lm", "--linear"]).collect();
+    refuses(&args, &["dt", "auto", "cubic model"]);
 }

@@ -130,13 +130,14 @@ pub fn screened_ab_panels(
         .fold
         .g
         .max(t.points.iter().map(|r| r.g).fold(0.0, f64::max));
-    let range = |s: &[Series]| {
+    // Room above the data for the legend, `top` paddings of 8 % of the data's span.
+    let range = |s: &[Series], top: f64| {
         let ys = s.iter().flat_map(|s| s.points.iter().map(|p| p.1));
         let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
             (a.min(y), b.max(y))
         });
         let pad = 0.08 * (hi - lo).max(1e-3);
-        (lo - pad, hi + 3.0 * pad)
+        (lo - pad, hi + top * pad)
     };
     // Labelled in the legend's words: the chart draws a label right of its line.
     let fold = vec![super::super::VLine {
@@ -178,12 +179,12 @@ pub fn screened_ab_panels(
             color: 0,
         },
     ];
-    let chart = |title: &str, y_label: &str, series: Vec<Series>| LineChart {
+    let chart = |title: &str, y_label: &str, series: Vec<Series>, top: f64| LineChart {
         title: title.into(),
         x_label: "g".into(),
         y_label: y_label.into(),
         x_range: (0.0, (1.15 * g_hi).max(1.0)),
-        y_range: range(&series),
+        y_range: range(&series, top),
         series,
         vlines: fold.clone(),
         error_bars: vec![],
@@ -192,12 +193,14 @@ pub fn screened_ab_panels(
         y_log: false,
     };
     vec![
-        chart("A(g) of both two-point forms", "A", a),
-        chart("B(g)", "B", b),
+        chart("A(g) of both two-point forms", "A", a, 3.0),
+        // B rises to its largest value near the fold, under the legend's corner.
+        chart("B(g)", "B", b, 4.5),
         chart(
             "Largest error over q/Λ ∈ [1e-6, 1] against its own continuum",
             "%",
             e,
+            3.0,
         ),
     ]
 }

@@ -421,3 +421,31 @@ fn a_collapsed_white_screened_solve_fails_instead_of_meeting_its_rounding() {
     let ok = run(0.1 / 16.0).unwrap();
     assert!(ok.target <= 1e-8 && ok.gamma.iter().all(|g| g.is_finite()));
 }
+
+#[test]
+fn an_asked_tolerance_above_the_rounding_limit_is_met_not_refused() {
+    // The collapse check reads the rounding floor, never the user's own tolerance: a loose
+    // tol = 1e-6 (or 1e-4) on a healthy conserved solve stops at it, within it of the tight one.
+    let model = LatticeProblem::new(0.1, ModeSet::new(ModeKind::Square, 6).unwrap()).unwrap();
+    let run = |p: LatticeParams| solve(&model, &mut FftOperator::new(&model), p, Instant::now());
+    let tight = run(LatticeParams::default()).unwrap();
+    for tol in [1e-4, 1e-6] {
+        let p = LatticeParams {
+            tol,
+            to_rounding: false,
+            ..LatticeParams::default()
+        };
+        let loose = run(p).unwrap();
+        assert!(
+            loose.residual <= tol && loose.sweeps < tight.sweeps,
+            "tol {tol}"
+        );
+        let dev = loose
+            .gamma
+            .iter()
+            .zip(&tight.gamma)
+            .filter(|(_, b)| **b > 0.0)
+            .fold(0.0f64, |m, (a, b)| m.max((a / b - 1.0).abs()));
+        assert!(dev < 10.0 * tol, "tol {tol}: {dev}");
+    }
+}

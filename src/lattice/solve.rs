@@ -179,17 +179,20 @@ pub fn solve_from<O: Operator>(
         if !res.is_finite() {
             return Err(Error::not_converged(method, Reached::NonFinite { sweep }));
         }
-        let target = if params.to_rounding {
-            params.tol.max(op.rounding())
+        let rounding = if params.to_rounding {
+            op.rounding()
         } else {
-            params.tol
+            0.0
         };
+        let target = params.tol.max(rounding);
         if res <= target {
-            if target > ROUNDING_LIMIT {
+            // Only a rounding floor above the limit means collapse; an asked tolerance above
+            // it is the user's to choose.
+            if rounding > params.tol && rounding > ROUNDING_LIMIT {
                 return Err(Error::not_converged(
                     method,
                     Reached::RoundingFloor {
-                        rounding: target,
+                        rounding,
                         limit: ROUNDING_LIMIT,
                         sweep,
                     },

@@ -172,3 +172,34 @@ fn ab_with_the_screened_closure_gives_constants_the_fold_and_refuses_what_it_lac
         &["--components", "screened"],
     );
 }
+
+#[test]
+fn the_screened_continuum_refuses_a_grid_deeper_than_its_bound() {
+    use fvk_sce::continuum::screened_table::SCREENED_Q_MIN;
+    // Its memory grows like ln²(Λ/q_min): a q_min below the bound is bad input, not a run.
+    let below = format!("{:e}", SCREENED_Q_MIN / 10.0);
+    refuses(
+        &[
+            "continuum",
+            "--g",
+            "0.1",
+            "--closure",
+            "screened",
+            "--q-min",
+            &below,
+        ],
+        &["--q-min", "1e-30"],
+    );
+    // The first order's exact solution has no such bound.
+    let v = json_of(&[
+        "continuum",
+        "--g",
+        "0.1",
+        "--q-min",
+        &below,
+        "--points",
+        "5",
+        "--json",
+    ]);
+    assert_eq!(v["closure"], "first");
+}

@@ -9,6 +9,10 @@ use crate::error::{Error, Param, Range, Result};
 use crate::model::Noise;
 use serde::Serialize;
 
+/// The smallest q_min/Λ of `continuum --closure screened`: the solver's grid and each node's
+/// radial rule both grow like ln(Λ/q_min), so its memory grows like the square of that.
+pub const SCREENED_Q_MIN: f64 = 1e-30;
+
 /// One grid point: the first order's exact Γ and the screened one.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ScreenedPoint {
@@ -83,6 +87,18 @@ impl ScreenedComparison {
     ) -> Result<Self> {
         super::check_q_grid(p, q_min, points)?;
         let lam = p.cutoff;
+        // The solver's grid and each node's radial rule both grow like ln(Λ/q_min): memory
+        // like its square (1.7 GB and 32 s at 1e-100), so the depth is bounded.
+        if q_min / lam < SCREENED_Q_MIN {
+            return Err(Error::bad(
+                Param::QMin,
+                q_min,
+                Range::Open {
+                    lo: SCREENED_Q_MIN * lam,
+                    hi: lam,
+                },
+            ));
+        }
         let g1 = match noise {
             Noise::Conserved => p.g,
             Noise::White => p.g * lam,

@@ -108,8 +108,8 @@ fn _simulate(
     };
     let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
     cfg.validate().map_err(to_pyerr)?;
-    if auto && (cfg.integrator != Integrator::ExpLm || cfg.linear) {
-        return Err(bad_dt("auto".into()));
+    if auto {
+        fvk_sce::langevin::advice::check_auto(&cfg).map_err(to_pyerr)?;
     }
     let every = chunk_steps(cfg.n, cfg.runs, cfg.steps);
     let total = cfg.steps * cfg.runs as u64;

@@ -119,12 +119,8 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
         noise: noise_of(a.lattice.noise),
     };
     cfg.validate()?;
-    if a.dt == StepArg::Auto && (integrator != Integrator::ExpLm || a.linear) {
-        return Err(Error::bad(
-            fvk_sce::error::Param::Dt,
-            "auto",
-            fvk_sce::error::Range::PositiveOrAuto,
-        ));
+    if a.dt == StepArg::Auto {
+        sim::advice::check_auto(&cfg)?;
     }
     // The lattice SCE of the mode set, solved once: the burn-in default, the exponential
     // integrators' linear part, the SCE start and the analysis all read it.

@@ -194,6 +194,23 @@ pub fn sweep_dt(g: f64, modes: &ModeSet, sce: &[f64]) -> f64 {
 /// off. Between the two nothing was measured, and the rule keeps the smaller step.
 pub const LINEAR_DOMINANT: f64 = 10.0;
 
+/// Whether `cfg` may take [`advised_dt`] (`--dt auto`): exp-lm on the cubic model only, the
+/// integrator whose exact linear part the rule relies on.
+///
+/// # Errors
+/// [`crate::Error::Invalid`] naming dt = auto, for any other integrator or the linear model.
+pub fn check_auto(cfg: &SimConfig) -> crate::Result<()> {
+    if cfg.integrator == Integrator::ExpLm && !cfg.linear {
+        Ok(())
+    } else {
+        Err(crate::Error::bad(
+            crate::error::Param::Dt,
+            "auto",
+            crate::error::Range::PositiveOrAuto,
+        ))
+    }
+}
+
 /// exp-lm's advised step (`simulate --dt auto`): [`sweep_dt`], doubled where max Γ_n is at least
 /// [`LINEAR_DOMINANT`] times its nonlinear part, always at most 0.25/Γ₁. Against a step four times
 /// [`sweep_dt`]'s smaller (docs/step_advice.csv): at g ≥ 1 the doubled step holds every judged

@@ -76,10 +76,7 @@ impl Scene for ScreenedContinuum {
             &plot::LineChart::render_panels(&plot::screened_continuum_panels(&cs), 2)?,
         )?;
         for c in &cs {
-            let noise = match c.noise {
-                Noise::Conserved => "conserved",
-                Noise::White => "white",
-            };
+            let noise = c.noise.name();
             o.save(
                 ctx.out,
                 &format!("screened_continuum_{noise}_g{}.csv", c.g),
@@ -119,7 +116,7 @@ impl Scene for ScreenedContinuum {
             let white = c.noise == Noise::White;
             let scsa = white.then(|| 4.0 - eta_scsa(c.components));
             t.push([
-                if white { "white" } else { "conserved" }.to_string(),
+                c.noise.name().to_string(),
                 c.g.to_string(),
                 pct(at(c, 1.0), 1),
                 pct(at(c, 0.125), 1),

@@ -198,7 +198,8 @@ impl ScreenedBranch {
     }
 
     /// The root with A fixed and g free, from `start`: on the branch g(A) is smooth through
-    /// the fold, where the root in g ceases to exist.
+    /// the fold, where the root in g ceases to exist. Its `det_jacobian` (of the equations in
+    /// (ln C, A, B) at this g) is NaN: [`ScreenedBranch::fold`] computes it once, for the fold.
     ///
     /// # Errors
     /// [`Error::NotConverged`] when Newton stalls.
@@ -207,13 +208,10 @@ impl ScreenedBranch {
         match Self::newton(&eval, [start.c.ln(), start.b, start.g]) {
             Ok((y, residual, _, iterations)) => {
                 let x = [y[0], a, y[1]];
-                let det_jacobian = Self::newton(&|x| self.residual(y[2], x), x)
-                    .map(|r| r.2)
-                    .unwrap_or(f64::NAN);
                 Ok(ScreenedRoot {
                     constants: self.constants(y[2], &x),
                     residual,
-                    det_jacobian,
+                    det_jacobian: f64::NAN,
                     iterations,
                 })
             }
@@ -274,11 +272,17 @@ impl ScreenedBranch {
                 )?;
             }
         }
-        Ok(if x1.constants.g > x2.constants.g {
+        let mut top = if x1.constants.g > x2.constants.g {
             x1
         } else {
             x2
-        })
+        };
+        // The determinant only at the fold, not at every step of the search that found it.
+        let c = top.constants;
+        top.det_jacobian = Self::newton(&|x| self.residual(c.g, x), [c.c.ln(), c.a, c.b])
+            .map(|r| r.2)
+            .unwrap_or(f64::NAN);
+        Ok(top)
     }
 
     /// The roots at increasing `gs` (sorted here), each Newton started from the previous root;

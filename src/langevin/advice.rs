@@ -181,8 +181,8 @@ impl Stiffness {
 /// linear part g|n|⁴ exactly, so only the nonlinear part limits its step: at g ≥ 1 this is
 /// 2.7–185 over max Γ_n (N = 12), where a step from max Γ_n (0.4/max Γ_n, [`step_limit`]'s
 /// suggestion) is 7–460× smaller. Measured against a quarter of it (examples/step_work_precision
-/// `--advised`, docs/step_advice.csv), every judged band is within 0.28–0.76 % at N = 12 and
-/// 0.34–0.46 % at N = 20 for g = 0 … 10. The sweep keeps this rule where [`advised_dt`] allows
+/// `--advised`, docs/step_advice.csv), every judged band is within 0.14–0.76 % at N = 12
+/// (g = 0 … 10) and 0.34–0.46 % at N = 20 (g = 0.1 … 3). The sweep keeps this rule where [`advised_dt`] allows
 /// twice it, so the cells already in a cache keep their keys.
 pub fn sweep_dt(g: f64, modes: &ModeSet, sce: &[f64]) -> f64 {
     Stiffness::new(g, modes, sce).over_nonlinear(0.25)

@@ -119,8 +119,9 @@ fn main() {
         curves.push((name, pts));
     }
     print!("{}", tab.render());
-    std::fs::create_dir_all("docs").unwrap();
-    std::fs::write("docs/ab_work_precision.csv", tab.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    std::fs::write("docs/data/ab_work_precision.csv", tab.csv()).unwrap();
 
     let mut series = vec![Series {
         label: "Newton, k = 0..5 steps (whole branch)".into(),
@@ -154,7 +155,7 @@ fn main() {
         y_log: true,
     };
     chart
-        .write(std::path::Path::new("docs/ab_work_precision.svg"))
+        .write(std::path::Path::new("docs/figures/ab_work_precision.svg"))
         .unwrap();
-    eprintln!("wrote docs/ab_work_precision.csv and docs/ab_work_precision.svg");
+    eprintln!("wrote docs/data/ab_work_precision.csv and docs/figures/ab_work_precision.svg");
 }

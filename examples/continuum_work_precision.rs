@@ -100,8 +100,9 @@ fn main() {
         }
     }
     print!("{}", tab.render());
-    std::fs::create_dir_all("docs").unwrap();
-    std::fs::write("docs/continuum_work_precision.csv", tab.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    std::fs::write("docs/data/continuum_work_precision.csv", tab.csv()).unwrap();
     let chart = LineChart {
         title: "Continuum shooting: run time against error (tol 1e-4 … 1e-14)".into(),
         x_label: "seconds per solve".into(),
@@ -116,7 +117,9 @@ fn main() {
         y_log: true,
     };
     chart
-        .write(std::path::Path::new("docs/continuum_work_precision.svg"))
+        .write(std::path::Path::new(
+            "docs/figures/continuum_work_precision.svg",
+        ))
         .unwrap();
-    eprintln!("wrote docs/continuum_work_precision.csv and .svg");
+    eprintln!("wrote docs/data/continuum_work_precision.csv and .svg");
 }

@@ -13,7 +13,7 @@
 //! Run: `cargo run --release --example langevin_stiffness [-- --n 20 --g 0.1]` (about a minute
 //! at N = 20: a 20,000-step Euler run from the SCE Gaussian supplies the state, then 2·1,680
 //! cubic evaluations and one 1,680² symmetric eigenproblem). `--state FILE --run K` takes run K
-//! of a `simulate --out` checkpoint instead. Writes docs/langevin_stiffness.csv.
+//! of a `simulate --out` checkpoint instead. Writes docs/data/langevin_stiffness.csv.
 
 use fvk_sce::langevin::cubic::Cubic;
 use fvk_sce::langevin::rng::Rng;
@@ -351,6 +351,7 @@ fn main() {
         }
         println!();
     }
-    std::fs::write("docs/langevin_stiffness.csv", csv).expect("write docs/langevin_stiffness.csv");
-    eprintln!("wrote docs/langevin_stiffness.csv");
+    std::fs::write("docs/data/langevin_stiffness.csv", csv)
+        .expect("write docs/data/langevin_stiffness.csv");
+    eprintln!("wrote docs/data/langevin_stiffness.csv");
 }

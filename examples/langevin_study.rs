@@ -1,14 +1,14 @@
 //! Langevin work-precision and the square-versus-disk question, at N = 8 (g = 0.1), where runs
 //! are cheap enough for error bars:
 //! (1) for Euler and exp at several dt, the mean over modes of S_n(dt)/S_ref − 1 with its
-//!     standard error, and the time per unit of simulated time (docs/langevin_work_precision.csv);
+//!     standard error, and the time per unit of simulated time (docs/data/langevin_work_precision.csv);
 //! (2) square box against disk: B fitted on each ray of the ensemble, jackknife errors over runs
-//!     (docs/langevin_square_vs_disk.csv).
+//!     (docs/data/langevin_square_vs_disk.csv).
 //! (3) `-- --bands`: at the paper's size (N = 20, g = 0.1), S_n(dt) of every integrator against a
 //!     Richardson reference 2S(Euler, 2.5e-7) − S(Euler, 5e-7), averaged over bands of |n|;
 //!     every run starts from the SCE Gaussian (4 runs × 0.1 time units, burn-in 0.02), which
 //!     equilibrates the modes with |n| ≳ 6 but not the slow ones below
-//!     (docs/langevin_bands.csv, about 13 minutes; `-- --bands --g 0` at g = 0).
+//!     (docs/data/langevin_bands.csv, about 13 minutes; `-- --bands --g 0` at g = 0).
 //! Run: `cargo run --release --example langevin_study` for (1) and (2) (about 15 minutes on 2
 //! cores); `-- --square-vs-disk` for part (2) alone (about 4 minutes); `-- --bands` for (3).
 
@@ -126,8 +126,9 @@ fn main() {
         }
     }
     print!("{}", wp.render());
-    std::fs::create_dir_all("docs").unwrap();
-    std::fs::write("docs/langevin_work_precision.csv", wp.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    std::fs::write("docs/data/langevin_work_precision.csv", wp.csv()).unwrap();
     square_vs_disk();
 }
 
@@ -170,7 +171,7 @@ fn square_vs_disk() {
         eprintln!("{modes:?} done");
     }
     print!("{}", sd.render());
-    std::fs::write("docs/langevin_square_vs_disk.csv", sd.csv()).unwrap();
+    std::fs::write("docs/data/langevin_square_vs_disk.csv", sd.csv()).unwrap();
 }
 
 /// Part (3): the step-size bias of S_n at N = 20 by bands of |n|.
@@ -303,11 +304,12 @@ fn bands() {
         t.push(row);
     }
     print!("{}", t.render());
-    std::fs::create_dir_all("docs").unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
     let file = if g == 0.1 {
-        "docs/langevin_bands.csv".to_string()
+        "docs/data/langevin_bands.csv".to_string()
     } else {
-        format!("docs/langevin_bands_g{g}.csv")
+        format!("docs/data/langevin_bands_g{g}.csv")
     };
     std::fs::write(&file, t.csv()).unwrap();
     eprintln!("wrote {file}");

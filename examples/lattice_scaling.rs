@@ -3,7 +3,7 @@
 //!     Anderson and baseline), with the O(N⁴) direct sum timed for one sweep at N ≤ 24;
 //! (2) sweeps and time against tolerance 1e-4 … 1e-14 at N = 64.
 //! Run: `cargo run --release --example lattice_scaling` → docs/lattice_scaling.{csv,svg},
-//! docs/lattice_work_precision.csv.
+//! docs/data/lattice_work_precision.csv.
 
 use fvk_sce::lattice::fft::FftOperator;
 use fvk_sce::lattice::naive::NaiveOperator;
@@ -75,8 +75,9 @@ fn main() {
         naive.push((n as f64, t));
     }
     print!("{}", tab.render());
-    std::fs::create_dir_all("docs").unwrap();
-    std::fs::write("docs/lattice_scaling.csv", tab.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    std::fs::write("docs/data/lattice_scaling.csv", tab.csv()).unwrap();
 
     // N² log N reference through the Anderson point at N = 128.
     let anchor = curves[0].1.iter().find(|p| p.0 == 128.0).copied().unwrap();
@@ -132,7 +133,7 @@ fn main() {
         y_log: true,
     };
     chart
-        .write(std::path::Path::new("docs/lattice_scaling.svg"))
+        .write(std::path::Path::new("docs/figures/lattice_scaling.svg"))
         .unwrap();
 
     let mut wp = Table::new(["iteration", "tol", "sweeps", "seconds", "residual"]);
@@ -165,5 +166,5 @@ fn main() {
         }
     }
     print!("{}", wp.render());
-    std::fs::write("docs/lattice_work_precision.csv", wp.csv()).unwrap();
+    std::fs::write("docs/data/lattice_work_precision.csv", wp.csv()).unwrap();
 }

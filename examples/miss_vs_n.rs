@@ -1,9 +1,9 @@
 //! How the closures' miss grows with N, for both noises. Conserved noise: the validity map's
-//! simulations (docs/validity_map.csv, N = 4, 8, 12, and docs/validity_map_large.csv, N = 16,
+//! simulations (docs/data/validity_map.csv, N = 4, 8, 12, and docs/data/validity_map_large.csv, N = 16,
 //! 20, 24: same columns), each band's excess x = S_sim/S_pred − 1 turned into the miss
 //! S_pred/S_sim − 1 = 1/(1 + x) − 1 with error σ_x/(1 + x)². White noise: the closures against
-//! the exact S of `sample` (docs/thermal_closures.csv, N = 4, 8, 12, and
-//! docs/thermal_closures_large.csv, N = 16, 32), already S_pred/S_exact − 1.
+//! the exact S of `sample` (docs/data/thermal_closures.csv, N = 4, 8, 12, and
+//! docs/data/thermal_closures_large.csv, N = 16, 32), already S_pred/S_exact − 1.
 //!
 //! Per (noise, mode set, g, N), over the bands with |n| ≥ 2: the max |miss| with the error of
 //! the band attaining it and the rms with its propagated error (bands taken as independent;
@@ -19,9 +19,9 @@
 //! continuum's disk), so it gets none.
 //!
 //! Run: `cargo run --release --example miss_vs_n` (reads the four CSVs, a missing one is
-//! skipped with a warning; a few seconds) → docs/miss_vs_n.csv (per N), docs/miss_vs_n_fits.csv
-//! (per band group), docs/miss_vs_n_continuum.csv (c on the disk's scaled bands, N = 4 … 64),
-//! docs/miss_vs_n.svg, and the tables as markdown on stdout.
+//! skipped with a warning; a few seconds) → docs/data/miss_vs_n.csv (per N), docs/data/miss_vs_n_fits.csv
+//! (per band group), docs/data/miss_vs_n_continuum.csv (c on the disk's scaled bands, N = 4 … 64),
+//! docs/figures/miss_vs_n.svg, and the tables as markdown on stdout.
 
 use fvk_sce::analysis::trend::{fit_trend, Law, TrendFit};
 use fvk_sce::lattice::{sce_gamma, LatticeProblem};
@@ -272,10 +272,10 @@ fn pct(v: f64, e: f64) -> String {
 
 fn main() {
     let mut bands = Vec::new();
-    read_map("docs/validity_map.csv", &mut bands);
-    read_map("docs/validity_map_large.csv", &mut bands);
-    read_thermal("docs/thermal_closures.csv", &mut bands);
-    read_thermal("docs/thermal_closures_large.csv", &mut bands);
+    read_map("docs/data/validity_map.csv", &mut bands);
+    read_map("docs/data/validity_map_large.csv", &mut bands);
+    read_thermal("docs/data/thermal_closures.csv", &mut bands);
+    read_thermal("docs/data/thermal_closures_large.csv", &mut bands);
 
     // Per cell: max and rms over |n| ≥ 2.
     let mut cells: Vec<(bool, String, f64, usize)> = bands
@@ -559,18 +559,25 @@ fn main() {
             println!("| {g} | {lo}–{hi} | {} |", cells.join(" | "));
         }
     }
-    std::fs::create_dir_all("docs").unwrap();
-    fvk_sce::output::write_file(std::path::Path::new("docs/miss_vs_n.csv"), &tab.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    fvk_sce::output::write_file(std::path::Path::new("docs/data/miss_vs_n.csv"), &tab.csv())
+        .unwrap();
     fvk_sce::output::write_file(
-        std::path::Path::new("docs/miss_vs_n_continuum.csv"),
+        std::path::Path::new("docs/data/miss_vs_n_continuum.csv"),
         &ctab.csv(),
     )
     .unwrap();
-    fvk_sce::output::write_file(std::path::Path::new("docs/miss_vs_n_fits.csv"), &ftab.csv())
-        .unwrap();
+    fvk_sce::output::write_file(
+        std::path::Path::new("docs/data/miss_vs_n_fits.csv"),
+        &ftab.csv(),
+    )
+    .unwrap();
     let svg = LineChart::render_panels(&figure(&bands, &per_cell, &drawn_fits), 2).unwrap();
-    fvk_sce::output::write_file(std::path::Path::new("docs/miss_vs_n.svg"), &svg).unwrap();
-    eprintln!("wrote docs/miss_vs_n.csv, docs/miss_vs_n_fits.csv, docs/miss_vs_n.svg");
+    fvk_sce::output::write_file(std::path::Path::new("docs/figures/miss_vs_n.svg"), &svg).unwrap();
+    eprintln!(
+        "wrote docs/data/miss_vs_n.csv, docs/data/miss_vs_n_fits.csv, docs/figures/miss_vs_n.svg"
+    );
 }
 
 type CellRow = (bool, String, f64, usize, [f64; 6], [f64; 6]);

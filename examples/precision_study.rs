@@ -10,7 +10,7 @@
 //! its combined standard error; for C_n(t), Γ_half of the ray modes likewise.
 //!
 //! Run: `cargo run --release --example precision_study` (about 7 minutes on 2 cores); writes
-//! docs/langevin_precision.csv and prints the table.
+//! docs/data/langevin_precision.csv and prints the table.
 
 use fvk_sce::analysis::dynamics::correlations;
 use fvk_sce::analysis::validity::{bands, Prediction};
@@ -183,6 +183,6 @@ fn main() {
         String::new(),
         String::new(),
     ]);
-    std::fs::write("docs/langevin_precision.csv", t.csv()).expect("docs/ is writable");
+    std::fs::write("docs/data/langevin_precision.csv", t.csv()).expect("docs/ is writable");
     println!("{}", t.render());
 }

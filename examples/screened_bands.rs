@@ -1,5 +1,5 @@
 //! The judgement of the screened closure: both closures against the validity map's simulations, read from
-//! the map's CSV (`fvk-sce validity`, docs/validity_map.csv), whose every band carries the excess
+//! the map's CSV (`fvk-sce validity`, docs/data/validity_map.csv), whose every band carries the excess
 //! against the first order (`excess`) and against the screened closure (`excess_screened`), each
 //! with its between-run error. Per band the miss, measured as
 //! S_pred/S_sim − 1 = 1/(1 + x) − 1 with x = S_sim/S_pred − 1, its error σ_x/(1 + x)²; per g
@@ -7,7 +7,7 @@
 //! square and disk), the largest band error, and how many misses lie beyond the two-sided 95 %
 //! Student-t interval of their error (dof from the CSV).
 //!
-//! Run: `cargo run --release --example screened_bands [-- MAP.csv]` → docs/screened_bands.csv
+//! Run: `cargo run --release --example screened_bands [-- MAP.csv]` → docs/data/screened_bands.csv
 //! (per band) and the summary table on stdout (markdown).
 
 use fvk_sce::analysis::jackknife::t_quantile;
@@ -42,7 +42,7 @@ fn stats(v: &[((f64, f64), usize)]) -> (f64, f64, f64, usize) {
 fn main() {
     let path = std::env::args()
         .nth(1)
-        .unwrap_or_else(|| "docs/validity_map.csv".into());
+        .unwrap_or_else(|| "docs/data/validity_map.csv".into());
     let rows = read(&path);
     let mut tab = Table::new([
         "g",
@@ -106,6 +106,7 @@ fn main() {
             );
         }
     }
-    std::fs::create_dir_all("docs").unwrap();
-    std::fs::write("docs/screened_bands.csv", tab.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    std::fs::write("docs/data/screened_bands.csv", tab.csv()).unwrap();
 }

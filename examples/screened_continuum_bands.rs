@@ -1,7 +1,7 @@
 //! The screened continuum against the simulation, band by band: how much of the screened
 //! lattice's accuracy survives the continuum limit (the question the paper asked of its first
-//! order). For every disk cell of the validity map (docs/validity_map.csv and
-//! docs/validity_map_large.csv, conserved noise) and each band, the miss S_pred/S_sim − 1 of
+//! order). For every disk cell of the validity map (docs/data/validity_map.csv and
+//! docs/data/validity_map_large.csv, conserved noise) and each band, the miss S_pred/S_sim − 1 of
 //!
 //! - the lattice closures (first order, screened), from the map;
 //! - their continua, n_max⁴ Γ(|n|/n_max): the exact first order and the screened continuum;
@@ -9,8 +9,8 @@
 //!
 //! A continuum's miss is (1 + m)(1 + c) − 1, m the lattice closure's miss and
 //! c = ⟨Γ_lattice/Γ_continuum⟩ − 1 over the band's modes (S ∝ 1/Γ), its error m's times (1 + c).
-//! Writes docs/screened_continuum_bands.csv and prints the table, and draws
-//! docs/screened_continuum_sim.svg: Γ/Γ_first of the screened continuum and its two-point form
+//! Writes docs/data/screened_continuum_bands.csv and prints the table, and draws
+//! docs/figures/screened_continuum_sim.svg: Γ/Γ_first of the screened continuum and its two-point form
 //! against q/Λ with the simulation's bands as points, Γ_sim/Γ_first = 1 + the first-order
 //! continuum's miss (S ∝ 1/Γ), at the band's mid |n|/n_max.
 //!
@@ -47,8 +47,9 @@ fn offset(ms: &ModeSet, lat: &[f64], cont: &dyn Fn(f64) -> f64, lo: f64, hi: f64
 }
 
 fn main() {
-    let mut bands = map::read_map("docs/validity_map.csv").expect("docs/validity_map.csv");
-    bands.extend(map::read_map("docs/validity_map_large.csv").expect("the larger cells"));
+    let mut bands =
+        map::read_map("docs/data/validity_map.csv").expect("docs/data/validity_map.csv");
+    bands.extend(map::read_map("docs/data/validity_map_large.csv").expect("the larger cells"));
     bands.retain(|b| b.modes == "disk" && [0.0, 0.1, 1.0].contains(&b.g) && b.screened.is_some());
     // One continuum solve (and two-point constants) per g.
     let mut conts: BTreeMap<u64, (ScreenedGamma, Option<ScreenedTwoPoint>)> = BTreeMap::new();
@@ -232,12 +233,12 @@ fn main() {
     }
     let svg = LineChart::render_panels(&panels, 3).unwrap();
     fvk_sce::output::write_file(
-        std::path::Path::new("docs/screened_continuum_sim.svg"),
+        std::path::Path::new("docs/figures/screened_continuum_sim.svg"),
         &svg,
     )
     .unwrap();
     fvk_sce::output::write_file(
-        std::path::Path::new("docs/screened_continuum_bands.csv"),
+        std::path::Path::new("docs/data/screened_continuum_bands.csv"),
         &tab.csv(),
     )
     .unwrap();

@@ -30,7 +30,9 @@ fn cpu_seconds() -> f64 {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--plot-only") {
-        plot(&std::fs::read_to_string("docs/screened_scaling.csv").expect("run it once first"));
+        plot(
+            &std::fs::read_to_string("docs/data/screened_scaling.csv").expect("run it once first"),
+        );
         return;
     }
     let max_n: usize = args
@@ -136,8 +138,9 @@ fn main() {
         }
     }
     print!("{}", tab.render());
-    std::fs::create_dir_all("docs").unwrap();
-    std::fs::write("docs/screened_scaling.csv", tab.csv()).unwrap();
+    std::fs::create_dir_all("docs/data").unwrap();
+    std::fs::create_dir_all("docs/figures").unwrap();
+    std::fs::write("docs/data/screened_scaling.csv", tab.csv()).unwrap();
     plot(&tab.csv());
 }
 
@@ -235,6 +238,6 @@ fn plot(csv: &str) {
         y_log: true,
     };
     chart
-        .write(std::path::Path::new("docs/screened_scaling.svg"))
+        .write(std::path::Path::new("docs/figures/screened_scaling.svg"))
         .unwrap();
 }

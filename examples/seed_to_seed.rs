@@ -9,7 +9,7 @@
 //! cargo run --release --example seed_to_seed -- --n20   # the paper's protocol, 4 seeds (~8 min)
 //! ```
 //!
-//! Writes docs/seed_to_seed_n12.csv or docs/seed_to_seed_n20.csv and prints a Markdown table.
+//! Writes docs/data/seed_to_seed_n12.csv or docs/data/seed_to_seed_n20.csv and prints a Markdown table.
 
 use fvk_sce::analysis::simulation::SimResult;
 use fvk_sce::langevin::stats::{moments_of, units};
@@ -178,5 +178,5 @@ fn main() {
         base.n, base.g, seeds, base.runs, base.dt, base.steps, base.burn_in
     );
     print!("{md}");
-    std::fs::write(format!("docs/seed_to_seed_{tag}.csv"), csv).unwrap();
+    std::fs::write(format!("docs/data/seed_to_seed_{tag}.csv"), csv).unwrap();
 }

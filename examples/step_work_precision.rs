@@ -14,11 +14,11 @@
 //!
 //! Run: `cargo run --release --example step_work_precision` (all four (N, g), tens of CPU
 //! minutes), or `-- --n 12 --g 0.1` for one; `--runs R --time T` override the defaults (N = 12:
-//! 4 × 1.5; N = 20: 4 × 0.15). Writes docs/step_work_precision.csv and
-//! docs/step_work_precision.svg (with every (N, g) that the CSV holds); `-- --figure-only` redraws
+//! 4 × 1.5; N = 20: 4 × 0.15). Writes docs/data/step_work_precision.csv and
+//! docs/figures/step_work_precision.svg (with every (N, g) that the CSV holds); `-- --figure-only` redraws
 //! the figure from the CSV without running anything. `-- --advised` instead runs exp-lm at the
 //! validity sweep's step (`langevin::advice::sweep_dt`) and twice it against a quarter of it, at
-//! N = 12 (g = 0, 0.1, 1, 3, 10) and N = 20 (g = 0.1, 1, 3), into docs/step_advice.csv.
+//! N = 12 (g = 0, 0.1, 1, 3, 10) and N = 20 (g = 0.1, 1, 3), into docs/data/step_advice.csv.
 
 use fvk_sce::analysis::dynamics::correlations;
 use fvk_sce::analysis::validity::{bands, Band, Prediction};
@@ -27,8 +27,8 @@ use fvk_sce::langevin::{Checkpoint, Integrator, LangevinSim, Quiet, SimConfig};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use fvk_sce::output::plot::{step_work_precision, LineChart, StepWorkPrecision};
 
-const CSV: &str = "docs/step_work_precision.csv";
-const SVG: &str = "docs/step_work_precision.svg";
+const CSV: &str = "docs/data/step_work_precision.csv";
+const SVG: &str = "docs/figures/step_work_precision.svg";
 /// The protocol's accuracy target, %.
 const TARGET: f64 = 1.0;
 
@@ -172,9 +172,9 @@ fn judge(rows: &[(f64, f64, f64, f64)]) -> (f64, f64, String) {
 /// exp-lm at the validity sweep's step (`langevin::advice::sweep_dt`) and at twice it (what
 /// `langevin::advice::advised_dt` takes where the linear part dominates), against exp-lm at a quarter of it with twice the runs: the reference is the
 /// advised step's own, since the small-step reference of the ladder (0.17/max Γ_n) would take
-/// 7–700× the steps where g|n|⁴ dominates max Γ_n. Writes docs/step_advice.csv.
+/// 7–700× the steps where g|n|⁴ dominates max Γ_n. Writes docs/data/step_advice.csv.
 fn advised() {
-    const ADVICE_CSV: &str = "docs/step_advice.csv";
+    const ADVICE_CSV: &str = "docs/data/step_advice.csv";
     let pairs: Vec<(usize, f64)> = match (arg("--n"), arg("--g")) {
         (Some(n), Some(g)) => vec![(n.parse().expect("--n"), g.parse().expect("--g"))],
         _ => vec![

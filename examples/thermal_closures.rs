@@ -6,11 +6,11 @@
 //! freedom, `analysis::jackknife`), of the band mean of S_closure/S_exact − 1.
 //!
 //! Run: `cargo run --release --example thermal_closures [-- --quick]` (full: about 5 CPU
-//! minutes). Writes docs/thermal_closures.csv and prints the markdown table of
+//! minutes). Writes docs/data/thermal_closures.csv and prints the markdown table of
 //! docs/benchmarks.md with the CPU time (getrusage, the machine is shared) of each sample and
 //! each screened solve, and each cell's acceptance.
 //!
-//! Larger sheets: `-- --n 16,32 --out docs/thermal_closures_large.csv` (`--g LIST` too; the
+//! Larger sheets: `-- --n 16,32 --out docs/data/thermal_closures_large.csv` (`--g LIST` too; the
 //! protocol per N in examples/common/thermal.rs). The default output is only written with the
 //! default N and g; any other grid needs `--out`. The CSV is rewritten after every cell.
 
@@ -62,7 +62,7 @@ fn main() {
     let path = match (out, quick) {
         (Some(p), _) => p,
         (None, true) => "target/thermal_closures_quick.csv".into(),
-        (None, false) if default_grid => "docs/thermal_closures.csv".into(),
+        (None, false) if default_grid => "docs/data/thermal_closures.csv".into(),
         (None, false) => {
             eprintln!("--out: needed with a grid other than --n 4,8,12 --g 0.01,0.1,1");
             std::process::exit(2)

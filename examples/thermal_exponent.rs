@@ -73,7 +73,10 @@ fn main() {
             "target/thermal_exponent_quick.svg",
         )
     } else {
-        ("docs/thermal_exponent.csv", "docs/thermal_exponent.svg")
+        (
+            "docs/data/thermal_exponent.csv",
+            "docs/figures/thermal_exponent.svg",
+        )
     };
     fvk_sce::output::write_file(std::path::Path::new(csv_path), &csv).unwrap();
     // One panel per g, so the curves of one N family stay readable.

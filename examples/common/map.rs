@@ -1,4 +1,4 @@
-//! The validity map's CSV (`fvk-sce validity --csv`, docs/validity_map.csv and the larger cells
+//! The validity map's CSV (`fvk-sce validity --csv`, docs/data/validity_map.csv and the larger cells
 //! beside it) read band by band, for the examples that judge the closures against it.
 
 /// One band of one cell: its excess against each closure, x = S_sim/S_pred − 1 with its

@@ -181,7 +181,7 @@ impl Stiffness {
 /// linear part g|n|⁴ exactly, so only the nonlinear part limits its step: at g ≥ 1 this is
 /// 2.7–185 over max Γ_n (N = 12), where a step from max Γ_n (0.4/max Γ_n, [`step_limit`]'s
 /// suggestion) is 7–460× smaller. Measured against a quarter of it (examples/step_work_precision
-/// `--advised`, docs/step_advice.csv), every judged band is within 0.14–0.76 % at N = 12
+/// `--advised`, docs/data/step_advice.csv), every judged band is within 0.14–0.76 % at N = 12
 /// (g = 0 … 10) and 0.34–0.46 % at N = 20 (g = 0.1 … 3). The sweep keeps this rule where [`advised_dt`] allows
 /// twice it, so the cells already in a cache keep their keys.
 pub fn sweep_dt(g: f64, modes: &ModeSet, sce: &[f64]) -> f64 {
@@ -213,7 +213,7 @@ pub fn check_auto(cfg: &SimConfig) -> crate::Result<()> {
 
 /// exp-lm's advised step (`simulate --dt auto`): [`sweep_dt`], doubled where max Γ_n is at least
 /// [`LINEAR_DOMINANT`] times its nonlinear part, always at most 0.25/Γ₁. Against a step four times
-/// [`sweep_dt`]'s smaller (docs/step_advice.csv): at g ≥ 1 the doubled step holds every judged
+/// [`sweep_dt`]'s smaller (docs/data/step_advice.csv): at g ≥ 1 the doubled step holds every judged
 /// band within 0.23–0.53 % (N = 12, 20; g = 1, 3, 10), at dt·max Γ_n = 5.5–370; at g ≤ 0.1 the
 /// single step holds 0.41–0.76 % and twice it would not (1.3–1.8 %). With the bias linear in dt,
 /// the single step's at g = 0 (0.76 % against a quarter step) is about 1.0 % against dt → 0: the

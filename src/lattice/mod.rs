@@ -16,6 +16,7 @@
 //! 1/(|n−l|⁴ + Π(n−l)).
 
 pub mod bubble;
+pub mod dynamic;
 pub mod fft;
 pub mod naive;
 pub mod screened;

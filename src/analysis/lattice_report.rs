@@ -38,8 +38,21 @@ pub struct LatticeReport {
     pub at_rounding: bool,
     /// Solve time, seconds.
     pub seconds: f64,
-    /// Γ as `gamma[N+nx][N+ny]`, 0 off the mode set.
+    /// Γ as `gamma[N+nx][N+ny]`, 0 off the mode set (the dynamic closure's initial rate
+    /// D_n/(2S_n)).
     pub gamma: Vec<Vec<f64>>,
+    /// S_n = D_n/(2Γ_n) in the layout of `gamma` (the dynamic closure's C_n(0)).
+    #[serde(rename = "S")]
+    pub s: Vec<Vec<f64>>,
+    /// The dynamic closure's rates per mode (absent for the other closures).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rates: Option<Rates>,
+    /// The dynamic closure's C_n(t) and R_n(t) for the modes asked for.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub traces: Vec<Trace>,
+    /// The dynamic closure's whole solution.
+    #[serde(skip)]
+    pub dynamic: Option<Box<crate::lattice::dynamic::DynamicSolution>>,
     /// Rays.
     pub angles: Vec<crate::analysis::rays::Ray>,
     /// Largest |S/S_continuum − 1| on the rays.
@@ -137,14 +150,110 @@ pub fn run_with_components(
         start_sweeps: sol.start_sweeps,
         residual: sol.residual,
         target: sol.target,
-        at_rounding: sol.target > params.tol,
+        at_rounding: sol.closure != Closure::Dynamic && sol.target > params.tol,
         seconds: sol.seconds,
         gamma: sol.gamma.chunks(side).map(|c| c.to_vec()).collect(),
+        s: s_grid(model, &sol.gamma),
+        rates: sol.dynamic.as_deref().map(|d| Rates {
+            initial: mode_grid(model, d, |i| d.initial_rate[i]),
+            inv_tau: mode_grid(model, d, |i| d.inv_tau[i]),
+            half: mode_grid(model, d, |i| d.half_rate[i]),
+            non_exponentiality: mode_grid(model, d, |i| d.non_exponentiality(i)),
+        }),
+        traces: Vec::new(),
+        dynamic: sol.dynamic,
         angles: cmp.angles,
         max_rel_dev: cmp.max_rel_dev,
         max_rel_dev_all_modes: cmp.max_rel_dev_all_modes,
         iteration: params.iteration,
     })
+}
+
+/// The dynamic closure's rates, each in the layout of [`LatticeReport::gamma`] (0 off the
+/// mode set).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Rates {
+    /// The initial rate −C_n'(0⁺)/S_n = D_n/(2S_n).
+    pub initial: Vec<Vec<f64>>,
+    /// 1/τ_n, τ_n = ∫_0^∞ C_n dt / S_n.
+    pub inv_tau: Vec<Vec<f64>>,
+    /// ln 2/t½, C_n(t½) = S_n/2.
+    pub half: Vec<Vec<f64>>,
+    /// initial/inv_tau − 1 = D_n τ_n/(2S_n) − 1 (THEORY.md §7): 0 for one exponential.
+    pub non_exponentiality: Vec<Vec<f64>>,
+}
+
+/// C_n(t) and R_n(t) of one mode on the dynamic closure's time grid.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Trace {
+    /// The mode (nx, ny).
+    pub n: (i64, i64),
+    /// Times.
+    pub t: Vec<f64>,
+    /// C_n(t).
+    #[serde(rename = "C")]
+    pub c: Vec<f64>,
+    /// R_n(t).
+    #[serde(rename = "R")]
+    pub r: Vec<f64>,
+}
+
+/// The grid of S_n = D_n/(2Γ_n) (0 off the mode set) in rows of `side`.
+fn s_grid(model: &LatticeProblem, gamma: &[f64]) -> Vec<Vec<f64>> {
+    let ms = &model.modes;
+    let mut s = vec![0.0; gamma.len()];
+    for (x, y) in ms.modes() {
+        let i = ms.index(x, y);
+        s[i] = model.weight(x, y) / (2.0 * gamma[i]);
+    }
+    s.chunks(ms.side()).map(|c| c.to_vec()).collect()
+}
+
+/// Per-mode values of the dynamic solution on the report's grid.
+fn mode_grid(
+    model: &LatticeProblem,
+    d: &crate::lattice::dynamic::DynamicSolution,
+    f: impl Fn(usize) -> f64,
+) -> Vec<Vec<f64>> {
+    let ms = &model.modes;
+    let mut v = vec![0.0; ms.side() * ms.side()];
+    for (i, &(x, y)) in d.modes.iter().enumerate() {
+        v[ms.index(x, y)] = f(i);
+    }
+    v.chunks(ms.side()).map(|c| c.to_vec()).collect()
+}
+
+impl LatticeReport {
+    /// The dynamic closure's C_n(t), R_n(t) for `modes` from its solution.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming `trace` for a mode outside the mode set, or for any mode if
+    /// the closure is not the dynamic one.
+    pub fn with_traces(mut self, modes: &[(i64, i64)]) -> Result<Self> {
+        let Some(d) = self.dynamic.take() else {
+            return match modes.first() {
+                Some(n) => Err(Error::bad(
+                    Param::Trace,
+                    format!("{},{}", n.0, n.1),
+                    Range::DynamicOnly,
+                )),
+                None => Ok(self),
+            };
+        };
+        for &n in modes {
+            let i = d.modes.iter().position(|&m| m == n).ok_or_else(|| {
+                Error::bad(Param::Trace, format!("{},{}", n.0, n.1), Range::InModeSet)
+            })?;
+            self.traces.push(Trace {
+                n,
+                t: d.times.clone(),
+                c: d.c_row(i).to_vec(),
+                r: d.r_row(i).to_vec(),
+            });
+        }
+        self.dynamic = Some(d);
+        Ok(self)
+    }
 }
 
 fn is_one(x: &f64) -> bool {

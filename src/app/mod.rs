@@ -6,6 +6,7 @@ mod sample;
 mod simulate;
 mod study;
 pub mod tables;
+mod traces;
 pub mod words;
 
 use crate::cli::{
@@ -402,12 +403,14 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         ..LatticeParams::default()
     };
     let closure = match a.closure {
-        crate::cli::ClosureArg::First => fvk_sce::lattice::Closure::First,
-        crate::cli::ClosureArg::Screened => fvk_sce::lattice::Closure::Screened,
+        crate::cli::LatticeClosureArg::First => fvk_sce::lattice::Closure::First,
+        crate::cli::LatticeClosureArg::Screened => fvk_sce::lattice::Closure::Screened,
+        crate::cli::LatticeClosureArg::Dynamic => fvk_sce::lattice::Closure::Dynamic,
     };
     if let (Some(d), fvk_sce::lattice::Closure::First) = (a.components, closure) {
         return Err(Error::bad(Param::Components, d, Range::ScreenedOnly));
     }
+    let traces = traces::parse(&a.trace, a.trace_out.as_deref(), closure)?;
     let r = fvk_sce::analysis::lattice_report::run_with_components(
         &fvk_sce::model::Model::with_noise(
             a.lattice.g,
@@ -420,6 +423,7 @@ fn lattice(a: LatticeArgs) -> Result<()> {
         &fvk_sce::theory::Theory::new()?,
         &fvk_sce::observe::Quiet,
     )?;
+    let r = traces::attach(r, &traces, a.trace_out.as_deref())?;
     if let Some(path) = &a.csv {
         let fig = fvk_sce::analysis::lattice_vs_continuum::LatticeFigure::from_report(&r);
         write_file(path, &fvk_sce::output::csv::lattice_csv(&fig))?;

@@ -269,9 +269,12 @@ pub fn continuum(c: &Comparison) {
 pub fn lattice(r: &LatticeReport) {
     let closure = match r.closure {
         fvk_sce::lattice::Closure::First => String::new(),
-        c => format!(
-            ", closure = {} (from the first order's {} sweeps)",
-            c.name(),
+        fvk_sce::lattice::Closure::Screened => format!(
+            ", closure = screened (from the first order's {} sweeps)",
+            r.start_sweeps
+        ),
+        fvk_sce::lattice::Closure::Dynamic => format!(
+            ", closure = dynamic (from the screened closure's solution, {} sweeps)",
             r.start_sweeps
         ),
     };
@@ -347,6 +350,31 @@ pub fn lattice(r: &LatticeReport) {
     println!(
         "paper's simulation (footnote): f(0) = -0.40, f(15) = 1.35, f(30) = 2.75, f(45) = 3.40"
     );
+    if let Some(rates) = &r.rates {
+        dynamic_rates(r, rates);
+    }
+}
+
+/// The dynamic closure's rates along the 0° ray: S, the initial rate D/(2S), 1/τ, the
+/// half-decay rate and the non-exponentiality.
+fn dynamic_rates(r: &LatticeReport, rates: &fvk_sce::analysis::lattice_report::Rates) {
+    let Some(ray) = r.angles.iter().find(|a| a.degrees == 0.0) else {
+        return;
+    };
+    let mut t = Table::new(["|n|", "S", "initial rate", "1/tau", "ln2/t_half", "non-exp"]);
+    for &(x, y) in &ray.modes {
+        let (i, j) = ((x + r.n as i64) as usize, (y + r.n as i64) as usize);
+        t.push([
+            sig(((x * x + y * y) as f64).sqrt(), 4),
+            sig(r.s[i][j], 6),
+            sig(rates.initial[i][j], 6),
+            sig(rates.inv_tau[i][j], 6),
+            sig(rates.half[i][j], 6),
+            format!("{:+.4}", rates.non_exponentiality[i][j]),
+        ]);
+    }
+    println!("the dynamic closure's rates along the 0° ray (non-exp = initial rate · tau − 1):");
+    print!("{}", t.render());
 }
 
 /// `simulate` and `merge`: S_n on the rays with errors and the SCE, the fits, stationarity.

@@ -83,6 +83,8 @@ pub enum Param {
     Method,
     /// Order of the (A, B) series of the continuum's two-point-series column.
     SeriesOrder,
+    /// A mode whose C_n(t), R_n(t) the dynamic closure writes.
+    Trace,
 }
 
 impl Param {
@@ -128,6 +130,7 @@ impl Param {
             Param::Closure => "closure",
             Param::Method => "method",
             Param::SeriesOrder => "series_order",
+            Param::Trace => "trace",
         }
     }
 }
@@ -318,6 +321,10 @@ pub enum Range {
     FirstOnly,
     /// A number > 0, or `auto` with exp-lm on the cubic model (the advised step is exp-lm's).
     PositiveOrAuto,
+    /// A mode of the mode set, written `nx,ny`.
+    InModeSet,
+    /// Defined only for the dynamic closure (`--closure dynamic`).
+    DynamicOnly,
 }
 
 impl Range {
@@ -439,6 +446,12 @@ impl Range {
             Range::PositiveOrAuto => "must be a number > 0, or auto with integrator exp-lm and \
                  the cubic model (the advised step is exp-lm's)"
                 .into(),
+            Range::InModeSet => {
+                "must be a mode nx,ny of the mode set (0 < nx² + ny², inside the box or disk)".into()
+            }
+            Range::DynamicOnly => {
+                "is defined only for the dynamic closure (closure = dynamic)".into()
+            }
         }
     }
 }

@@ -88,6 +88,9 @@ pub enum Closure {
     /// The response-screened SCE (THEORY.md §9): the stress propagator screened by the sheet's
     /// linear response, 1/|m|⁴ → 1/(|m|⁴ + Π(m)).
     Screened,
+    /// The dynamic screened closure (THEORY.md §11, [`dynamic`]): the screening and the noise
+    /// with their full time dependence; its Γ_n is the initial rate D_n/(2S_n).
+    Dynamic,
 }
 
 impl Closure {
@@ -96,6 +99,7 @@ impl Closure {
         match self {
             Closure::First => "first",
             Closure::Screened => "screened",
+            Closure::Dynamic => "dynamic",
         }
     }
 }
@@ -116,6 +120,9 @@ pub fn solve_memory_bytes_with(n: usize, depth: usize, closure: Closure) -> u128
     match closure {
         Closure::First => first,
         Closure::Screened => first + screened::memory_bytes(n, bubble::Route::for_n(n)),
+        Closure::Dynamic => {
+            first + screened::memory_bytes(n, bubble::Route::for_n(n)) + dynamic::memory_bytes(n)
+        }
     }
 }
 
@@ -164,6 +171,9 @@ pub fn solve_with_components(
         ));
     }
     params.validate()?;
+    if closure == Closure::Dynamic {
+        return dynamic_solution(model, params, components, start, obs);
+    }
     let mut op = fft::FftOperator::new(model);
     if closure == Closure::First {
         return solve::solve_observed(model, &mut op, params, start, obs);
@@ -186,6 +196,40 @@ pub fn solve_with_components(
     let mut sol = solve::solve_from(model, &mut op, params, &first.gamma, start, obs)?;
     sol.start_sweeps = first.sweeps;
     Ok(sol)
+}
+
+/// The dynamic closure as a lattice solution: Γ_n is its initial rate D_n/(2S_n) (so S_n =
+/// D_n/(2Γ_n) holds as for the other closures), the whole solution beside it. `params.tol`
+/// bounds its sweep's change (default [`dynamic::DynamicParams`]'s 1e-9 when the default
+/// 1e-12 is passed with `to_rounding`).
+fn dynamic_solution(
+    model: &LatticeProblem,
+    params: solve::LatticeParams,
+    components: f64,
+    start: std::time::Instant,
+    obs: &dyn crate::observe::Observe,
+) -> Result<solve::LatticeSolution> {
+    let mut dp = dynamic::DynamicParams::default();
+    if !params.to_rounding {
+        dp.tol = params.tol;
+    }
+    let sol = dynamic::solve(model, components, &dp, obs)?;
+    let ms = &model.modes;
+    let mut gamma = vec![0.0; ms.side() * ms.side()];
+    for (i, &(x, y)) in sol.modes.iter().enumerate() {
+        gamma[ms.index(x, y)] = sol.initial_rate[i];
+    }
+    Ok(solve::LatticeSolution {
+        gamma,
+        sweeps: sol.sweeps,
+        residual: sol.residual,
+        target: dp.tol,
+        history: Vec::new(),
+        seconds: start.elapsed().as_secs_f64(),
+        closure: Closure::Dynamic,
+        start_sweeps: sol.start_sweeps,
+        dynamic: Some(Box::new(sol)),
+    })
 }
 
 /// Γ_n of `model` with `closure` and the default tolerance (1e-12); `Closure::First` is

@@ -88,8 +88,11 @@ pub struct LatticeSolution {
     /// The closure solved.
     pub closure: super::Closure,
     /// Sweeps of the first-order solve the screened closure started from (0 for the first
-    /// order itself).
+    /// order itself; for the dynamic closure, those of its screened start).
     pub start_sweeps: usize,
+    /// The dynamic closure's whole solution (its functions of time and rates).
+    #[serde(skip)]
+    pub dynamic: Option<Box<super::dynamic::DynamicSolution>>,
 }
 
 /// The name errors give the iteration.
@@ -150,6 +153,7 @@ pub fn solve_from<O: Operator>(
     let method = match closure {
         super::Closure::First => METHOD,
         super::Closure::Screened => super::screened::METHOD,
+        super::Closure::Dynamic => super::dynamic::METHOD,
     };
     let ms = &problem.modes;
     let modes = ms.modes();
@@ -207,6 +211,7 @@ pub fn solve_from<O: Operator>(
                 seconds: start.elapsed().as_secs_f64(),
                 closure,
                 start_sweeps: 0,
+                dynamic: None,
             });
         }
         if res < 0.5 * best {

@@ -101,6 +101,23 @@ pub fn lattice_csv(r: &LatticeFigure) -> String {
     tab.csv()
 }
 
+/// The dynamic closure's traces as CSV: nx, ny, t, C, R, one row per mode and time node.
+pub fn traces_csv(traces: &[crate::analysis::lattice_report::Trace]) -> String {
+    let mut tab = Table::new(["nx", "ny", "t", "C", "R"]);
+    for tr in traces {
+        for j in 0..tr.t.len() {
+            tab.push([
+                tr.n.0.to_string(),
+                tr.n.1.to_string(),
+                exact(tr.t[j]),
+                exact(tr.c[j]),
+                exact(tr.r[j]),
+            ]);
+        }
+    }
+    tab.csv()
+}
+
 /// The validity map as CSV, one row per band: g, n, modes, dt, runs, time_units, n_lo, n_hi,
 /// excess, excess_err, dof, phi, orbits, excess_screened, excess_screened_err (the last two
 /// against the screened closure, empty where it did not solve; a failed cell gives one row with

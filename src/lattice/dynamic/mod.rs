@@ -97,7 +97,7 @@ impl DynamicParams {
 
 /// A solved dynamic closure: per mode (in [`crate::modes::ModeSet::modes`] order) the statics,
 /// the rates and the functions of time.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DynamicSolution {
     /// The modes.
     pub modes: Vec<(i64, i64)>,
@@ -119,6 +119,8 @@ pub struct DynamicSolution {
     pub c: Vec<f64>,
     /// Sweeps done.
     pub sweeps: usize,
+    /// Sweeps of the screened solve it started from.
+    pub start_sweeps: usize,
     /// The last sweep's change (the stopping measure of [`DynamicParams::tol`]).
     pub residual: f64,
     /// Wall-clock seconds, the start's screened solve included.
@@ -276,6 +278,7 @@ fn finish(
         r,
         c,
         sweeps,
+        start_sweeps: 0,
         residual,
         seconds: clock.elapsed().as_secs_f64(),
     }
@@ -296,7 +299,7 @@ fn half_time(t: &[f64], c: &[f64]) -> f64 {
 
 /// The screened closure's Γ per mode of `geo`: the start of the iteration and the rates its
 /// grid must resolve.
-fn screened_start(model: &Model, components: f64, geo: &Geometry) -> Result<Vec<f64>> {
+fn screened_start(model: &Model, components: f64, geo: &Geometry) -> Result<(Vec<f64>, usize)> {
     let sol = super::solve_with_components(
         model,
         super::Closure::Screened,
@@ -305,11 +308,39 @@ fn screened_start(model: &Model, components: f64, geo: &Geometry) -> Result<Vec<
         Instant::now(),
         &crate::observe::Quiet,
     )?;
-    Ok(geo
+    let gamma = geo
         .modes
         .iter()
         .map(|&(x, y)| sol.gamma[model.modes.index(x, y)])
-        .collect())
+        .collect();
+    Ok((gamma, sol.sweeps + sol.start_sweeps))
+}
+
+/// The rates the log grid must resolve: the smallest and largest of `start`.
+fn rate_range(start: &[f64]) -> (f64, f64) {
+    start
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &g| (a.min(g), b.max(g)))
+}
+
+/// Bytes a dynamic solve of half-width N needs at the default grid density: the FFT sums, the
+/// sweep's workspace and the grid's matrices for a grid of [`estimated_nodes`].
+pub fn memory_bytes(n: usize) -> u128 {
+    let side = (2 * n + 1) as u128;
+    let (m, mm) = (side * side, (4 * n as u128 + 1).pow(2));
+    let k = estimated_nodes(n) as u128;
+    sums::fft_sums_bytes(n)
+        + sweep::workspace_bytes(m as usize, mm as usize, k as usize, k as usize)
+        + 24 * k * k
+}
+
+/// An upper estimate of the nodes per grid at half-width N: rates spanning at most
+/// 10·n_max⁴ (g|n|⁴ against Γ₁ ≳ 0.1) over the default span's reach.
+pub fn estimated_nodes(n: usize) -> usize {
+    let s = Span::default();
+    let nmax = (2.0f64).sqrt() * n.max(1) as f64;
+    let ratio = 10.0 * nmax.powi(4) * s.w_end / s.w_switch;
+    (s.per_decade * ratio.log10()).ceil() as usize + 2 * s.per_decade as usize
 }
 
 /// The dynamic closure of `model` with d_c = `components`, on the multi-scale grid with the FFT
@@ -325,15 +356,15 @@ pub fn solve(
 ) -> Result<DynamicSolution> {
     let clock = Instant::now();
     let geo = Geometry::new(&model.modes);
-    let start = screened_start(model, components, &geo)?;
-    let (lo, hi) = start
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(a, b), &g| (a.min(g), b.max(g)));
+    let (start, start_sweeps) = screened_start(model, components, &geo)?;
+    let (lo, hi) = rate_range(&start);
     let grid = LogGrid::new(lo, hi, params.span);
     let mut sums = FftSums::new(&geo);
-    solve_on(
+    let mut sol = solve_on(
         model, components, &grid, &mut sums, &geo, &start, params, clock, obs,
-    )
+    )?;
+    sol.start_sweeps = start_sweeps;
+    Ok(sol)
 }
 
 /// The dense route: a uniform grid of step `h_rel`/max Γ reaching 40/min Γ (rates of the
@@ -349,10 +380,8 @@ pub fn solve_dense(
 ) -> Result<DynamicSolution> {
     let clock = Instant::now();
     let geo = Geometry::new(&model.modes);
-    let start = screened_start(model, components, &geo)?;
-    let (lo, hi) = start
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(a, b), &g| (a.min(g), b.max(g)));
+    let (start, _) = screened_start(model, components, &geo)?;
+    let (lo, hi) = rate_range(&start);
     let h = h_rel / hi;
     let len = (params.span.t_end / lo / h).ceil() as usize;
     let grid = UniformGrid::new(h, len);

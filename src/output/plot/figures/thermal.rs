@@ -148,6 +148,7 @@ pub fn thermal_exponent(r: &crate::analysis::thermal::ThermalExponent) -> LineCh
                 match c.closure {
                     Closure::First => "first order",
                     Closure::Screened => "screened (SCSA)",
+                    Closure::Dynamic => "dynamic",
                 },
                 sig(c.g, 3),
                 c.n
@@ -156,6 +157,7 @@ pub fn thermal_exponent(r: &crate::analysis::thermal::ThermalExponent) -> LineCh
             style: match c.closure {
                 Closure::First => Style::Dashed,
                 Closure::Screened => Style::Solid,
+                Closure::Dynamic => Style::Dotted,
             },
             color: 1 + k % 5,
         });

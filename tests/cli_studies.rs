@@ -198,6 +198,8 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
             "excess_all_err",
             "excess_all_screened",
             "excess_all_screened_err",
+            "excess_all_dynamic",
+            "excess_all_dynamic_err",
         ] {
             assert!(c.get(k).is_some(), "cell lacks {k}");
         }
@@ -211,6 +213,8 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
                 "phi",
                 "excess_screened",
                 "excess_screened_err",
+                "excess_dynamic",
+                "excess_dynamic_err",
             ] {
                 assert!(b.get(k).is_some(), "band lacks {k}");
             }
@@ -224,7 +228,7 @@ fn validity_on_a_tiny_grid_has_the_documented_shape_and_files() {
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with(
         "g,n,modes,dt,runs,time_units,n_lo,n_hi,excess,excess_err,dof,phi,orbits,\
-         excess_screened,excess_screened_err\n"
+         excess_screened,excess_screened_err,excess_dynamic,excess_dynamic_err\n"
     ));
     for f in [
         "validity_excess.svg",

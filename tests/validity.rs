@@ -121,6 +121,8 @@ fn the_zero_d_comparison_counts_bands_on_each_side() {
         orbits: 3,
         excess_screened: None,
         excess_screened_err: None,
+        excess_dynamic: None,
+        excess_dynamic_err: None,
     };
     let bs = [mk(c + 0.05), mk(c - 0.05), mk(c)];
     let v = versus_zero_d(bs.iter()).unwrap();

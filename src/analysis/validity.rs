@@ -13,6 +13,7 @@
 use super::jackknife::{jackknife_many, t_quantile, Estimate};
 use crate::langevin::orbit;
 use crate::langevin::stats::Units;
+use crate::lattice::Closure;
 use crate::model::Model;
 use crate::modes::ModeSet;
 use serde::Serialize;
@@ -41,6 +42,23 @@ pub struct Band {
     /// Its standard error between runs (dof as `dof`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub excess_screened_err: Option<f64>,
+    /// S/S_dynamic − 1 against the dynamic closure (THEORY.md §11), the same mean and rule.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excess_dynamic: Option<f64>,
+    /// Its standard error between runs (dof as `dof`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excess_dynamic_err: Option<f64>,
+}
+
+impl Band {
+    /// The excess against `closure` and its error, where set.
+    pub fn excess_of(&self, closure: Closure) -> Option<(f64, f64)> {
+        match closure {
+            Closure::First => Some((self.excess, self.excess_err)),
+            Closure::Screened => self.excess_screened.zip(self.excess_screened_err),
+            Closure::Dynamic => self.excess_dynamic.zip(self.excess_dynamic_err),
+        }
+    }
 }
 
 /// A closure's prediction for each independent mode of a run: S_pred and φ = 1 − g|n|⁴/Γ.
@@ -149,29 +167,52 @@ pub fn bands(u: &Units, pred: &Prediction, ms: &ModeSet) -> (Vec<Band>, Option<E
             orbits: orbits.len(),
             excess_screened: None,
             excess_screened_err: None,
+            excess_dynamic: None,
+            excess_dynamic_err: None,
         });
     }
     (out, est[nb])
 }
 
-/// Adds the excess against a second prediction (the screened closure's) to `bands` of the same
-/// run ([`bands`] with `first`'s band edges): each band's `excess_screened(_err)`, by the same
-/// rule; returns the excess over every mode with |n| ≥ 2. `bands`' φ stays the first order's,
-/// the variable of the collapse figure.
+/// Adds the excess against a second prediction, `closure`'s, to `bands` of the same run
+/// ([`bands`] with `first`'s band edges): each band's `excess_screened(_err)` or
+/// `excess_dynamic(_err)`, by the same rule; returns the excess over every mode with |n| ≥ 2.
+/// `bands`' φ stays the first order's, the variable of the collapse figure. The first order's
+/// own excess is `bands`' `excess`: `Closure::First` changes nothing.
+pub fn with_closure(
+    bands_first: &mut [Band],
+    u: &Units,
+    pred: &Prediction,
+    ms: &ModeSet,
+    closure: Closure,
+) -> Option<Estimate> {
+    let (second, all) = bands(u, pred, ms);
+    for b in bands_first.iter_mut() {
+        if let Some(s) = second.iter().find(|s| (s.n_lo - b.n_lo).abs() < 1e-9) {
+            match closure {
+                Closure::First => {}
+                Closure::Screened => {
+                    b.excess_screened = Some(s.excess);
+                    b.excess_screened_err = Some(s.excess_err);
+                }
+                Closure::Dynamic => {
+                    b.excess_dynamic = Some(s.excess);
+                    b.excess_dynamic_err = Some(s.excess_err);
+                }
+            }
+        }
+    }
+    all
+}
+
+/// [`with_closure`] for the screened closure.
 pub fn with_screened(
     bands_first: &mut [Band],
     u: &Units,
     screened: &Prediction,
     ms: &ModeSet,
 ) -> Option<Estimate> {
-    let (second, all) = bands(u, screened, ms);
-    for b in bands_first.iter_mut() {
-        if let Some(s) = second.iter().find(|s| (s.n_lo - b.n_lo).abs() < 1e-9) {
-            b.excess_screened = Some(s.excess);
-            b.excess_screened_err = Some(s.excess_err);
-        }
-    }
-    all
+    with_closure(bands_first, u, screened, ms, Closure::Screened)
 }
 
 /// The sheet's bands against the 0-D curves at the same φ.

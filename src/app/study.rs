@@ -212,8 +212,14 @@ fn print_cells(cells: &[Cell]) {
         "runs",
         "T/run",
         "excess(|n|>=2)",
+        "screened",
+        "dynamic",
         "bands: [lo, hi) excess ± err (phi)",
     ]);
+    let closure = |v: Option<f64>, e: Option<f64>| match (v, e) {
+        (Some(v), Some(e)) => format!("{:+.2} % ± {:.2} %", 100.0 * v, 100.0 * e),
+        _ => "-".into(),
+    };
     for c in cells {
         let all = match (c.excess_all, c.excess_all_err, &c.error) {
             (Some(e), Some(s), _) => format!("{:+.2} % ± {:.2} %", 100.0 * e, 100.0 * s),
@@ -242,6 +248,8 @@ fn print_cells(cells: &[Cell]) {
             c.runs.to_string(),
             sig(c.time_units, 3),
             format!("{all}{}", if c.retried { " (dt/2)" } else { "" }),
+            closure(c.excess_all_screened, c.excess_all_screened_err),
+            closure(c.excess_all_dynamic, c.excess_all_dynamic_err),
             bands.join("  "),
         ]);
     }

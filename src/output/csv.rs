@@ -119,9 +119,9 @@ pub fn traces_csv(traces: &[crate::analysis::lattice_report::Trace]) -> String {
 }
 
 /// The validity map as CSV, one row per band: g, n, modes, dt, runs, time_units, n_lo, n_hi,
-/// excess, excess_err, dof, phi, orbits, excess_screened, excess_screened_err (the last two
-/// against the screened closure, empty where it did not solve; a failed cell gives one row with
-/// empty band columns).
+/// excess, excess_err, dof, phi, orbits, excess_screened, excess_screened_err, excess_dynamic,
+/// excess_dynamic_err (the last four against the screened and the dynamic closure, empty where
+/// it did not solve; a failed cell gives one row with empty band columns).
 pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
     let mut tab = Table::new([
         "g",
@@ -139,6 +139,8 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
         "orbits",
         "excess_screened",
         "excess_screened_err",
+        "excess_dynamic",
+        "excess_dynamic_err",
     ]);
     for c in &r.cells {
         let head = [
@@ -151,7 +153,7 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
         ];
         if c.bands.is_empty() {
             let mut row: Vec<String> = head.to_vec();
-            row.extend(std::iter::repeat_n(String::new(), 9));
+            row.extend(std::iter::repeat_n(String::new(), 11));
             tab.push(row);
         }
         for b in &c.bands {
@@ -166,6 +168,8 @@ pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
                 b.orbits.to_string(),
                 b.excess_screened.map_or(String::new(), exact),
                 b.excess_screened_err.map_or(String::new(), exact),
+                b.excess_dynamic.map_or(String::new(), exact),
+                b.excess_dynamic_err.map_or(String::new(), exact),
             ]);
             tab.push(row);
         }

@@ -1,9 +1,10 @@
 //! A finished cell read by bands of |n| against both closures, and the whole map with the 0-D
 //! curves beside it.
 
-use crate::analysis::validity::{bands, with_screened, Band, Prediction};
+use crate::analysis::validity::{bands, with_closure, Band, Prediction};
 use crate::error::Result;
 use crate::langevin::{stats::units, Checkpoint};
+use crate::lattice::Closure;
 use crate::model::Noise;
 use crate::modes::ModeKind;
 use crate::zero_d::{self, Field, ZeroDPoint};
@@ -39,6 +40,14 @@ pub struct Cell {
     /// Why the cell has no screened comparison, if its screened solve failed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub screened_error: Option<String>,
+    /// Mean of S/S_dynamic − 1 over the same modes against the dynamic closure (THEORY.md
+    /// §11), solved when the cell is read like the screened one.
+    pub excess_all_dynamic: Option<f64>,
+    /// Its standard error between runs.
+    pub excess_all_dynamic_err: Option<f64>,
+    /// Why the cell has no dynamic comparison, if its dynamic solve failed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dynamic_error: Option<String>,
     /// Degrees of freedom of the errors (runs − 1).
     pub dof: usize,
     /// Whether the first attempt blew up and the cell was rerun at half the step.
@@ -90,19 +99,27 @@ pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
         &Prediction::from_gamma(&model, &u.modes, sce),
         &model.modes,
     );
-    let (all_screened, screened_error) =
-        match crate::lattice::sce_gamma_with(&model, crate::lattice::Closure::Screened) {
-            Ok(gs) => (
-                with_screened(
-                    &mut b,
-                    &u,
-                    &Prediction::from_gamma(&model, &u.modes, &gs),
-                    &model.modes,
-                ),
-                None,
+    let mut against = |closure: Closure| match crate::lattice::sce_gamma_with(&model, closure) {
+        Ok(gs) => (
+            with_closure(
+                &mut b,
+                &u,
+                &Prediction::from_gamma(&model, &u.modes, &gs),
+                &model.modes,
+                closure,
             ),
-            Err(e) => (None, Some(format!("the screened SCE did not solve: {e}"))),
-        };
+            None,
+        ),
+        Err(e) => (
+            None,
+            Some(match closure {
+                Closure::Screened => format!("the screened SCE did not solve: {e}"),
+                _ => format!("the {} closure did not solve: {e}", closure.name()),
+            }),
+        ),
+    };
+    let (all_screened, screened_error) = against(Closure::Screened);
+    let (all_dynamic, dynamic_error) = against(Closure::Dynamic);
     Ok(Cell {
         g: c.g,
         n: c.n,
@@ -116,6 +133,9 @@ pub fn read_cell(ck: &Checkpoint, sce: &[f64], retried: bool) -> Result<Cell> {
         excess_all_screened: all_screened.map(|a| a.value),
         excess_all_screened_err: all_screened.map(|a| a.err),
         screened_error,
+        excess_all_dynamic: all_dynamic.map(|a| a.value),
+        excess_all_dynamic_err: all_dynamic.map(|a| a.err),
+        dynamic_error,
         dof: u.dof(),
         retried,
         error: None,

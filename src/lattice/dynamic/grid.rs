@@ -52,12 +52,13 @@ pub struct Span {
 }
 
 impl Default for Span {
-    /// 20 points per decade: S_n within ~2e-6 of the dense route at N = 2 (quintic pieces);
-    /// the ends keep the truncation far below that (e^{-40} in t; the 1/ω⁴ rest of the tail at
-    /// 300 Γ_max is ~(1/300)³).
+    /// 15 points per decade: S_n within 1.2e-5 of the dense route at N = 2 and within 1.1e-5
+    /// of 30 points per decade at disk N = 16 and 24 (quintic pieces); the ends keep the
+    /// truncation far below that (e^{-40} in t; the 1/ω⁴ rest of the tail at 300 Γ_max is
+    /// ~(1/300)³).
     fn default() -> Self {
         Span {
-            per_decade: 20.0,
+            per_decade: 15.0,
             t_switch: 0.5,
             t_end: 40.0,
             w_switch: 0.5,

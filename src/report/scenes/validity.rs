@@ -77,6 +77,10 @@ impl Scene for Validity {
         let vs = versus_zero_d(res.cells.iter().flat_map(|c| c.bands.iter()));
         o.numbers = json!({ "cells": res.cells.iter().map(|c| json!({"g": c.g, "n": c.n,
             "modes": c.modes, "excess_all": c.excess_all, "excess_all_err": c.excess_all_err,
+            "excess_all_screened": c.excess_all_screened,
+            "excess_all_screened_err": c.excess_all_screened_err,
+            "excess_all_dynamic": c.excess_all_dynamic,
+            "excess_all_dynamic_err": c.excess_all_dynamic_err,
             "retried": c.retried, "error": c.error})).collect::<Vec<_>>(), "versus_zero_d": vs });
         o.text = text();
         o.tables = vec![cells_table(&res), zero_d_table(vs)];
@@ -87,7 +91,7 @@ impl Scene for Validity {
 /// What the scene shows, in three sentences.
 fn text() -> String {
     "Where the first-order SCE holds: S/S_SCE − 1 over the modes with |n| ≥ 2 per cell (errors \
-     between runs), beside the same against the screened closure. The collapse sets every band \
+     between runs), beside the same against the screened and the dynamic closures. The collapse sets every band \
      of |n| at its mean nonlinear fraction φ = 1 − g|n|⁴/Γ_n beside the exactly solvable 0-D \
      analogue (THEORY.md §8: the same Gaussian closure on one real or complex mode). The full \
      map is the `validity` command (the guide, where the theory holds)."
@@ -104,6 +108,8 @@ fn cells_table(r: &ValidityResult) -> SceneTable {
         "first order (%)",
         "±",
         "screened (%)",
+        "±",
+        "dynamic (%)",
         "±",
     ];
     if noted {
@@ -126,6 +132,8 @@ fn cells_table(r: &ValidityResult) -> SceneTable {
             e(c.excess_all_err),
             p(c.excess_all_screened),
             e(c.excess_all_screened_err),
+            p(c.excess_all_dynamic),
+            e(c.excess_all_dynamic_err),
         ];
         if noted {
             row.push(note);

@@ -10,6 +10,7 @@
 pub type Curve = Vec<(f64, f64)>;
 
 pub mod continuum_errors;
+pub mod dynamic_closure;
 pub mod dynamics;
 pub mod dynamics_figures;
 pub mod jackknife;

@@ -30,7 +30,7 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
 }
 
 /// The scenes, in report order.
-pub const SCENES: [&str; 13] = [
+pub const SCENES: [&str; 14] = [
     "ab",
     "structure-theory",
     "ode",
@@ -41,6 +41,7 @@ pub const SCENES: [&str; 13] = [
     "simulation",
     "dynamics",
     "screened",
+    "dynamic-closure",
     "validity",
     "work-precision",
     "thermal",

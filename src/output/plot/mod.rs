@@ -10,6 +10,7 @@ pub mod heatmap;
 pub use chart::{ErrorBar, LegendPos, LineChart, Series, Style, VLine};
 pub use figures::ab::ab_figure;
 pub use figures::continuum_error::continuum_error_panels;
+pub use figures::dynamic_closure::{closure_band_panels, closure_decay_panels};
 pub use figures::dynamics::{decay_panels, rate_panels};
 pub use figures::lattice::{lattice_ab_panels, lattice_heatmap, lattice_rays};
 pub use figures::ode::ode_figure;

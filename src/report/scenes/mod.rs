@@ -7,6 +7,7 @@
 
 pub mod ab;
 pub mod continuum_error;
+pub mod dynamic_closure;
 pub mod dynamics;
 pub mod lattice;
 pub mod lattice_ab;
@@ -143,6 +144,7 @@ pub fn all() -> Vec<Box<dyn Scene>> {
         Box::new(simulation::Simulation),
         Box::new(dynamics::Dynamics),
         Box::new(screened::Screened),
+        Box::new(dynamic_closure::DynamicClosure),
         Box::new(validity::Validity),
         Box::new(work_precision::WorkPrecisionScene),
         Box::new(thermal::Thermal),

@@ -3,6 +3,7 @@
 
 pub mod ab;
 pub mod continuum_error;
+pub mod dynamic_closure;
 pub mod dynamics;
 pub mod lattice;
 pub mod ode;

@@ -15,6 +15,19 @@ pub trait Observe: Sync {
 
     /// The simulator did `steps` more steps (summed over runs).
     fn advance(&self, _steps: u64) {}
+
+    /// Something the user should know that does not stop the computation (a cache file that
+    /// is corrupt and will be recomputed), in one line without flags.
+    fn warning(&self, _message: &str) {}
+
+    /// Whether the caller asks the computation to stop (Ctrl-C). Long loops poll it between
+    /// their units of work (a lattice sweep, a cell's set-up, a simulator chunk, every 1000
+    /// steps inside one) and then return [`crate::Error::Interrupted`], finished work kept in
+    /// the checkpoint or cache. Polled from the calling thread and from the simulator's worker
+    /// threads alike, so it must be cheap.
+    fn interrupted(&self) -> bool {
+        false
+    }
 }
 
 /// An observer that ignores everything.

@@ -5,7 +5,7 @@
 //! progress line ([`crate::progress`]).
 
 use crate::convert::{choice, count, count_usize, mode_kind, to_py};
-use crate::errors::{invalid, to_pyerr, to_pyerr_as};
+use crate::errors::{to_pyerr, to_pyerr_as};
 use crate::progress::{Interrupt, Progress};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
@@ -186,22 +186,20 @@ fn with_checkpoint(py: Python<'_>, result: PyObject, bytes: Option<Vec<u8>>) -> 
 #[pyo3(signature = (checkpoints))]
 fn _merge(py: Python<'_>, checkpoints: Vec<Vec<u8>>) -> PyResult<PyObject> {
     use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::{merge, Checkpoint};
+    use fvk_sce::langevin::checkpoint::merge_named;
+    use fvk_sce::langevin::Checkpoint;
+    // Parsed and every field checked by the library, as the CLI's readers do.
     let parts = checkpoints
         .iter()
         .enumerate()
         .map(|(i, b)| {
-            serde_json::from_slice::<Checkpoint>(b).map_err(|e| {
-                invalid(
-                    "checkpoints",
-                    format!("[{i}]"),
-                    &format!("is not a valid checkpoint: {e}"),
-                )
-            })
+            let name = format!("[{i}]");
+            Checkpoint::from_json(b, fvk_sce::error::Param::Inputs, &name).map(|c| (name, c))
         })
-        .collect::<PyResult<Vec<_>>>()?;
+        .collect::<fvk_sce::Result<Vec<_>>>()
+        .map_err(|e| to_pyerr_as(e, "inputs", "checkpoints"))?;
     let result = py.allow_threads(|| {
-        let ck = merge(parts)?;
+        let ck = merge_named(parts)?;
         Ok((
             SimResult::from_checkpoint(&ck, f64::NAN)?,
             checkpoint_bytes(&ck),

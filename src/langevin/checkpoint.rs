@@ -70,28 +70,21 @@ impl Checkpoint {
 }
 
 /// Check that a checkpoint can continue `cfg` with `modes` independent modes, of which the
-/// correlator records `corr_modes` (or all `modes`, as checkpoints before that did).
+/// correlator records `corr_modes` (or all `modes`, as checkpoints before that did): every field
+/// first ([`Checkpoint::validate`]), then the configuration. Errors name `resume` = `name`.
 ///
 /// # Errors
-/// [`Error::Invalid`] (named `resume`) for another format version, another configuration, a
-/// checkpoint without
-/// the correlations `cfg` asks for (or with correlations it does not ask for), or a corrupt file.
+/// [`Error::Invalid`] (named `resume`) for another format version, a corrupt file, another
+/// configuration, or a checkpoint without the correlations `cfg` asks for (or with correlations
+/// it does not ask for).
 pub(crate) fn check_resume(
     c: &Checkpoint,
     cfg: &SimConfig,
     modes: usize,
     corr_modes: usize,
+    name: &str,
 ) -> Result<()> {
-    if c.version != CHECKPOINT_VERSION {
-        return Err(Error::bad(
-            Param::Resume,
-            "(file)",
-            Range::FormatVersion {
-                file: c.version,
-                current: CHECKPOINT_VERSION,
-            },
-        ));
-    }
+    c.validate(Param::Resume, name)?;
     if &c.config != cfg {
         let mut other = c.config.clone();
         other.corr_lags = cfg.corr_lags;
@@ -99,14 +92,14 @@ pub(crate) fn check_resume(
             // The configurations differ only in corr_lags.
             return Err(Error::bad(
                 Param::Resume,
-                "(file)",
+                name,
                 Range::SameCorrelations {
                     file: c.config.corr_lags,
                     asked: cfg.corr_lags,
                 },
             ));
         }
-        return Err(Error::bad(Param::Resume, "(file)", Range::SameConfig));
+        return Err(Error::bad(Param::Resume, name, Range::SameConfig));
     }
     let corr_ok = |r: &RunState| match (&r.corr, cfg.corr_lags) {
         (None, None) => true,
@@ -116,7 +109,7 @@ pub(crate) fn check_resume(
         _ => false,
     };
     if c.runs.len() != cfg.runs || c.runs.iter().any(|r| r.xi.len() != modes || !corr_ok(r)) {
-        return Err(Error::bad(Param::Resume, "(file)", Range::Consistent));
+        return Err(Error::bad(Param::Resume, name, Range::Consistent));
     }
     Ok(())
 }
@@ -124,17 +117,37 @@ pub(crate) fn check_resume(
 /// Combine finished checkpoints of one configuration made as separate jobs (disjoint
 /// `first_run` ranges) into the checkpoint of a single job over all their runs. When the ranges
 /// tile 0..R it equals, state for state, the checkpoint of one `--runs R` invocation (each run's
-/// correlator travels with its run, so correlations merge exactly too).
+/// correlator travels with its run, so correlations merge exactly too). Each part is checked
+/// first ([`Checkpoint::validate`]); errors name it by its position, `[0]`, `[1]`, … (as a
+/// Python list is indexed): [`merge_named`] names them by file.
 ///
 /// # Errors
-/// [`Error::Invalid`] (named `inputs`) for an empty list, differing configurations,
-/// overlapping run ranges, or unfinished runs.
-pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
+/// As [`merge_named`].
+pub fn merge(parts: Vec<Checkpoint>) -> Result<Checkpoint> {
+    merge_named(
+        parts
+            .into_iter()
+            .enumerate()
+            .map(|(i, c)| (format!("[{i}]"), c))
+            .collect(),
+    )
+}
+
+/// [`merge`] of checkpoints with names (their files): an error names the part it is about.
+///
+/// # Errors
+/// [`Error::Invalid`] (named `inputs`) for an empty list, a part that fails
+/// [`Checkpoint::validate`], differing configurations, overlapping run ranges, or unfinished
+/// runs.
+pub fn merge_named(mut parts: Vec<(String, Checkpoint)>) -> Result<Checkpoint> {
     if parts.is_empty() {
         return Err(Error::bad(Param::Inputs, "(none)", Range::NonEmpty));
     }
-    parts.sort_by_key(|c| c.config.first_run);
-    let base = parts[0].config.clone();
+    for (name, p) in &parts {
+        p.validate(Param::Inputs, name)?;
+    }
+    parts.sort_by_key(|(_, c)| c.config.first_run);
+    let base = parts[0].1.config.clone();
     let same = |c: &SimConfig| {
         let mut a = c.clone();
         a.runs = base.runs;
@@ -142,39 +155,30 @@ pub fn merge(mut parts: Vec<Checkpoint>) -> Result<Checkpoint> {
         a == base
     };
     let mut next = base.first_run;
-    for p in &parts {
-        if p.version != CHECKPOINT_VERSION {
-            return Err(Error::bad(
-                Param::Inputs,
-                "(files)",
-                Range::FormatVersion {
-                    file: p.version,
-                    current: CHECKPOINT_VERSION,
-                },
-            ));
-        }
+    for (name, p) in &parts {
         if !same(&p.config) {
-            return Err(Error::bad(Param::Inputs, "(files)", Range::Mergeable));
+            return Err(Error::bad(Param::Inputs, name, Range::Mergeable));
         }
         if p.config.first_run < next {
             return Err(Error::bad(
                 Param::Inputs,
-                "(files)",
+                name,
                 Range::Disjoint {
                     run: p.config.first_run,
                 },
             ));
         }
-        if p.runs.len() != p.config.runs || p.runs.iter().any(|r| r.step != p.config.steps) {
-            return Err(Error::bad(Param::Inputs, "(files)", Range::AllFinished));
+        if p.runs.iter().any(|r| r.step != p.config.steps) {
+            return Err(Error::bad(Param::Inputs, name, Range::AllFinished));
         }
+        // Validated: first_run + runs does not overflow.
         next = p.config.first_run + p.config.runs;
     }
     let mut config = base;
-    config.runs = parts.iter().map(|p| p.config.runs).sum();
+    config.runs = parts.iter().map(|(_, p)| p.config.runs).sum();
     Ok(Checkpoint {
         version: CHECKPOINT_VERSION,
         config,
-        runs: parts.into_iter().flat_map(|p| p.runs).collect(),
+        runs: parts.into_iter().flat_map(|(_, p)| p.runs).collect(),
     })
 }

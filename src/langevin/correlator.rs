@@ -215,6 +215,86 @@ impl MultiTau {
         self.modes
     }
 
+    /// Whether this is a correlator after `pushes` samples: every level's sizes, ring position,
+    /// pair counts, values waiting for their block and pending half-pair as [`MultiTau::push`]
+    /// and [`MultiTau::flush`] leave them (level l has seen ⌊pushes/2ˡ⌋ values). A checkpoint's
+    /// correlator is read through this check before any index is trusted.
+    ///
+    /// # Errors
+    /// The first inconsistency, in words with numbers.
+    pub fn check(&self, pushes: u64) -> std::result::Result<(), String> {
+        let (p, modes) = (self.p, self.modes);
+        let (lo_p, hi_p) = super::config::CORR_LAGS_RANGE;
+        if p < lo_p || p > hi_p || !p.is_multiple_of(2) {
+            return Err(format!(
+                "p = {p} lags per level, not an even number in {lo_p}..={hi_p}"
+            ));
+        }
+        let want_levels = (1..MAX_LEVELS).take_while(|&l| pushes >> l >= 1).count() + 1;
+        if self.levels.len() != want_levels {
+            return Err(format!(
+                "{} levels, {pushes} samples make {want_levels}",
+                self.levels.len()
+            ));
+        }
+        let len = modes.checked_mul(p).ok_or("modes × p overflows")?;
+        for (l, lev) in self.levels.iter().enumerate() {
+            let k = pushes >> l;
+            let lo = if l == 0 { 0 } else { p / 2 };
+            let sizes = [
+                ("re", lev.re.len(), len),
+                ("im", lev.im.len(), len),
+                ("sums", lev.sums.len(), len),
+                ("counts", lev.counts.len(), p),
+                ("acc", lev.acc.len(), 4 * modes),
+            ];
+            for (name, got, want) in sizes {
+                if got != want {
+                    return Err(format!("level {l}: {name} holds {got} values, not {want}"));
+                }
+            }
+            // Values wait for their block (fewer than BLOCK; none after a flush): the ring and
+            // the pair counts hold the others.
+            let pending = lev.pend_bre.len();
+            if [&lev.pend_are, &lev.pend_aim, &lev.pend_bim]
+                .iter()
+                .any(|v| v.len() != pending)
+                || !pending.is_multiple_of(modes.max(1))
+                || pending / modes.max(1) >= BLOCK
+                || (pending / modes.max(1)) as u64 > k
+            {
+                return Err(format!(
+                    "level {l}: {pending} pending values, not fewer than {BLOCK} of {modes} modes"
+                ));
+            }
+            let in_ring = k - (pending / modes.max(1)) as u64;
+            let acc_n = k % 2;
+            let k = in_ring;
+            let filled = k.min(p as u64) as usize;
+            let head = ((p as u64 - 1 + k % p as u64) % p as u64) as usize;
+            if lev.filled != filled || lev.head != head || u64::from(lev.acc_n) != acc_n {
+                return Err(format!(
+                    "level {l}: ring at (head {}, filled {}, half-pair {}), {k} values put it \
+                     at ({head}, {filled}, {acc_n})",
+                    lev.head, lev.filled, lev.acc_n
+                ));
+            }
+            for (j, &c) in lev.counts.iter().enumerate() {
+                let want = if j >= lo && (j as u64) < k {
+                    k - j as u64
+                } else {
+                    0
+                };
+                if c != want {
+                    return Err(format!(
+                        "level {l}: {c} pairs at lag index {j}, {k} values make {want}"
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Add one sample of every signal's pair (a, b) (`a.len() == b.len() == modes`); for an
     /// autocorrelation pass the same slice twice.
     pub fn push(&mut self, a: &[C], b: &[C]) {

@@ -16,6 +16,7 @@
 //! | [`autocorr`] | integrated autocorrelation times of the S estimators |
 //! | [`ensemble`] | [`LangevinSim`]: planned once, runs in parallel, checkpoints |
 //! | [`checkpoint`] | [`RunState`], [`Checkpoint`], [`merge`] |
+//! | [`validate`] | the one check of a checkpoint's every field, made by every reader |
 //! | [`correlator`] | the multiple-tau correlator of C_n(t) |
 //! | [`stats`] | S_n with errors over symmetry orbits, the stationarity check |
 //! | [`advice`] | the step limit after a blow-up, and the advised steps from the SCE stiffness |
@@ -37,6 +38,7 @@ pub mod rng;
 pub mod rock;
 pub mod stats;
 pub mod stepper;
+pub mod validate;
 
 pub use checkpoint::{merge, Checkpoint, RunState};
 pub use config::{Integrator, Precision, SimConfig};

@@ -2,7 +2,6 @@
 //! and the stationarity check.
 
 use super::checkpoint::{Checkpoint, RunState};
-use super::cubic::Cubic;
 use crate::error::Result;
 use crate::modes::ModeSet;
 
@@ -93,12 +92,22 @@ pub fn correlated_positions(ms: &ModeSet, modes: &[(i64, i64)]) -> Vec<usize> {
 
 /// The independent modes of a configuration's mode set, in the simulator's order.
 pub(crate) fn independent_modes(ck: &Checkpoint) -> Result<Vec<(i64, i64)>> {
-    let ms = ModeSet::new(ck.config.modes, ck.config.n)?;
-    Ok(Cubic::new(&ms)
-        .half_modes
-        .iter()
-        .map(|&(_, x, y)| (x, y))
-        .collect())
+    Ok(independent_of(&ModeSet::new(ck.config.modes, ck.config.n)?))
+}
+
+/// The independent modes (k_y > 0, or k_y = 0 and k_x > 0) of `ms` in the simulator's order
+/// (that of [`super::cubic::Cubic`]'s half spectrum: k_x outer, k_y inner), without building the transforms.
+pub fn independent_of(ms: &ModeSet) -> Vec<(i64, i64)> {
+    let n = ms.n as i64;
+    let mut out = Vec::new();
+    for kx in -n..=n {
+        for ky in 0..=n {
+            if ms.contains(kx, ky) && (ky > 0 || kx > 0) {
+                out.push((kx, ky));
+            }
+        }
+    }
+    out
 }
 
 /// What the independent units of an ensemble are.

@@ -25,21 +25,36 @@ pub fn path(out: &Path, cfg: &SimConfig) -> PathBuf {
         .join(format!("sim-{:016x}.json", fnv(&key)))
 }
 
-/// The cached checkpoint of `cfg`, if one of the same configuration is readable.
-fn read(path: &Path, cfg: &SimConfig) -> Option<Checkpoint> {
-    std::fs::read_to_string(path)
-        .ok()
-        .and_then(|t| serde_json::from_str::<Checkpoint>(&t).ok())
-        .filter(|c| {
-            &c.config == cfg && c.version == crate::langevin::checkpoint::CHECKPOINT_VERSION
-        })
+/// The cached checkpoint of `cfg`, if one of the same configuration is there and passes
+/// [`Checkpoint::validate`]; a file that is there but fails (truncated, edited, another format)
+/// is told to `obs` as a warning and treated as absent, so it is recomputed.
+fn read(path: &Path, cfg: &SimConfig, obs: &dyn Observe) -> Option<Checkpoint> {
+    let bytes = std::fs::read(path).ok()?;
+    match Checkpoint::from_json(
+        &bytes,
+        crate::error::Param::Resume,
+        &path.display().to_string(),
+    ) {
+        Ok(c) => (&c.config == cfg).then_some(c),
+        Err(e) => {
+            let why = match &e {
+                crate::Error::Invalid { valid, .. } => valid.describe("it", &|p| p.to_string()),
+                other => other.to_string(),
+            };
+            obs.warning(&format!(
+                "the cached simulation {} {why}; it is run again",
+                path.display()
+            ));
+            None
+        }
+    }
 }
 
 /// Steps still to run for `cfg` (summed over its runs), given what the cache holds: the total
 /// of the report's progress bar.
 pub fn remaining_steps(out: &Path, cfg: &SimConfig) -> u64 {
     let all = cfg.steps * cfg.runs as u64;
-    match read(&path(out, cfg), cfg) {
+    match read(&path(out, cfg), cfg, &crate::observe::Quiet) {
         Some(ck) if ck.runs.len() == cfg.runs => {
             all - ck.runs.iter().map(|r| r.step.min(cfg.steps)).sum::<u64>()
         }
@@ -57,7 +72,7 @@ pub fn simulation(out: &Path, cfg: &SimConfig, obs: &dyn Observe) -> Result<(Che
 }
 
 /// [`simulation`] with `hook` called after every saved chunk, a hundredth of the run (at least
-/// 1000 steps), so that it is asked often: an error from it (e.g.
+/// 1000 steps, at most about 10 s of it), so that it is asked often: an error from it (e.g.
 /// [`crate::Error::Interrupted`]) stops the run with the chunk already in the cache. Chunks do
 /// not change the result (a resumed run continues bit for bit).
 ///
@@ -69,7 +84,17 @@ pub fn simulation_hooked(
     obs: &dyn Observe,
     hook: &mut dyn FnMut() -> Result<()>,
 ) -> Result<(Checkpoint, bool)> {
-    run(out, cfg, obs, (cfg.steps / 100).max(1000), hook)
+    // At most about 10 s of the run per chunk (the validity map's cost model, two cores), so
+    // the hook is asked often whatever the length.
+    let ten_seconds =
+        10.0 * 2.0 * crate::validity::steps_per_second(cfg.n) / cfg.runs.max(1) as f64;
+    run(
+        out,
+        cfg,
+        obs,
+        (cfg.steps / 100).min(ten_seconds as u64).max(1000),
+        hook,
+    )
 }
 
 /// The cached checkpoint of `cfg`, or its simulation saved every `every` steps.
@@ -81,7 +106,7 @@ fn run(
     hook: &mut dyn FnMut() -> Result<()>,
 ) -> Result<(Checkpoint, bool)> {
     let path = path(out, cfg);
-    let resume = match read(&path, cfg) {
+    let resume = match read(&path, cfg, obs) {
         Some(ck) if ck.runs.iter().all(|r| r.step == cfg.steps) => return Ok((ck, true)),
         partial => partial,
     };

@@ -235,6 +235,17 @@ impl SimConfig {
         if self.runs == 0 {
             return Err(Error::bad(Param::Runs, 0, Range::AtLeast(1)));
         }
+        // Run k's stream is the seed's jumped first_run + k times: the indices must exist.
+        if self.first_run.checked_add(self.runs).is_none() {
+            return Err(Error::bad(
+                Param::FirstRun,
+                self.first_run,
+                Range::Between {
+                    lo: 0,
+                    hi: (usize::MAX - self.runs) as u64,
+                },
+            ));
+        }
         if let Some(p) = self.corr_lags {
             let (lo, hi) = CORR_LAGS_RANGE;
             if p < lo || p > hi || !p.is_multiple_of(2) {

@@ -210,11 +210,10 @@ impl LangevinSim {
             .collect()
     }
 
-    /// Run `k`'s state before its first step.
-    fn fresh_state(&self, k: usize, start_var: &[f64]) -> RunState {
+    /// A run's state before its first step, with its stream `rng`.
+    fn fresh_state(&self, mut rng: Rng, start_var: &[f64]) -> RunState {
         let cfg = &self.cfg;
         let modes = start_var.len();
-        let mut rng = Rng::stream(cfg.seed, cfg.first_run + k);
         let xi = if cfg.sce_start {
             start_var
                 .iter()
@@ -242,13 +241,45 @@ impl LangevinSim {
     /// The checkpoint before the first step.
     pub fn start(&self) -> Checkpoint {
         let var = self.start_variance();
+        // Run k's stream is the seed's jumped first_run + k times: one jump from the last.
+        let mut rng = Rng::stream(self.cfg.seed, self.cfg.first_run);
+        let runs = (0..self.cfg.runs)
+            .map(|_| {
+                let st = self.fresh_state(rng.clone(), &var);
+                rng.jump();
+                st
+            })
+            .collect();
         Checkpoint {
             version: super::checkpoint::CHECKPOINT_VERSION,
             config: self.cfg.clone(),
-            runs: (0..self.cfg.runs)
-                .map(|k| self.fresh_state(k, &var))
-                .collect(),
+            runs,
         }
+    }
+
+    /// Whether `ck` can continue this plan: every field checked ([`Checkpoint::validate`]),
+    /// then the same configuration, correlator and autocorrelation record. Errors name `resume`
+    /// = `name` (the file): [`LangevinSim::run`] checks again, naming no file.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming `resume`.
+    pub fn accepts(&self, ck: &Checkpoint, name: &str) -> Result<()> {
+        check_resume(
+            ck,
+            &self.cfg,
+            self.half_modes.len(),
+            self.corr_pos.len(),
+            name,
+        )?;
+        let watched = self.watch.as_ref().map(|w| &w.orbits);
+        if ck
+            .runs
+            .iter()
+            .any(|r| r.acf.as_ref().map(|a| &a.orbits) != watched)
+        {
+            return Err(Error::bad(Param::Resume, name, Range::SameAutocorr));
+        }
+        Ok(())
     }
 
     /// Run (or continue, from `resume`) the ensemble, checkpointing every `every` steps through
@@ -283,14 +314,7 @@ impl LangevinSim {
         let cfg = &self.cfg;
         let mut ck = match resume {
             Some(c) => {
-                check_resume(&c, cfg, self.half_modes.len(), self.corr_pos.len())?;
-                let watched = self.watch.as_ref().map(|w| w.orbits.clone());
-                if c.runs
-                    .iter()
-                    .any(|r| r.acf.as_ref().map(|a| a.orbits.clone()) != watched)
-                {
-                    return Err(Error::bad(Param::Resume, "(file)", Range::SameAutocorr));
-                }
+                self.accepts(&c, "(the checkpoint)")?;
                 c
             }
             None => self.start(),
@@ -310,6 +334,9 @@ impl LangevinSim {
                 .into_iter()
                 .collect::<Result<Vec<()>>>()?;
             save(&ck)?;
+            if obs.interrupted() {
+                return Err(Error::Interrupted);
+            }
         }
         let done: u64 = ck.runs.iter().map(|r| r.step).sum::<u64>() - done0;
         let secs = start.elapsed().as_secs_f64();
@@ -416,6 +443,10 @@ impl LangevinSim {
             if since == 1000 {
                 obs.advance(since);
                 since = 0;
+                // Stop here: the chunk is stored as far as it got, and saved by the caller.
+                if obs.interrupted() {
+                    break;
+                }
             }
         }
         obs.advance(since);

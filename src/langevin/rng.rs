@@ -78,13 +78,51 @@ impl Rng {
     }
 
     /// The stream for run `k` of a seed: the seed's generator jumped k times (2¹²⁸ steps each),
-    /// so runs never overlap and do not depend on how they are spread over threads.
+    /// so runs never overlap and do not depend on how they are spread over threads. The k jumps
+    /// are taken as one, by the jump polynomial's k-th power ([`Rng::jump_by`]), so any k costs
+    /// the same few microseconds.
     pub fn stream(seed: u64, k: usize) -> Self {
         let mut r = Rng::new(seed);
-        for _ in 0..k {
-            r.jump();
-        }
+        r.jump_by(k as u64);
         r
+    }
+
+    /// `k` jumps at once: the state is advanced by the polynomial x^(k·2¹²⁸) mod P(x), P the
+    /// characteristic polynomial of xoshiro256's linear engine, computed as J(x)ᵏ mod P by
+    /// squaring (J the jump polynomial of [`Rng::jump`]). The same state as `k` calls of
+    /// [`Rng::jump`], bit for bit (the polynomials agree mod P, and P(T) = 0 for the engine's
+    /// matrix T).
+    pub fn jump_by(&mut self, k: u64) {
+        if k <= 4 {
+            for _ in 0..k {
+                self.jump();
+            }
+            return;
+        }
+        let p = gf2::char_poly();
+        let q = gf2::pow_mod(&JUMP, k, p);
+        self.apply(&q);
+    }
+
+    /// The state advanced by the polynomial `q` in the engine: Σ qᵢ Tⁱ s.
+    fn apply(&mut self, q: &[u64; 4]) {
+        let mut t = [0u64; 4];
+        for j in q {
+            for b in 0..64 {
+                if j & (1u64 << b) != 0 {
+                    for (ti, si) in t.iter_mut().zip(self.s) {
+                        *ti ^= si;
+                    }
+                }
+                self.next_u64();
+            }
+        }
+        self.s = t;
+    }
+
+    /// The four words of the state.
+    pub fn state(&self) -> [u64; 4] {
+        self.s
     }
 
     /// Next 64 random bits.
@@ -144,24 +182,128 @@ impl Rng {
 
     /// The xoshiro256 jump: equivalent to 2¹²⁸ calls of `next_u64`.
     pub fn jump(&mut self) {
-        const J: [u64; 4] = [
-            0x180e_c6d3_3cfd_0aba,
-            0xd5a6_1266_f0c9_392c,
-            0xa958_2618_e03f_c9aa,
-            0x39ab_dc45_29b1_661c,
-        ];
-        let mut t = [0u64; 4];
-        for j in J {
-            for b in 0..64 {
-                if j & (1u64 << b) != 0 {
-                    for (ti, si) in t.iter_mut().zip(self.s) {
-                        *ti ^= si;
-                    }
-                }
-                self.next_u64();
+        self.apply(&JUMP);
+    }
+}
+
+/// The authors' jump polynomial x^(2¹²⁸) mod P(x), coefficient i in bit i % 64 of word i / 64.
+const JUMP: [u64; 4] = [
+    0x180e_c6d3_3cfd_0aba,
+    0xd5a6_1266_f0c9_392c,
+    0xa958_2618_e03f_c9aa,
+    0x39ab_dc45_29b1_661c,
+];
+
+/// Polynomials over GF(2) for the jump: degree < 256 in four words, P of degree 256 in five.
+mod gf2 {
+    use std::sync::OnceLock;
+
+    /// The characteristic polynomial P of xoshiro256's linear engine (degree 256, monic): the
+    /// minimal polynomial, by Berlekamp–Massey, of one state bit's sequence, which is P itself
+    /// since P is primitive (the period is 2²⁵⁶ − 1); the tests check x^(2¹²⁸) mod P against the
+    /// authors' jump constants.
+    pub fn char_poly() -> &'static [u64; 5] {
+        static P: OnceLock<[u64; 5]> = OnceLock::new();
+        P.get_or_init(|| {
+            let mut r = super::Rng::new(1);
+            let bits: Vec<bool> = (0..512)
+                .map(|_| {
+                    let b = r.s[0] & 1 == 1;
+                    r.next_u64();
+                    b
+                })
+                .collect();
+            berlekamp_massey(&bits)
+        })
+    }
+
+    /// The connection polynomial of `s` reversed into the characteristic one: with
+    /// C(x) = 1 + c₁x + … + c_L x^L the shortest recurrence, P(x) = x^L C(1/x).
+    fn berlekamp_massey(s: &[bool]) -> [u64; 5] {
+        let n = s.len();
+        let (mut c, mut b) = (vec![false; n + 1], vec![false; n + 1]);
+        c[0] = true;
+        b[0] = true;
+        let (mut l, mut m) = (0usize, 1usize);
+        for i in 0..n {
+            let mut d = s[i];
+            for j in 1..=l {
+                d ^= c[j] && s[i - j];
+            }
+            if !d {
+                m += 1;
+                continue;
+            }
+            let t = c.clone();
+            for j in 0..=n - m {
+                c[j + m] ^= b[j];
+            }
+            if 2 * l <= i {
+                l = i + 1 - l;
+                b = t;
+                m = 1;
+            } else {
+                m += 1;
             }
         }
-        self.s = t;
+        assert_eq!(l, 256, "xoshiro256's engine has degree 256");
+        let mut p = [0u64; 5];
+        for i in 0..=l {
+            if c[l - i] {
+                p[i / 64] |= 1 << (i % 64);
+            }
+        }
+        p
+    }
+
+    /// a·b mod p (a, b of degree < 256).
+    fn mul_mod(a: &[u64; 4], b: &[u64; 4], p: &[u64; 5]) -> [u64; 4] {
+        let mut prod = [0u64; 8];
+        for i in 0..256 {
+            if a[i / 64] >> (i % 64) & 1 == 1 {
+                xor_shifted(&mut prod, b, i);
+            }
+        }
+        for i in (256..512).rev() {
+            if prod[i / 64] >> (i % 64) & 1 == 1 {
+                xor_shifted(&mut prod, p, i - 256);
+            }
+        }
+        [prod[0], prod[1], prod[2], prod[3]]
+    }
+
+    /// acc ^= v·x^shift.
+    fn xor_shifted(acc: &mut [u64; 8], v: &[u64], shift: usize) {
+        let (w, b) = (shift / 64, shift % 64);
+        for (k, &x) in v.iter().enumerate() {
+            acc[k + w] ^= x << b;
+            if b > 0 && k + w + 1 < acc.len() {
+                acc[k + w + 1] ^= x >> (64 - b);
+            }
+        }
+    }
+
+    /// jᵏ mod p by squaring.
+    pub fn pow_mod(j: &[u64; 4], mut k: u64, p: &[u64; 5]) -> [u64; 4] {
+        let (mut out, mut base) = ([1u64, 0, 0, 0], *j);
+        while k > 0 {
+            if k & 1 == 1 {
+                out = mul_mod(&out, &base, p);
+            }
+            base = mul_mod(&base, &base, p);
+            k >>= 1;
+        }
+        out
+    }
+
+    /// x^(2^e) mod p: x squared e times.
+    #[cfg(test)]
+    pub fn x_pow_two_pow(e: u32, p: &[u64; 5]) -> [u64; 4] {
+        let mut v = [2u64, 0, 0, 0];
+        for _ in 0..e {
+            v = mul_mod(&v, &v, p);
+        }
+        v
     }
 }
 
@@ -172,6 +314,36 @@ mod tests {
     /// P(X > x) for a standard normal, from libm's erfc (an independent route to the CDF).
     fn upper(x: f64) -> f64 {
         0.5 * libm::erfc(x / std::f64::consts::SQRT_2)
+    }
+
+    #[test]
+    fn the_characteristic_polynomial_reproduces_the_authors_jump() {
+        // An independent route to x^(2¹²⁸) mod P: 128 squarings of x, against the published
+        // constants.
+        let p = super::gf2::char_poly();
+        assert_eq!(p[4], 1, "monic of degree 256");
+        assert_eq!(super::gf2::x_pow_two_pow(128, p), super::JUMP);
+    }
+
+    #[test]
+    fn k_jumps_at_once_are_k_jumps_one_by_one() {
+        for seed in [1u64, 7, 0xdead_beef] {
+            let mut one_by_one = Rng::new(seed);
+            for k in 0..40u64 {
+                assert_eq!(
+                    Rng::stream(seed, k as usize),
+                    one_by_one,
+                    "seed {seed}, k {k}"
+                );
+                one_by_one.jump();
+            }
+        }
+        // Powers compose: jumping 2³² + 3 times is jumping 2³² and then 3 times.
+        let mut a = Rng::stream(5, (1usize << 32) + 3);
+        let mut b = Rng::stream(5, 1usize << 32);
+        b.jump_by(3);
+        assert_eq!(a, b);
+        assert_ne!(a.next_u64(), Rng::stream(5, 1usize << 32).next_u64());
     }
 
     #[test]

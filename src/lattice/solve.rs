@@ -164,6 +164,9 @@ pub fn solve_from<O: Operator>(
     let mut best = f64::INFINITY;
     let mut best_at = 0;
     for sweep in 1..=params.max_sweeps {
+        if obs.interrupted() {
+            return Err(Error::Interrupted);
+        }
         for (j, &i) in idx.iter().enumerate() {
             gamma[i] = x[j].exp();
         }
@@ -171,7 +174,13 @@ pub fn solve_from<O: Operator>(
         let mut res: f64 = 0.0;
         let mut gx = DVector::zeros(k);
         for (j, &i) in idx.iter().enumerate() {
-            res = res.max((t[i] / gamma[i] - 1.0).abs());
+            // NaN must win the max: f64::max drops it, and an all-NaN Γ had residual 0.
+            let r = (t[i] / gamma[i] - 1.0).abs();
+            res = if r.is_nan() || res.is_nan() {
+                f64::NAN
+            } else {
+                res.max(r)
+            };
             gx[j] = 0.5 * (x[j] + t[i].ln());
         }
         history.push(res);

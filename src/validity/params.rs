@@ -4,6 +4,11 @@
 use crate::error::{Error, Param, Range, Result};
 use crate::modes::ModeKind;
 
+/// The largest budget of a cell at N = 12, seconds (11.6 days: the default grid's 42 cells
+/// would then take some two years on two cores). Beyond it a cell's steps leave what its
+/// counters and the progress totals hold.
+pub const MAX_BUDGET: f64 = 1e6;
+
 /// What to sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValidityParams {
@@ -76,11 +81,14 @@ impl ValidityParams {
                 Range::OneOf(&["square", "disk"]),
             ));
         }
-        if !(self.seconds_at_12.is_finite() && self.seconds_at_12 > 0.0) {
+        if !(self.seconds_at_12 > 0.0 && self.seconds_at_12 <= MAX_BUDGET) {
             return Err(Error::bad(
                 Param::Budget,
                 self.seconds_at_12,
-                Range::FiniteAbove(0.0),
+                Range::LeftOpen {
+                    lo: 0.0,
+                    hi: MAX_BUDGET,
+                },
             ));
         }
         if self.runs < 2 {

@@ -131,11 +131,37 @@ impl Plan {
     /// # Errors
     /// As [`Plan::new`].
     pub fn with_noise(p: &ValidityParams, noise: Noise) -> Result<Self> {
+        Self::with_noise_observed(p, noise, &crate::observe::Quiet)
+    }
+
+    /// [`Plan::with_noise`], each cell's lattice SCE reporting to `obs`, which is asked
+    /// between cells and between sweeps whether to stop ([`Observe::interrupted`]): a grid's
+    /// set-up grows with its cells and N.
+    ///
+    /// # Errors
+    /// As [`Plan::new`]; [`crate::Error::Interrupted`] when `obs` asks to stop.
+    pub fn with_noise_observed(
+        p: &ValidityParams,
+        noise: Noise,
+        obs: &dyn Observe,
+    ) -> Result<Self> {
         p.validate()?;
         let mut cells = Vec::new();
         for (g, n, kind) in p.cells() {
+            if obs.interrupted() {
+                return Err(crate::Error::Interrupted);
+            }
             let model = crate::model::Model::with_noise(g, ModeSet::new(kind, n)?, noise)?;
-            let sce = crate::lattice::sce_gamma(&model)?;
+            // sce_gamma's solve, observed.
+            let mut op = crate::lattice::fft::FftOperator::new(&model);
+            let sce = crate::lattice::solve::solve_observed(
+                &model,
+                &mut op,
+                crate::lattice::solve::LatticeParams::default(),
+                std::time::Instant::now(),
+                obs,
+            )?
+            .gamma;
             let mut cfg = plan_cell(g, n, kind, &sce, p);
             cfg.noise = noise;
             cells.push((cfg, sce));
@@ -197,6 +223,7 @@ impl Plan {
         each: &mut dyn FnMut(usize, &Cell),
         hook: &mut dyn FnMut() -> Result<()>,
     ) -> Result<ValidityResult> {
+        crate::report::check_out_dir(out)?;
         let mut cells = Vec::new();
         for k in 0..self.cells.len() {
             let cell = self.cell(k, out, obs, hook)?;
@@ -224,6 +251,7 @@ impl Plan {
         each: &mut dyn FnMut(usize, &Cell),
         hook: &mut dyn FnMut() -> Result<()>,
     ) -> Result<ShardResult> {
+        crate::report::check_out_dir(out)?;
         let mut cells = Vec::new();
         for index in self.indices(Some(shard)) {
             let cell = self.cell(index, out, obs, hook)?;

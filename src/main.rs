@@ -31,6 +31,24 @@ fn one_line(e: &clap::Error) -> String {
     format!("{} (see --help)", parts.join(" "))
 }
 
+/// The flags of the (sub)command `args` run (`plot ab`'s, not `plot`'s), so that error messages
+/// suggest only flags it has; none when the arguments do not parse.
+fn running_command(args: &[String]) -> app::words::Flags {
+    use clap::CommandFactory;
+    let root = cli::Cli::command();
+    let Ok(m) = root.clone().try_get_matches_from(args) else {
+        return app::words::Flags::default();
+    };
+    let (mut cmd, mut m) = (&root, &m);
+    while let Some((name, sub)) = m.subcommand() {
+        match cmd.find_subcommand(name) {
+            Some(c) => (cmd, m) = (c, sub),
+            None => break,
+        }
+    }
+    app::words::Flags::of(cmd)
+}
+
 fn main() {
     // Rust ignores SIGPIPE, so `fvk-sce … --json | head` would panic in println! once head
     // exits. Restore the default: the process then ends quietly, as a Unix filter should.
@@ -39,6 +57,7 @@ fn main() {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     let args = normalise_negative_numbers(std::env::args());
+    app::words::set_command(running_command(&args));
     let cli = match cli::Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) => match e.kind() {

@@ -842,7 +842,7 @@ fn merge_of_array_jobs_equals_the_single_job() {
     assert_eq!(m["runs"], 3);
     refuses(
         &["merge", "/nonexistent.json", "--out", "/tmp/x.json"],
-        &["--inputs"],
+        &["invalid input /nonexistent.json: cannot be read"],
     );
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -93,9 +93,46 @@ fn couplings(a: &AbArgs) -> Result<Vec<f64>> {
     Ok(report::grid(from, to, step))
 }
 
+/// A g of the range form (`--from/--to/--step`) past the branch: the end of the range that
+/// crossed it is the argument to change, not a `--g` the user never gave.
+fn range_end(a: &AbArgs, e: Error) -> Error {
+    match (a.from, e) {
+        (
+            Some(from),
+            Error::BeyondBranch {
+                g, g_min, g_max, ..
+            },
+        ) => {
+            let (param, value) = if g > g_max {
+                (Param::To, a.to.unwrap_or(g))
+            } else {
+                (Param::From, from)
+            };
+            Error::bad(
+                param,
+                value,
+                Range::OnBranch {
+                    lo: g_min,
+                    hi: g_max,
+                },
+            )
+        }
+        // The range's smallest g is the one a g-wide bound refuses first.
+        (
+            Some(from),
+            Error::Invalid {
+                param: Param::G,
+                valid,
+                ..
+            },
+        ) => Error::bad(Param::From, from, valid),
+        (_, e) => e,
+    }
+}
+
 fn ab(a: AbArgs) -> Result<()> {
     if a.closure == crate::cli::ClosureArg::Screened {
-        return ab_screened(&a);
+        return ab_screened(&a).map_err(|e| range_end(&a, e));
     }
     if let Some(d) = a.components {
         return Err(Error::bad(Param::Components, d, Range::ScreenedOnly));
@@ -107,7 +144,7 @@ fn ab(a: AbArgs) -> Result<()> {
         return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
     }
     let branch = Branch::new()?;
-    let table = AbTable::compute(&branch, &gs, order)?;
+    let table = AbTable::compute(&branch, &gs, order).map_err(|e| range_end(&a, e))?;
     if let Some(path) = &a.csv {
         write_file(path, &fvk_sce::output::csv::ab_csv(&table))?;
     }

@@ -18,6 +18,10 @@ impl fvk_sce::observe::Observe for Bar {
     fn advance(&self, steps: u64) {
         self.0.inc(steps);
     }
+
+    fn warning(&self, message: &str) {
+        self.0.suspend(|| eprintln!("warning: {message}"));
+    }
 }
 
 /// A finished run of [`run_ensemble`].
@@ -46,7 +50,11 @@ pub(crate) fn run_ensemble(
 ) -> Result<Ran> {
     let cfg = plan.config();
     let resume = resume
-        .map(|path| read_checkpoint(Param::Resume, path))
+        .map(|path| {
+            let ck = read_checkpoint(Param::Resume, path)?;
+            plan.accepts(&ck, &path.display().to_string())?;
+            Ok::<_, Error>(ck)
+        })
         .transpose()?;
     let every = every.unwrap_or((cfg.steps / 20).max(1000));
     let resumed: u64 = resume
@@ -150,39 +158,20 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
     Ok(())
 }
 
-pub(crate) fn read_checkpoint(
-    param: Param,
-    path: &std::path::Path,
-) -> Result<fvk_sce::langevin::sim::Checkpoint> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        Error::bad(
-            param,
-            path.display(),
-            Range::Readable {
-                reason: e.to_string(),
-            },
-        )
-    })?;
-    serde_json::from_str(&text).map_err(|e| {
-        Error::bad(
-            param,
-            path.display(),
-            Range::Checkpoint {
-                reason: e.to_string(),
-            },
-        )
-    })
+/// The checkpoint file at `path`, every field checked ([`Checkpoint::read`]); errors name
+/// `param` and the file.
+pub(crate) fn read_checkpoint(param: Param, path: &Path) -> Result<Checkpoint> {
+    Checkpoint::read(path, param)
 }
 
 pub(crate) fn merge(a: MergeArgs) -> Result<()> {
     use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::sim;
     let parts = a
         .inputs
         .iter()
-        .map(|p| read_checkpoint(Param::Inputs, p))
+        .map(|p| Ok((p.display().to_string(), read_checkpoint(Param::Inputs, p)?)))
         .collect::<Result<Vec<_>>>()?;
-    let ck = sim::merge(parts)?;
+    let ck = fvk_sce::langevin::checkpoint::merge_named(parts)?;
     write_file(
         &a.out,
         &serde_json::to_string(&ck).expect("checkpoints serialise"),

@@ -33,8 +33,10 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
         }
         return Ok(());
     }
-    // The shard's form is checked before the plan solves every cell's lattice SCE.
+    // The shard's form and the directory are checked before the plan solves every cell's
+    // lattice SCE.
     let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
+    fvk_sce::report::check_out_dir(&a.out)?;
     let p = ValidityParams {
         gs: a.g.clone(),
         ns: a.n.clone(),
@@ -128,10 +130,16 @@ pub fn validity(a: ValidityArgs) -> Result<()> {
 
 /// `validity --status` as one line.
 fn status_line(st: &SweepStatus, plan_cells: usize, out: &std::path::Path) -> String {
-    let pct = if st.steps_total == 0 {
-        100.0
+    // Cells that failed before their first checkpoint count no steps: then there is no share.
+    let steps = if st.steps_total == 0 {
+        "no steps to run".to_string()
     } else {
-        100.0 * st.steps_done as f64 / st.steps_total as f64
+        format!(
+            "{}/{} steps ({:.1} %)",
+            st.steps_done,
+            st.steps_total,
+            100.0 * st.steps_done as f64 / st.steps_total as f64
+        )
     };
     let whose = match st.shard {
         Some(s) => format!(
@@ -155,11 +163,9 @@ fn status_line(st: &SweepStatus, plan_cells: usize, out: &std::path::Path) -> St
         k => format!(", {k} failed (rerun with --retry-failed)"),
     };
     format!(
-        "{whose}: {}/{} cells done{failed}, {}/{} steps ({pct:.1} %), about {} left on 2 cores (cache {})",
+        "{whose}: {}/{} cells done{failed}, {steps}, about {} left on 2 cores (cache {})",
         st.cells_done,
         st.cells_total,
-        st.steps_done,
-        st.steps_total,
         duration(st.remaining_seconds),
         cache.display()
     )
@@ -220,12 +226,23 @@ fn print_cells(cells: &[Cell]) {
             (_, _, Some(_)) => "failed".into(),
             _ => "-".into(),
         };
+        // The last band holds n_max itself: closed on the right.
+        let n_max = ModeSet {
+            kind: c.modes,
+            n: c.n,
+        }
+        .n_max();
         let bands: Vec<String> = c
             .bands
             .iter()
             .map(|b| {
+                let close = if (b.n_hi - n_max).abs() < 1e-9 {
+                    ']'
+                } else {
+                    ')'
+                };
                 format!(
-                    "[{:.1},{:.1}) {:+.1}±{:.1} ({:.2})",
+                    "[{:.1},{:.1}{close} {:+.1}±{:.1} ({:.2})",
                     b.n_lo,
                     b.n_hi,
                     100.0 * b.excess,
@@ -235,7 +252,7 @@ fn print_cells(cells: &[Cell]) {
             })
             .collect();
         t.push([
-            format!("{}", c.g),
+            fvk_sce::error::Short(c.g).to_string(),
             c.n.to_string(),
             format!("{:?}", c.modes).to_lowercase(),
             format!("{:.2e}", c.dt),

@@ -199,7 +199,8 @@ pub fn continuum_screened(c: &fvk_sce::continuum::screened_table::ScreenedCompar
             100.0 * e
         ),
         _ => println!(
-            "screened two-point: not defined here (white noise, or g past its branch's fold: 0.883 at d_c = 1)"
+            "screened two-point: not defined here: {}",
+            c.two_point_absent.as_deref().unwrap_or("no root")
         ),
     }
 }
@@ -283,7 +284,7 @@ pub fn lattice(r: &LatticeReport) {
     };
     println!(
         "g = {}, N = {}, modes = {:?}{}, n_max = {:.6}{closure}: {} sweeps, residual {:.2e}{at_rounding}, {:.3} s",
-        r.g,
+        fvk_sce::error::Short(r.g),
         r.n,
         r.modes,
         if r.noise.is_conserved() {
@@ -352,8 +353,8 @@ pub fn lattice(r: &LatticeReport) {
 /// `simulate` and `merge`: S_n on the rays with errors and the SCE, the fits, stationarity.
 pub fn simulation(r: &SimResult) {
     println!(
-        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}{}: {:.0} steps/s",
-        r.g,
+        "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}{}{}",
+        fvk_sce::error::Short(r.g),
         r.n,
         r.modes,
         r.dt,
@@ -367,7 +368,12 @@ pub fn simulation(r: &SimResult) {
         } else {
             ", cubic term in f32"
         },
-        r.steps_per_second
+        // A merge ran nothing itself: no rate to print.
+        if r.steps_per_second.is_finite() {
+            format!(": {:.0} steps/s", r.steps_per_second)
+        } else {
+            String::new()
+        }
     );
     let mut t = Table::new(["angle", "|n|", "S", "S_err", "S_sce", "S_screened"]);
     for ray in &r.angles {
@@ -430,9 +436,20 @@ pub fn simulation(r: &SimResult) {
                 }
             })
         };
+        let n_max = fvk_sce::modes::ModeSet {
+            kind: r.modes,
+            n: r.n,
+        }
+        .n_max();
         for band in &r.bands {
+            // The last band holds n_max itself: closed on the right.
+            let close = if (band.n_hi - n_max).abs() < 1e-9 {
+                ']'
+            } else {
+                ')'
+            };
             b.push([
-                format!("[{:.2}, {:.2})", band.n_lo, band.n_hi),
+                format!("[{:.2}, {:.2}{close}", band.n_lo, band.n_hi),
                 format!("{:+.2} %", 100.0 * band.excess),
                 format!("{:.2} %", 100.0 * band.excess_err),
                 pct(band.excess_screened, true),

@@ -129,6 +129,12 @@ pub enum ClosureArg {
     Screened,
 }
 
+/// A seed: any whole number 0 ..= 2⁶⁴ − 1.
+pub(super) fn parse_seed(s: &str) -> Result<u64, String> {
+    s.parse::<u64>()
+        .map_err(|_| format!("'{s}' is not a whole number 0 <= seed <= {}", u64::MAX))
+}
+
 /// A step count: accepts 1000000 or 1e6.
 pub(super) fn parse_steps(s: &str) -> Result<u64, String> {
     if let Ok(v) = s.parse::<u64>() {

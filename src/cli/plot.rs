@@ -131,10 +131,10 @@ pub struct PlotAbArgs {
     #[arg(long, default_value = "ab.svg")]
     pub out: PathBuf,
     /// Samples along the branch (≥ 2).
-    #[arg(long, default_value_t = 400, value_parser = parse_count)]
+    #[arg(long, default_value_t = 400, value_parser = parse_count, allow_negative_numbers = true)]
     pub points: usize,
     /// Order of the high-order series curve (1 ≤ order ≤ 1000).
-    #[arg(long, default_value_t = 60, value_parser = parse_count)]
+    #[arg(long, default_value_t = 60, value_parser = parse_count, allow_negative_numbers = true)]
     pub high_order: usize,
     /// `--json`.
     #[command(flatten)]

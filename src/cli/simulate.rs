@@ -1,7 +1,7 @@
 //! Arguments of the simulator's commands: `simulate` (the Langevin equation), `sample` (the
 //! thermal sheet's Boltzmann weight) and `merge` (array jobs into one run).
 
-use super::{parse_count, parse_steps, LatticeSelect, ModesArg, OutputArgs};
+use super::{parse_count, parse_seed, parse_steps, LatticeSelect, ModesArg, OutputArgs};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -83,7 +83,7 @@ pub struct SimulateArgs {
     #[arg(long, default_value_t = 10, value_parser = parse_count, allow_negative_numbers = true)]
     pub runs: usize,
     /// Seed; run k uses the seed's stream jumped k times.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorArg::Euler)]
@@ -101,17 +101,17 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub sce_start: bool,
     /// Index of this job's first run among the seed's streams (for array jobs merged later).
-    #[arg(long, default_value_t = 0, value_parser = parse_count)]
+    #[arg(long, default_value_t = 0, value_parser = parse_count, allow_negative_numbers = true)]
     pub first_run: usize,
     /// Steps between checkpoints (default: steps/20, at least 1000).
-    #[arg(long, value_parser = parse_steps)]
+    #[arg(long, value_parser = parse_steps, allow_negative_numbers = true)]
     pub checkpoint_every: Option<u64>,
     /// Measure the time correlations C_n(t) of every mode (multiple-tau correlator, lags from
     /// dt to the run length); the output gains decay rates per ray mode.
     #[arg(long)]
     pub correlations: bool,
     /// Correlator lags per level (p, even, 4..=256; implies --correlations).
-    #[arg(long, value_name = "P", value_parser = parse_count)]
+    #[arg(long, value_name = "P", value_parser = parse_count, allow_negative_numbers = true)]
     pub corr_lags: Option<usize>,
     /// Precision of the cubic term's transforms and products (default: f32, which reproduces
     /// f64's S_n and decay rates to far below their errors, 1.4x faster; docs/benchmarks.md).
@@ -162,7 +162,7 @@ pub struct SampleArgs {
     #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub runs: usize,
     /// Seed; run k uses the seed's stream jumped k times.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Drop the quartic energy (then S_n = 1/(2 g |n|^4) exactly).
     #[arg(long)]
@@ -177,13 +177,13 @@ pub struct SampleArgs {
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
     /// Index of this job's first run among the seed's streams (for array jobs merged later).
-    #[arg(long, default_value_t = 0, value_parser = parse_count)]
+    #[arg(long, default_value_t = 0, value_parser = parse_count, allow_negative_numbers = true)]
     pub first_run: usize,
     /// Proposals between checkpoints (default: steps/20, at least 1000).
-    #[arg(long, value_parser = parse_steps)]
+    #[arg(long, value_parser = parse_steps, allow_negative_numbers = true)]
     pub checkpoint_every: Option<u64>,
     /// Lags per level of the autocorrelation record (even, 4..=256).
-    #[arg(long, default_value_t = 16, value_parser = parse_count)]
+    #[arg(long, default_value_t = 16, value_parser = parse_count, allow_negative_numbers = true)]
     pub lags: usize,
     /// `--json`.
     #[command(flatten)]

@@ -1,6 +1,6 @@
 //! Arguments of the studies built on the simulator and the whole report: `validity`, `report`.
 
-use super::{ModesArg, NoiseArg, OutputArgs};
+use super::{parse_count, parse_seed, ModesArg, NoiseArg, OutputArgs};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -25,20 +25,27 @@ pub struct ValidityArgs {
     )]
     pub g: Vec<f64>,
     /// Half-widths N (2..=64), comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "4,8,12")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "4,8,12",
+        value_parser = parse_count,
+        allow_negative_numbers = true
+    )]
     pub n: Vec<usize>,
     /// Mode sets, comma-separated.
     #[arg(long, value_delimiter = ',', value_enum, default_value = "square,disk")]
     pub modes: Vec<ModesArg>,
-    /// Wall time of one cell at N = 12 on two cores, seconds (other N scale by their cost).
-    /// (36 s: the default grid's 42 cells then take ≈ 15 min on 2 cores by the measured cost model, docs/benchmarks.md.)
-    #[arg(long, default_value_t = 36.0)]
+    /// Wall time of one cell at N = 12 on two cores, seconds (0 < budget <= 1e6; other N
+    /// scale by their cost). (36 s: the default grid's 42 cells then take ≈ 15 min on 2 cores
+    /// by the measured cost model, docs/benchmarks.md.)
+    #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
     pub budget: f64,
     /// Independent runs per cell (>= 2).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_negative_numbers = true)]
     pub runs: usize,
     /// Seed of every cell.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// The forcing of every cell: conserved (the paper's) or white (the thermal sheet; each
     /// cell then against the white SCE). Conserved cells keep their cache files.

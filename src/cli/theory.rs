@@ -126,7 +126,8 @@ pub struct ContinuumArgs {
     /// Grid points, log-spaced from --q-min to the cut-off (>= 2).
     #[arg(long, default_value_t = 200, value_parser = parse_count, allow_negative_numbers = true)]
     pub points: usize,
-    /// Smallest q of the grid (0 < q-min < cutoff).
+    /// Smallest q of the grid (0 < q-min < cutoff; with --closure screened
+    /// 1e-30·cutoff < q-min < cutoff).
     #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     pub q_min: f64,
     /// Solvers to run beside the exact solution (first order; default all).

@@ -39,6 +39,23 @@ pub enum Reached {
         /// At this sweep.
         sweep: usize,
     },
+    /// The screened lattice iteration's Γ collapsed toward 0 (at small g with many components
+    /// the screening's equation is nearly scale-free, and Γ drifts down until rounding or
+    /// underflow): how that showed.
+    Collapsed {
+        /// The noise.
+        noise: crate::model::Noise,
+        /// The coupling.
+        g: f64,
+        /// Out-of-plane components d_c.
+        components: f64,
+        /// min over modes of Γ/Γ_first, where Γ stayed finite.
+        ratio: Option<f64>,
+        /// The operator's rounding estimate relative to Γ, where that is what stopped it.
+        rounding: Option<f64>,
+        /// At this sweep.
+        sweep: usize,
+    },
     /// A residual turned non-finite.
     NonFinite {
         /// At this sweep.
@@ -90,6 +107,18 @@ pub enum Reached {
         g: f64,
         /// Size of the last step, if one was taken.
         last_step: Option<f64>,
+    },
+    /// The screened two-point form's collocation equations have no root at g: Newton failed
+    /// from its default start and from every fit of the form through the screened continuum's
+    /// Γ at the collocation points (`representable`: whether there was such a fit at all).
+    NoCollocationRoot {
+        /// The coupling.
+        g: f64,
+        /// Out-of-plane components d_c.
+        components: f64,
+        /// Whether the form passes through the screened Γ at the collocation points with
+        /// A > 0 and B > −1 (if not, the form cannot represent that Γ).
+        representable: bool,
     },
     /// The branch continuation's step fell below its floor at (a, b, g).
     StepSize {
@@ -183,6 +212,31 @@ impl fmt::Display for Reached {
                 "a residual within the transforms' rounding at sweep {sweep}, but that rounding \
                  ({rounding:.1e} relative) is above {limit:.0e}: Γ has collapsed toward 0"
             ),
+            Reached::Collapsed {
+                noise,
+                g,
+                components,
+                ratio,
+                rounding,
+                sweep,
+            } => {
+                write!(
+                    f,
+                    "Γ has collapsed toward 0 at sweep {sweep} ({} noise, g = {}, d_c = {}): ",
+                    noise.name(),
+                    Short(*g),
+                    Short(*components)
+                )?;
+                match (ratio, rounding) {
+                    (Some(r), _) => {
+                        write!(f, "its smallest ratio to the first order's Γ is {r:.1e}")
+                    }
+                    (None, Some(r)) => {
+                        write!(f, "the transforms' rounding is {r:.1e} relative to it")
+                    }
+                    (None, None) => f.write_str("it underflowed (a non-finite residual)"),
+                }
+            }
             Reached::Bracket { lo, hi, evals, .. } => write!(
                 f,
                 "bracket [{lo:.17e}, {hi:.17e}] (relative width {:.1e}) after {evals} evaluations",
@@ -232,6 +286,24 @@ impl fmt::Display for Reached {
                     Short(*g)
                 )
             }
+            Reached::NoCollocationRoot {
+                g,
+                components,
+                representable: false,
+            } => write!(
+                f,
+                "no root at g = {} with d_c = {}: the form cannot pass through the screened \
+                 continuum's Γ at q/Λ = 1, 1/2, 1/8 with A > 0 and B > −1",
+                Short(*g),
+                Short(*components)
+            ),
+            Reached::NoCollocationRoot { g, components, .. } => write!(
+                f,
+                "no root at g = {} with d_c = {}, from the default start or from the form fitted \
+                 through the screened continuum's Γ at q/Λ = 1, 1/2, 1/8",
+                Short(*g),
+                Short(*components)
+            ),
             Reached::StepSize { h, a, b, g } => {
                 write!(
                     f,

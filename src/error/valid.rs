@@ -83,6 +83,10 @@ pub enum Param {
     Method,
     /// Order of the (A, B) series of the continuum's two-point-series column.
     SeriesOrder,
+    /// Index of a job's first run among the seed's streams.
+    FirstRun,
+    /// An output directory.
+    Out,
 }
 
 impl Param {
@@ -128,6 +132,8 @@ impl Param {
             Param::Closure => "closure",
             Param::Method => "method",
             Param::SeriesOrder => "series_order",
+            Param::FirstRun => "first_run",
+            Param::Out => "out",
         }
     }
 }
@@ -318,6 +324,26 @@ pub enum Range {
     FirstOnly,
     /// A number > 0, or `auto` with exp-lm on the cubic model (the advised step is exp-lm's).
     PositiveOrAuto,
+    /// A directory, or a path where one can be made (not an existing file).
+    Directory,
+    /// A value that, with the other inputs `with`, makes `quantity` = 10^`log10`, beyond the
+    /// normal range of a double (2.2e-308 … 1.8e308).
+    Unrepresentable {
+        /// What overflows or underflows.
+        quantity: &'static str,
+        /// Its decimal logarithm.
+        log10: f64,
+        /// The other inputs, as given.
+        with: Vec<(Param, String)>,
+    },
+    /// A partial report that would leave out `scenes` of the report already in its directory,
+    /// which it cannot keep (`why`).
+    KeepsReport {
+        /// The scenes it would leave out.
+        scenes: String,
+        /// Why they cannot be kept.
+        why: &'static str,
+    },
 }
 
 impl Range {
@@ -408,7 +434,7 @@ impl Range {
             Range::NotForSampler => "is not available with the sampler (its chain is not the \
                  physical dynamics)"
                 .into(),
-            Range::SameAutocorr => "has a different autocorrelation record (--lags) than \
+            Range::SameAutocorr => "has a different autocorrelation record (its lags per level or orbits) than \
                  this run asks for"
                 .into(),
             Range::FormatVersion { file, current } => format!(
@@ -439,6 +465,28 @@ impl Range {
             Range::PositiveOrAuto => "must be a number > 0, or auto with integrator exp-lm and \
                  the cubic model (the advised step is exp-lm's)"
                 .into(),
+            Range::Directory => "is a file: give a directory (it is made if it does not exist)"
+                .into(),
+            Range::Unrepresentable {
+                quantity,
+                log10,
+                with,
+            } => {
+                let others: Vec<String> = with
+                    .iter()
+                    .map(|(p, v)| format!("{} = {v}", flag(*p)))
+                    .collect();
+                format!(
+                    "with {} makes {quantity} = 10^{log10:.1}, beyond the range of a double \
+                     (2.2e-308 to 1.8e308)",
+                    others.join(", ")
+                )
+            }
+            Range::KeepsReport { scenes, why } => format!(
+                "would leave out {scenes}, the other scenes of the report already in the output \
+                 directory, and {why}: run every scene (cached simulations are reused) or write \
+                 to another directory"
+            ),
         }
     }
 }

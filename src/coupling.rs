@@ -110,16 +110,88 @@ impl Material {
         }
     }
 
-    /// The coupling g.
+    /// The coupling g, computed in logarithms (ln g = ln(2π/(12(1 − ν²))) + ½(ln α + 5 ln h +
+    /// ln E − ln D)) so that it is found wherever it is a normal double, whatever the inputs'
+    /// own sizes; α likewise.
     ///
     /// # Errors
-    /// As [`Material::validate`].
+    /// As [`Material::validate`]; [`Error::Invalid`] with [`Range::Unrepresentable`] naming the
+    /// input that contributes most when g (or α) leaves the normal range of a double.
     pub fn coupling(&self) -> Result<Coupling> {
         self.validate()?;
-        let alpha = self.alpha();
         let h = self.thickness;
-        let g = 2.0 * std::f64::consts::PI / (12.0 * (1.0 - self.poisson * self.poisson))
-            * (alpha * h.powi(5) * self.young / self.noise).sqrt();
+        // (parameter, value, its share of the logarithm).
+        let alpha_terms: Vec<(Param, f64, f64)> = match self.friction {
+            Friction::Alpha(a) => vec![(Param::Friction, a, a.ln())],
+            Friction::DensityDamping {
+                density,
+                damping_rate,
+            } => vec![
+                (Param::Density, density, density.ln()),
+                (Param::Thickness, h, h.ln()),
+                (Param::DampingRate, damping_rate, damping_rate.ln()),
+            ],
+        };
+        let alpha = match self.alpha() {
+            a if a.is_normal() => a,
+            _ => representable(
+                "friction",
+                alpha_terms.iter().map(|t| t.2).sum(),
+                &alpha_terms,
+            )?,
+        };
+        let prefactor = 2.0 * std::f64::consts::PI / (12.0 * (1.0 - self.poisson * self.poisson));
+        let mut g_terms: Vec<(Param, f64, f64)> = vec![(Param::Thickness, h, 2.5 * h.ln())];
+        match self.friction {
+            Friction::Alpha(a) => g_terms.push((Param::Friction, a, 0.5 * a.ln())),
+            Friction::DensityDamping {
+                density,
+                damping_rate,
+            } => {
+                g_terms[0].2 += 0.5 * h.ln();
+                g_terms.push((Param::Density, density, 0.5 * density.ln()));
+                g_terms.push((Param::DampingRate, damping_rate, 0.5 * damping_rate.ln()));
+            }
+        }
+        g_terms.push((Param::Young, self.young, 0.5 * self.young.ln()));
+        g_terms.push((Param::Noise, self.noise, -0.5 * self.noise.ln()));
+        let direct = prefactor * (alpha * h.powi(5) * self.young / self.noise).sqrt();
+        // The direct product where every factor and the product are normal doubles (the same
+        // digits as always); the logarithms otherwise.
+        let g = if direct.is_normal() && (alpha * h.powi(5) * self.young).is_normal() {
+            direct
+        } else {
+            let ln_g = prefactor.ln() + g_terms.iter().map(|t| t.2).sum::<f64>();
+            representable("g", ln_g, &g_terms)?
+        };
         Ok(Coupling { g, friction: alpha })
     }
+}
+
+/// e^`ln_x` when that is a normal double; else the error naming the term of `terms` (parameter,
+/// value, its share of ln x) that pushes furthest in the direction of the overflow or underflow.
+fn representable(quantity: &'static str, ln_x: f64, terms: &[(Param, f64, f64)]) -> Result<f64> {
+    let x = ln_x.exp();
+    if x.is_normal() {
+        return Ok(x);
+    }
+    let sign = if ln_x > 0.0 { 1.0 } else { -1.0 };
+    let worst = terms
+        .iter()
+        .max_by(|a, b| (sign * a.2).total_cmp(&(sign * b.2)))
+        .expect("at least one term");
+    let with = terms
+        .iter()
+        .filter(|t| t.0 != worst.0)
+        .map(|t| (t.0, crate::error::Short(t.1).to_string()))
+        .collect();
+    Err(Error::bad(
+        worst.0,
+        worst.1,
+        Range::Unrepresentable {
+            quantity,
+            log10: ln_x / std::f64::consts::LN_10,
+            with,
+        },
+    ))
 }

@@ -171,8 +171,19 @@ impl ExactGamma {
         }
     }
 
-    /// u(q) = Γ(q)/x⁴ = (√3/4)/erfcx(z): finite and accurate for every q > 0.
+    /// Whether z₁ = 4g/√(3π) is beyond 1e300 (g ≳ 4e299; z₁ overflows from g ≈ 4.5e307):
+    /// there u = (√3/4)/erfcx(z) is g to rounding (erfcx(z) = 1/(√π z)·(1 − 1/(2z²) + …), z
+    /// = z₁ − 2 ln x/z₁, and the corrections are below 1e-600), taken as g, since erfcx itself
+    /// turns subnormal, then 0, and z₁ infinite.
+    fn huge(&self) -> bool {
+        self.z1.is_nan() || self.z1 > 1e300
+    }
+
+    /// u(q) = Γ(q)/x⁴ = (√3/4)/erfcx(z): finite and accurate for every q > 0 and finite g.
     pub fn u(&self, q: f64) -> f64 {
+        if self.huge() {
+            return self.g;
+        }
         GAMMA_CUTOFF_G0 / erfcx(self.z(q))
     }
 
@@ -195,18 +206,25 @@ impl ExactGamma {
     /// ln Γ(q) = ln(√3/4) + 4 ln x − ln erfcx(z), for 0 < q ≤ Λ.
     pub fn ln_gamma(&self, q: f64) -> f64 {
         let x = q / self.cutoff;
+        if self.huge() {
+            return self.g.ln() + 4.0 * x.ln();
+        }
         GAMMA_CUTOFF_G0.ln() + 4.0 * x.ln() - erfcx(self.z(q)).ln()
     }
 
     /// Γ′(q) = √(3π) x³ z / Λ (from the first integral ½(Γ′/q³)² + (3π/2) ln Γ = K).
     pub fn dgamma(&self, q: f64) -> f64 {
         let x = q / self.cutoff;
+        if self.huge() {
+            // √(3π) z = 4g (1 + O(z⁻²)).
+            return 4.0 * (self.g / self.cutoff) * x * x * x;
+        }
         (3.0 * PI).sqrt() * x * x * x * self.z(q) / self.cutoff
     }
 
     /// Γ(Λ) = (√3/4)/erfcx(z₁), the value the shooting solvers look for.
     pub fn gamma_at_cutoff(&self) -> f64 {
-        GAMMA_CUTOFF_G0 / erfcx(self.z1)
+        self.u(self.cutoff)
     }
 
     /// The continuum structure factor S(q) = x²/(2Γ(q)) = 1/(2 x² u(q)) (`eq:2pt 0 order` with

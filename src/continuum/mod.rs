@@ -12,6 +12,7 @@ pub use exact::ExactGamma;
 pub mod residual;
 pub mod screened;
 mod screened_anderson;
+pub mod screened_fit;
 mod screened_quad;
 pub mod screened_table;
 pub mod screened_two_point;

@@ -65,9 +65,13 @@ pub struct ScreenedComparison {
     pub max_rel_diff: f64,
     /// The approximations' largest errors against the screened solution.
     pub max_rel_err: ScreenedMaxRelErr,
-    /// The constants of the screened two-point approximation (`None` for white noise or past
-    /// the fold).
+    /// The constants of the screened two-point approximation (`None` where it is not defined:
+    /// see `two_point_absent`).
     pub two_point: Option<super::screened_two_point::ScreenedTwoPoint>,
+    /// Why there is no two-point approximation here (white noise, g past the branch's fold, or
+    /// a Γ the form cannot represent); absent when there is one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub two_point_absent: Option<String>,
     /// Wall time of the screened solve and the two-point constants, seconds.
     pub seconds: f64,
 }
@@ -114,8 +118,16 @@ impl ScreenedComparison {
         // The two-point form is the conserved noise's (white noise's Γ is a power law, the SCSA);
         // past the fold there is none.
         let two_point = match noise {
-            Noise::Conserved => super::screened_two_point::screened_two_point(p.g, components).ok(),
-            Noise::White => None,
+            Noise::Conserved => {
+                super::screened_two_point::screened_two_point_beside(p.g, components, &s)
+            }
+            Noise::White => Err("white noise (the form is the conserved noise's: white \
+                 noise's Γ is a power law at small q)"
+                .into()),
+        };
+        let (two_point, two_point_absent) = match two_point {
+            Ok(tp) => (Some(tp), None),
+            Err(why) => (None, Some(why)),
         };
         let seconds = t.elapsed().as_secs_f64();
         let scale = match noise {
@@ -172,6 +184,7 @@ impl ScreenedComparison {
             max_rel_diff,
             max_rel_err,
             two_point,
+            two_point_absent,
             seconds,
         })
     }

@@ -219,18 +219,92 @@ impl ScreenedBranch {
         }
     }
 
+    /// The root at `g` from `start` (or the default start), else from each fit of the form
+    /// through the screened continuum's own Γ at this g and d_c ([`super::screened_fit`]),
+    /// solved here on the map's grid only when the first Newton fails. The default start is
+    /// made near g = 0 at d_c = 1; with many components the roots lie elsewhere, or nowhere.
+    ///
+    /// # Errors
+    /// As [`ScreenedBranch::solve`]; [`Reached::NoCollocationRoot`] when no start converges;
+    /// the screened continuum's own failure.
+    pub fn solve_or_fit(&self, g: f64, start: Option<&ScreenedTwoPoint>) -> Result<ScreenedRoot> {
+        match self.solve(g, start) {
+            Err(Error::NotConverged { .. }) => {
+                let mut p = ScreenedProblem::new(g, Noise::Conserved);
+                p.components = self.components;
+                p.q_min = MAP_Q_MIN;
+                let sol = ScreenedGamma::solve(p)?;
+                self.from_fits(g, &|t| sol.ln_gamma(t.exp()))
+            }
+            other => other,
+        }
+    }
+
+    /// The root at `g` from each fit of the form through exp(`ln_gamma`(ln q)).
+    fn from_fits(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64) -> Result<ScreenedRoot> {
+        let fits = super::screened_fit::fits(g, self.components, ln_gamma);
+        fits.iter()
+            .find_map(|f| self.solve(g, Some(f)).ok())
+            .ok_or_else(|| {
+                Error::not_converged(
+                    METHOD,
+                    Reached::NoCollocationRoot {
+                        g,
+                        components: self.components,
+                        representable: !fits.is_empty(),
+                    },
+                )
+            })
+    }
+
+    /// The root at g = 0.7, continued from g = 0 in eight steps.
+    fn climb_from_zero(&self) -> Result<ScreenedRoot> {
+        let mut last = self.solve(0.0, None)?;
+        for k in 1..=8 {
+            last = self.solve(0.7 * k as f64 / 8.0, Some(&last.constants))?;
+        }
+        Ok(last)
+    }
+
+    /// Where the branch does not reach down to g = 0 (d_c ≳ 4.5: the form cannot pass through
+    /// the screened Γ there): a root at g = 0.5 (else 0.3, 0.7, 0.1), continued up to g = 0.7
+    /// in steps of 0.05 while roots exist.
+    fn climb_from_middle(&self) -> Result<ScreenedRoot> {
+        let mut first_error = None;
+        for g0 in [0.5, 0.3, 0.7, 0.1] {
+            match self.solve_or_fit(g0, None) {
+                Ok(mut last) => {
+                    let mut g = g0;
+                    while g < 0.7 {
+                        g = (g + 0.05).min(0.7);
+                        match self.solve(g, Some(&last.constants)) {
+                            Ok(r) => last = r,
+                            Err(_) => break,
+                        }
+                    }
+                    return Ok(last);
+                }
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                }
+            }
+        }
+        Err(first_error.expect("four couplings tried"))
+    }
+
     /// The fold where the branch from g = 0 ends: the maximum of g(A), bracketed by steps of
-    /// 0.02 in A from the root at g = 0.7 and refined by golden section to
-    /// 1e-6 in A (g to ~1e-12 there, where g(A) is flat).
+    /// 0.02 in A from the root at g = 0.7 (where the branch does not reach g = 0, from the
+    /// highest root below 0.7 that continuation from g = 0.5 finds) and refined by golden
+    /// section to 1e-6 in A (g to ~1e-12 there, where g(A) is flat).
     ///
     /// # Errors
     /// [`Error::NotConverged`] when a root on the way is not found or no maximum is bracketed
     /// by A = 3.
     pub fn fold(&self) -> Result<ScreenedRoot> {
-        let mut last = self.solve(0.0, None)?;
-        for k in 1..=8 {
-            last = self.solve(0.7 * k as f64 / 8.0, Some(&last.constants))?;
-        }
+        let last = match self.climb_from_zero() {
+            Ok(r) => r,
+            Err(_) => self.climb_from_middle()?,
+        };
         let mut pts = vec![last];
         while pts.len() < 3 || pts[pts.len() - 1].constants.g > pts[pts.len() - 2].constants.g {
             let prev = pts[pts.len() - 1];
@@ -294,7 +368,7 @@ impl ScreenedBranch {
         order
             .into_iter()
             .map(|g| {
-                let r = self.solve(g, last.as_ref());
+                let r = self.solve_or_fit(g, last.as_ref());
                 if let Ok(root) = &r {
                     last = Some(root.constants);
                 }
@@ -321,6 +395,45 @@ pub fn screened_two_point(g: f64, components: f64) -> Result<ScreenedTwoPoint> {
         last = Some(br.solve(gk, last.as_ref())?.constants);
     }
     Ok(last.expect("at least one step"))
+}
+
+/// [`screened_two_point`] beside the screened continuum solution `sol` of the same g and d_c:
+/// where Newton stalls from its own starts, it starts from the form fitted through `sol`
+/// ([`super::screened_fit`]). Where there is no root, why, in words: past the branch's fold
+/// (found only then), or a Γ the form cannot represent.
+///
+/// # Errors
+/// The reason there is no two-point form here.
+pub fn screened_two_point_beside(
+    g: f64,
+    components: f64,
+    sol: &ScreenedGamma,
+) -> std::result::Result<ScreenedTwoPoint, String> {
+    let first = match screened_two_point(g, components) {
+        Ok(tp) => return Ok(tp),
+        Err(e @ Error::Invalid { .. }) => return Err(e.to_string()),
+        Err(e) => e,
+    };
+    let br = ScreenedBranch::new(components).map_err(|e| e.to_string())?;
+    let why = match br.from_fits(g, &|t| sol.ln_gamma(t.exp())) {
+        Ok(r) => return Ok(r.constants),
+        Err(Error::NotConverged {
+            reached: reached @ Reached::NoCollocationRoot { .. },
+            ..
+        }) => reached.to_string(),
+        Err(_) => first.to_string(),
+    };
+    // Past the fold is the more telling reason where it holds (the fold only now: it costs
+    // seconds).
+    match br.fold() {
+        Ok(f) if g > f.constants.g => Err(format!(
+            "g = {} is past the branch's fold at g = {:.6} (d_c = {})",
+            crate::error::Short(g),
+            f.constants.g,
+            crate::error::Short(components)
+        )),
+        _ => Err(why),
+    }
 }
 
 /// max over `points` log-spaced q ∈ [`q_min`, 1] of |approximation/solution − 1|.
@@ -395,7 +508,16 @@ impl ScreenedAbTable {
             }
         }
         let br = ScreenedBranch::new(components)?;
-        let fold = br.fold()?.constants;
+        let fold = match br.fold() {
+            Ok(f) => f.constants,
+            Err(e) => {
+                // No fold found: an asked g's own failure says more than the search's.
+                for &g in gs {
+                    br.solve_or_fit(g, None)?;
+                }
+                return Err(e);
+            }
+        };
         if let Some(&g) = gs.iter().find(|&&g| g > fold.g) {
             return Err(Error::BeyondBranch {
                 g,

@@ -182,10 +182,65 @@ pub fn solve_with_components(
         params.tol.max(1e-14),
     )
     .with_pi_scale(components);
-    let mut sol = solve::solve_from(model, &mut op, params, &first.gamma, start, obs)?;
+    let collapsed = |ratio: Option<f64>, rounding: Option<f64>, sweep: usize| {
+        crate::Error::not_converged(
+            screened::METHOD,
+            crate::error::Reached::Collapsed {
+                noise: model.noise,
+                g: model.g,
+                components,
+                ratio,
+                rounding,
+                sweep,
+            },
+        )
+    };
+    // A rounding floor or a non-finite Γ in the screened iteration is its collapse (the
+    // baseline iteration collapses the same way as Anderson's).
+    use crate::error::Reached;
+    let mut sol = match solve::solve_from(model, &mut op, params, &first.gamma, start, obs) {
+        Ok(s) => s,
+        Err(crate::Error::NotConverged {
+            reached: Reached::RoundingFloor {
+                rounding, sweep, ..
+            },
+            ..
+        }) => return Err(collapsed(None, Some(rounding), sweep)),
+        Err(crate::Error::NotConverged {
+            reached: Reached::NonFinite { sweep },
+            ..
+        }) => return Err(collapsed(None, None, sweep)),
+        Err(e) => return Err(e),
+    };
     sol.start_sweeps = first.sweeps;
+    // Where the screening's equation is nearly scale-free (small g, many components) Γ can
+    // drift down uniformly, its residual and rounding staying small: a Γ this far below the
+    // first order's is no solution (healthy ones stay above 2.8e-3 of it: N = 8, 16, d_c ≤ 10).
+    let ratio = first
+        .gamma
+        .iter()
+        .zip(&sol.gamma)
+        .filter(|(f, _)| **f > 0.0)
+        .map(|(f, s)| s / f)
+        .fold(f64::INFINITY, |m, r| {
+            if r.is_nan() || m.is_nan() {
+                f64::NAN
+            } else {
+                m.min(r)
+            }
+        });
+    if ratio.is_nan() || ratio < COLLAPSE_RATIO {
+        return Err(collapsed(
+            ratio.is_finite().then_some(ratio),
+            Some(op.rounding()),
+            sol.sweeps,
+        ));
+    }
     Ok(sol)
 }
+
+/// The smallest Γ/Γ_first a screened solution may have (below it Γ has collapsed).
+pub const COLLAPSE_RATIO: f64 = 1e-8;
 
 /// Γ_n of `model` with `closure` and the default tolerance (1e-12); `Closure::First` is
 /// [`sce_gamma`].

@@ -8,6 +8,7 @@
 //! [`crate::analysis`].
 
 pub mod cache;
+mod keep;
 pub mod markdown;
 pub mod scenes;
 
@@ -63,6 +64,7 @@ impl ReportOptions {
     /// # Errors
     /// [`Error::Invalid`] naming `only` and listing the valid scenes.
     pub fn validate(&self) -> Result<()> {
+        check_out_dir(&self.out)?;
         if let Some(list) = &self.only {
             for name in list {
                 if !SCENES.contains(&name.as_str()) {
@@ -114,6 +116,21 @@ impl ReportOptions {
     }
 }
 
+/// Check that `out` can be an output directory: it is one, or nothing is there yet.
+///
+/// # Errors
+/// [`Error::Invalid`] naming `out` when it is an existing file.
+pub fn check_out_dir(out: &std::path::Path) -> Result<()> {
+    if out.exists() && !out.is_dir() {
+        return Err(Error::bad(
+            crate::error::Param::Out,
+            out.display(),
+            crate::error::Range::Directory,
+        ));
+    }
+    Ok(())
+}
+
 /// One scene's outcome.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SceneOutcome {
@@ -156,6 +173,8 @@ pub struct ReportSummary {
 /// summary, report.md or index.html cannot be written (or a figure the page shows read). Scene failures are recorded in the summary, not returned.
 pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSummary> {
     opts.validate()?;
+    // A partial run keeps the other scenes of the report already there (or refuses, now).
+    let kept = keep::previous(opts)?;
     let theory = Theory::new()?;
     let ctx = scenes::Context {
         out: opts.out.as_path(),
@@ -195,11 +214,13 @@ pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSum
             },
         });
     }
-    let summary = ReportSummary {
+    let ran: Vec<String> = outcomes.iter().map(|s| s.name.clone()).collect();
+    let mut summary = ReportSummary {
         out: opts.out.display().to_string(),
         quick: opts.quick,
-        scenes: outcomes,
+        scenes: keep::merged(outcomes, kept),
     };
+    keep::record(&opts.out, opts.quick, &summary.scenes)?;
     write_file(&opts.out.join("summary.json"), &to_json(&summary))?;
     let md = markdown::report_md(&summary);
     write_file(&opts.out.join("report.md"), &md)?;
@@ -207,5 +228,7 @@ pub fn write_report(opts: &ReportOptions, obs: &dyn Observe) -> Result<ReportSum
         &opts.out.join("index.html"),
         &crate::output::html::page("fvk-sce report", &md, &opts.out)?,
     )?;
+    // The caller hears about the scenes this run rendered; the files hold the whole report.
+    summary.scenes.retain(|s| ran.contains(&s.name));
     Ok(summary)
 }

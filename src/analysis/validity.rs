@@ -79,10 +79,11 @@ impl Prediction {
 /// The bands of docs/benchmarks.md (6, 10, 15, 20, 25 and n_max at N = 20) scaled to N, below
 /// them 1–2, 2–3 and 3 to the first scaled edge where that edge lies above 3.
 pub fn band_edges(n: usize, n_max: f64) -> Vec<f64> {
-    // The fixed edges only below n_max: at N = 2 (n_max 2 or 2.83) the band from 2 ends there.
+    // The fixed edges only up to n_max: at N = 2 the band from 2 is the last one (on the disk
+    // it holds |n| = 2 = n_max alone).
     let mut edges: Vec<f64> = [1.0, 2.0, 3.0]
         .into_iter()
-        .filter(|&e| e < n_max - 1e-9)
+        .filter(|&e| e <= n_max + 1e-9)
         .collect();
     for e in [6.0, 10.0, 15.0, 20.0, 25.0] {
         let x = e * n as f64 / 20.0;

@@ -234,14 +234,14 @@ impl ScreenedBranch {
                 p.components = self.components;
                 p.q_min = MAP_Q_MIN;
                 let sol = ScreenedGamma::solve(p)?;
-                self.from_fits(g, &|t| sol.ln_gamma(t.exp()))
+                self.root_from_fits(g, &|t| sol.ln_gamma(t.exp()))
             }
             other => other,
         }
     }
 
     /// The root at `g` from each fit of the form through exp(`ln_gamma`(ln q)).
-    fn from_fits(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64) -> Result<ScreenedRoot> {
+    fn root_from_fits(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64) -> Result<ScreenedRoot> {
         let fits = super::screened_fit::fits(g, self.components, ln_gamma);
         fits.iter()
             .find_map(|f| self.solve(g, Some(f)).ok())
@@ -415,24 +415,28 @@ pub fn screened_two_point_beside(
         Err(e) => e,
     };
     let br = ScreenedBranch::new(components).map_err(|e| e.to_string())?;
-    let why = match br.from_fits(g, &|t| sol.ln_gamma(t.exp())) {
-        Ok(r) => return Ok(r.constants),
+    match br.root_from_fits(g, &|t| sol.ln_gamma(t.exp())) {
+        Ok(r) => Ok(r.constants),
+        // The form passes through this Γ but the equations have no root: past the fold is the
+        // telling reason where it holds (the fold only now: it costs seconds).
         Err(Error::NotConverged {
-            reached: reached @ Reached::NoCollocationRoot { .. },
+            reached:
+                reached @ Reached::NoCollocationRoot {
+                    representable: true,
+                    ..
+                },
             ..
-        }) => reached.to_string(),
-        Err(_) => first.to_string(),
-    };
-    // Past the fold is the more telling reason where it holds (the fold only now: it costs
-    // seconds).
-    match br.fold() {
-        Ok(f) if g > f.constants.g => Err(format!(
-            "g = {} is past the branch's fold at g = {:.6} (d_c = {})",
-            crate::error::Short(g),
-            f.constants.g,
-            crate::error::Short(components)
-        )),
-        _ => Err(why),
+        }) => match br.fold() {
+            Ok(f) if g > f.constants.g => Err(format!(
+                "g = {} is past the branch's fold at g = {:.6} (d_c = {})",
+                crate::error::Short(g),
+                f.constants.g,
+                crate::error::Short(components)
+            )),
+            _ => Err(reached.to_string()),
+        },
+        Err(Error::NotConverged { reached, .. }) => Err(reached.to_string()),
+        Err(_) => Err(first.to_string()),
     }
 }
 

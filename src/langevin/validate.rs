@@ -211,29 +211,28 @@ fn check_run(
         ));
     }
     let want = batch_counts(cfg, r.step);
-    for b in 0..BATCHES {
-        if r.counts[b] != want[b] {
+    for (b, ((&count, sums), &want)) in r.counts.iter().zip(&r.sums).zip(&want).enumerate() {
+        if count != want {
             return Err(format!(
-                "counts[{b}] = {}: {} steps of which {} burn-in put {} samples there",
-                r.counts[b], r.step, cfg.burn_in, want[b]
+                "counts[{b}] = {count}: {} steps of which {} burn-in put {want} samples there",
+                r.step, cfg.burn_in
             ));
         }
-        if r.sums[b].len() != modes {
+        if sums.len() != modes {
             return Err(format!(
                 "sums[{b}]: holds {} modes, not {modes}",
-                r.sums[b].len()
+                sums.len()
             ));
         }
-        let bad = r.sums[b].iter().position(|&x| {
+        let bad = sums.iter().position(|&x| {
             let v = f64::from_bits(x);
-            !(v.is_finite() && v >= 0.0) || (want[b] == 0 && v != 0.0)
+            !(v.is_finite() && v >= 0.0) || (want == 0 && v != 0.0)
         });
         if let Some(j) = bad {
             return Err(format!(
-                "sums[{b}][{j}] = {:e}: a sum of {} squares must be finite, >= 0{}",
-                f64::from_bits(r.sums[b][j]),
-                want[b],
-                if want[b] == 0 { " and 0" } else { "" }
+                "sums[{b}][{j}] = {:e}: a sum of {want} squares must be finite, >= 0{}",
+                f64::from_bits(sums[j]),
+                if want == 0 { " and 0" } else { "" }
             ));
         }
     }

@@ -75,7 +75,7 @@ fn ab_refuses_bad_couplings_and_ranges() {
     );
     refuses(
         &["ab", "--from", "0", "--to", "1", "--step", "0.1"],
-        &["--g", "fold"],
+        &["--to = 1", "0.9119"],
     );
     refuses(
         &["ab", "--g", "0.1", "--order", "0"],

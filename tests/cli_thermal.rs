@@ -186,7 +186,7 @@ fn sample_reports_acceptance_autocorrelation_and_resumes_and_merges() {
         dir.join("mix.json").display().to_string(),
     ];
     let mix: Vec<&str> = mix.iter().map(String::as_str).collect();
-    refuses(&mix, &["inputs"]);
+    refuses(&mix, &["invalid input", "w.json", "must share"]);
     // A table for people.
     let out = fvk()
         .args(["sample", "--g", "0.1", "--n", "2", "--steps", "2000"])

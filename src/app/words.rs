@@ -180,6 +180,9 @@ fn range(param: Param, valid: &Range, flags: &Flags) -> String {
             flag_for(Param::DampingRate, flags)
         ),
         Range::Finished => "holds an unfinished run: resume it first".into(),
+        Range::Measured if param == Param::Correlations => {
+            "has no time correlations: they were not measured in this run".into()
+        }
         Range::KeepsReport { scenes, why } if flags.has("--only") && flags.has("--out") => {
             format!(
                 "would leave out {scenes}, the other scenes of the report already in --out, \

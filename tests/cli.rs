@@ -75,7 +75,7 @@ fn ab_refuses_bad_couplings_and_ranges() {
     );
     refuses(
         &["ab", "--from", "0", "--to", "1", "--step", "0.1"],
-        &["--g", "fold"],
+        &["--to = 1", "0.9119"],
     );
     refuses(
         &["ab", "--g", "0.1", "--order", "0"],
@@ -842,7 +842,7 @@ fn merge_of_array_jobs_equals_the_single_job() {
     assert_eq!(m["runs"], 3);
     refuses(
         &["merge", "/nonexistent.json", "--out", "/tmp/x.json"],
-        &["--inputs"],
+        &["invalid input /nonexistent.json: cannot be read"],
     );
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -206,6 +206,9 @@ pub fn solve_on(
     let (mut r1, mut c1) = (vec![0.0; m * nt], vec![0.0; m * nt]);
     let a = params.mixing;
     for k in 1..=params.max_sweeps {
+        if obs.interrupted() {
+            return Err(Error::Interrupted);
+        }
         sweep::sweep(geo, &coef, grid, sums, &mut ws, &r, &c, &mut r1, &mut c1);
         let mut change: f64 = 0.0;
         for i in 0..m {

@@ -2,6 +2,8 @@
 //! writers. No physics here. [`words`] turns library errors into command-line messages,
 //! [`tables`] prints results for people.
 
+mod ensemble;
+mod merge;
 mod sample;
 mod simulate;
 mod study;
@@ -35,7 +37,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Lattice(a) => lattice(a),
         Command::Simulate(a) => simulate::simulate(a),
         Command::Sample(a) => sample::sample(a),
-        Command::Merge(a) => simulate::merge(a),
+        Command::Merge(a) => merge::merge(a),
         Command::Plot(p) => match p.figure {
             Figure::Ab(a) => plot_ab(a),
             Figure::Ode(a) => plot_ode(a),
@@ -129,7 +131,8 @@ fn ab_screened(a: &AbArgs) -> Result<()> {
         return Err(Error::bad(Param::G, "(none)", Range::NonEmpty));
     }
     let d = a.components.unwrap_or(1.0);
-    let table = ScreenedAbTable::compute(&gs, d)?;
+    let theory = fvk_sce::theory::Theory::new()?;
+    let table = ScreenedAbTable::compute(&gs, d, theory.branch())?;
     if let Some(path) = &a.csv {
         write_file(path, &fvk_sce::output::csv::screened_ab_csv(&table))?;
     }
@@ -486,4 +489,4 @@ fn plot_lattice_ab(a: PlotLatticeAbArgs) -> Result<()> {
     Ok(())
 }
 
-pub(crate) use simulate::{read_checkpoint, Bar};
+pub(crate) use ensemble::{read_checkpoint, Bar};

@@ -1,7 +1,7 @@
 //! `fvk-sce sample`: the sampler's configuration from its arguments, the run (checkpoints,
 //! resume, progress) through the same ensemble as `simulate`, and its result as JSON or tables.
 
-use super::simulate::run_ensemble;
+use super::ensemble::run_ensemble;
 use super::tables;
 use crate::cli::{ProposalArg, SampleArgs};
 use fvk_sce::analysis::sampling::SampleResult;

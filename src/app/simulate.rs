@@ -1,83 +1,15 @@
-//! The simulator's commands: `simulate` (its configuration from the arguments), `merge` and
-//! `plot simulation`, and the run conventions `simulate` and `sample` share (resume, checkpoints,
-//! a progress bar: [`run_ensemble`]). Arguments in, library calls, results out: no physics here.
+//! The simulator's commands: `simulate` (its configuration from the arguments, the run through
+//! [`super::ensemble::run_ensemble`]) and `plot simulation`, and `simulate`'s result as JSON or
+//! tables (also `merge`'s). Arguments in, library calls, results out: no physics here.
 
+use super::ensemble::{read_checkpoint, run_ensemble};
 use super::{mode_kind, noise_of, tables};
-use crate::cli::{IntegratorArg, MergeArgs, PlotSimArgs, PrecisionArg, SimulateArgs, StepArg};
+use crate::cli::{IntegratorArg, PlotSimArgs, PrecisionArg, SimulateArgs, StepArg};
 use fvk_sce::error::{Param, Range};
-use fvk_sce::langevin::{Checkpoint, LangevinSim};
+use fvk_sce::langevin::LangevinSim;
 use fvk_sce::output::{plot, to_json, write_file};
 use fvk_sce::{Error, Result};
 use serde_json::json;
-use std::path::Path;
-
-/// Progress on stderr through indicatif (it draws nothing when stderr is not a terminal).
-pub(crate) struct Bar(pub(crate) indicatif::ProgressBar);
-
-impl fvk_sce::observe::Observe for Bar {
-    fn advance(&self, steps: u64) {
-        self.0.inc(steps);
-    }
-}
-
-/// A finished run of [`run_ensemble`].
-pub(crate) struct Ran {
-    /// The checkpoint with every run at its last step.
-    pub checkpoint: Checkpoint,
-    /// Steps (or proposals) per second of this process.
-    pub rate: f64,
-    /// Steps (summed over runs) the resumed checkpoint already held (0 for a fresh start).
-    pub resumed: u64,
-}
-
-/// Run `plan` as `simulate` and `sample` do: from the checkpoint at `resume` if given, saving
-/// the whole checkpoint to `out` (if given) every `every` steps (default a twentieth of the run,
-/// at least 1000), with a progress bar of `unit` on stderr; finished work is in `out` whatever
-/// happens later.
-///
-/// # Errors
-/// An unreadable `resume`; the simulation's errors; [`Error::Io`] writing `out`.
-pub(crate) fn run_ensemble(
-    plan: &LangevinSim,
-    resume: Option<&Path>,
-    out: Option<&Path>,
-    every: Option<u64>,
-    unit: &str,
-) -> Result<Ran> {
-    let cfg = plan.config();
-    let resume = resume
-        .map(|path| read_checkpoint(Param::Resume, path))
-        .transpose()?;
-    let every = every.unwrap_or((cfg.steps / 20).max(1000));
-    let resumed: u64 = resume
-        .as_ref()
-        .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
-    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(&format!(
-            "{{bar:40}} {{pos}}/{{len}} {unit}  {{per_sec}}  eta {{eta}}"
-        ))
-        .expect("static template"),
-    );
-    bar.set_position(resumed);
-    let obs = Bar(bar);
-    let mut save = |ck: &Checkpoint| -> Result<()> {
-        if let Some(path) = out {
-            write_file(
-                path,
-                &serde_json::to_string(ck).expect("checkpoints serialise"),
-            )?;
-        }
-        Ok(())
-    };
-    let (checkpoint, rate) = plan.run(resume, every, &obs, &mut save)?;
-    obs.0.finish_and_clear();
-    Ok(Ran {
-        checkpoint,
-        rate,
-        resumed,
-    })
-}
 
 pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
     use fvk_sce::analysis::simulation::SimResult;
@@ -150,52 +82,8 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
     Ok(())
 }
 
-pub(crate) fn read_checkpoint(
-    param: Param,
-    path: &std::path::Path,
-) -> Result<fvk_sce::langevin::sim::Checkpoint> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        Error::bad(
-            param,
-            path.display(),
-            Range::Readable {
-                reason: e.to_string(),
-            },
-        )
-    })?;
-    serde_json::from_str(&text).map_err(|e| {
-        Error::bad(
-            param,
-            path.display(),
-            Range::Checkpoint {
-                reason: e.to_string(),
-            },
-        )
-    })
-}
-
-pub(crate) fn merge(a: MergeArgs) -> Result<()> {
-    use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::sim;
-    let parts = a
-        .inputs
-        .iter()
-        .map(|p| read_checkpoint(Param::Inputs, p))
-        .collect::<Result<Vec<_>>>()?;
-    let ck = sim::merge(parts)?;
-    write_file(
-        &a.out,
-        &serde_json::to_string(&ck).expect("checkpoints serialise"),
-    )?;
-    if ck.config.integrator.sampler() {
-        return super::sample::merged(&ck, a.output.json);
-    }
-    let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
-    print_sim(&r, a.output.json);
-    Ok(())
-}
-
-fn print_sim(r: &fvk_sce::analysis::simulation::SimResult, json: bool) {
+/// `simulate`'s result (and a merged simulation's): one JSON document, or tables.
+pub(crate) fn print_sim(r: &fvk_sce::analysis::simulation::SimResult, json: bool) {
     if json {
         println!("{}", to_json(r));
         return;

@@ -58,6 +58,7 @@ pub mod langevin;
 pub mod lattice;
 pub mod model;
 pub mod modes;
+pub mod numeric;
 pub mod observe;
 pub mod output;
 pub mod report;

@@ -73,13 +73,14 @@ pub fn exact_moment(field: Field, a: f64, b: f64) -> f64 {
         80.0 / ca
     };
     let r = u2.sqrt();
-    let (nodes, weights) = gauss_legendre_16();
+    let (nodes, weights) = crate::numeric::gauss_legendre(16);
     let panels = 64;
     let h = r / panels as f64;
     let (mut sn, mut sd) = (0.0, 0.0);
     for k in 0..panels {
         let mid = (k as f64 + 0.5) * h;
-        for (x, w) in nodes.iter().zip(&weights) {
+        // Nodes from +1 down to −1: the order these sums have always had.
+        for (x, w) in nodes.iter().zip(&weights).rev() {
             let u = mid + 0.5 * h * x;
             let e = (-(ca * u * u + cb * u.powi(4))).exp() * w;
             sn += e * u.powi(num);
@@ -87,35 +88,6 @@ pub fn exact_moment(field: Field, a: f64, b: f64) -> f64 {
         }
     }
     sn / sd
-}
-
-/// Nodes and weights of 16-point Gauss–Legendre on [−1, 1], by Newton on P₁₆ from the
-/// Chebyshev-like first guesses cos(π(i − ¼)/(n + ½)).
-fn gauss_legendre_16() -> ([f64; 16], [f64; 16]) {
-    const N: usize = 16;
-    let (mut x, mut w) = ([0.0; N], [0.0; N]);
-    for i in 0..N {
-        let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (N as f64 + 0.5)).cos();
-        let mut dp = 0.0;
-        for _ in 0..100 {
-            // P_N(z) and P_N'(z) by the three-term recurrence.
-            let (mut p0, mut p1) = (1.0, z);
-            for k in 2..=N {
-                let p2 = ((2 * k - 1) as f64 * z * p1 - (k - 1) as f64 * p0) / k as f64;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = N as f64 * (z * p1 - p0) / (z * z - 1.0);
-            let dz = p1 / dp;
-            z -= dz;
-            if dz.abs() < 1e-16 {
-                break;
-            }
-        }
-        x[i] = z;
-        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
-    (x, w)
 }
 
 /// The point of the curve at (a, b).

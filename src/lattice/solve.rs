@@ -1,11 +1,13 @@
 //! Iterations for `eq:disc integ equ`: the robust geometric-mean sweep Γ ← √(Γ·T(Γ)) and
-//! Anderson acceleration of the same map in x = ln Γ. Plain Γ ← T(Γ) oscillates (a large Γ_l
-//! makes its F_l, hence T, small), the geometric mean halves that overshoot in log space.
+//! Anderson acceleration ([`crate::numeric::Anderson`]) of the same map in x = ln Γ. Plain
+//! Γ ← T(Γ) oscillates (a large Γ_l makes its F_l, hence T, small), the geometric mean halves
+//! that overshoot in log space.
 
 use super::{LatticeProblem, Operator};
 use crate::error::{Error, Param, Range, Reached, Result};
+use crate::numeric::Anderson;
 use crate::observe::{Observe, Quiet};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -240,63 +242,4 @@ pub fn solve_from<O: Operator>(
             sweeps: params.max_sweeps,
         },
     ))
-}
-
-/// Anderson(m) mixing of the fixed-point map x ↦ G(x): the history of differences ΔF of the
-/// residuals f = G(x) − x and ΔG of the images, at most `depth` deep.
-struct Anderson {
-    depth: usize,
-    dfs: Vec<DVector<f64>>,
-    dgs: Vec<DVector<f64>>,
-    prev: Option<(DVector<f64>, DVector<f64>)>,
-}
-
-impl Anderson {
-    fn new(depth: usize) -> Self {
-        Anderson {
-            depth,
-            dfs: Vec::new(),
-            dgs: Vec::new(),
-            prev: None,
-        }
-    }
-
-    /// The next iterate from the residual `f` and the image `gx` of the current one:
-    /// gx − ΔG γ with γ = argmin ‖f − ΔF γ‖ (plain gx while the history is empty, and after a
-    /// failed factorisation, which also clears the history).
-    fn next(&mut self, f: &DVector<f64>, gx: &DVector<f64>) -> DVector<f64> {
-        if let Some((pf, pg)) = &self.prev {
-            self.dfs.push(f - pf);
-            self.dgs.push(gx - pg);
-            if self.dfs.len() > self.depth {
-                self.dfs.remove(0);
-                self.dgs.remove(0);
-            }
-        }
-        self.prev = Some((f.clone(), gx.clone()));
-        if self.dfs.is_empty() {
-            return gx.clone();
-        }
-        let m = self.dfs.len();
-        let df = DMatrix::from_columns(&self.dfs);
-        // min ‖f − ΔF γ‖ by the normal equations with a tiny Tikhonov term.
-        let mut a = df.transpose() * &df;
-        let scale = (0..m).map(|i| a[(i, i)]).fold(0.0, f64::max);
-        for i in 0..m {
-            a[(i, i)] += 1e-14 * scale;
-        }
-        let rhs = df.transpose() * f;
-        match a.cholesky() {
-            Some(ch) => {
-                let gam = ch.solve(&rhs);
-                let dg = DMatrix::from_columns(&self.dgs);
-                gx - dg * gam
-            }
-            None => {
-                self.dfs.clear();
-                self.dgs.clear();
-                gx.clone()
-            }
-        }
-    }
 }

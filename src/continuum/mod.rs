@@ -11,7 +11,7 @@ pub mod exact;
 pub use exact::ExactGamma;
 pub mod residual;
 pub mod screened;
-mod screened_anderson;
+mod screened_geometry;
 mod screened_quad;
 pub mod screened_table;
 pub mod screened_two_point;

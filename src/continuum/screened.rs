@@ -10,22 +10,23 @@
 //! φ the angle between q and m (the first integral runs over |q − m| ≤ 1), α that between a
 //! and m. Only the bare kernel's angular integral closes ((3π/4) min(q,k)⁴, THEORY.md §3): it
 //! is the first order's, used when the screening is off. Screened, both integrals are radial
-//! Gauss panels × Gauss–Legendre in angle (the private `screened_quad`), the kernel kept in one
-//! piece (first order minus the screening's part cancels to a few per cent where P is large).
-//! Γ lives on a uniform grid in ln q, P on one in ln m up to m = 2; the iteration is Anderson
-//! on the damped fixed point in ln Γ from the first order's solution ([`super::ExactGamma`],
-//! white noise [`super::WhiteGamma`]). The geometry of every 2-D rule (nodes, weights, the
-//! distances |q − m|, |m − a|) is fixed by the grid and built once; a sweep only evaluates Γ
-//! at its nodes.
+//! Gauss panels × Gauss–Legendre in angle (the private `screened_quad` and `screened_geometry`),
+//! the kernel kept in one piece (first order minus the screening's part cancels to a few per
+//! cent where P is large). Γ lives on a uniform grid in ln q, P on one in ln m up to m = 2; the
+//! iteration is Anderson ([`crate::numeric::Anderson`]) on the damped fixed point in ln Γ from
+//! the first order's solution ([`super::ExactGamma`], white noise [`super::WhiteGamma`]). The
+//! geometry of every 2-D rule (nodes, weights, the distances |q − m|, |m − a| and where each
+//! falls on the grids) is fixed by the grid and built once; a sweep only forms the sums.
 //!
 //! Conserved noise is self-similar in Λ: Γ_Λ(q) = Γ₁(q/Λ) in the convention of
 //! [`super::ExactGamma`], and on the disk lattice Γ_n ≈ n_max⁴ Γ(|n|/n_max). White noise is
 //! not: as at first order only gΛ enters, Γ_Λ(q) = Λ³ Γ₁(q/Λ) at coupling gΛ (lattice units).
 
-use super::screened_anderson::{Anderson, ANDERSON_DEPTH};
-use super::screened_quad::{angle_max, distance, gauss_legendre, Rule, Uniform};
+use super::screened_geometry::Setup;
+use super::screened_quad::{Stencil, Uniform};
 use crate::error::{Error, Param, Range, Reached, Result};
 use crate::model::Noise;
+use crate::numeric::{gauss_legendre, Anderson};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -33,10 +34,9 @@ use std::f64::consts::PI;
 /// The name errors give this solver.
 pub const METHOD: &str = "screened continuum iteration";
 
-/// Geometric panels of ratio 4 in the radial rules (integrands vary on the scale of r).
-const RATIO: f64 = 4.0;
-/// Below r = r_0·1e-4 the radial integrands (∝ r³ there) contribute < 1e-12 relative.
-const TAIL: f64 = 1e-4;
+/// Anderson's history depth: the plain damped sweep slows to a crawl (over 400 sweeps at white
+/// noise with d_c = 6), where this converges in tens.
+const ANDERSON_DEPTH: usize = 6;
 
 /// One screened continuum problem (cut-off Λ = 1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -118,98 +118,6 @@ impl ScreenedProblem {
     }
 }
 
-/// A flat 2-D rule: radial nodes, each with a run of angular nodes.
-#[derive(Debug, Default)]
-struct Rule2 {
-    /// ln r and the radial weight of each radial node.
-    ln_r: Vec<f64>,
-    wr: Vec<f64>,
-    /// Where each radial node's angular nodes start in `ln_d`, `wa` (one extra at the end).
-    start: Vec<usize>,
-    /// ln of the distance |p − r| and the angular weight 2 sin⁴θ dθ.
-    ln_d: Vec<f64>,
-    wa: Vec<f64>,
-}
-
-impl Rule2 {
-    /// The rule of a point at radius `p`: `radial` in r, each node's angular range from
-    /// [`angle_max`] with `na(r)` Gauss nodes.
-    fn build<'a>(p: f64, radial: &Rule, gl_for: &dyn Fn(f64) -> &'a (Vec<f64>, Vec<f64>)) -> Self {
-        let mut s = Rule2::default();
-        for (&r, &w) in radial.x.iter().zip(&radial.w) {
-            let th = angle_max(p, r);
-            if th <= 0.0 {
-                continue;
-            }
-            s.ln_r.push(r.ln());
-            s.wr.push(w);
-            s.start.push(s.ln_d.len());
-            let gl = gl_for(r);
-            for (&x, &wx) in gl.0.iter().zip(&gl.1) {
-                let t = 0.5 * th * (x + 1.0);
-                let d = distance(p, r, (0.5 * t).sin()).min(1.0);
-                s.ln_d.push(d.max(1e-300).ln());
-                s.wa.push(th * wx * t.sin().powi(4));
-            }
-        }
-        s.start.push(s.ln_d.len());
-        s
-    }
-}
-
-/// Angular Gauss rules: 16 nodes, 32 where the two radii are within a factor 4 (the kink of
-/// the integrand where the distance vanishes).
-struct Angular {
-    coarse: (Vec<f64>, Vec<f64>),
-    fine: (Vec<f64>, Vec<f64>),
-}
-
-impl Angular {
-    fn new() -> Self {
-        Angular {
-            coarse: gauss_legendre(16),
-            fine: gauss_legendre(32),
-        }
-    }
-
-    fn for_pair(&self, p: f64, r: f64) -> &(Vec<f64>, Vec<f64>) {
-        if r > p / 4.0 && r < 4.0 * p {
-            &self.fine
-        } else {
-            &self.coarse
-        }
-    }
-}
-
-/// The radial rule of the screening integral at q: m from q·[`TAIL`] to 1 + q.
-fn correction_radial(gl: &(Vec<f64>, Vec<f64>), q: f64) -> Rule {
-    let mut r = Rule::default();
-    let band = 1.0 - q;
-    r.push_interval(gl, q * TAIL, q.min(band.max(0.0)).max(q * TAIL), RATIO);
-    if band > q {
-        r.push_interval(gl, q, band, RATIO);
-    }
-    r.push_cos_band(gl, q, q, 3);
-    r
-}
-
-/// The radial rule of P(m): a from m·[`TAIL`] to 1 (the pair's partner inside the disk).
-fn bubble_radial(gl: &(Vec<f64>, Vec<f64>), m: f64) -> Rule {
-    let mut r = Rule::default();
-    if m < 1.0 {
-        let edge = 1.0 - m;
-        let lo = m * TAIL;
-        r.push_interval(gl, lo, m.min(edge), RATIO);
-        if edge > m {
-            r.push_interval(gl, m, edge, RATIO);
-        }
-        r.push_sqrt_start(gl, edge, 1.0, m);
-    } else {
-        r.push_sqrt_start(gl, m - 1.0, 1.0, 2.0);
-    }
-    r
-}
-
 /// The screened continuum solution.
 #[derive(Debug, Clone, Serialize)]
 pub struct ScreenedGamma {
@@ -225,55 +133,6 @@ pub struct ScreenedGamma {
     /// P(m) = Π(m)/m⁴ on the grid in ln m (of the solution).
     #[serde(skip)]
     p: Uniform,
-}
-
-/// The grids and rules of one solve.
-struct Setup {
-    t: Uniform,
-    m: Uniform,
-    corr: Vec<Rule2>,
-    bub: Vec<Rule2>,
-}
-
-impl Setup {
-    fn new(p: &ScreenedProblem) -> Self {
-        let t0 = p.q_min.ln() - 1.0;
-        let n = ((-t0) * p.per_efold as f64).ceil() as usize + 1;
-        let h = -t0 / (n - 1) as f64;
-        let (mt0, mt1) = (t0 - 1.0, 2f64.ln());
-        let nm = ((mt1 - mt0) / h).ceil() as usize + 1;
-        let mh = (mt1 - mt0) / (nm - 1) as f64;
-        let gl = gauss_legendre(8);
-        let ang = Angular::new();
-        let t = Uniform {
-            t0,
-            h,
-            y: vec![0.0; n],
-        };
-        let m = Uniform {
-            t0: mt0,
-            h: mh,
-            y: vec![0.0; nm],
-        };
-        let corr = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let q = t.node(i).exp().min(1.0);
-                Rule2::build(q, &correction_radial(&gl, q), &|r| ang.for_pair(q, r))
-            })
-            .collect();
-        let bub = (0..nm)
-            .into_par_iter()
-            .map(|j| {
-                let mm = m.node(j).exp().min(2.0);
-                if mm >= 2.0 {
-                    return Rule2::default();
-                }
-                Rule2::build(mm, &bubble_radial(&gl, mm), &|r| ang.for_pair(mm, r))
-            })
-            .collect();
-        Setup { t, m, corr, bub }
-    }
 }
 
 /// ln S at ln k from ln Γ there.
@@ -294,12 +153,12 @@ fn bubble(p: &ScreenedProblem, s: &Setup, lg: &Uniform) -> Vec<f64> {
             let mut total = 0.0;
             for i in 0..r.ln_r.len() {
                 let la = r.ln_r[i];
-                let lga = lg.at(la.min(0.0));
+                let lga = lg.read(&r.at_r[i]);
                 let ga = lga.exp();
                 let pre = r.wr[i] * (5.0 * la + ln_s(p.noise, la, lga)).exp();
                 let mut inner = 0.0;
                 for k in r.start[i]..r.start[i + 1] {
-                    inner += r.wa[k] / (ga + lg.at(r.ln_d[k]).exp());
+                    inner += r.wa[k] / (ga + lg.read(&r.at_d[k]).exp());
                 }
                 total += pre * inner;
             }
@@ -308,13 +167,59 @@ fn bubble(p: &ScreenedProblem, s: &Setup, lg: &Uniform) -> Vec<f64> {
         .collect()
 }
 
-/// T(Γ) as ln T on the q grid: with `rho` (the table of [`rho_of`]) the screened kernel by the
-/// 2-D rule, without it the first order with its exact angular integral.
-fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, rho: Option<&Uniform>) -> Vec<f64> {
+/// T(Γ) as ln T on the q grid at `nodes` (every node when `None`, NaN at the others): with
+/// `rho` (the table of [`rho_of`]) the screened kernel by the 2-D rule, without it the first
+/// order with its exact angular integral.
+fn apply(
+    p: &ScreenedProblem,
+    s: &Setup,
+    lg: &Uniform,
+    rho: Option<&Uniform>,
+    nodes: Option<&[usize]>,
+) -> Vec<f64> {
+    let n = lg.y.len();
+    let value: Box<dyn Fn(usize) -> f64 + Sync> = match rho {
+        Some(rho) => Box::new(move |i| {
+            // The screened kernel in one piece: first order minus the screening's part
+            // would cancel to a few per cent where P is large (white noise, P ~ m^{2η−2}).
+            let r = &s.corr[i];
+            let mut total = 0.0;
+            for j in 0..r.ln_r.len() {
+                let lm = r.ln_r[j];
+                let mut a = 0.0;
+                for k in r.start[j]..r.start[j + 1] {
+                    let lk = r.ln_d[k];
+                    a += r.wa[k] * ln_s(p.noise, lk, lg.read(&r.at_d[k])).exp();
+                }
+                total += r.wr[j] * (lm - rho.read(&r.at_r[j]).max(0.0)).exp() * a;
+            }
+            4.0 * lg.node(i) + (p.g + total).ln()
+        }),
+        None => {
+            let (inner, outer) = first_order_integrals(p.noise, lg);
+            Box::new(move |i| 4.0 * lg.node(i) + (p.g + 0.75 * PI * (inner[i] + outer[i])).ln())
+        }
+    };
+    match nodes {
+        None => (0..n).into_par_iter().map(|i| value(i)).collect(),
+        Some(nodes) => {
+            let mut out = vec![f64::NAN; n];
+            let vs: Vec<f64> = nodes.par_iter().map(|&i| value(i)).collect();
+            for (&i, v) in nodes.iter().zip(vs) {
+                out[i] = v;
+            }
+            out
+        }
+    }
+}
+
+/// The first order's two radial integrals on the grid, cumulative: ∫_{−∞}^t e^{4(s−t)} f and
+/// ∫_t^0 f with f = e^{2t} S(e^t) (T = q⁴[g + (3π/4)(inner + outer)]).
+fn first_order_integrals(noise: Noise, lg: &Uniform) -> (Vec<f64>, Vec<f64>) {
     let n = lg.y.len();
     let h = lg.h;
     let gl = gauss_legendre(6);
-    let f = |t: f64| (2.0 * t + ln_s(p.noise, t, lg.at(t))).exp();
+    let f = |t: f64| (2.0 * t + ln_s(noise, t, lg.at(t))).exp();
     let panel = |a: f64, w: &dyn Fn(f64) -> f64| -> f64 {
         gl.0.iter()
             .zip(&gl.1)
@@ -324,14 +229,13 @@ fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, rho: Option<&Uniform>) ->
             })
             .sum()
     };
-    // ∫_t^0 f and ∫_{−∞}^t e^{4(s−t)} f, cumulative on the grid.
     let mut outer = vec![0.0; n];
     for i in (0..n - 1).rev() {
         outer[i] = outer[i + 1] + panel(lg.node(i), &|_| 1.0);
     }
     let mut inner = vec![0.0; n];
     let slope =
-        2.0 + match p.noise {
+        2.0 + match noise {
             Noise::Conserved => 2.0,
             Noise::White => 0.0,
         } - lg.start_slope();
@@ -340,30 +244,24 @@ fn apply(p: &ScreenedProblem, s: &Setup, lg: &Uniform, rho: Option<&Uniform>) ->
         let t1 = lg.node(i + 1);
         inner[i + 1] = (-4.0 * h).exp() * inner[i] + panel(lg.node(i), &|t| (4.0 * (t - t1)).exp());
     }
-    (0..n)
-        .into_par_iter()
-        .map(|i| {
-            let t = if let Some(rho) = rho {
-                // The screened kernel in one piece: first order minus the screening's part
-                // would cancel to a few per cent where P is large (white noise, P ~ m^{2η−2}).
-                let r = &s.corr[i];
-                let mut total = 0.0;
-                for j in 0..r.ln_r.len() {
-                    let lm = r.ln_r[j];
-                    let mut a = 0.0;
-                    for k in r.start[j]..r.start[j + 1] {
-                        let lk = r.ln_d[k];
-                        a += r.wa[k] * ln_s(p.noise, lk, lg.at(lk)).exp();
-                    }
-                    total += r.wr[j] * (lm - rho.at(lm).max(0.0)).exp() * a;
-                }
-                total
-            } else {
-                0.75 * PI * (inner[i] + outer[i])
-            };
-            4.0 * lg.node(i) + (p.g + t).ln()
-        })
-        .collect()
+    (inner, outer)
+}
+
+/// One application of the map to ln Γ `lg`: ln T at `nodes` (all when `None`, as [`apply`])
+/// and, screened, the P(m) of this Γ it used (`None` for the first order).
+fn transform(
+    p: &ScreenedProblem,
+    s: &Setup,
+    lg: &Uniform,
+    nodes: Option<&[usize]>,
+) -> (Vec<f64>, Option<Vec<f64>>) {
+    if p.screening > 0.0 {
+        let pm = bubble(p, s, lg);
+        let lt = apply(p, s, lg, Some(&rho_of(p, &s.m, &pm)), nodes);
+        (lt, Some(pm))
+    } else {
+        (apply(p, s, lg, None, nodes), None)
+    }
 }
 
 /// ln(1 + P) on the m grid (ρ = 1/(1 + P) = e^{−table}), Π scaled by the screening factor.
@@ -394,7 +292,7 @@ impl ScreenedMap {
     pub fn new(p: ScreenedProblem) -> Result<Self> {
         p.validate()?;
         Ok(ScreenedMap {
-            setup: Setup::new(&p),
+            setup: Setup::new(p.q_min, p.per_efold),
             problem: p,
         })
     }
@@ -407,32 +305,38 @@ impl ScreenedMap {
     }
 
     /// ln T(Γ) − ln Γ at each of `ln_q` (≤ 0; interpolated between nodes) for
-    /// Γ = exp(`ln_gamma`(ln q)) at coupling `g` (the map's own g is not used).
+    /// Γ = exp(`ln_gamma`(ln q)) at coupling `g` (the map's own g is not used). The bubble needs
+    /// Γ everywhere, the kernel only at the nodes the interpolation reads: six per point.
     pub fn residual_at(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64, ln_q: &[f64]) -> Vec<f64> {
+        let grid = &self.setup.t;
+        let at: Vec<Stencil> = ln_q.iter().map(|&t| grid.stencil(t.min(0.0))).collect();
+        let mut nodes: Vec<usize> = at.iter().flat_map(|st| grid.nodes(st)).collect();
+        nodes.sort_unstable();
+        nodes.dedup();
         let r = Uniform {
-            y: self.residual_g(g, ln_gamma),
-            ..self.setup.t.clone()
+            y: self.residual_g(g, ln_gamma, Some(&nodes)),
+            ..grid.clone()
         };
-        ln_q.iter().map(|&t| r.at(t.min(0.0))).collect()
+        at.iter().map(|st| r.read(st)).collect()
     }
 
     /// ln T(Γ) − ln Γ at every node for Γ = exp(`ln_gamma`(ln q)).
     pub fn residual(&self, ln_gamma: &dyn Fn(f64) -> f64) -> Vec<f64> {
-        self.residual_g(self.problem.g, ln_gamma)
+        self.residual_g(self.problem.g, ln_gamma, None)
     }
 
-    fn residual_g(&self, g: f64, ln_gamma: &dyn Fn(f64) -> f64) -> Vec<f64> {
+    fn residual_g(
+        &self,
+        g: f64,
+        ln_gamma: &dyn Fn(f64) -> f64,
+        nodes: Option<&[usize]>,
+    ) -> Vec<f64> {
         let p = &ScreenedProblem { g, ..self.problem };
         let mut lg = self.setup.t.clone();
         for i in 0..lg.y.len() {
             lg.y[i] = ln_gamma(lg.node(i));
         }
-        let lt = if p.screening > 0.0 {
-            let pm = bubble(p, &self.setup, &lg);
-            apply(p, &self.setup, &lg, Some(&rho_of(p, &self.setup.m, &pm)))
-        } else {
-            apply(p, &self.setup, &lg, None)
-        };
+        let (lt, _) = transform(p, &self.setup, &lg, nodes);
         lt.iter().zip(&lg.y).map(|(t, x)| t - x).collect()
     }
 }
@@ -447,7 +351,7 @@ impl ScreenedGamma {
     /// collapses) or the iterate turns non-finite.
     pub fn solve(p: ScreenedProblem) -> Result<Self> {
         p.validate()?;
-        let setup = Setup::new(&p);
+        let setup = Setup::new(p.q_min, p.per_efold);
         let mut lg = setup.t.clone();
         match p.noise {
             Noise::Conserved => {
@@ -463,18 +367,10 @@ impl ScreenedGamma {
                 }
             }
         }
-        let mut pm = vec![0.0; setup.m.y.len()];
         let mut residual = f64::INFINITY;
-        let mut anderson = Anderson::new(ANDERSON_DEPTH, 0.5);
+        let mut anderson = Anderson::new(ANDERSON_DEPTH);
         for sweep in 1..=p.max_sweeps {
-            if p.screening > 0.0 {
-                pm = bubble(&p, &setup, &lg);
-            }
-            let lt = if p.screening > 0.0 {
-                apply(&p, &setup, &lg, Some(&rho_of(&p, &setup.m, &pm)))
-            } else {
-                apply(&p, &setup, &lg, None)
-            };
+            let (lt, _) = transform(&p, &setup, &lg, None);
             residual = lt
                 .iter()
                 .zip(&lg.y)
@@ -486,16 +382,17 @@ impl ScreenedGamma {
             if !residual.is_finite() {
                 return Err(Error::not_converged(METHOD, Reached::NonFinite { sweep }));
             }
-            let r: Vec<f64> = lt.iter().zip(&lg.y).map(|(t, x)| t - x).collect();
             if residual <= p.tol {
                 for (x, t) in lg.y.iter_mut().zip(&lt) {
                     *x += 0.5 * (t - *x);
                 }
-                if p.screening > 0.0 {
-                    pm = bubble(&p, &setup, &lg);
-                }
                 let mut pu = setup.m.clone();
-                pu.y = pm.iter().map(|x| x * p.screening).collect();
+                if p.screening > 0.0 {
+                    pu.y = bubble(&p, &setup, &lg)
+                        .iter()
+                        .map(|x| x * p.screening)
+                        .collect();
+                }
                 return Ok(ScreenedGamma {
                     problem: p,
                     sweeps: sweep,
@@ -504,7 +401,13 @@ impl ScreenedGamma {
                     p: pu,
                 });
             }
-            lg.y = anderson.step(&lg.y, &r);
+            // The damped map G(x) = x + ½(ln T − x) and its residual G(x) − x.
+            let x = nalgebra::DVector::from_column_slice(&lg.y);
+            let gx = nalgebra::DVector::from_iterator(
+                lt.len(),
+                lt.iter().zip(&lg.y).map(|(t, x)| x + 0.5 * (t - x)),
+            );
+            lg.y = anderson.next(&(&gx - &x), &gx).as_slice().to_vec();
         }
         Err(Error::not_converged(
             METHOD,

@@ -1,40 +1,10 @@
-//! The quadrature rules of the screened continuum ([`super::screened`]): Gauss–Legendre nodes,
-//! the radial rules (geometric panels in ln r, substitutions that smooth the square-root edges
-//! where the disk |k| ≤ 1 starts cutting the angular range), and a cubic interpolant on a
-//! uniform grid. The geometry depends only on the grid, so it is built once per solve.
+//! The quadrature rules of the screened continuum ([`super::screened`]) on
+//! [`crate::numeric::gauss_legendre`]'s nodes: the radial rules (geometric panels in ln r,
+//! substitutions that smooth the square-root edges where the disk |k| ≤ 1 starts cutting the
+//! angular range), and a quintic interpolant on a uniform grid with its stencils at fixed points.
+//! The geometry depends only on the grid, so it is built once per solve.
 
 use std::f64::consts::PI;
-
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on the Legendre recurrence).
-pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let mut x = vec![0.0; n];
-    let mut w = vec![0.0; n];
-    for i in 0..n.div_ceil(2) {
-        let mut z = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-        let mut dp = 1.0;
-        for _ in 0..100 {
-            let (mut p0, mut p1) = (1.0, z);
-            for k in 2..=n {
-                let p2 = ((2 * k - 1) as f64 * z * p1 - (k - 1) as f64 * p0) / k as f64;
-                p0 = p1;
-                p1 = p2;
-            }
-            let pn = if n == 0 { 1.0 } else { p1 };
-            let pm = if n == 1 { 1.0 } else { p0 };
-            dp = n as f64 * (z * pn - pm) / (z * z - 1.0);
-            let dz = pn / dp;
-            z -= dz;
-            if dz.abs() < 1e-16 {
-                break;
-            }
-        }
-        x[i] = -z;
-        x[n - 1 - i] = z;
-        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-        w[n - 1 - i] = w[i];
-    }
-    (x, w)
-}
 
 /// A 1-D rule: nodes and weights.
 #[derive(Debug, Clone, Default)]
@@ -176,45 +146,127 @@ impl Uniform {
     /// a cubic's h⁴ left 2e-5 at q = 1 with 20 points per e-fold, where Γ bends sharply).
     #[inline]
     pub fn at(&self, t: f64) -> f64 {
+        self.read(&self.stencil(t))
+    }
+
+    /// Where [`Uniform::at`] reads this grid at t, and with what weights: fixed by t, the first
+    /// node, the step and the length, so a point a solver reads every sweep is located once.
+    pub fn stencil(&self, t: f64) -> Stencil {
         let n = self.y.len();
         let x = (t - self.t0) / self.h;
         if x <= 0.0 {
-            return self.y[0] + self.start_slope() * (t - self.t0);
+            return Stencil::Below(t - self.t0);
         }
         let last = (n - 1) as f64;
         if x >= last {
-            let s = (self.y[n - 1] - self.y[n - 2]) / self.h;
-            return self.y[n - 1] + s * (x - last) * self.h;
+            return Stencil::Above(x - last);
         }
         let i = (x.floor() as usize).clamp(2, n - 4);
         let s = x - i as f64;
-        let y = &self.y[i - 2..i + 4];
-        // Lagrange on the nodes −2 … 3 at s.
+        // Lagrange on the nodes −2 … 3 at s: the numerators here, the denominators in `read`.
         let d = [s + 2.0, s + 1.0, s, s - 1.0, s - 2.0, s - 3.0];
-        let den = [-120.0, 24.0, -12.0, 12.0, -24.0, 120.0];
-        let mut total = 0.0;
-        for k in 0..6 {
-            let mut p = 1.0;
+        let mut p = [1.0; 6];
+        for (k, pk) in p.iter_mut().enumerate() {
             for (j, dj) in d.iter().enumerate() {
                 if j != k {
-                    p *= dj;
+                    *pk *= dj;
                 }
             }
-            total += y[k] * p / den[k];
         }
-        total
+        Stencil::Inside { i: i - 2, p }
     }
+
+    /// The interpolant where `st` ([`Uniform::stencil`] of this grid's shape) points: the same
+    /// operations in the same order as [`Uniform::at`], so the same bits.
+    #[inline]
+    pub fn read(&self, st: &Stencil) -> f64 {
+        match *st {
+            Stencil::Below(dt) => self.y[0] + self.start_slope() * dt,
+            Stencil::Above(dx) => {
+                let n = self.y.len();
+                let s = (self.y[n - 1] - self.y[n - 2]) / self.h;
+                self.y[n - 1] + s * dx * self.h
+            }
+            Stencil::Inside { i, p } => {
+                const DEN: [f64; 6] = [-120.0, 24.0, -12.0, 12.0, -24.0, 120.0];
+                let y = &self.y[i..i + 6];
+                let mut total = 0.0;
+                for k in 0..6 {
+                    total += y[k] * p[k] / DEN[k];
+                }
+                total
+            }
+        }
+    }
+
+    /// The nodes [`Uniform::read`] reads for `st`.
+    pub fn nodes(&self, st: &Stencil) -> Vec<usize> {
+        let n = self.y.len();
+        match *st {
+            Stencil::Below(_) => {
+                let k = ((1.0 / self.h).round() as usize).clamp(1, n - 1);
+                vec![0, k]
+            }
+            Stencil::Above(_) => vec![n - 2, n - 1],
+            Stencil::Inside { i, .. } => (i..i + 6).collect(),
+        }
+    }
+}
+
+/// A point of a [`Uniform`] grid located once ([`Uniform::stencil`]): below the grid (t − t₀,
+/// extrapolated with the start slope), above it (in steps past the last node, with the end
+/// slope), or inside, with the first of its six nodes and the Lagrange numerators there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stencil {
+    /// At or below the first node: t − t₀ (≤ 0).
+    Below(f64),
+    /// Steps past the last node (≥ 0).
+    Above(f64),
+    /// Inside: the first node and the numerators of the six Lagrange weights.
+    Inside {
+        /// The first of the six nodes.
+        i: usize,
+        /// The numerators ∏_{j≠k} (s − j + 2), k = 0 … 5.
+        p: [f64; 6],
+    },
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::gauss_legendre;
 
     #[test]
-    fn gauss_legendre_integrates_polynomials_of_degree_2n_minus_1() {
-        let (x, w) = gauss_legendre(8);
-        let s: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(14)).sum();
-        assert!((s - 2.0 / 15.0).abs() < 1e-15, "{s}");
+    fn a_stencil_reads_the_bits_the_interpolant_computes() {
+        let u = Uniform {
+            t0: -3.0,
+            h: 0.25,
+            y: (0..13)
+                .map(|i| (0.37 * i as f64).sin() + 0.1 * i as f64)
+                .collect(),
+        };
+        // Below, on and between nodes, near both ends, above.
+        for t in [-3.7, -3.0, -2.9, -2.5, -1.234_567, -0.3, -0.01, 0.0, 0.4] {
+            let st = u.stencil(t);
+            assert_eq!(u.read(&st).to_bits(), u.at(t).to_bits(), "t = {t}");
+            // Poisoning every node it does not name leaves the value as it was.
+            let keep = u.nodes(&st);
+            let mut v = u.clone();
+            for (i, y) in v.y.iter_mut().enumerate() {
+                if !keep.contains(&i) {
+                    *y = f64::NAN;
+                }
+            }
+            assert_eq!(v.read(&st).to_bits(), u.at(t).to_bits(), "t = {t}");
+        }
+        // Quintic: exact on a polynomial of degree 5 inside the grid.
+        let p = |t: f64| 1.0 + t - 0.5 * t.powi(3) + 0.1 * t.powi(5);
+        let u = Uniform {
+            t0: -3.0,
+            h: 0.25,
+            y: (0..13).map(|i| p(-3.0 + 0.25 * i as f64)).collect(),
+        };
+        assert!((u.at(-1.1) - p(-1.1)).abs() < 1e-13);
     }
 
     #[test]

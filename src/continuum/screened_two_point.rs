@@ -285,21 +285,28 @@ impl ScreenedBranch {
         Ok(top)
     }
 
-    /// The roots at increasing `gs` (sorted here), each Newton started from the previous root;
-    /// an entry is the error where there is none (past the fold).
+    /// The roots at `gs`, returned in the order given: solved in increasing g, each Newton
+    /// started from the previous root (a repeated g's root reused); an entry is the error where
+    /// there is none (past the fold).
     pub fn trace(&self, gs: &[f64]) -> Vec<(f64, Result<ScreenedRoot>)> {
-        let mut order: Vec<f64> = gs.to_vec();
-        order.sort_by(f64::total_cmp);
-        let mut last: Option<ScreenedTwoPoint> = None;
-        order
-            .into_iter()
-            .map(|g| {
-                let r = self.solve(g, last.as_ref());
-                if let Ok(root) = &r {
-                    last = Some(root.constants);
-                }
-                (g, r)
-            })
+        let mut order: Vec<usize> = (0..gs.len()).collect();
+        order.sort_by(|&i, &j| gs[i].total_cmp(&gs[j]));
+        let mut out: Vec<Option<Result<ScreenedRoot>>> = gs.iter().map(|_| None).collect();
+        let mut last: Option<(f64, ScreenedRoot)> = None;
+        for i in order {
+            let g = gs[i];
+            let r = match last {
+                Some((h, root)) if h.to_bits() == g.to_bits() => Ok(root),
+                _ => self.solve(g, last.as_ref().map(|(_, root)| &root.constants)),
+            };
+            if let Ok(root) = &r {
+                last = Some((g, *root));
+            }
+            out[i] = Some(r);
+        }
+        gs.iter()
+            .zip(out)
+            .map(|(&g, r)| (g, r.expect("every g solved")))
             .collect()
     }
 }
@@ -382,12 +389,13 @@ pub struct ScreenedAbTable {
 }
 
 impl ScreenedAbTable {
-    /// The table at `gs` (each ≥ 0 and below the fold) for `components`.
+    /// The table at `gs` (each ≥ 0 and below the fold) for `components`, with the first
+    /// order's A, B beside it from `first` (the command's branch, [`crate::theory::Theory::branch`]).
     ///
     /// # Errors
     /// [`Error::Invalid`] for a bad g or d_c; [`Error::BeyondBranch`] for a g past the fold;
     /// [`Error::NotConverged`] from Newton or the continuum solver.
-    pub fn compute(gs: &[f64], components: f64) -> Result<Self> {
+    pub fn compute(gs: &[f64], components: f64, first: &crate::ab::Branch) -> Result<Self> {
         let start = std::time::Instant::now();
         for &g in gs {
             if !(g.is_finite() && g >= 0.0) {
@@ -405,8 +413,7 @@ impl ScreenedAbTable {
                 g_end: fold.g,
             });
         }
-        let first = crate::ab::Branch::new()?;
-        let mut rows = Vec::new();
+        let mut points = Vec::new();
         for (g, root) in br.trace(gs) {
             let root = root?;
             let tp = root.constants;
@@ -414,7 +421,7 @@ impl ScreenedAbTable {
             p.components = components;
             let sol = ScreenedGamma::solve(p)?;
             let f = first.solve(g).ok();
-            rows.push(ScreenedAbRow {
+            points.push(ScreenedAbRow {
                 g,
                 c: tp.c,
                 a: tp.a,
@@ -434,15 +441,6 @@ impl ScreenedAbTable {
                 }),
             });
         }
-        let points = gs
-            .iter()
-            .map(|&g| {
-                *rows
-                    .iter()
-                    .find(|r| r.g.to_bits() == g.to_bits())
-                    .expect("traced every g")
-            })
-            .collect();
         Ok(ScreenedAbTable {
             closure: "screened",
             components,

@@ -62,7 +62,7 @@ impl Scene for ScreenedContinuum {
             )?);
         }
         let ab_gs: &[f64] = if ctx.quick { &AB_GS_QUICK } else { &AB_GS };
-        let ab = ScreenedAbTable::compute(ab_gs, 1.0)?;
+        let ab = ScreenedAbTable::compute(ab_gs, 1.0, ctx.theory.branch())?;
         let mut o = SceneOutput::default();
         o.save(
             ctx.out,

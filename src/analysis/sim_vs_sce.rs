@@ -28,7 +28,7 @@ impl SimVsSce {
     /// Compare one simulation with its S_sce (NaN where it has no mode with |n| ≥ 2).
     pub fn of(r: &SimResult) -> Self {
         SimVsSce {
-            g: r.g,
+            g: r.config.g,
             mean_rel_dev: r.excess_all.unwrap_or(f64::NAN),
             std_err: r.excess_all_err.unwrap_or(f64::NAN),
             dof: r.dof,
@@ -43,8 +43,8 @@ pub type RayFits = Vec<Option<crate::analysis::Curve>>;
 /// fit): the dashed lines of the structure figure.
 pub fn fit_curves(r: &SimResult) -> RayFits {
     let nm = ModeSet {
-        kind: r.modes,
-        n: r.n,
+        kind: r.config.modes,
+        n: r.config.n,
     }
     .n_max();
     r.angles
@@ -62,7 +62,7 @@ pub fn fit_curves(r: &SimResult) -> RayFits {
 
 /// The largest simulated g (at least 0.1; 1 with no results): the right end of the A, B panels.
 pub fn g_max(results: &[SimResult]) -> f64 {
-    let mut gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    let mut gs: Vec<f64> = results.iter().map(|r| r.config.g).collect();
     gs.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
     gs.last().copied().unwrap_or(1.0).max(0.1)
 }

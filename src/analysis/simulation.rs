@@ -8,9 +8,9 @@ use super::validity::{bands, with_screened, Band, Prediction};
 use crate::error::Result;
 use crate::fit::{fit_s_form, Fit};
 use crate::langevin::stats::{moments_of, orbit_positions, stationarity, units, UnitKind, Units};
-use crate::langevin::{Checkpoint, Integrator, Precision};
-use crate::modes::ModeKind;
-use serde::Serialize;
+use crate::langevin::{Checkpoint, SimConfig};
+use serde::ser::SerializeStruct;
+use serde::{Serialize, Serializer};
 
 /// One ray of a simulation result.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -42,30 +42,11 @@ pub struct SimRay {
 /// What `fvk-sce simulate` reports.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SimResult {
-    /// Coupling.
-    pub g: f64,
-    /// Half-width N.
-    pub n: usize,
-    /// Mode set.
-    pub modes: ModeKind,
-    /// Time step.
-    pub dt: f64,
-    /// Steps per run.
-    pub steps: u64,
-    /// Burn-in steps.
-    pub burn_in: u64,
-    /// Runs.
-    pub runs: usize,
-    /// Seed.
-    pub seed: u64,
-    /// Integrator.
-    pub integrator: Integrator,
-    /// Cubic term dropped.
-    pub linear: bool,
-    /// The forcing (always in the JSON, as `"noise"`).
-    pub noise: crate::model::Noise,
-    /// Precision of the cubic term.
-    pub precision: Precision,
+    /// The configuration simulated. In the JSON (and Python's dict) as its fields g, n, modes,
+    /// dt, steps, burn_in, runs, seed, integrator, linear, noise and precision at the top level,
+    /// noise and precision always (the private `config_keys`).
+    #[serde(flatten, serialize_with = "config_keys")]
+    pub config: SimConfig,
     /// Steps per second summed over the runs in flight (this invocation only).
     pub steps_per_second: f64,
     /// S_n as `S[N+nx][N+ny]` (0 off the mode set), averaged over the mode's symmetry orbit
@@ -234,18 +215,7 @@ impl SimResult {
             None => None,
         };
         Ok(SimResult {
-            g: cfg.g,
-            n: cfg.n,
-            modes: cfg.modes,
-            dt: cfg.dt,
-            steps: cfg.steps,
-            burn_in: cfg.burn_in,
-            runs: cfg.runs,
-            seed: cfg.seed,
-            integrator: cfg.integrator,
-            precision: cfg.precision,
-            linear: cfg.linear,
-            noise: cfg.noise,
+            config: cfg.clone(),
             steps_per_second,
             s,
             s_err: e,
@@ -268,6 +238,26 @@ impl SimResult {
             correlations,
         })
     }
+}
+
+/// The result's view of its configuration: the keys a result has always had, in their order
+/// (first_run, sce_start and corr_lags are the checkpoint's business, not the result's; noise
+/// and precision are written even at their defaults).
+fn config_keys<S: Serializer>(c: &SimConfig, s: S) -> std::result::Result<S::Ok, S::Error> {
+    let mut st = s.serialize_struct("SimConfig", 12)?;
+    st.serialize_field("g", &c.g)?;
+    st.serialize_field("n", &c.n)?;
+    st.serialize_field("modes", &c.modes)?;
+    st.serialize_field("dt", &c.dt)?;
+    st.serialize_field("steps", &c.steps)?;
+    st.serialize_field("burn_in", &c.burn_in)?;
+    st.serialize_field("runs", &c.runs)?;
+    st.serialize_field("seed", &c.seed)?;
+    st.serialize_field("integrator", &c.integrator)?;
+    st.serialize_field("linear", &c.linear)?;
+    st.serialize_field("noise", &c.noise)?;
+    st.serialize_field("precision", &c.precision)?;
+    st.end()
 }
 
 /// The screened closure's Γ of `model` (solved once per result), or why there is none: the

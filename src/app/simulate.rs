@@ -88,10 +88,10 @@ pub(crate) fn print_sim(r: &fvk_sce::analysis::simulation::SimResult, json: bool
         println!("{}", to_json(r));
         return;
     }
-    if !r.noise.is_conserved() {
+    if !r.config.noise.is_conserved() {
         println!(
             "{} noise (no fits of eq:S_n: that form is the conserved noise's)",
-            r.noise.name()
+            r.config.noise.name()
         );
     }
     tables::simulation(r);
@@ -108,8 +108,8 @@ pub(crate) fn plot_simulation(a: PlotSimArgs) -> Result<()> {
         }
         results.push(SimResult::with_theory(&ck, f64::NAN, &theory)?);
     }
-    let (kind, n) = (results[0].modes, results[0].n);
-    let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+    let (kind, n) = (results[0].config.modes, results[0].config.n);
+    let gs: Vec<f64> = results.iter().map(|r| r.config.g).collect();
     let sce = (n >= 3)
         .then(|| fvk_sce::analysis::lattice_report::ab_scan(&gs, kind, n, &theory))
         .transpose()?;

@@ -274,11 +274,11 @@ pub fn plot_dynamics(a: PlotSimArgs) -> Result<()> {
         }
         results.push(SimResult::with_theory(&ck, f64::NAN, &theory)?);
     }
-    let (kind, n) = (results[0].modes, results[0].n);
+    let (kind, n) = (results[0].config.modes, results[0].config.n);
     let n_max = ModeSet { kind, n }.n_max();
     let pairs: Vec<(f64, &Correlations)> = results
         .iter()
-        .map(|r| (r.g, r.correlations.as_ref().expect("checked above")))
+        .map(|r| (r.config.g, r.correlations.as_ref().expect("checked above")))
         .collect();
     let DynamicsFigures {
         decays,

@@ -353,16 +353,16 @@ pub fn lattice(r: &LatticeReport) {
 pub fn simulation(r: &SimResult) {
     println!(
         "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}{}: {:.0} steps/s",
-        r.g,
-        r.n,
-        r.modes,
-        r.dt,
-        r.steps,
-        r.burn_in,
-        r.runs,
-        r.integrator.name(),
-        if r.linear { ", linear" } else { "" },
-        if r.precision.is_f64() {
+        r.config.g,
+        r.config.n,
+        r.config.modes,
+        r.config.dt,
+        r.config.steps,
+        r.config.burn_in,
+        r.config.runs,
+        r.config.integrator.name(),
+        if r.config.linear { ", linear" } else { "" },
+        if r.config.precision.is_f64() {
             ""
         } else {
             ", cubic term in f32"

@@ -39,16 +39,16 @@ impl Scene for Dynamics {
             r.correlations.clone().ok_or_else(|| {
                 Error::bad(
                     crate::error::Param::Correlations,
-                    r.g,
+                    r.config.g,
                     crate::error::Range::Measured,
                 )
             })
         };
-        let (kind, n) = (results[0].modes, results[0].n);
+        let (kind, n) = (results[0].config.modes, results[0].config.n);
         let n_max = ModeSet { kind, n }.n_max();
         let corrs = results
             .iter()
-            .map(|r| corr(r).map(|c| (r.g, c)))
+            .map(|r| corr(r).map(|c| (r.config.g, c)))
             .collect::<Result<Vec<_>>>()?;
         let pairs: Vec<(f64, &Correlations)> = corrs.iter().map(|(g, c)| (*g, c)).collect();
         let DynamicsFigures {
@@ -70,11 +70,18 @@ impl Scene for Dynamics {
             ctx.out,
             "dynamics.json",
             &crate::output::to_json(&json!({ "rate_or_shape": verdicts, "rates": rates,
-                "correlations": results.iter().map(|r| json!({"g": r.g, "correlations": r.correlations})).collect::<Vec<_>>() })),
+                "correlations": results.iter().map(|r| json!({"g": r.config.g, "correlations": r.correlations})).collect::<Vec<_>>() })),
         )?;
         o.numbers = json!({ "rate_or_shape": verdicts });
         let r0 = &results[0];
-        o.text = text(r0.modes, r0.n, r0.runs, r0.steps, r0.dt, ctx.quick);
+        o.text = text(
+            r0.config.modes,
+            r0.config.n,
+            r0.config.runs,
+            r0.config.steps,
+            r0.config.dt,
+            ctx.quick,
+        );
         o.tables = vec![rates_table(&verdicts), shape_table(&verdicts)];
         Ok(o)
     }

@@ -44,11 +44,11 @@ impl Scene for Screened {
             ctx.out,
             "screened.json",
             &crate::output::to_json(&json!({ "per_g": per_g, "bands": results.iter()
-                .map(|r| json!({"g": r.g, "bands": r.bands})).collect::<Vec<_>>() })),
+                .map(|r| json!({"g": r.config.g, "bands": r.bands})).collect::<Vec<_>>() })),
         )?;
         o.numbers = json!({ "per_g": per_g });
         let r0 = &results[0];
-        o.text = text(r0.modes, r0.n, r0.runs, ctx.quick);
+        o.text = text(r0.config.modes, r0.config.n, r0.config.runs, ctx.quick);
         o.tables = vec![s_table(&per_g), rate_table(&per_g)];
         Ok(o)
     }
@@ -102,8 +102,8 @@ fn per_g(r: &SimResult) -> PerG {
     let scr: Option<Vec<f64>> = outer.iter().map(|b| b.excess_screened).collect();
     let scr = scr.filter(|v| !v.is_empty()).map(|v| max_rms(&v));
     let n_max = ModeSet {
-        kind: r.modes,
-        n: r.n,
+        kind: r.config.modes,
+        n: r.config.n,
     }
     .n_max();
     // Per distinct ray mode (a mode on two rays counts once), the rate miss of each closure.
@@ -125,9 +125,9 @@ fn per_g(r: &SimResult) -> PerG {
     let bulk = r
         .correlations
         .as_ref()
-        .map(|c| rate_or_shape(r.g, c, n_max).bulk);
+        .map(|c| rate_or_shape(r.config.g, c, n_max).bulk);
     PerG {
-        g: r.g,
+        g: r.config.g,
         first_max,
         first_rms,
         screened_max: scr.map(|s| s.0),

@@ -71,10 +71,10 @@ impl Scene for Simulation {
         let (results, cached) = results(ctx)?;
         o.cached = cached;
         for r in &results {
-            o.save(ctx.out, &format!("sim_g{}.json", r.g), &to_json(r))?;
+            o.save(ctx.out, &format!("sim_g{}.json", r.config.g), &to_json(r))?;
         }
-        let (kind, n) = (results[0].modes, results[0].n);
-        let gs: Vec<f64> = results.iter().map(|r| r.g).collect();
+        let (kind, n) = (results[0].config.modes, results[0].config.n);
+        let gs: Vec<f64> = results.iter().map(|r| r.config.g).collect();
         let sce = crate::analysis::lattice_report::ab_scan(&gs, kind, n, ctx.theory)?;
         let fits: Vec<_> = results.iter().map(fit_curves).collect();
         o.save(
@@ -120,7 +120,7 @@ fn numbers(results: &[SimResult]) -> Vec<serde_json::Value> {
         .iter()
         .map(|r| {
             let v = SimVsSce::of(r);
-            json!({"g": r.g, "stationarity_z": r.stationarity_z,
+            json!({"g": r.config.g, "stationarity_z": r.stationarity_z,
                 "mean_S_over_S_sce_minus_1": v.mean_rel_dev, "its_std_err": v.std_err,
                 "fits": r.angles.iter().map(|a| json!({"degrees": a.degrees, "fit": a.fit})).collect::<Vec<_>>()})
         })
@@ -168,7 +168,7 @@ fn table(results: &[SimResult]) -> SceneTable {
     for r in results {
         let v = SimVsSce::of(r);
         let mut row = vec![
-            r.g.to_string(),
+            r.config.g.to_string(),
             pct(v.mean_rel_dev, 1),
             pct_abs(v.std_err, 1),
         ];

@@ -42,8 +42,8 @@ pub fn screened_ray_panels(results: &[SimResult]) -> Vec<LineChart> {
         .iter()
         .map(|r| {
             let nm = ModeSet {
-                kind: r.modes,
-                n: r.n,
+                kind: r.config.modes,
+                n: r.config.n,
             }
             .n_max();
             let first = ratios(r, &|ray| Some(ray.s_sce.clone()));
@@ -78,7 +78,7 @@ pub fn screened_ray_panels(results: &[SimResult]) -> Vec<LineChart> {
                 bars.push((3, screened.clone()));
             }
             LineChart {
-                title: format!("S_pred/S_sim on the four rays, g = {}", r.g),
+                title: format!("S_pred/S_sim on the four rays, g = {}", r.config.g),
                 x_label: "|n|".into(),
                 y_label: "S_pred / S_sim".into(),
                 x_range: (0.9, nm * 1.1),
@@ -123,13 +123,13 @@ pub fn screened_band_chart(results: &[SimResult]) -> LineChart {
             x_hi = x_hi.max(p.0);
         }
         series.push(Series {
-            label: format!("g = {}: first order", r.g),
+            label: format!("g = {}: first order", r.config.g),
             points: first.iter().map(|p| (p.0, p.1)).collect(),
             style: Style::LineCircles,
             color,
         });
         series.push(Series {
-            label: format!("g = {}: screened", r.g),
+            label: format!("g = {}: screened", r.config.g),
             points: screened.iter().map(|p| (p.0, p.1)).collect(),
             style: Style::Dashed,
             color,

@@ -27,8 +27,8 @@ pub fn sim_structure_panels(results: &[SimResult], fits: &[RayFits]) -> Vec<Line
         .zip(fits)
         .map(|(r, fits)| {
             let ms = ModeSet {
-                kind: r.modes,
-                n: r.n,
+                kind: r.config.modes,
+                n: r.config.n,
             };
             let nm = ms.n_max();
             let mut series = Vec::new();
@@ -83,7 +83,7 @@ pub fn sim_structure_panels(results: &[SimResult], fits: &[RayFits]) -> Vec<Line
             LineChart {
                 title: format!(
                     "S_n from simulation, g = {} ({:?} N = {})",
-                    r.g, r.modes, r.n
+                    r.config.g, r.config.modes, r.config.n
                 ),
                 x_label: "|n|".into(),
                 y_label: "S_n".into(),
@@ -123,7 +123,7 @@ pub fn sim_ab_panels(
                     .iter()
                     .filter_map(|r| {
                         let f = r.angles.get(k)?.fit?;
-                        Some((r.g, if which == 0 { f.a } else { f.b }))
+                        Some((r.config.g, if which == 0 { f.a } else { f.b }))
                     })
                     .collect();
                 vals.extend(pts.iter().map(|p| p.1));

@@ -15,27 +15,14 @@ use fvk_sce::modes::{ModeKind, ModeSet};
 use rustfft::num_complex::Complex;
 use std::hint::black_box;
 
+#[path = "../examples/common/step.rs"]
+mod step;
+
 type C = Complex<f64>;
 
-/// The report's configuration at size `n` (exp-lm, SCE start).
+/// The timed configuration at size `n` (examples/common/step.rs, which step_profile shares).
 fn config(n: usize, integrator: Integrator, precision: Precision) -> SimConfig {
-    SimConfig {
-        g: 0.1,
-        n,
-        modes: ModeKind::Square,
-        dt: 1e-6,
-        steps: 1_000,
-        burn_in: 0,
-        runs: 1,
-        seed: 1,
-        integrator,
-        linear: false,
-        first_run: 0,
-        sce_start: true,
-        corr_lags: None,
-        precision,
-        noise: Default::default(),
-    }
+    step::step_config(n, integrator, precision, 1_000)
 }
 
 fn bench(c: &mut Criterion) {

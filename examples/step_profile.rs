@@ -10,10 +10,13 @@
 
 use fvk_sce::langevin::rng::Rng;
 use fvk_sce::langevin::stepper::Stepper;
-use fvk_sce::langevin::{Integrator, LangevinSim, Precision, SimConfig};
+use fvk_sce::langevin::{Integrator, LangevinSim, Precision};
 use fvk_sce::modes::{ModeKind, ModeSet};
 use std::hint::black_box;
 use std::time::Instant;
+
+#[path = "common/step.rs"]
+mod step;
 
 /// `steps` steps; kept out of line so that a profiler can collect this call alone.
 #[inline(never)]
@@ -45,23 +48,7 @@ fn main() {
         p => panic!("precision {p}: f32 or f64"),
     };
     let steps: u64 = arg(4).parse().expect("STEPS: a positive integer");
-    let cfg = SimConfig {
-        g: 0.1,
-        n,
-        modes: ModeKind::Square,
-        dt: 1e-6,
-        steps,
-        burn_in: 0,
-        runs: 1,
-        seed: 1,
-        integrator,
-        linear: false,
-        first_run: 0,
-        sce_start: true,
-        corr_lags: None,
-        precision,
-        noise: Default::default(),
-    };
+    let cfg = step::step_config(n, integrator, precision, steps);
     let ms = ModeSet::new(ModeKind::Square, n).expect("N in range");
     let sce = fvk_sce::lattice::sce_gamma(&fvk_sce::model::Model::new(0.1, ms).unwrap()).unwrap();
     let sim = LangevinSim::new(&cfg, Some(sce)).unwrap();

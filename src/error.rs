@@ -8,10 +8,12 @@
 
 mod number;
 mod reached;
+mod step_limit;
 mod valid;
 
 pub use number::{shorten, Short};
 pub use reached::Reached;
+pub use step_limit::StepLimit;
 use thiserror::Error;
 pub use valid::{Param, Range};
 

@@ -62,6 +62,7 @@ pub mod numeric;
 pub mod observe;
 pub mod output;
 pub mod report;
+pub mod sim_cache;
 pub mod sysinfo;
 pub mod theory;
 pub mod validity;

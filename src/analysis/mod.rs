@@ -4,7 +4,8 @@
 //! approximations against the exact continuum ([`continuum_errors`]), a finished simulation read
 //! against the SCE ([`simulation`], [`sim_vs_sce`]) and its time correlations ([`dynamics`]); the
 //! thermal sheet's regimes and its exact check ([`thermal`]); a sampler's acceptance and
-//! autocorrelation times ([`sampling`]); a trend against N fitted as a line in 1/N or ln N with χ² and an extrapolation ([`trend`]).
+//! autocorrelation times ([`sampling`]); the validity map's cells and the map ([`validity_map`]);
+//! a trend against N fitted as a line in 1/N or ln N with χ² and an extrapolation ([`trend`]).
 
 /// A curve as (x, y) points.
 pub type Curve = Vec<(f64, f64)>;
@@ -23,3 +24,4 @@ pub mod simulation;
 pub mod thermal;
 pub mod trend;
 pub mod validity;
+pub mod validity_map;

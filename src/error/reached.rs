@@ -147,7 +147,7 @@ pub enum Reached {
         /// The integrator (its name: Euler, exp, lm, exp-lm).
         integrator: &'static str,
         /// Where the integrator's step limit lies here, and the step to try.
-        limit: crate::langevin::advice::StepLimit,
+        limit: super::StepLimit,
     },
     /// An optimiser failed (its own message).
     Optimizer {

@@ -105,7 +105,7 @@ pub fn lattice_csv(r: &LatticeFigure) -> String {
 /// excess, excess_err, dof, phi, orbits, excess_screened, excess_screened_err (the last two
 /// against the screened closure, empty where it did not solve; a failed cell gives one row with
 /// empty band columns).
-pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
+pub fn validity_csv(r: &crate::analysis::validity_map::ValidityResult) -> String {
     let mut tab = Table::new([
         "g",
         "n",

@@ -7,7 +7,8 @@
 //! others are still written. The report times each scene; the statistics it quotes come from
 //! [`crate::analysis`].
 
-pub mod cache;
+/// The simulation cache the scenes read through (shared with the validity sweep).
+pub use crate::sim_cache as cache;
 pub mod markdown;
 pub mod scenes;
 

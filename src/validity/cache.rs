@@ -1,5 +1,5 @@
 //! What the sweep keeps in its cache beside the simulations (those are
-//! [`crate::report::cache`]'s, one checkpoint per configuration): the record of a cell that
+//! [`crate::sim_cache`]'s, one checkpoint per configuration): the record of a cell that
 //! failed at its step and again at half of it. Later shards, collecting calls and `--status`
 //! read the record and report the cell as failed instead of rerunning it; a sweep asked to
 //! retry failed cells ([`super::Plan::retry_failed`]) runs it again and removes the record if
@@ -27,7 +27,7 @@ pub struct Failure {
 
 /// Where the failure record of the cell planned as `cfg` lives under `out`.
 pub fn failure_path(out: &Path, cfg: &SimConfig) -> PathBuf {
-    crate::report::cache::path(out, cfg).with_extension("failed.json")
+    crate::sim_cache::path(out, cfg).with_extension("failed.json")
 }
 
 /// The reason the cell planned as `cfg` failed, if the cache under `out` records it (and the

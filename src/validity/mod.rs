@@ -11,7 +11,7 @@
 //! started from the SCE Gaussian with a burn-in of 3/Γ₁, and run for a wall-time budget per
 //! cell that grows with N (the cost model below). A cell that blows up is retried once at half
 //! the step (same time span) and marked; a second failure is recorded, never fatal. Cells
-//! are simulated through [`crate::report::cache`], so a killed sweep resumes where it stopped.
+//! are simulated through [`crate::sim_cache`], so a killed sweep resumes where it stopped.
 //!
 //! Beyond one machine (docs/cluster.md): a [`Shard`] `K/M` is a filter on the planned cells
 //! (index ≡ K mod M), so M processes on a shared file system sweep disjoint cells into the same
@@ -19,19 +19,19 @@
 //! meeting point. [`Plan::status`] reads how far the cache is without running anything.
 //!
 //! One concept per file: [`params`] (the grid and its validation), [`plan`] (each cell's
-//! configuration from its SCE, the cost model, the sweep), [`cell`] (a finished cell read by
-//! bands against both closures, the map), [`cache`] (what the cache holds beyond the
-//! simulations: a cell that failed twice and why), [`shard`] (one task's share), [`status`] (how
-//! far a cache is, read without running anything).
+//! configuration from its SCE, the cost model, the sweep), [`cache`] (what the cache holds
+//! beyond the simulations: a cell that failed twice and why), [`shard`] (one task's share),
+//! [`status`] (how far a cache is, read without running anything). A finished cell read by bands
+//! against both closures, and the map, are result structs: [`crate::analysis::validity_map`]
+//! (re-exported here), which the output layer draws without importing the sweep.
 
 pub mod cache;
-pub mod cell;
 pub mod params;
 pub mod plan;
 pub mod shard;
 pub mod status;
 
-pub use cell::{read_cell, zero_d_curves, Cell, ValidityResult, ZeroD};
+pub use crate::analysis::validity_map::{read_cell, zero_d_curves, Cell, ValidityResult, ZeroD};
 pub use params::{StepRule, ValidityParams};
 pub use plan::{plan_cell, step_seconds, steps_per_second, Plan, MEASURED_STEP_US};
 pub use shard::{Shard, ShardCell, ShardResult};

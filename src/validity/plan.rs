@@ -256,7 +256,7 @@ impl Plan {
         hook: &mut dyn FnMut() -> Result<()>,
     ) -> Result<Cell> {
         use super::cache::{clear_failure, read_failure, write_failure};
-        use crate::report::cache::simulation_hooked;
+        use crate::sim_cache::simulation_hooked;
         let (cfg, sce) = &self.cells[k];
         if !self.retry_failed {
             if let Some(reason) = read_failure(out, cfg) {

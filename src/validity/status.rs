@@ -64,7 +64,7 @@ impl Plan {
     /// failed twice ([`super::cache`]) is "failed", not "done": the steps it ran count, and
     /// nothing is left of it unless the plan retries failed cells ([`Plan::retry_failed`]).
     pub fn status(&self, out: &Path, shard: Option<Shard>) -> SweepStatus {
-        use crate::report::cache::remaining_steps;
+        use crate::sim_cache::remaining_steps;
         let rounds = self.runs.div_ceil(2) as f64;
         let mut s = SweepStatus {
             shard,

@@ -1,8 +1,8 @@
 //! The validity map's figures: the excess S/S_SCE − 1 against g per (N, mode set), and the
 //! collapse of every band of every cell onto the nonlinear fraction φ beside the 0-D curves.
 
+use crate::analysis::validity_map::ValidityResult;
 use crate::output::plot::{LegendPos, LineChart, Series, Style};
-use crate::validity::ValidityResult;
 
 /// Where g = 0 is drawn on the log axis: a decade below the smallest positive g.
 fn g_zero_at(r: &ValidityResult) -> f64 {

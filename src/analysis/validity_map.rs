@@ -1,5 +1,6 @@
-//! A finished cell read by bands of |n| against both closures, and the whole map with the 0-D
-//! curves beside it.
+//! The validity map's results: a finished cell read by bands of |n| against both closures, and
+//! the whole map with the 0-D curves beside it (the sweep that makes them is
+//! [`crate::validity`], which re-exports these).
 
 use crate::analysis::validity::{bands, with_screened, Band, Prediction};
 use crate::error::Result;

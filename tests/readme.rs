@@ -36,7 +36,12 @@ fn numbers(text: &str) -> Vec<String> {
 /// The "how fast" cell of the table row whose first cell is `topic`.
 fn how_fast(table: &str, topic: &str) -> Option<String> {
     table.lines().find_map(|l| {
-        let cells: Vec<&str> = l.trim().trim_matches('|').split('|').map(str::trim).collect();
+        let cells: Vec<&str> = l
+            .trim()
+            .trim_matches('|')
+            .split('|')
+            .map(str::trim)
+            .collect();
         (cells.len() >= 3 && cells[0] == topic).then(|| cells[2].to_string())
     })
 }
@@ -46,7 +51,9 @@ fn readme_speed_item(readme: &str) -> Option<String> {
     let mut items: Vec<String> = Vec::new();
     for l in readme.lines() {
         let t = l.trim_start();
-        let numbered = t.split_once(". ").is_some_and(|(k, _)| k.parse::<u32>().is_ok());
+        let numbered = t
+            .split_once(". ")
+            .is_some_and(|(k, _)| k.parse::<u32>().is_ok());
         if numbered {
             items.push(t.to_string());
         } else if l.starts_with("   ") && !t.is_empty() {
@@ -76,7 +83,10 @@ fn readme_quotes_the_speed_table() {
     let source = numbers(&cell);
     assert!(source.len() >= 3, "{cell}");
     for x in &source {
-        assert!(quoted.contains(x), "README lacks the table's {x} ({cell}): {item}");
+        assert!(
+            quoted.contains(x),
+            "README lacks the table's {x} ({cell}): {item}"
+        );
     }
 }
 

@@ -1,8 +1,8 @@
 //! The quadrature rules of the screened continuum ([`super::screened`]) on
 //! [`crate::numeric::gauss_legendre`]'s nodes: the radial rules (geometric panels in ln r,
 //! substitutions that smooth the square-root edges where the disk |k| ≤ 1 starts cutting the
-//! angular range), and a quintic interpolant on a uniform grid with its stencils at fixed points.
-//! The geometry depends only on the grid, so it is built once per solve.
+//! angular range), and a quintic interpolant on a uniform grid with its stencils (fixed points
+//! located once). The geometry depends only on the grid, so it is built once per solve.
 
 use std::f64::consts::PI;
 
@@ -149,8 +149,9 @@ impl Uniform {
         self.read(&self.stencil(t))
     }
 
-    /// Where [`Uniform::at`] reads this grid at t, and with what weights: fixed by t, the first
-    /// node, the step and the length, so a point a solver reads every sweep is located once.
+    /// Where [`Uniform::at`] reads this grid at t: fixed by t, the first node, the step and the
+    /// length, so a point a solver reads every sweep is located once (the division, the floor
+    /// and the clamp were most of an interpolation's cost; the six weights are cheap to form).
     pub fn stencil(&self, t: f64) -> Stencil {
         let n = self.y.len();
         let x = (t - self.t0) / self.h;
@@ -162,18 +163,10 @@ impl Uniform {
             return Stencil::Above(x - last);
         }
         let i = (x.floor() as usize).clamp(2, n - 4);
-        let s = x - i as f64;
-        // Lagrange on the nodes −2 … 3 at s: the numerators here, the denominators in `read`.
-        let d = [s + 2.0, s + 1.0, s, s - 1.0, s - 2.0, s - 3.0];
-        let mut p = [1.0; 6];
-        for (k, pk) in p.iter_mut().enumerate() {
-            for (j, dj) in d.iter().enumerate() {
-                if j != k {
-                    *pk *= dj;
-                }
-            }
+        Stencil::Inside {
+            i: (i - 2) as u32,
+            s: x - i as f64,
         }
-        Stencil::Inside { i: i - 2, p }
     }
 
     /// The interpolant where `st` ([`Uniform::stencil`] of this grid's shape) points: the same
@@ -187,12 +180,20 @@ impl Uniform {
                 let s = (self.y[n - 1] - self.y[n - 2]) / self.h;
                 self.y[n - 1] + s * dx * self.h
             }
-            Stencil::Inside { i, p } => {
+            Stencil::Inside { i, s } => {
                 const DEN: [f64; 6] = [-120.0, 24.0, -12.0, 12.0, -24.0, 120.0];
-                let y = &self.y[i..i + 6];
+                let y = &self.y[i as usize..i as usize + 6];
+                // Lagrange on the nodes −2 … 3 at s.
+                let d = [s + 2.0, s + 1.0, s, s - 1.0, s - 2.0, s - 3.0];
                 let mut total = 0.0;
                 for k in 0..6 {
-                    total += y[k] * p[k] / DEN[k];
+                    let mut p = 1.0;
+                    for (j, dj) in d.iter().enumerate() {
+                        if j != k {
+                            p *= dj;
+                        }
+                    }
+                    total += y[k] * p / DEN[k];
                 }
                 total
             }
@@ -208,26 +209,27 @@ impl Uniform {
                 vec![0, k]
             }
             Stencil::Above(_) => vec![n - 2, n - 1],
-            Stencil::Inside { i, .. } => (i..i + 6).collect(),
+            Stencil::Inside { i, .. } => (i as usize..i as usize + 6).collect(),
         }
     }
 }
 
 /// A point of a [`Uniform`] grid located once ([`Uniform::stencil`]): below the grid (t − t₀,
 /// extrapolated with the start slope), above it (in steps past the last node, with the end
-/// slope), or inside, with the first of its six nodes and the Lagrange numerators there.
+/// slope), or inside, with the first of its six nodes and its offset there (16 bytes: a
+/// screened solve holds one per quadrature point).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Stencil {
     /// At or below the first node: t − t₀ (≤ 0).
     Below(f64),
     /// Steps past the last node (≥ 0).
     Above(f64),
-    /// Inside: the first node and the numerators of the six Lagrange weights.
+    /// Inside: the first of its six nodes and the position past the third.
     Inside {
         /// The first of the six nodes.
-        i: usize,
-        /// The numerators ∏_{j≠k} (s − j + 2), k = 0 … 5.
-        p: [f64; 6],
+        i: u32,
+        /// The offset from the third node, in steps (in [0, 1) but in the end cells).
+        s: f64,
     },
 }
 
@@ -267,6 +269,8 @@ mod tests {
             y: (0..13).map(|i| p(-3.0 + 0.25 * i as f64)).collect(),
         };
         assert!((u.at(-1.1) - p(-1.1)).abs() < 1e-13);
+        // A solve holds one per quadrature point (millions at q_min = 1e-30).
+        assert!(std::mem::size_of::<Stencil>() <= 16);
     }
 
     #[test]

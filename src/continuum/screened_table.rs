@@ -88,7 +88,7 @@ impl ScreenedComparison {
         super::check_q_grid(p, q_min, points)?;
         let lam = p.cutoff;
         // The solver's grid and each node's radial rule both grow like ln(Λ/q_min): memory
-        // like its square (1.7 GB and 32 s at 1e-100), so the depth is bounded.
+        // like its square (0.43 GB at 1e-30, several GB at 1e-100), so the depth is bounded.
         if q_min / lam < SCREENED_Q_MIN {
             return Err(Error::bad(
                 Param::QMin,

@@ -456,3 +456,33 @@ impl ScreenedGamma {
         (0..self.ln_gamma.y.len()).map(|i| (self.ln_gamma.node(i), self.ln_gamma.y[i]))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The collocation map evaluates the kernel only at the nodes the interpolation reads: its
+    /// residuals are the bits of the whole grid's residual interpolated there (screened, and
+    /// the first order's exact-angle kernel), at the collocation points and between nodes.
+    #[test]
+    fn the_residual_at_a_few_points_is_the_whole_grids_interpolated() {
+        for screening in [1.0, 0.0] {
+            let mut p = ScreenedProblem::new(0.3, Noise::Conserved);
+            p.q_min = 1e-2;
+            p.per_efold = 8;
+            p.screening = screening;
+            let map = ScreenedMap::new(p).unwrap();
+            let trial = |t: f64| 4.0 * t + 0.4 * (0.2 - t).ln() + 0.3;
+            let ln_q = [0.0, 0.5f64.ln(), 0.125f64.ln(), -0.777, -3.3];
+            let all = Uniform {
+                y: map.residual(&trial),
+                ..map.setup.t.clone()
+            };
+            let few = map.residual_at(0.3, &trial, &ln_q);
+            for (t, r) in ln_q.iter().zip(&few) {
+                assert!(r.is_finite());
+                assert_eq!(r.to_bits(), all.at(*t).to_bits(), "ln q = {t}");
+            }
+        }
+    }
+}

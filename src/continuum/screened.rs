@@ -201,7 +201,7 @@ fn apply(
         }
     };
     match nodes {
-        None => (0..n).into_par_iter().map(|i| value(i)).collect(),
+        None => (0..n).into_par_iter().map(&value).collect(),
         Some(nodes) => {
             let mut out = vec![f64::NAN; n];
             let vs: Vec<f64> = nodes.par_iter().map(|&i| value(i)).collect();

@@ -54,16 +54,8 @@ mod tests {
     fn sixteen_points_match_the_tabulated_rule() {
         // Abramowitz & Stegun, table 25.4, n = 16: the largest node and its weight.
         let (x, w) = gauss_legendre(16);
-        assert!(
-            (x[15] - 0.989_400_934_991_65).abs() < 1e-15,
-            "{}",
-            x[15]
-        );
-        assert!(
-            (w[15] - 0.027_152_459_411_754_1).abs() < 1e-15,
-            "{}",
-            w[15]
-        );
+        assert!((x[15] - 0.989_400_934_991_65).abs() < 1e-15, "{}", x[15]);
+        assert!((w[15] - 0.027_152_459_411_754_1).abs() < 1e-15, "{}", w[15]);
         assert!(x.windows(2).all(|p| p[0] < p[1]));
     }
 }

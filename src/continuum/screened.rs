@@ -247,20 +247,14 @@ fn first_order_integrals(noise: Noise, lg: &Uniform) -> (Vec<f64>, Vec<f64>) {
     (inner, outer)
 }
 
-/// One application of the map to ln Γ `lg`: ln T at `nodes` (all when `None`, as [`apply`])
-/// and, screened, the P(m) of this Γ it used (`None` for the first order).
-fn transform(
-    p: &ScreenedProblem,
-    s: &Setup,
-    lg: &Uniform,
-    nodes: Option<&[usize]>,
-) -> (Vec<f64>, Option<Vec<f64>>) {
+/// One application of the map to ln Γ `lg`, the bubble then the kernel (screened) or the
+/// first order's kernel alone: ln T at `nodes` (all when `None`, as [`apply`]).
+fn transform(p: &ScreenedProblem, s: &Setup, lg: &Uniform, nodes: Option<&[usize]>) -> Vec<f64> {
     if p.screening > 0.0 {
         let pm = bubble(p, s, lg);
-        let lt = apply(p, s, lg, Some(&rho_of(p, &s.m, &pm)), nodes);
-        (lt, Some(pm))
+        apply(p, s, lg, Some(&rho_of(p, &s.m, &pm)), nodes)
     } else {
-        (apply(p, s, lg, None, nodes), None)
+        apply(p, s, lg, None, nodes)
     }
 }
 
@@ -336,7 +330,7 @@ impl ScreenedMap {
         for i in 0..lg.y.len() {
             lg.y[i] = ln_gamma(lg.node(i));
         }
-        let (lt, _) = transform(p, &self.setup, &lg, nodes);
+        let lt = transform(p, &self.setup, &lg, nodes);
         lt.iter().zip(&lg.y).map(|(t, x)| t - x).collect()
     }
 }
@@ -370,7 +364,7 @@ impl ScreenedGamma {
         let mut residual = f64::INFINITY;
         let mut anderson = Anderson::new(ANDERSON_DEPTH);
         for sweep in 1..=p.max_sweeps {
-            let (lt, _) = transform(&p, &setup, &lg, None);
+            let lt = transform(&p, &setup, &lg, None);
             residual = lt
                 .iter()
                 .zip(&lg.y)

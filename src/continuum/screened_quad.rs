@@ -150,8 +150,8 @@ impl Uniform {
     }
 
     /// Where [`Uniform::at`] reads this grid at t: fixed by t, the first node, the step and the
-    /// length, so a point a solver reads every sweep is located once (the division, the floor
-    /// and the clamp were most of an interpolation's cost; the six weights are cheap to form).
+    /// length, so a point a solver reads every sweep is located once (locating it, a division,
+    /// a floor and a clamp, costs more than forming the six weights again).
     pub fn stencil(&self, t: f64) -> Stencil {
         let n = self.y.len();
         let x = (t - self.t0) / self.h;
@@ -169,8 +169,8 @@ impl Uniform {
         }
     }
 
-    /// The interpolant where `st` ([`Uniform::stencil`] of this grid's shape) points: the same
-    /// operations in the same order as [`Uniform::at`], so the same bits.
+    /// The interpolant where `st` ([`Uniform::stencil`] of a grid of this shape) points.
+    /// [`Uniform::at`] is this at t's stencil, so a stored stencil reads the same bits.
     #[inline]
     pub fn read(&self, st: &Stencil) -> f64 {
         match *st {

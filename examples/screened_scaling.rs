@@ -115,7 +115,7 @@ fn main() {
             let s = solve_with(&p, closure, Default::default(), Instant::now(), &Quiet).unwrap();
             let t = cpu_seconds() - t0;
             let route = match closure {
-                Closure::First => "-".to_string(),
+                Closure::First | Closure::Dynamic => "-".to_string(),
                 Closure::Screened => format!("{:?}", Route::for_n(n)).to_lowercase(),
             };
             eprintln!(

@@ -265,6 +265,7 @@ fn the_operators_rounding_estimate_bounds_their_error_against_the_direct_sums() 
                     NaiveScreenedOperator::new(&m).apply(&gamma, &mut direct);
                     op.rounding()
                 }
+                Closure::Dynamic => unreachable!("only the operator closures are looped over"),
             };
             let err = worst(&m, &fast, &direct);
             assert!(

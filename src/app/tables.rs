@@ -382,16 +382,16 @@ fn dynamic_rates(r: &LatticeReport, rates: &fvk_sce::analysis::lattice_report::R
 pub fn simulation(r: &SimResult) {
     println!(
         "g = {}, N = {}, {:?}, dt = {:e}, {} steps ({} burn-in) x {} runs, {}{}{}{}",
-        fvk_sce::error::Short(r.g),
-        r.n,
-        r.modes,
-        r.dt,
-        r.steps,
-        r.burn_in,
-        r.runs,
-        r.integrator.name(),
-        if r.linear { ", linear" } else { "" },
-        if r.precision.is_f64() {
+        fvk_sce::error::Short(r.config.g),
+        r.config.n,
+        r.config.modes,
+        r.config.dt,
+        r.config.steps,
+        r.config.burn_in,
+        r.config.runs,
+        r.config.integrator.name(),
+        if r.config.linear { ", linear" } else { "" },
+        if r.config.precision.is_f64() {
             ""
         } else {
             ", cubic term in f32"
@@ -465,8 +465,8 @@ pub fn simulation(r: &SimResult) {
             })
         };
         let n_max = fvk_sce::modes::ModeSet {
-            kind: r.modes,
-            n: r.n,
+            kind: r.config.modes,
+            n: r.config.n,
         }
         .n_max();
         for band in &r.bands {

@@ -122,7 +122,7 @@ pub fn traces_csv(traces: &[crate::analysis::lattice_report::Trace]) -> String {
 /// excess, excess_err, dof, phi, orbits, excess_screened, excess_screened_err, excess_dynamic,
 /// excess_dynamic_err (the last four against the screened and the dynamic closure, empty where
 /// it did not solve; a failed cell gives one row with empty band columns).
-pub fn validity_csv(r: &crate::validity::ValidityResult) -> String {
+pub fn validity_csv(r: &crate::analysis::validity_map::ValidityResult) -> String {
     let mut tab = Table::new([
         "g",
         "n",

@@ -7,8 +7,9 @@
 //! others are still written. The report times each scene; the statistics it quotes come from
 //! [`crate::analysis`].
 
-pub mod cache;
 mod keep;
+/// The simulation cache the scenes read through (shared with the validity sweep).
+pub use crate::sim_cache as cache;
 pub mod markdown;
 pub mod scenes;
 

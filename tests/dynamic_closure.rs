@@ -123,8 +123,8 @@ fn with_white_noise_the_statics_are_the_scsa_and_the_fdt_holds() {
     let mut worst: f64 = 0.0;
     for i in 0..sol.s.len() {
         let (r, c) = (sol.r_row(i), sol.c_row(i));
-        for j in 0..t.len() {
-            worst = worst.max((r[j] + 2.0 * derivative(t, c, j)).abs());
+        for (j, &rj) in r.iter().enumerate().take(t.len()) {
+            worst = worst.max((rj + 2.0 * derivative(t, c, j)).abs());
         }
     }
     assert!(worst < 1e-4, "R(t) + 2 C'(t) up to {worst:e}");

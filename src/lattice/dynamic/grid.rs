@@ -338,8 +338,15 @@ mod tests {
 
     #[test]
     fn the_log_grid_transforms_exponentials_of_every_rate_in_its_range() {
-        let g = LogGrid::new(1.0, 1e4, Span::default());
+        let span = Span {
+            per_decade: 20.0,
+            ..Span::default()
+        };
+        let g = LogGrid::new(1.0, 1e4, span);
         check_exponentials(&g, &[1.0, 10.0, 317.0, 1e4], 1e-5);
+        // The default density: the quintic pieces' error grows like (r − 1)^6.
+        let g = LogGrid::new(1.0, 1e4, Span::default());
+        check_exponentials(&g, &[1.0, 10.0, 317.0, 1e4], 5e-5);
     }
 
     #[test]

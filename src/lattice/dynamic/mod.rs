@@ -58,8 +58,11 @@ pub struct DynamicParams {
     pub tol: f64,
     /// Sweep cap.
     pub max_sweeps: usize,
-    /// Weight of the new iterate in the damped iteration x ← (1 − a)x + a·G(x).
+    /// Weight of the new iterate in the damped map G(x) = (1 − a)x + a·T(x) that Anderson
+    /// mixing accelerates.
     pub mixing: f64,
+    /// Anderson depth (0: the damped iteration alone).
+    pub depth: usize,
     /// Which terms are kept.
     pub approximation: Approximation,
 }
@@ -73,6 +76,7 @@ impl Default for DynamicParams {
             tol: 1e-9,
             max_sweeps: 300,
             mixing: 0.7,
+            depth: 6,
             approximation: Approximation::Dynamic,
         }
     }
@@ -205,6 +209,9 @@ pub fn solve_on(
     let mut ws = sweep::Workspace::new(geo, grid);
     let (mut r1, mut c1) = (vec![0.0; m * nt], vec![0.0; m * nt]);
     let a = params.mixing;
+    // Anderson on x = (R, C/S⁰) with S⁰ the start's S per mode, so every entry is O(1).
+    let scale: Vec<f64> = (0..m).map(|i| c[i * nt]).collect();
+    let mut anderson = crate::numeric::Anderson::new(params.depth);
     for k in 1..=params.max_sweeps {
         if obs.interrupted() {
             return Err(Error::Interrupted);
@@ -229,6 +236,30 @@ pub fn solve_on(
         }
         if change <= params.tol {
             return Ok(finish(geo, &coef, grid, t, r1, c1, k, change, clock));
+        }
+        if params.depth > 0 {
+            let len = m * nt;
+            let mut f = nalgebra::DVector::zeros(2 * len);
+            let mut gx = nalgebra::DVector::zeros(2 * len);
+            for (i, &s0) in scale.iter().enumerate() {
+                for j in 0..nt {
+                    let q = i * nt + j;
+                    let (dr, dc) = (r1[q] - r[q], (c1[q] - c[q]) / s0);
+                    f[q] = dr;
+                    f[len + q] = dc;
+                    gx[q] = r[q] + a * dr;
+                    gx[len + q] = c[q] / s0 + a * dc;
+                }
+            }
+            let next = anderson.next(&f, &gx);
+            for (i, &s0) in scale.iter().enumerate() {
+                for j in 0..nt {
+                    let q = i * nt + j;
+                    r[q] = next[q];
+                    c[q] = next[len + q] * s0;
+                }
+            }
+            continue;
         }
         for q in 0..m * nt {
             r[q] += a * (r1[q] - r[q]);

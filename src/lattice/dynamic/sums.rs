@@ -93,7 +93,7 @@ impl Geometry {
         if x.abs() > n || y.abs() > n {
             return None;
         }
-        let i = self.mode_at[((x + n) * (2 * n + 1) as i64 + (y + n)) as usize];
+        let i = self.mode_at[((x + n) * (2 * n + 1) + (y + n)) as usize];
         (i != usize::MAX).then_some(i)
     }
 
@@ -403,13 +403,13 @@ impl MomentumSums for FftSums {
                 sig[a * nt + j] = 0.0;
                 sk[a * nt + j] = 0.0;
             }
-            for k in 0..5 {
+            for (k, &binom) in BINOM.iter().enumerate() {
                 let mut spec = std::mem::take(&mut self.spec[6 + k]);
                 self.plan.inverse(&mut spec, &mut self.out);
                 self.spec[6 + k] = spec;
                 for (a, &cell) in self.mode_cell.iter().enumerate() {
                     // (n×m)⁴ = Σ_k c_k n_x^{4−k} n_y^k · m_y^{4−k} m_x^k
-                    let coef = BINOM[k] * self.mode_mono[a][k] * norm;
+                    let coef = binom * self.mode_mono[a][k] * norm;
                     sig[a * nt + j] += coef * self.out[cell].re;
                     sk[a * nt + j] += 0.25 * coef * self.out[cell].im;
                 }

@@ -174,7 +174,7 @@ pub fn sweep(
     let pi = std::f64::consts::PI;
     for i in 0..m {
         let (g0, d) = (ws.gamma0[i], coef.noise[i]);
-        for k in 0..nw {
+        for (k, &wk) in w.iter().enumerate().take(nw) {
             let j = i * nw + k;
             let (sr, si, skw) = if dynamic {
                 (ws.sre[j], ws.sim[j], 2.0 * ws.skw[j])
@@ -182,9 +182,9 @@ pub fn sweep(
                 (0.0, 0.0, 0.0)
             };
             // R = 1/(Γ⁰ + σ − iω)
-            let (a, b) = (g0 + sr, si - w[k]);
+            let (a, b) = (g0 + sr, si - wk);
             let den = a * a + b * b;
-            let lor = 1.0 / (g0 * g0 + w[k] * w[k]);
+            let lor = 1.0 / (g0 * g0 + wk * wk);
             ws.rest[j] = a / den - g0 * lor;
             ws.sre[j] = (d + skw) / den - d * lor;
         }

@@ -156,11 +156,30 @@ pub fn at_phi(field: Field, phi: f64) -> ZeroDPoint {
     p
 }
 
-/// The curve excess(φ) on `points` values of φ from 0 to 1.
+/// The curve excess(φ) on `points` values of φ from 0 to 1 (at least 2).
 pub fn curve(field: Field, points: usize) -> Vec<ZeroDPoint> {
-    (0..points.max(2))
-        .map(|k| at_phi(field, k as f64 / (points.max(2) - 1) as f64))
-        .collect()
+    curve_part(field, points, 0..points.max(2))
+}
+
+/// Points `ks` of [`curve`] (φ = k/(points − 1)), so that a caller can compute a long curve in
+/// pieces and stop between them.
+pub fn curve_part(field: Field, points: usize, ks: std::ops::Range<usize>) -> Vec<ZeroDPoint> {
+    let last = (points.max(2) - 1) as f64;
+    ks.map(|k| at_phi(field, k as f64 / last)).collect()
+}
+
+/// A curve of `points` values of φ: at least 2, and as many as fit in memory
+/// ([`crate::sysinfo::BYTES_PER_POINT`] each).
+///
+/// # Errors
+/// [`Error::Invalid`] naming `points`.
+pub fn check_curve(points: usize) -> Result<()> {
+    if points < 2 {
+        return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
+    }
+    crate::sysinfo::check_fits(Param::Points, points, |m| {
+        m as u128 * crate::sysinfo::BYTES_PER_POINT
+    })
 }
 
 /// A 0-D Langevin estimate of ⟨x²⟩ (or ⟨|ξ|²⟩): `runs` runs of `steps` Leimkuhler–Matthews

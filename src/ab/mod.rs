@@ -330,6 +330,9 @@ impl AbFigure {
                 crate::error::Range::AtLeast(2),
             ));
         }
+        crate::sysinfo::check_fits(crate::error::Param::Points, n, |m| {
+            m as u128 * crate::sysinfo::BYTES_PER_POINT
+        })?;
         let fold = branch.upper_fold();
         let root0 = branch.solve(0.0)?;
         let order = low_order.max(high_order);

@@ -3,7 +3,7 @@
 //! range of g. The solver module stays below this one: it knows nothing of rays or fits.
 
 use crate::error::{Error, Param, Range, Result};
-use crate::lattice::{solve, solve_memory_bytes_with, Closure, LatticeProblem, PAPER_ANGLES};
+use crate::lattice::{solve, Closure, LatticeProblem, PAPER_ANGLES};
 use crate::modes::ModeSet;
 use crate::theory::Theory;
 
@@ -104,23 +104,6 @@ pub fn run_with_components(
     let start = std::time::Instant::now();
     params.validate()?;
     let n = model.modes.n;
-    let need = solve_memory_bytes_with(n, params.depth, closure);
-    let have = crate::sysinfo::memory_budget();
-    if need > have {
-        let mut nmax = n;
-        while nmax > 1 && solve_memory_bytes_with(nmax, params.depth, closure) > have {
-            nmax = nmax * 9 / 10;
-        }
-        return Err(Error::bad(
-            Param::N,
-            n,
-            Range::Memory {
-                need_gib: crate::sysinfo::gib(need),
-                have_gib: crate::sysinfo::gib(crate::sysinfo::machine_memory()),
-                max: nmax,
-            },
-        ));
-    }
     let sol =
         crate::lattice::solve_with_components(model, closure, params, components, start, obs)?;
     let cmp = super::rays::compare_with(model, &sol, &PAPER_ANGLES, theory)?;

@@ -60,6 +60,11 @@ impl OdeFigure {
         if n < 2 {
             return Err(Error::bad(Param::Points, n, Range::AtLeast(2)));
         }
+        // Every g's curve holds its q grid, the shot and the theory on it.
+        let curves = gs.len().max(1) as u128;
+        crate::sysinfo::check_fits(Param::Points, n, |m| {
+            m as u128 * curves * crate::sysinfo::BYTES_PER_POINT
+        })?;
         let root0 = theory.root0();
         let series = AbSeries::compute(
             SeriesParams {

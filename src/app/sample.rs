@@ -35,6 +35,9 @@ pub(crate) fn sample(a: SampleArgs) -> Result<()> {
         noise: Noise::White,
     };
     cfg.validate()?;
+    // Before the SCE's solve: a size that cannot fit is refused at once.
+    sim::ensemble::check_autocorr_lags(a.lags)?;
+    cfg.check_memory(Some(a.lags))?;
     // Every preconditioned mode relaxes in ~1/ε accepted proposals: a hundred of them (twenty
     // relaxation times at an acceptance of 0.2), at most half the run.
     cfg.burn_in = a

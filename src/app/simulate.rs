@@ -52,7 +52,7 @@ pub(crate) fn run_ensemble(
     let resumed: u64 = resume
         .as_ref()
         .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
-    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
+    let bar = indicatif::ProgressBar::new(cfg.steps.saturating_mul(cfg.runs as u64));
     bar.set_style(
         indicatif::ProgressStyle::with_template(&format!(
             "{{bar:40}} {{pos}}/{{len}} {unit}  {{per_sec}}  eta {{eta}}"
@@ -119,6 +119,8 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
         noise: noise_of(a.lattice.noise),
     };
     cfg.validate()?;
+    // Before the SCE's solve: a size that cannot fit is refused at once.
+    cfg.check_memory(None)?;
     if a.dt == StepArg::Auto {
         sim::advice::check_auto(&cfg)?;
     }

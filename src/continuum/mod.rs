@@ -322,7 +322,8 @@ fn check_grid(p: ContinuumParams, q_min: f64, points: usize, series_order: usize
     .validate()
 }
 
-/// q_min in (0, Λ) and at least 2 points: the grid every continuum table is put on.
+/// q_min in (0, Λ) and at least 2 points, as many as fit in memory
+/// ([`crate::sysinfo::BYTES_PER_POINT`] each): the grid every continuum table is put on.
 pub(crate) fn check_q_grid(p: ContinuumParams, q_min: f64, points: usize) -> Result<()> {
     if !(q_min.is_finite() && q_min > 0.0 && q_min < p.cutoff) {
         return Err(Error::bad(
@@ -337,7 +338,9 @@ pub(crate) fn check_q_grid(p: ContinuumParams, q_min: f64, points: usize) -> Res
     if points < 2 {
         return Err(Error::bad(Param::Points, points, Range::AtLeast(2)));
     }
-    Ok(())
+    crate::sysinfo::check_fits(Param::Points, points, |m| {
+        m as u128 * crate::sysinfo::BYTES_PER_POINT
+    })
 }
 
 /// The shooting solvers `methods` asks for, each `None` when not asked for or (with

@@ -172,7 +172,65 @@ pub struct SimConfig {
     pub noise: Noise,
 }
 
+/// Bytes one run of half-width `n` holds while it runs: its integrator (the cubic term's
+/// transform grids, [`super::cubic::grid_for`]) and its state with one serialised copy (the
+/// checkpoint's JSON). Measured as peak resident memory per run (`simulate --steps 2 --out`,
+/// many runs against one): 43 KiB at N = 4, 2.1 MiB at N = 32 (0.17 MiB of it the checkpoint),
+/// 27 MiB at N = 128; this bound is 1.2 to 1.5 times those.
+pub fn run_memory_bytes(n: usize) -> u128 {
+    let m = super::cubic::grid_for(n) as u128;
+    let side = 2 * n as u128 + 1;
+    100 * m * m + 128 * side * side + 16 * 1024
+}
+
+/// Bytes a multiple-tau correlator of `p` lags per level over `signals` signals holds after
+/// `steps` samples (a level per halving of the sample rate, each with three p-lag rings and
+/// their JSON), [`super::correlator::MultiTau`].
+pub fn correlator_memory_bytes(p: usize, signals: usize, steps: u64) -> u128 {
+    let levels = (64 - steps.max(1).leading_zeros() as u128 + 1).min(60);
+    levels * 96 * p as u128 * signals as u128
+}
+
+/// Bytes a whole simulation holds: `runs` runs of [`run_memory_bytes`], each with its time
+/// correlator (`corr_lags`; the ray orbits' modes, at most 64N of them) and its sampler's
+/// autocorrelation record (`watch_lags`; at most 8N orbits), and the result's (2N+1)² arrays.
+pub fn sim_memory_bytes(
+    n: usize,
+    runs: usize,
+    steps: u64,
+    corr_lags: Option<usize>,
+    watch_lags: Option<usize>,
+) -> u128 {
+    let side = 2 * n as u128 + 1;
+    let corr = corr_lags.map_or(0, |p| correlator_memory_bytes(p, 64 * n, steps));
+    let watch = watch_lags.map_or(0, |p| correlator_memory_bytes(p, 8 * n, steps));
+    runs as u128 * (run_memory_bytes(n) + corr + watch) + 256 * side * side
+}
+
 impl SimConfig {
+    /// Refuse a configuration whose [`sim_memory_bytes`] (with the sampler's record of
+    /// `watch_lags` lags per level, if any) exceeds this machine's budget, before anything of
+    /// its size is allocated: the runs if one run fits, else the half-width N.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming `runs` or `n`, with the largest value that fits.
+    pub fn check_memory(&self, watch_lags: Option<usize>) -> Result<()> {
+        use crate::sysinfo::{check_fits, largest_fitting, memory_budget};
+        let need = |n: usize, runs: usize| {
+            sim_memory_bytes(n, runs, self.steps, self.corr_lags, watch_lags)
+        };
+        if need(self.n, 1) <= memory_budget() {
+            return check_fits(Param::Runs, self.runs, |r| need(self.n, r));
+        }
+        // Not even one run fits: the largest N for these runs, or for one run if none does.
+        let runs = if largest_fitting(self.n, |m| need(m, self.runs)) > 0 {
+            self.runs
+        } else {
+            1
+        };
+        check_fits(Param::N, self.n, |m| need(m, runs))
+    }
+
     /// The model simulated: g, the mode set and the noise.
     ///
     /// # Errors

@@ -53,9 +53,11 @@ impl LangevinSim {
     /// needs it (exp and exp-lm, or `sce_start`, with the cubic term).
     ///
     /// # Errors
-    /// Invalid configuration; lattice solver errors; an `sce` of the wrong length.
+    /// Invalid configuration, or one too large for this machine's memory
+    /// ([`SimConfig::check_memory`]); lattice solver errors; an `sce` of the wrong length.
     pub fn new(cfg: &SimConfig, sce: Option<Vec<f64>>) -> Result<Self> {
         cfg.validate()?;
+        cfg.check_memory(None)?;
         let ms = ModeSet::new(cfg.modes, cfg.n)?;
         let half_modes = Cubic::new(&ms).half_modes;
         let needs_sce = !cfg.linear
@@ -104,12 +106,11 @@ impl LangevinSim {
     /// Langevin run does when asked (the comparison of the two in docs/benchmarks.md).
     ///
     /// # Errors
-    /// `lags` odd or outside [`CORR_LAGS_RANGE`].
+    /// `lags` odd or outside [`CORR_LAGS_RANGE`]; records too large for this machine's memory
+    /// ([`SimConfig::check_memory`]).
     pub fn with_autocorr(mut self, lags: usize) -> Result<Self> {
-        let (lo, hi) = CORR_LAGS_RANGE;
-        if lags < lo || lags > hi || !lags.is_multiple_of(2) {
-            return Err(Error::bad(Param::Lags, lags, Range::EvenBetween { lo, hi }));
-        }
+        check_autocorr_lags(lags)?;
+        self.cfg.check_memory(Some(lags))?;
         let modes = self.modes();
         let orbit_of = super::stats::orbit_positions(&modes);
         let mut orbits = Vec::new();
@@ -430,6 +431,18 @@ impl LangevinSim {
             .collect();
         Ok(())
     }
+}
+
+/// The lags per level of [`LangevinSim::with_autocorr`]: even, within [`CORR_LAGS_RANGE`].
+///
+/// # Errors
+/// [`Error::Invalid`] naming `lags`.
+pub fn check_autocorr_lags(lags: usize) -> Result<()> {
+    let (lo, hi) = CORR_LAGS_RANGE;
+    if lags < lo || lags > hi || !lags.is_multiple_of(2) {
+        return Err(Error::bad(Param::Lags, lags, Range::EvenBetween { lo, hi }));
+    }
+    Ok(())
 }
 
 /// Which batch the sample at `step` (> burn-in) falls in.

@@ -94,6 +94,13 @@ pub fn correlated_positions(ms: &ModeSet, modes: &[(i64, i64)]) -> Vec<usize> {
 /// The independent modes of a configuration's mode set, in the simulator's order.
 pub(crate) fn independent_modes(ck: &Checkpoint) -> Result<Vec<(i64, i64)>> {
     let ms = ModeSet::new(ck.config.modes, ck.config.n)?;
+    // The mode list comes from one run's transform grids: refuse an N (a checkpoint's, read
+    // from a file) whose grids would not fit before allocating them.
+    crate::sysinfo::check_fits(
+        crate::error::Param::N,
+        ms.n,
+        super::config::run_memory_bytes,
+    )?;
     Ok(Cubic::new(&ms)
         .half_modes
         .iter()

@@ -118,6 +118,19 @@ pub fn solve_memory_bytes_with(n: usize, depth: usize, closure: Closure) -> u128
     }
 }
 
+/// Refuse a solve of half-width `n` whose [`solve_memory_bytes_with`] exceeds this machine's
+/// budget ([`crate::sysinfo::check_fits`]), before anything of that size is allocated: every
+/// lattice solve goes through it (the `lattice` command, the simulator's SCE, the analysis of a
+/// merged checkpoint).
+///
+/// # Errors
+/// [`crate::Error::Invalid`] naming `n`, with the largest N that fits.
+pub fn check_memory(n: usize, depth: usize, closure: Closure) -> Result<()> {
+    crate::sysinfo::check_fits(crate::error::Param::N, n, |m| {
+        solve_memory_bytes_with(m, depth, closure)
+    })
+}
+
 /// The tolerance of the first-order solve the screened closure starts from (or the asked one,
 /// if looser).
 pub const START_TOL: f64 = 1e-10;
@@ -163,6 +176,7 @@ pub fn solve_with_components(
         ));
     }
     params.validate()?;
+    check_memory(model.modes.n, params.depth, closure)?;
     let mut op = fft::FftOperator::new(model);
     if closure == Closure::First {
         return solve::solve_observed(model, &mut op, params, start, obs);
@@ -209,14 +223,10 @@ pub fn sce_gamma_with(model: &LatticeProblem, closure: Closure) -> Result<Vec<f6
 /// # Errors
 /// As [`solve::solve`].
 pub fn sce_gamma(model: &LatticeProblem) -> Result<Vec<f64>> {
+    let params = solve::LatticeParams::default();
+    check_memory(model.modes.n, params.depth, Closure::First)?;
     let mut op = fft::FftOperator::new(model);
-    Ok(solve::solve(
-        model,
-        &mut op,
-        solve::LatticeParams::default(),
-        std::time::Instant::now(),
-    )?
-    .gamma)
+    Ok(solve::solve(model, &mut op, params, std::time::Instant::now())?.gamma)
 }
 
 /// The paper's four angles.

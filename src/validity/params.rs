@@ -86,6 +86,11 @@ impl ValidityParams {
         if self.runs < 2 {
             return Err(Error::bad(Param::Runs, self.runs, Range::AtLeast(2)));
         }
+        // The largest N's cell holds the most; no correlators in a sweep.
+        let n = self.ns.iter().copied().max().unwrap_or(2);
+        crate::sysinfo::check_fits(Param::Runs, self.runs, |r| {
+            crate::langevin::config::sim_memory_bytes(n, r, 1, None, None)
+        })?;
         // A repeated value would plan two cells of one configuration, one cache file: two
         // shards would then run the same simulation side by side.
         if let Some(g) = repeated(&self.gs) {

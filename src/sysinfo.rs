@@ -109,7 +109,10 @@ mod tests {
         assert_eq!(largest_fitting(10, |_| have + 1), 0);
         let e = check_fits(Param::Runs, want + 1, |x| x as u128 * per).unwrap_err();
         assert_eq!(e.exit_code(), 2);
-        assert!(e.to_string().ends_with(&format!("runs <= {want} fits")), "{e}");
+        assert!(
+            e.to_string().ends_with(&format!("runs <= {want} fits")),
+            "{e}"
+        );
         assert!(check_fits(Param::Runs, want, |x| x as u128 * per).is_ok());
     }
 }

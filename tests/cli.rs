@@ -416,9 +416,11 @@ fn continuum_refuses_bad_input() {
 }
 
 #[test]
-fn continuum_too_tight_a_tolerance_fails_with_exit_code_1() {
-    let out = fvk()
-        .args([
+fn continuum_too_tight_a_tolerance_is_refused_with_its_range() {
+    // Below 1e-14 the shooting function's rounding exceeds the tolerance: refused before
+    // any solve, as the help's range says.
+    refuses(
+        &[
             "continuum",
             "--g",
             "0.1",
@@ -428,16 +430,9 @@ fn continuum_too_tight_a_tolerance_fails_with_exit_code_1() {
             "1e-17",
             "--method",
             "shoot-log",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("below what double precision allows") && err.contains("--tol"),
-        "{err}"
+        ],
+        &["invalid --tol = 1e-17: must satisfy 1e-14 <= tol < 1"],
     );
-    assert_eq!(err.trim_end().lines().count(), 1);
 }
 
 #[test]

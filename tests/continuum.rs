@@ -9,7 +9,6 @@ use fvk_sce::ab::Branch;
 use fvk_sce::continuum::residual::relative_residual;
 use fvk_sce::continuum::shooting::{shoot_log, shoot_q, ShootingParams, MIN_TOL};
 use fvk_sce::continuum::{log_grid, Comparison, ContinuumParams, ExactGamma, Methods};
-use fvk_sce::Error;
 use std::f64::consts::PI;
 
 fn rel(x: f64, y: f64) -> f64 {
@@ -213,7 +212,7 @@ fn shooting_respects_self_similarity_in_the_cutoff() {
 }
 
 #[test]
-fn a_tolerance_below_double_precision_is_an_error_that_says_what_was_reached() {
+fn a_tolerance_below_double_precision_is_refused_with_the_range() {
     let p = ContinuumParams::new(0.1, 1.0).unwrap();
     let qs = log_grid(1e-3, 1.0, 10);
     let prm = ShootingParams {
@@ -222,14 +221,18 @@ fn a_tolerance_below_double_precision_is_an_error_that_says_what_was_reached() {
     };
     for r in [shoot_log(p, &qs, prm), shoot_q(p, &qs, prm)] {
         let e = r.unwrap_err();
-        assert!(matches!(e, Error::NotConverged { .. }));
-        assert_eq!(e.exit_code(), 1);
-        let m = e.to_string();
-        assert!(
-            m.contains("below what double precision allows") && m.contains("Gamma"),
-            "{m}"
+        assert_eq!(e.exit_code(), 2);
+        assert_eq!(
+            e.to_string(),
+            "invalid tol = 1e-16: must satisfy 1e-14 <= tol < 1"
         );
     }
+    // The smallest accepted tolerance is reached.
+    let prm = ShootingParams {
+        tol: MIN_TOL,
+        ..Default::default()
+    };
+    assert!(shoot_log(p, &qs, prm).is_ok() && shoot_q(p, &qs, prm).is_ok());
 }
 
 #[test]

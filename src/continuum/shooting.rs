@@ -61,11 +61,16 @@ impl ShootingParams {
     /// # Errors
     /// [`Error::Invalid`] naming `tol`.
     pub fn validate(&self) -> Result<()> {
-        if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1.0) {
+        // Below MIN_TOL the shooting function's rounding is larger than the tolerance: the
+        // solvers could only fail.
+        if !(self.tol.is_finite() && self.tol >= MIN_TOL && self.tol < 1.0) {
             return Err(Error::bad(
                 Param::Tol,
                 self.tol,
-                Range::Open { lo: 0.0, hi: 1.0 },
+                Range::RightOpen {
+                    lo: MIN_TOL,
+                    hi: 1.0,
+                },
             ));
         }
         if !(self.q_stop > 0.0 && self.q_stop < 1.0) {

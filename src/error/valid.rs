@@ -164,6 +164,13 @@ pub enum Range {
         /// Exclusive upper end.
         hi: f64,
     },
+    /// `lo <= x < hi`.
+    RightOpen {
+        /// Inclusive lower end.
+        lo: f64,
+        /// Exclusive upper end.
+        hi: f64,
+    },
     /// `lo < x <= hi`.
     LeftOpen {
         /// Exclusive lower end.
@@ -333,6 +340,9 @@ impl Range {
             Range::AtLeast(m) => format!("must be at least {m}"),
             Range::Open { lo, hi } => {
                 format!("must satisfy {} < {name} < {}", Short(*lo), Short(*hi))
+            }
+            Range::RightOpen { lo, hi } => {
+                format!("must satisfy {} <= {name} < {}", Short(*lo), Short(*hi))
             }
             Range::LeftOpen { lo, hi } => {
                 format!("must satisfy {} < {name} <= {}", Short(*lo), Short(*hi))

@@ -18,9 +18,8 @@ __all__ = [
     "_bench_gamma_exact",
     "_bench_lattice",
     "_continuum",
-    "_continuum_closure",
-    "_continuum_screened",
     "_merge",
+    "_sample",
     "_simulate",
     "_validity",
     "_zero_d",
@@ -48,15 +47,15 @@ class ConvergenceError(RuntimeError):
     reached: str | None
 
 @overload
-def ab(g: float, closure: Literal["first"] = "first", components: None = None) -> tuple[float, float]: ...  # type: ignore[overload-overlap]
+def ab(g: float, closure: Literal["first"] | None = "first", components: None = None) -> tuple[float, float]: ...  # type: ignore[overload-overlap]
 @overload
-def ab(g: ArrayLike, closure: Literal["first"] = "first", components: None = None) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+def ab(g: ArrayLike, closure: Literal["first"] | None = "first", components: None = None) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 @overload
 def ab(g: float, closure: Literal["screened"], components: float | None = None) -> tuple[float, float, float]: ...  # type: ignore[overload-overlap]
 @overload
 def ab(g: ArrayLike, closure: Literal["screened"], components: float | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 def fold() -> dict[str, float]: ...
-def series(order: int = 4) -> tuple[NDArray[np.float64], NDArray[np.float64], float | None]: ...
+def series(order: int | None = 4) -> tuple[NDArray[np.float64], NDArray[np.float64], float | None]: ...
 def coupling(
     *,
     thickness: float,
@@ -65,73 +64,98 @@ def coupling(
     friction: float | None = None,
     density: float | None = None,
     damping_rate: float | None = None,
-    poisson: float = 0.0,
+    poisson: float | None = 0.0,
 ) -> float: ...
 @overload
-def gamma_exact(q: float, g: float, cutoff: float = 1.0) -> float: ...  # type: ignore[overload-overlap]
+def gamma_exact(q: float, g: float, cutoff: float | None = 1.0) -> float: ...  # type: ignore[overload-overlap]
 @overload
-def gamma_exact(q: ArrayLike, g: float, cutoff: float = 1.0) -> NDArray[np.float64]: ...
+def gamma_exact(q: ArrayLike, g: float, cutoff: float | None = 1.0) -> NDArray[np.float64]: ...
 def lattice(
     g: float,
     n: int,
     *,
-    modes: Literal["square", "disk"] = "square",
+    modes: Literal["square", "disk"] | None = "square",
     tol: float | None = None,
-    iteration: Literal["anderson", "baseline"] = "anderson",
-    closure: Literal["first", "screened"] = "first",
-    noise: Literal["conserved", "white"] = "conserved",
+    iteration: Literal["anderson", "baseline"] | None = "anderson",
+    closure: Literal["first", "screened"] | None = "first",
+    noise: Literal["conserved", "white"] | None = "conserved",
+    components: float | None = None,
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
+
+# The raw forms take every argument as the caller gave it (None for a default); the package's
+# wrappers document them.
 def _continuum(
-    g: float,
-    cutoff: float,
-    points: int,
-    q_min: float,
-    method: str,
-    tol: float,
-    series_order: int,
+    g: object,
+    cutoff: object,
+    points: object,
+    q_min: object,
+    method: object,
+    tol: object,
+    series_order: object,
+    closure: object,
+    noise: object,
+    components: object,
 ) -> dict[str, Any]: ...
-def _continuum_screened(
-    g: float,
-    cutoff: float,
-    points: int,
-    q_min: float,
-    noise: str | None,
-    components: float | None,
-) -> dict[str, Any]: ...
-def _continuum_closure(closure: str, noise: str | None, components: float | None) -> bool: ...
 def _simulate(
-    g: float,
-    n: int,
-    dt: float | Literal["auto"],
-    steps: float,
-    runs: int,
-    integrator: str,
-    modes: str,
-    burn_in: float | None,
-    seed: int,
-    linear: bool,
-    sce_start: bool,
-    first_run: int,
-    corr_lags: int | None,
-    precision: str | None,
-    checkpoint: bool,
-    progress: bool,
-    noise: str = "conserved",
+    g: object,
+    n: object,
+    dt: object,
+    steps: object,
+    runs: object,
+    integrator: object,
+    modes: object,
+    burn_in: object,
+    seed: object,
+    linear: object,
+    sce_start: object,
+    first_run: object,
+    correlations: object,
+    corr_lags: object,
+    precision: object,
+    checkpoint: object,
+    progress: object,
+    noise: object,
+    resume: object,
+    out: object,
+    checkpoint_every: object,
+) -> dict[str, Any]: ...
+def _sample(
+    g: object,
+    n: object,
+    steps: object,
+    modes: object,
+    step: object,
+    proposal: object,
+    burn_in: object,
+    runs: object,
+    seed: object,
+    linear: object,
+    sce_start: object,
+    first_run: object,
+    lags: object,
+    checkpoint: object,
+    progress: object,
+    resume: object,
+    out: object,
+    checkpoint_every: object,
 ) -> dict[str, Any]: ...
 def _merge(checkpoints: list[bytes]) -> dict[str, Any]: ...
-def _zero_d(field: str, points: int) -> list[dict[str, float]]: ...
+def _zero_d(field: object, points: object) -> list[dict[str, float]]: ...
 def _validity(
-    g: list[float],
-    n: list[int],
-    modes: list[str],
-    budget: float,
-    runs: int,
-    seed: int,
-    out: str,
-    progress: bool,
-    noise: str = "conserved",
-    retry_failed: bool = False,
-    step: str = "sweep",
+    g: object,
+    n: object,
+    modes: object,
+    budget: object,
+    runs: object,
+    seed: object,
+    out: object,
+    progress: object,
+    noise: object,
+    retry_failed: object,
+    step: object,
+    shard: object,
+    status: object,
+    csv: object,
 ) -> dict[str, Any]: ...
 def _bench_ab(g: float, reps: int) -> float: ...
 def _bench_gamma_exact(q: list[float], g: float, cutoff: float) -> float: ...

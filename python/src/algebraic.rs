@@ -1,15 +1,17 @@
 //! The two-point approximation's (A, B) (`eq:A,B 1`, `eq:A,B 2`): `ab`, `fold`, `series`, and
 //! the coupling g from material constants (`coupling`).
 
-use crate::convert::{count_usize, is_scalar, real};
+use crate::convert::{choice, count_usize, given, opt_real, real, reals, Reals};
 use crate::errors::{invalid, to_pyerr};
+use crate::progress::interruptible;
 use fvk_sce::ab::{AbSeries, Branch, SeriesParams};
 use numpy::ndarray::ArrayD;
-use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use pyo3::IntoPyObjectExt;
 use std::sync::OnceLock;
+use std::time::Duration;
 use std::time::Instant;
 
 static BRANCH: OnceLock<Branch> = OnceLock::new();
@@ -34,9 +36,11 @@ pub fn branch() -> PyResult<&'static Branch> {
 /// Parameters
 /// ----------
 /// g : float or array_like
-///     Dimensionless coupling. First order: g_end_negative <= g <= g_fold, i.e. about
-///     -0.5593055140119653 <= g <= 0.9119693725168053 (see `fold()`); the branch ends at its
-///     two folds. Screened: 0 <= g <= its fold (0.8834 at d_c = 1).
+///     Dimensionless coupling (int, float, numpy scalar, or an array of them). First order:
+///     g_end_negative <= g <= g_fold, i.e. about -0.5593055140119653 <= g <= 0.9119693725168053
+///     (see `fold()`); the branch ends at its two folds. Screened: 0 <= g <= its fold (0.8834
+///     at d_c = 1, lower for more components; a g past the first order's fold is refused at
+///     once, one between the two folds after the screened fold is found, about 7 s).
 /// closure : {"first", "screened"}
 ///     Which closure's approximation.
 /// components : float, optional
@@ -44,25 +48,38 @@ pub fn branch() -> PyResult<&'static Branch> {
 ///
 /// Returns
 /// -------
-/// (A, B) : tuple of floats, or of ndarrays of g's shape when g is an array (first order).
+/// (A, B) : tuple of floats for a scalar g (numpy scalars and 0-d arrays included), of
+///     ndarrays of g's shape for an array (first order).
 ///     A(0) = 0.13741176714709583, B(0) = -0.26540883991488907.
 /// (C, A, B) : the same for the screened closure.
 ///
 /// Raises
 /// ------
-/// ValueError
+/// TypeError
+///     g not a real number or an array of them (str, bool, complex, None).
+/// InvalidArgument
 ///     g not finite or beyond the branch (the message gives the valid range); components with
 ///     the first order, or d_c < 1.
+///
+/// Ctrl-C stops an array (or the screened closure) between values: KeyboardInterrupt.
 #[pyfunction]
-#[pyo3(signature = (g, closure = "first", components = None))]
+#[pyo3(
+    signature = (g, closure = None, components = None),
+    text_signature = "(g, closure='first', components=None)"
+)]
 fn ab(
     py: Python<'_>,
     g: &Bound<'_, PyAny>,
-    closure: &str,
-    components: Option<f64>,
+    closure: Option<&Bound<'_, PyAny>>,
+    components: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyObject> {
-    let screened =
-        crate::convert::choice("closure", closure, &[("first", false), ("screened", true)])?;
+    let screened = choice(
+        "closure",
+        closure,
+        false,
+        &[("first", false), ("screened", true)],
+    )?;
+    let components = opt_real("components", components)?;
     if !screened {
         if let Some(d) = components {
             return Err(invalid(
@@ -72,46 +89,56 @@ fn ab(
             ));
         }
     }
-    let scalar = is_scalar(g);
-    let (xs, shape): (Vec<f64>, Option<numpy::ndarray::IxDyn>) = if scalar {
-        (vec![g.extract()?], None)
-    } else {
-        let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = g.extract().map_err(|_| {
-            invalid(
-                "g",
-                g.repr().map(|r| r.to_string()).unwrap_or_default(),
-                "must be a real number or an array of them",
-            )
-        })?;
-        let view = arr.as_array();
-        (view.iter().copied().collect(), Some(view.raw_dim()))
+    let (xs, shape) = match reals("g", g)? {
+        Reals::Scalar(x) if !screened => {
+            // The fast path of a scalar call: no thread, no array.
+            let p = branch()?.solve(x).map_err(to_pyerr)?;
+            return (p.a, p.b).into_py_any(py);
+        }
+        Reals::Scalar(x) => (vec![x], None),
+        Reals::Array(xs, shape) => (xs, Some(shape)),
     };
     let cols: Vec<Vec<f64>> = if screened {
         let d = components.unwrap_or(1.0);
-        let t = py
-            .allow_threads(|| screened_constants(&xs, d))
-            .map_err(to_pyerr)?;
+        // The screened fold lies below the first order's (0.8834 at d_c = 1, 0.7972 at
+        // d_c = 3, falling with d_c: docs/guide/ab.md), so a g past the first order's is
+        // refused at once instead of after the screened fold's search.
+        let first_fold = branch()?.upper_fold().g;
+        if let Some(&x) = xs.iter().find(|x| **x > first_fold) {
+            return Err(invalid(
+                "g",
+                fvk_sce::error::Short(x),
+                &format!(
+                    "beyond the upper fold of the screened branch, which lies below the first \
+                     order's at g = {first_fold} (0.8834 at d_c = 1)"
+                ),
+            ));
+        }
+        let t = interruptible(py, Duration::ZERO, move |_stop| screened_constants(&xs, d))?;
         vec![t.0, t.1, t.2]
     } else {
         let br = branch()?;
-        let res: fvk_sce::Result<(Vec<f64>, Vec<f64>)> = py.allow_threads(|| {
-            let mut a = Vec::with_capacity(xs.len());
-            let mut b = Vec::with_capacity(xs.len());
-            for &x in &xs {
-                let p = br.solve(x)?;
-                a.push(p.a);
-                b.push(p.b);
-            }
-            Ok((a, b))
-        });
-        let (a, b) = res.map_err(to_pyerr)?;
+        let mut a = Vec::with_capacity(xs.len());
+        let mut b = Vec::with_capacity(xs.len());
+        // A long array in pieces, Ctrl-C looked for between them.
+        for chunk in xs.chunks(1 << 16) {
+            let res: fvk_sce::Result<()> = py.allow_threads(|| {
+                for &x in chunk {
+                    let p = br.solve(x)?;
+                    a.push(p.a);
+                    b.push(p.b);
+                }
+                Ok(())
+            });
+            res.map_err(to_pyerr)?;
+            py.check_signals()?;
+        }
         vec![a, b]
     };
     let Some(shape) = shape else {
         return match cols.as_slice() {
-            [a, b] => (a[0], b[0]).into_py_any(py),
             [c, a, b] => (c[0], a[0], b[0]).into_py_any(py),
-            _ => unreachable!("two or three columns"),
+            _ => unreachable!("a scalar reaches here only with the screened closure"),
         };
     };
     let arrays: Vec<_> = cols
@@ -137,24 +164,24 @@ fn screened_constants(gs: &[f64], d: f64) -> fvk_sce::Result<(Vec<f64>, Vec<f64>
     if let Some(&g) = gs.iter().find(|g| !(g.is_finite() && **g >= 0.0)) {
         return Err(Error::bad(Param::G, g, Range::FiniteAtLeast(0.0)));
     }
+    if !(d.is_finite() && d >= 1.0) {
+        return Err(Error::bad(Param::Components, d, Range::FiniteAtLeast(1.0)));
+    }
     let br = ScreenedBranch::new(d)?;
+    let beyond = |g: f64, fold: f64| Error::BeyondBranch {
+        g,
+        g_min: 0.0,
+        g_max: fold,
+        end: "upper fold",
+        g_end: fold,
+    };
     let mut traced = Vec::new();
     for (g, r) in br.trace(gs) {
         match r {
             Ok(r) => traced.push((g, r.constants)),
             Err(e) => {
                 let fold = br.fold()?.constants.g;
-                return Err(if g > fold {
-                    Error::BeyondBranch {
-                        g,
-                        g_min: 0.0,
-                        g_max: fold,
-                        end: "upper fold",
-                        g_end: fold,
-                    }
-                } else {
-                    e
-                });
+                return Err(if g > fold { beyond(g, fold) } else { e });
             }
         }
     }
@@ -208,7 +235,7 @@ fn fold(py: Python<'_>) -> PyResult<PyObject> {
 #[pyfunction]
 #[pyo3(signature = (order = None), text_signature = "(order=4)")]
 fn series(py: Python<'_>, order: Option<&Bound<'_, PyAny>>) -> PyResult<PyObject> {
-    let order = match order {
+    let order = match given(order) {
         Some(o) => count_usize("order", o)?,
         None => 4,
     };
@@ -245,7 +272,10 @@ fn series(py: Python<'_>, order: Option<&Bound<'_, PyAny>>) -> PyResult<PyObject
 /// g : float. The paper's steel sheet (h = 0.5 mm, E = 200 GPa, D = 5e-3, ρ = 8e3, γ = 5)
 ///     gives g ≈ 0.08.
 #[pyfunction]
-#[pyo3(signature = (*, thickness, young, noise, friction = None, density = None, damping_rate = None, poisson = 0.0))]
+#[pyo3(
+    signature = (*, thickness, young, noise, friction = None, density = None, damping_rate = None, poisson = None),
+    text_signature = "(*, thickness, young, noise, friction=None, density=None, damping_rate=None, poisson=0.0)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn coupling(
     thickness: &Bound<'_, PyAny>,
@@ -254,10 +284,11 @@ fn coupling(
     friction: Option<&Bound<'_, PyAny>>,
     density: Option<&Bound<'_, PyAny>>,
     damping_rate: Option<&Bound<'_, PyAny>>,
-    poisson: f64,
+    poisson: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<f64> {
     use fvk_sce::coupling::{Friction, Material};
-    let opt = |name: &str, x: Option<&Bound<'_, PyAny>>| x.map(|v| real(name, v)).transpose();
+    let opt = opt_real;
+    let poisson = opt("poisson", poisson)?.unwrap_or(0.0);
     let friction = match (
         opt("friction", friction)?,
         opt("density", density)?,

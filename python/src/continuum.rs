@@ -1,16 +1,17 @@
 //! The continuum self-consistency equation (`eq:cont integ equ`, `eq:ODE`): `gamma_exact` and
-//! the raw forms of `continuum`, first order and screened.
+//! the raw form of `continuum`, first order and screened.
 
 use crate::algebraic::branch;
-use crate::convert::{choice, count_usize, is_scalar, to_py};
-use crate::errors::{invalid, to_pyerr, to_pyerr_as};
+use crate::convert::{choice, given, noise_kind, opt_count, opt_real, real, reals, to_py, Reals};
+use crate::errors::{invalid, to_pyerr, to_pyerr_as, to_pyerr_in};
+use crate::progress::{interruptible, interruptible_with};
 use fvk_sce::ab::SeriesParams;
 use fvk_sce::error::Short;
 use numpy::ndarray::ArrayD;
-use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::IntoPyObjectExt;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 fn check_q(q: f64, cutoff: f64) -> PyResult<()> {
     if q.is_finite() && (0.0..=cutoff).contains(&q) {
@@ -38,62 +39,125 @@ fn check_q(q: f64, cutoff: f64) -> PyResult<()> {
 ///
 /// Returns
 /// -------
-/// float, or an ndarray of q's shape.
+/// float for a scalar q (numpy scalars and 0-d arrays included), else an ndarray of q's shape.
 #[pyfunction]
-#[pyo3(signature = (q, g, cutoff = 1.0))]
-fn gamma_exact(py: Python<'_>, q: &Bound<'_, PyAny>, g: f64, cutoff: f64) -> PyResult<PyObject> {
+#[pyo3(signature = (q, g, cutoff = None), text_signature = "(q, g, cutoff=1.0)")]
+fn gamma_exact(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    g: &Bound<'_, PyAny>,
+    cutoff: Option<&Bound<'_, PyAny>>,
+) -> PyResult<PyObject> {
     use fvk_sce::continuum::{ContinuumParams, ExactGamma};
+    let g = real("g", g)?;
+    let cutoff = opt_real("cutoff", cutoff)?.unwrap_or(1.0);
     ContinuumParams::new(g, cutoff).map_err(to_pyerr)?;
     let ex = ExactGamma::new(g, cutoff);
-    if is_scalar(q) {
-        let x: f64 = q.extract()?;
-        check_q(x, cutoff)?;
-        return ex.gamma(x).into_py_any(py);
-    }
-    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = q.extract().map_err(|_| {
-        invalid(
-            "q",
-            q.repr().map(|r| r.to_string()).unwrap_or_default(),
-            "must be a real number or an array of them",
-        )
-    })?;
-    let view = arr.as_array();
-    let shape = view.raw_dim();
-    let out: Result<Vec<f64>, f64> = py.allow_threads(|| {
-        let mut out = Vec::with_capacity(view.len());
-        for &x in view.iter() {
-            if !(x.is_finite() && (0.0..=cutoff).contains(&x)) {
-                return Err(x);
-            }
-            out.push(ex.gamma(x));
+    let (xs, shape) = match reals("q", q)? {
+        Reals::Scalar(x) => {
+            check_q(x, cutoff)?;
+            return ex.gamma(x).into_py_any(py);
         }
-        Ok(out)
-    });
-    let out = out.map_err(|x| check_q(x, cutoff).unwrap_err())?;
+        Reals::Array(xs, shape) => (xs, shape),
+    };
+    if let Some(&x) = xs
+        .iter()
+        .find(|&&x| !(x.is_finite() && (0.0..=cutoff).contains(&x)))
+    {
+        check_q(x, cutoff)?;
+    }
+    let mut out = Vec::with_capacity(xs.len());
+    // A long array in pieces, Ctrl-C looked for between them.
+    for chunk in xs.chunks(1 << 18) {
+        py.allow_threads(|| out.extend(chunk.iter().map(|&x| ex.gamma(x))));
+        py.check_signals()?;
+    }
     ArrayD::from_shape_vec(shape, out)
         .expect("shape")
         .into_pyarray(py)
         .into_py_any(py)
 }
 
-/// Raw form of `fvk_sce.continuum` (nested lists); the package turns it into arrays.
+/// The keywords of `continuum` (for the advice of its errors).
+const KEYWORDS: [&str; 10] = [
+    "g",
+    "cutoff",
+    "points",
+    "q_min",
+    "method",
+    "tol",
+    "series_order",
+    "closure",
+    "noise",
+    "components",
+];
+
+/// Raw form of `fvk_sce.continuum` (nested lists); the package turns it into arrays. Every
+/// argument as the caller gave it, `None` for its default: the first order (the exact
+/// solution, the shooting solvers, the two-point forms) or, with `closure="screened"`, the
+/// screened continuum beside the first order's exact solution.
 #[pyfunction]
-#[pyo3(signature = (g, cutoff, points, q_min, method, tol, series_order))]
+#[pyo3(signature = (g, cutoff, points, q_min, method, tol, series_order, closure, noise, components))]
 #[allow(clippy::too_many_arguments)]
 fn _continuum(
     py: Python<'_>,
-    g: f64,
-    cutoff: f64,
+    g: &Bound<'_, PyAny>,
+    cutoff: &Bound<'_, PyAny>,
     points: &Bound<'_, PyAny>,
-    q_min: f64,
-    method: &str,
-    tol: f64,
+    q_min: &Bound<'_, PyAny>,
+    method: &Bound<'_, PyAny>,
+    tol: &Bound<'_, PyAny>,
     series_order: &Bound<'_, PyAny>,
+    closure: &Bound<'_, PyAny>,
+    noise: &Bound<'_, PyAny>,
+    components: &Bound<'_, PyAny>,
 ) -> PyResult<PyObject> {
     use fvk_sce::continuum::{shooting::ShootingParams, Comparison, ContinuumParams, Methods};
+    let screened = choice(
+        "closure",
+        Some(closure),
+        false,
+        &[("first", false), ("screened", true)],
+    )?;
+    // Options of the other closure are refused, as the CLI refuses their flags.
+    let only = |name: &str, x: &Bound<'_, PyAny>, first: bool| -> PyResult<()> {
+        let (which, value) = if first {
+            ("the first order", "first")
+        } else {
+            ("the screened closure", "screened")
+        };
+        match given(Some(x)) {
+            Some(v) => Err(invalid(
+                name,
+                crate::convert::shown(v),
+                &format!("is defined only for {which} (closure = {value})"),
+            )),
+            None => Ok(()),
+        }
+    };
+    if screened {
+        only("method", method, true)?;
+        only("tol", tol, true)?;
+        only("series_order", series_order, true)?;
+    } else {
+        only("noise", noise, false)?;
+        only("components", components, false)?;
+    }
+    let g = real("g", g)?;
+    let cutoff = opt_real("cutoff", Some(cutoff))?.unwrap_or(1.0);
+    let points = opt_count("points", Some(points))?.unwrap_or(200);
+    let q_min = opt_real("q_min", Some(q_min))?.unwrap_or(1e-6);
     let p = ContinuumParams::new(g, cutoff).map_err(to_pyerr)?;
-    let points = count_usize("points", points)?;
-    let series_order = count_usize("series_order", series_order)?;
+    if screened {
+        use fvk_sce::continuum::screened_table::ScreenedComparison;
+        let noise = noise_kind(Some(noise))?;
+        let components = opt_real("components", Some(components))?.unwrap_or(1.0);
+        let c = interruptible(py, Duration::ZERO, move |_stop| {
+            ScreenedComparison::compute(p, noise, components, q_min, points)
+        })?;
+        return to_py(py, &c);
+    }
+    let series_order = opt_count("series_order", Some(series_order))?.unwrap_or(4);
     SeriesParams {
         order: series_order,
     }
@@ -101,7 +165,8 @@ fn _continuum(
     .map_err(|e| to_pyerr_as(e, "order", "series_order"))?;
     let (shoot_q, shoot_log) = choice(
         "method",
-        method,
+        Some(method),
+        (true, true),
         &[
             ("exact", (false, false)),
             ("shoot-q", (true, false)),
@@ -110,13 +175,15 @@ fn _continuum(
         ],
     )?;
     let shooting = ShootingParams {
-        tol,
+        tol: opt_real("tol", Some(tol))?.unwrap_or(ShootingParams::default().tol),
         ..ShootingParams::default()
     };
     shooting.validate().map_err(to_pyerr)?;
     let br = branch()?;
-    let c = py
-        .allow_threads(|| {
+    let c = interruptible_with(
+        py,
+        Duration::ZERO,
+        move |_stop| {
             Comparison::compute(
                 p,
                 q_min,
@@ -126,60 +193,10 @@ fn _continuum(
                 series_order,
                 br,
             )
-        })
-        .map_err(to_pyerr)?;
+        },
+        |e| to_pyerr_in(e, &KEYWORDS),
+    )?;
     to_py(py, &c)
-}
-
-/// Raw form of `fvk_sce.continuum(..., closure="screened")`: the screened continuum beside the
-/// first order's exact solution (nested lists). `noise` and `components` are None for the
-/// defaults (conserved, 1).
-#[pyfunction]
-#[pyo3(signature = (g, cutoff, points, q_min, noise, components))]
-fn _continuum_screened(
-    py: Python<'_>,
-    g: f64,
-    cutoff: f64,
-    points: &Bound<'_, PyAny>,
-    q_min: f64,
-    noise: Option<&str>,
-    components: Option<f64>,
-) -> PyResult<PyObject> {
-    use fvk_sce::continuum::{screened_table::ScreenedComparison, ContinuumParams};
-    let p = ContinuumParams::new(g, cutoff).map_err(to_pyerr)?;
-    let points = count_usize("points", points)?;
-    let noise = match noise {
-        Some(n) => crate::convert::noise_kind(n)?,
-        None => fvk_sce::model::Noise::Conserved,
-    };
-    let c = py
-        .allow_threads(|| {
-            ScreenedComparison::compute(p, noise, components.unwrap_or(1.0), q_min, points)
-        })
-        .map_err(to_pyerr)?;
-    to_py(py, &c)
-}
-
-/// Check `closure` ("first" or "screened") and that `noise` and `components`, defined only for
-/// the screened closure, are absent with the first; true for the screened closure.
-#[pyfunction]
-#[pyo3(signature = (closure, noise, components))]
-fn _continuum_closure(
-    closure: &str,
-    noise: Option<&str>,
-    components: Option<f64>,
-) -> PyResult<bool> {
-    let screened = choice("closure", closure, &[("first", false), ("screened", true)])?;
-    let only = "is defined only for the screened closure (closure = screened)";
-    if !screened {
-        if let Some(n) = noise {
-            return Err(invalid("noise", n, only));
-        }
-        if let Some(d) = components {
-            return Err(invalid("components", Short(d), only));
-        }
-    }
-    Ok(screened)
 }
 
 // Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py).
@@ -198,8 +215,6 @@ fn _bench_gamma_exact(q: Vec<f64>, g: f64, cutoff: f64) -> f64 {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(gamma_exact, m)?)?;
     m.add_function(wrap_pyfunction!(_continuum, m)?)?;
-    m.add_function(wrap_pyfunction!(_continuum_screened, m)?)?;
-    m.add_function(wrap_pyfunction!(_continuum_closure, m)?)?;
     m.add_function(wrap_pyfunction!(_bench_gamma_exact, m)?)?;
     Ok(())
 }

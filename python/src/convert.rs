@@ -60,7 +60,10 @@ enum Num {
 /// The type of `x` as a message names it ("str", "numpy.bool_").
 fn type_name(x: &Bound<'_, PyAny>) -> String {
     let t = x.get_type();
-    let name = t.name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+    let name = t
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into());
     match t.module().map(|m| m.to_string()) {
         Ok(m) if m != "builtins" => format!("{m}.{name}"),
         _ => name,
@@ -83,7 +86,9 @@ fn number(x: &Bound<'_, PyAny>) -> PyResult<Option<Num>> {
         return Ok(None);
     }
     if x.is_instance(np.integer.bind(x.py()))? {
-        return Ok(Some(Num::Int(x.call_method0("__index__")?.extract::<i128>().ok())));
+        return Ok(Some(Num::Int(
+            x.call_method0("__index__")?.extract::<i128>().ok(),
+        )));
     }
     if x.is_instance(np.floating.bind(x.py()))? {
         return Ok(Some(Num::Float(x.call_method0("__float__")?.extract()?)));
@@ -95,6 +100,20 @@ fn number(x: &Bound<'_, PyAny>) -> PyResult<Option<Num>> {
         }
     }
     Ok(None)
+}
+
+/// A value as an error message writes it: a str quoted, a float in its shortest form, anything
+/// else by its repr.
+pub fn shown(x: &Bound<'_, PyAny>) -> String {
+    if x.is_instance_of::<PyString>() {
+        return format!("{:?}", x.extract::<String>().unwrap_or_default());
+    }
+    if x.is_instance_of::<PyFloat>() {
+        if let Ok(v) = x.extract::<f64>() {
+            return Short(v).to_string();
+        }
+    }
+    x.repr().map(|r| r.to_string()).unwrap_or_default()
 }
 
 /// The `TypeError` of an argument of the wrong type: "NAME must be WHAT, not TYPE".
@@ -112,7 +131,7 @@ pub fn real(name: &str, x: &Bound<'_, PyAny>) -> PyResult<f64> {
         Some(Num::Int(Some(v))) => Ok(v as f64),
         Some(Num::Int(None)) => Err(invalid(
             name,
-            x.repr()?,
+            shown(x),
             "must be a finite number (this integer is beyond the range of a double)",
         )),
         None => Err(wrong_type(name, x, A_REAL)),
@@ -131,14 +150,8 @@ pub fn given<'a, 'py>(x: Option<&'a Bound<'py, PyAny>>) -> Option<&'a Bound<'py,
 
 /// A whole-number argument ≥ 0: an int, a numpy integer, or a float without a fraction.
 pub fn count(name: &str, x: &Bound<'_, PyAny>) -> PyResult<u64> {
-    let negative = || invalid(name, x.repr().map(|r| r.to_string()).unwrap_or_default(), "must be a non-negative integer");
-    let huge = || {
-        invalid(
-            name,
-            x.repr().map(|r| r.to_string()).unwrap_or_default(),
-            "must be a non-negative integer below 2^64",
-        )
-    };
+    let negative = || invalid(name, shown(x), "must be a non-negative integer");
+    let huge = || invalid(name, shown(x), "must be a non-negative integer below 2^64");
     match number(x)? {
         Some(Num::Int(Some(v))) if v < 0 => Err(negative()),
         Some(Num::Int(Some(v))) => u64::try_from(v).map_err(|_| huge()),
@@ -153,7 +166,11 @@ pub fn count(name: &str, x: &Bound<'_, PyAny>) -> PyResult<u64> {
             } else if v < 0.0 {
                 Err(invalid(name, Short(v), "must be a non-negative integer"))
             } else if v >= 18446744073709551616.0 {
-                Err(invalid(name, Short(v), "must be a non-negative integer below 2^64"))
+                Err(invalid(
+                    name,
+                    Short(v),
+                    "must be a non-negative integer below 2^64",
+                ))
             } else {
                 Ok(v as u64)
             }
@@ -283,7 +300,9 @@ pub fn reals(name: &str, x: &Bound<'_, PyAny>) -> PyResult<Reals> {
     let a: PyArrayLikeDyn<'_, f64, AllowTypeChange> = arr.extract()?;
     let view = a.as_array();
     if view.ndim() == 0 {
-        return Ok(Reals::Scalar(view.iter().copied().next().unwrap_or(f64::NAN)));
+        return Ok(Reals::Scalar(
+            view.iter().copied().next().unwrap_or(f64::NAN),
+        ));
     }
     Ok(Reals::Array(view.iter().copied().collect(), view.raw_dim()))
 }

@@ -149,14 +149,25 @@ pub fn add_exceptions(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// Exit code 2 (bad input) → [`InvalidArgument`]; everything else → `ConvergenceError` with
 /// `.message` and `.exit_code`. Written against `exit_code()` and `Display` (and the fields of
 /// `Error::Invalid` where they are there), so that it survives changes of the error's variants.
+/// No advice naming a keyword: [`to_pyerr_in`] adds the advice the raising function can take.
 pub fn to_pyerr(e: fvk_sce::Error) -> PyErr {
+    to_pyerr_in(e, &[])
+}
+
+/// [`to_pyerr`] for a function with the keywords `keywords`: a numerical failure's message
+/// ends with the advice the CLI gives, worded for Python, where it names only keywords the
+/// function has ("use tol >= 6e-14" for `lattice`, not for the screened `continuum`).
+pub fn to_pyerr_in(e: fvk_sce::Error, keywords: &[&str]) -> PyErr {
     let code = e.exit_code();
-    let msg = python_words(&e.to_string());
+    let mut msg = python_words(&e.to_string());
     if code == 2 {
         return Parts::of_error(&e, &msg).into_err(msg);
     }
     let (method, reached) = match &e {
         fvk_sce::Error::NotConverged { method, reached } => {
+            if let Some(a) = advice(reached, keywords) {
+                msg = format!("{msg}; {a}");
+            }
             (Some(*method), Some(reached.to_string()))
         }
         _ => (None, None),
@@ -171,6 +182,87 @@ pub fn to_pyerr(e: fvk_sce::Error) -> PyErr {
         let _ = v.setattr("reached", reached);
         err
     })
+}
+
+/// What a Python user can change after `reached`, as the CLI advises it (src/app/words.rs)
+/// with keywords for flags; `None` where the advice would name a keyword not in `keywords`.
+fn advice(reached: &fvk_sce::error::Reached, keywords: &[&str]) -> Option<String> {
+    use fvk_sce::error::Reached;
+    let has = |k: &str| keywords.contains(&k);
+    let (text, needs): (String, &[&str]) = match reached {
+        Reached::Stalled { tol, min_tol, .. } => (
+            format!("tol = {tol:e} is below what rounding allows here; use tol >= {min_tol:.0e}"),
+            &["tol"],
+        ),
+        Reached::Residual { .. } | Reached::Integrator { .. } => ("loosen tol".into(), &["tol"]),
+        Reached::NonFinite { .. } => ("use iteration=\"baseline\"".into(), &["iteration"]),
+        Reached::RoundingFloor { .. } => (
+            "the amplitude collapses for white noise at g = 0 with several components (the \
+             SCSA's, as in the continuum); use g > 0"
+                .into(),
+            &["g"],
+        ),
+        Reached::Bracket { tol, min_tol, .. } => (
+            format!(
+                "a tolerance of {tol:e} is below what the shooting function resolves; use \
+                 tol >= {min_tol:e}"
+            ),
+            &["tol"],
+        ),
+        Reached::Precision { min_tol, .. } => (format!("use tol >= {min_tol:e}"), &["tol"]),
+        Reached::NoSignChange { .. } => ("check g and the cut-off".into(), &["g", "cutoff"]),
+        Reached::TooFewPoints { .. } => ("use a larger n".into(), &["n"]),
+        Reached::BlowUp {
+            integrator, limit, ..
+        } => (blow_up(integrator, limit), &["dt", "integrator"]),
+        _ => return None,
+    };
+    needs.iter().all(|k| has(k)).then_some(text)
+}
+
+/// After a blow-up: the step limit and what to try, in keywords (src/app/words.rs's
+/// `blow_up` for the CLI).
+fn blow_up(name: &str, limit: &fvk_sce::langevin::advice::StepLimit) -> String {
+    use fvk_sce::langevin::advice::StepLimit;
+    match *limit {
+        StepLimit::LinearExplicit {
+            limit,
+            suggested_dt,
+        } => format!(
+            "{name} is stable below 2/max(g|n|^4) = {limit:.2e} here: try dt={suggested_dt:.1e}, \
+             or integrator=\"exp\" (exact for any dt)"
+        ),
+        StepLimit::LinearExact { g } => format!(
+            "{name} is exact for the linear model at any dt, so the amplitude itself passed the \
+             1e6 guard (g = {} is very small): increase g",
+            fvk_sce::error::Short(g)
+        ),
+        StepLimit::Cubic {
+            limit,
+            gamma_max,
+            suggested_dt,
+            exp_lm_dt,
+        } => {
+            let (bound, tail) = match exp_lm_dt {
+                None => ("0.8", String::new()),
+                Some(e) => ("0.55", format!(", or integrator=\"exp-lm\", dt={e:.1e}")),
+            };
+            format!(
+                "{name} is stable below about {bound}/max(Gamma_n) = {limit:.1e} here (max \
+                 Gamma_n = {gamma_max:.3e}): try dt={suggested_dt:.1e}{tail}"
+            )
+        }
+        StepLimit::Stabilised {
+            limit,
+            suggested_dt,
+            exp_lm_dt,
+            ..
+        } => format!(
+            "{name} is at the cubic term's own limit (blow-ups seen from about {limit:.1e} \
+             here): try dt={suggested_dt:.1e}, or integrator=\"exp-lm\", dt={exp_lm_dt:.1e}"
+        ),
+        StepLimit::Unknown { suggested_dt } => format!("try dt={suggested_dt:.1e}"),
+    }
 }
 
 /// [`to_pyerr`] for a library check whose message names the argument `from` where the Python

@@ -1,10 +1,14 @@
 //! The discrete self-consistency equation on the lattice (`eq:disc integ equ`): `lattice`.
 
-use crate::convert::{choice, count_usize, grid_to_array, mode_kind, noise_kind, to_py};
-use crate::errors::to_pyerr;
+use crate::convert::{
+    choice, count_usize, grid_to_array, mode_kind, noise_kind, opt_real, real, to_py,
+};
+use crate::errors::{invalid, to_pyerr, to_pyerr_in};
+use crate::progress::{interruptible_with, StopObserver};
 use fvk_sce::modes::ModeKind;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
+use std::time::Duration;
 use std::time::Instant;
 
 /// The discrete self-consistency equation on the integer lattice (`eq:disc integ equ`),
@@ -32,68 +36,108 @@ use std::time::Instant;
 /// noise : {"conserved", "white"}
 ///     The forcing: variance |n|² per mode (the paper's) or 1 (the thermal sheet, S = 1/(2Γ),
 ///     against the white continuum, no fits of `eq:S_n`).
+/// components : float, optional
+///     Out-of-plane components d_c >= 1 of the screened closure (its bubble Π carries the
+///     factor d_c; `fvk-sce lattice --components`); screened closure only, default 1.
 ///
 /// Returns
 /// -------
 /// (gamma, info) : gamma an ndarray of shape (2N+1, 2N+1) with gamma[N+nx, N+ny] = Γ_n
 ///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
 ///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
+///
+/// An N whose solve would not fit in memory raises InvalidArgument with the largest N that
+/// does; Ctrl-C raises KeyboardInterrupt.
 #[pyfunction]
-#[pyo3(signature = (g, n, *, modes = "square", tol = None, iteration = "anderson", closure = "first", noise = "conserved"))]
+#[pyo3(
+    signature = (g, n, *, modes = None, tol = None, iteration = None, closure = None, noise = None, components = None),
+    text_signature = "(g, n, *, modes='square', tol=None, iteration='anderson', closure='first', noise='conserved', components=None)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn lattice(
     py: Python<'_>,
-    g: f64,
+    g: &Bound<'_, PyAny>,
     n: &Bound<'_, PyAny>,
-    modes: &str,
-    tol: Option<f64>,
-    iteration: &str,
-    closure: &str,
-    noise: &str,
+    modes: Option<&Bound<'_, PyAny>>,
+    tol: Option<&Bound<'_, PyAny>>,
+    iteration: Option<&Bound<'_, PyAny>>,
+    closure: Option<&Bound<'_, PyAny>>,
+    noise: Option<&Bound<'_, PyAny>>,
+    components: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<(PyObject, PyObject)> {
     use fvk_sce::lattice::solve::{Iteration, LatticeParams};
     use fvk_sce::lattice::Closure;
+    let g = real("g", g)?;
+    let n = count_usize("n", n)?;
     let closure = choice(
         "closure",
         closure,
+        Closure::First,
         &[("first", Closure::First), ("screened", Closure::Screened)],
     )?;
-    let n = count_usize("n", n)?;
     let kind = mode_kind(modes)?;
     let noise = noise_kind(noise)?;
     let iteration = choice(
         "iteration",
         iteration,
+        Iteration::Anderson,
         &[
             ("anderson", Iteration::Anderson),
             ("baseline", Iteration::Baseline),
         ],
     )?;
+    let tol = opt_real("tol", tol)?;
+    let components = opt_real("components", components)?;
+    if closure == Closure::First {
+        if let Some(d) = components {
+            return Err(invalid(
+                "components",
+                fvk_sce::error::Short(d),
+                "is defined only for the screened closure (closure = screened)",
+            ));
+        }
+    }
     let params = LatticeParams {
         tol: tol.unwrap_or(LatticeParams::default().tol),
         to_rounding: tol.is_none(),
         iteration,
         ..LatticeParams::default()
     };
-    let mut r = py
-        .allow_threads(|| {
+    let mut r = interruptible_with(
+        py,
+        Duration::ZERO,
+        move |stop| {
             let m = fvk_sce::modes::ModeSet::new(kind, n)
                 .and_then(|ms| fvk_sce::model::Model::with_noise(g, ms, noise))?;
             let theory = fvk_sce::theory::Theory::new()?;
-            fvk_sce::analysis::lattice_report::run_with(
+            fvk_sce::analysis::lattice_report::run_with_components(
                 &m,
                 closure,
                 params,
+                components.unwrap_or(1.0),
                 &theory,
-                &fvk_sce::observe::Quiet,
+                &StopObserver(stop),
             )
-        })
-        .map_err(to_pyerr)?;
+        },
+        |e| to_pyerr_in(e, &KEYWORDS),
+    )?;
     let gamma = grid_to_array(&std::mem::take(&mut r.gamma));
     let info = to_py(py, &r)?;
     info.bind(py).del_item("gamma")?;
     Ok((gamma.into_pyarray(py).into_any().unbind(), info))
 }
+
+/// The keywords of `lattice` (for the advice of its errors).
+const KEYWORDS: [&str; 8] = [
+    "g",
+    "n",
+    "modes",
+    "tol",
+    "iteration",
+    "closure",
+    "noise",
+    "components",
+];
 
 // Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py).
 

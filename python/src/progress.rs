@@ -68,6 +68,8 @@ pub fn interruptible_with<T: Send + 'static>(
 ) -> PyResult<T> {
     let stop = Stop::default();
     let (tx, rx) = mpsc::channel();
+    // A Mutex only to make the receiver Sync for allow_threads: no other thread locks it.
+    let rx = std::sync::Mutex::new(rx);
     let worker_stop = stop.clone();
     std::thread::Builder::new()
         .name("fvk-sce".into())
@@ -83,7 +85,11 @@ pub fn interruptible_with<T: Send + 'static>(
         })?;
     let mut interrupt: Option<(PyErr, Instant)> = None;
     loop {
-        match py.allow_threads(|| rx.recv_timeout(POLL)) {
+        match py.allow_threads(|| {
+            rx.lock()
+                .expect("only this thread locks it")
+                .recv_timeout(POLL)
+        }) {
             Ok(Ok(r)) => {
                 return match interrupt {
                     Some((e, _)) => Err(e),

@@ -1,68 +1,116 @@
 //! The Langevin equation itself (`eq:fvk fourier dmnless`): the raw forms of `simulate` (which
-//! can hand back its checkpoint, as the JSON bytes `simulate --out` writes) and of `merge` (the
-//! exact combination of such checkpoints from separate jobs, e.g. Dask tasks). A future
-//! `sample` (the Metropolis–Hastings chain) goes beside them with the same chunking, Ctrl-C and
-//! progress line ([`crate::progress`]).
+//! can hand back its checkpoint, as the JSON bytes `simulate --out` writes, write it to a file
+//! as it goes, and continue one) and of `merge` (the exact combination of such checkpoints from
+//! separate jobs, e.g. Dask tasks). The sampler `sample` is in [`crate::sample`]; both run
+//! through [`crate::ensemble`].
 
-use crate::convert::{choice, count, count_usize, mode_kind, to_py};
-use crate::errors::{invalid, to_pyerr, to_pyerr_as};
-use crate::progress::{Interrupt, Progress};
+use crate::convert::{choice, count, count_usize, flag, mode_kind, noise_kind, opt_count, path};
+use crate::convert::{real, to_py};
+use crate::ensemble::{parse_checkpoint, run, with_checkpoint, RunOptions};
+use crate::errors::{to_pyerr, to_pyerr_as, to_pyerr_in};
+use crate::progress::interruptible_with;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict};
-use std::time::{Duration, Instant};
+use pyo3::types::PyBytes;
+use std::time::Duration;
 
-/// Steps per chunk such that one chunk (the runs spread over the pool's threads) takes about
-/// 0.1 s: a step costs about 16 ns per point of the FFT grid. Only the responsiveness to
-/// Ctrl-C depends on it, not the result (a chunked run continues bit for bit).
-fn chunk_steps(n: usize, runs: usize, steps: u64) -> u64 {
-    let side = fvk_sce::fft2::fft_len(4 * n + 1) as f64;
-    let per_thread = runs.div_ceil(rayon::current_num_threads().max(1)) as f64;
-    let per_step = 16e-9 * side * side * per_thread;
-    ((0.1 / per_step) as u64).clamp(1, steps.max(1))
+/// How long a stopped run may take to finish its chunk and write its checkpoint before
+/// KeyboardInterrupt is raised anyway (a chunk is about 0.1 s).
+pub const GRACE: Duration = Duration::from_secs(5);
+
+/// The keywords of `simulate` (for the advice of its errors).
+const KEYWORDS: [&str; 21] = [
+    "g",
+    "n",
+    "dt",
+    "steps",
+    "runs",
+    "integrator",
+    "modes",
+    "burn_in",
+    "seed",
+    "linear",
+    "sce_start",
+    "first_run",
+    "correlations",
+    "corr_lags",
+    "precision",
+    "checkpoint",
+    "progress",
+    "noise",
+    "resume",
+    "out",
+    "checkpoint_every",
+];
+
+/// The checkpoint to continue: `None`, or its JSON bytes (the package turns a dict or a path
+/// into them).
+pub fn resume_of(x: &Bound<'_, PyAny>) -> PyResult<Option<fvk_sce::langevin::Checkpoint>> {
+    if x.is_none() {
+        return Ok(None);
+    }
+    let bytes = x.downcast::<PyBytes>().map_err(|_| {
+        crate::convert::wrong_type("resume", x, "checkpoint bytes, a dict or a path")
+    })?;
+    parse_checkpoint("resume", "(checkpoint)", bytes.as_bytes()).map(Some)
 }
 
-/// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays. With
-/// `checkpoint`, the dict gains `"checkpoint"`: the finished checkpoint as JSON bytes, the same
-/// bytes `fvk-sce simulate --out` writes.
+/// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays. Every
+/// argument as the caller gave it (`None` for a default). With `checkpoint`, the dict gains
+/// `"checkpoint"`: the finished checkpoint as JSON bytes, the same bytes `fvk-sce simulate
+/// --out` writes.
 #[pyfunction]
-#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, corr_lags, precision, checkpoint, progress, noise = "conserved"))]
+#[pyo3(signature = (g, n, dt, steps, runs, integrator, modes, burn_in, seed, linear, sce_start, first_run, correlations, corr_lags, precision, checkpoint, progress, noise, resume, out, checkpoint_every))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate(
     py: Python<'_>,
-    g: f64,
+    g: &Bound<'_, PyAny>,
     n: &Bound<'_, PyAny>,
     dt: &Bound<'_, PyAny>,
     steps: &Bound<'_, PyAny>,
     runs: &Bound<'_, PyAny>,
-    integrator: &str,
-    modes: &str,
-    burn_in: Option<&Bound<'_, PyAny>>,
+    integrator: &Bound<'_, PyAny>,
+    modes: &Bound<'_, PyAny>,
+    burn_in: &Bound<'_, PyAny>,
     seed: &Bound<'_, PyAny>,
-    linear: bool,
-    sce_start: bool,
+    linear: &Bound<'_, PyAny>,
+    sce_start: &Bound<'_, PyAny>,
     first_run: &Bound<'_, PyAny>,
-    corr_lags: Option<&Bound<'_, PyAny>>,
-    precision: Option<&str>,
-    checkpoint: bool,
-    progress: bool,
-    noise: &str,
+    correlations: &Bound<'_, PyAny>,
+    corr_lags: &Bound<'_, PyAny>,
+    precision: &Bound<'_, PyAny>,
+    checkpoint: &Bound<'_, PyAny>,
+    progress: &Bound<'_, PyAny>,
+    noise: &Bound<'_, PyAny>,
+    resume: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    checkpoint_every: &Bound<'_, PyAny>,
 ) -> PyResult<PyObject> {
     use fvk_sce::analysis::simulation::SimResult;
     use fvk_sce::langevin::config::DEFAULT_PRECISION;
-    use fvk_sce::langevin::{
-        burn_in_for, Checkpoint, Integrator, LangevinSim, Precision, SimConfig,
+    use fvk_sce::langevin::{burn_in_for, Integrator, LangevinSim, Precision, SimConfig};
+    let g = real("g", g)?;
+    let n = count_usize("n", n)?;
+    // "auto": exp-lm's advised step, set from the SCE below (1 stands in for the checks).
+    let auto = dt.is_instance_of::<pyo3::types::PyString>();
+    let dt = if auto {
+        let s: String = dt.extract()?;
+        if s != "auto" {
+            return Err(to_pyerr(fvk_sce::Error::bad(
+                fvk_sce::error::Param::Dt,
+                format!("{s:?}"),
+                fvk_sce::error::Range::PositiveOrAuto,
+            )));
+        }
+        1.0
+    } else {
+        real("dt", dt)?
     };
-    let precision = match precision {
-        None => DEFAULT_PRECISION,
-        Some(p) => choice(
-            "precision",
-            p,
-            &[("f64", Precision::F64), ("f32", Precision::F32)],
-        )?,
-    };
+    let steps = count("steps", steps)?;
+    let runs = opt_count("runs", Some(runs))?.unwrap_or(10);
     let integrator = choice(
         "integrator",
-        integrator,
+        Some(integrator),
+        Integrator::ExpLm,
         &[
             ("euler", Integrator::Euler),
             ("exp", Integrator::Exp),
@@ -72,143 +120,142 @@ fn _simulate(
             ("exp-rock", Integrator::ExpRock),
         ],
     )?;
-    // "auto": exp-lm's advised step, set from the SCE below (1 stands in for the checks).
-    let bad_dt = |v: String| {
-        to_pyerr(fvk_sce::Error::bad(
-            fvk_sce::error::Param::Dt,
-            v,
-            fvk_sce::error::Range::PositiveOrAuto,
-        ))
-    };
-    let (dt, auto) = match dt.extract::<f64>() {
-        Ok(v) => (v, false),
-        Err(_) if dt.extract::<String>().is_ok_and(|s| s == "auto") => (1.0, true),
-        Err(_) => {
-            return Err(bad_dt(
-                dt.repr().map_or_else(|_| "?".into(), |r| r.to_string()),
-            ))
-        }
-    };
+    let modes = mode_kind(Some(modes))?;
+    let burn_in = crate::convert::given(Some(burn_in))
+        .map(|b| count("burn_in", b))
+        .transpose()?;
+    let seed = crate::convert::given(Some(seed))
+        .map(|s| count("seed", s))
+        .transpose()?
+        .unwrap_or(1);
+    let linear = flag("linear", Some(linear), false)?;
+    let sce_start = flag("sce_start", Some(sce_start), false)?;
+    let first_run = opt_count("first_run", Some(first_run))?.unwrap_or(0);
+    let correlations = flag("correlations", Some(correlations), false)?;
+    // 16 lags per level: Ramírez et al.'s default, as the CLI's --correlations.
+    let corr_lags = opt_count("corr_lags", Some(corr_lags))?.or(correlations.then_some(16));
+    let precision = choice(
+        "precision",
+        Some(precision),
+        DEFAULT_PRECISION,
+        &[("f64", Precision::F64), ("f32", Precision::F32)],
+    )?;
+    let want_checkpoint = flag("checkpoint", Some(checkpoint), false)?;
+    let progress = flag("progress", Some(progress), true)?;
+    let noise = noise_kind(Some(noise))?;
+    let resume = resume_of(resume)?;
+    let out = crate::convert::given(Some(out))
+        .map(|o| path("out", Some(o), ""))
+        .transpose()?;
+    let every = crate::convert::given(Some(checkpoint_every))
+        .map(|e| count("checkpoint_every", e))
+        .transpose()?;
     let mut cfg = SimConfig {
         g,
-        n: count_usize("n", n)?,
-        modes: mode_kind(modes)?,
+        n,
+        modes,
         dt,
-        steps: count("steps", steps)?,
+        steps,
         burn_in: 0,
-        runs: count_usize("runs", runs)?,
-        seed: count("seed", seed)?,
+        runs,
+        seed,
         integrator,
         linear,
-        first_run: count_usize("first_run", first_run)?,
+        first_run,
         sce_start,
-        corr_lags: corr_lags.map(|p| count_usize("corr_lags", p)).transpose()?,
+        corr_lags,
         precision,
-        noise: crate::convert::noise_kind(noise)?,
+        noise,
     };
-    let burn_in = burn_in.map(|b| count("burn_in", b)).transpose()?;
     cfg.validate().map_err(to_pyerr)?;
+    // Before the SCE's solve: a size that cannot fit is refused at once.
+    cfg.check_memory(None).map_err(to_pyerr)?;
     if auto {
         fvk_sce::langevin::advice::check_auto(&cfg).map_err(to_pyerr)?;
     }
-    let every = chunk_steps(cfg.n, cfg.runs, cfg.steps);
-    let total = cfg.steps * cfg.runs as u64;
-    let mut interrupt = Interrupt::default();
-    let mut line = Progress::new(progress, Duration::from_millis(500));
-    let started = Instant::now();
-    let result = py.allow_threads(|| {
-        // The SCE of this configuration's own noise, as `fvk-sce simulate` solves it: the
-        // default burn-in (20/Γ₁) and the exponential integrators' linear part.
-        let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
-        let ms = fvk_sce::modes::ModeSet::new(cfg.modes, cfg.n)?;
-        if auto {
-            cfg.dt = fvk_sce::langevin::advice::advised_dt(cfg.g, &ms, &sce);
-        }
-        cfg.burn_in = match burn_in {
-            Some(b) => b,
-            None => burn_in_for(sce[ms.index(1, 0)], cfg.dt, cfg.steps),
-        };
-        cfg.validate()?;
-        let sim = LangevinSim::new(&cfg, Some(sce))?;
-        let mut save = |ck: &Checkpoint| -> fvk_sce::Result<()> {
-            Python::with_gil(|py| {
-                interrupt.check(py, || {
-                    fvk_sce::Error::not_converged(
-                        "Langevin integration",
-                        fvk_sce::error::Reached::Integrator {
-                            message: "interrupted".into(),
-                        },
-                    )
-                })?;
-                line.show(py, || {
-                    let done: u64 = ck.runs.iter().map(|r| r.step).sum();
-                    format!(
-                        "simulate: {:5.1}% of {} steps x {} runs, {:.0} s",
-                        100.0 * done as f64 / total as f64,
-                        cfg.steps,
-                        cfg.runs,
-                        started.elapsed().as_secs_f64()
-                    )
-                });
-                Ok(())
-            })
-        };
-        let (ck, rate) = sim.run(None, every, &fvk_sce::langevin::Quiet, &mut save)?;
-        let bytes = checkpoint.then(|| checkpoint_bytes(&ck));
-        Ok((SimResult::from_checkpoint(&ck, rate)?, bytes))
-    });
-    line.finish(py);
-    let (r, bytes) = interrupt.finish(result)?;
-    with_checkpoint(py, to_py(py, &r)?, bytes)
-}
-
-/// A checkpoint as the JSON bytes `fvk-sce simulate --out` and `merge --out` write.
-fn checkpoint_bytes(ck: &fvk_sce::langevin::Checkpoint) -> Vec<u8> {
-    serde_json::to_vec(ck).expect("checkpoints serialise")
-}
-
-/// `result` (a dict) with `"checkpoint"` set to `bytes`, when there are any.
-fn with_checkpoint(py: Python<'_>, result: PyObject, bytes: Option<Vec<u8>>) -> PyResult<PyObject> {
-    if let Some(b) = bytes {
-        result
-            .bind(py)
-            .downcast::<PyDict>()?
-            .set_item("checkpoint", PyBytes::new(py, &b))?;
+    let (r, ck) = interruptible_with(
+        py,
+        GRACE,
+        move |stop| {
+            // The SCE of this configuration's own noise, as `fvk-sce simulate` solves it: the
+            // default burn-in (20/Γ₁) and the exponential integrators' linear part.
+            let sce = fvk_sce::lattice::sce_gamma(&cfg.model()?)?;
+            let ms = fvk_sce::modes::ModeSet::new(cfg.modes, cfg.n)?;
+            if auto {
+                cfg.dt = fvk_sce::langevin::advice::advised_dt(cfg.g, &ms, &sce);
+            }
+            cfg.burn_in = match burn_in {
+                Some(b) => b,
+                None => burn_in_for(sce[ms.index(1, 0)], cfg.dt, cfg.steps),
+            };
+            cfg.validate()?;
+            let plan = LangevinSim::new(&cfg, Some(sce))?;
+            let opts = RunOptions {
+                resume,
+                out,
+                every,
+                progress,
+                label: ("simulate", "steps"),
+            };
+            let ran = run(&plan, opts, stop)?;
+            let start = fvk_sce::theory::Theory::new()?.fit_start(cfg.g);
+            let sce = plan.sce().expect("the plan holds the SCE it was given");
+            let r = SimResult::from_parts(&ran.checkpoint, ran.rate, sce, start)?;
+            Ok((r, ran.checkpoint))
+        },
+        |e| to_pyerr_in(e, &KEYWORDS),
+    )?;
+    let result = to_py(py, &r)?;
+    if want_checkpoint {
+        return with_checkpoint(py, result, &ck);
     }
     Ok(result)
 }
 
 /// Raw form of `fvk_sce.merge`: checkpoints as JSON bytes (as `simulate(checkpoint=True)` and
 /// `fvk-sce simulate --out` make them) in; the statistics of the merged checkpoint, exactly what
-/// `fvk-sce merge --json` prints, with `"checkpoint"` (its JSON bytes, what `merge --out`
-/// writes) out.
+/// `fvk-sce merge --json` prints (a sampler's for sampler checkpoints), with `"checkpoint"`
+/// (its JSON bytes, what `merge --out` writes) out.
 #[pyfunction]
 #[pyo3(signature = (checkpoints))]
-fn _merge(py: Python<'_>, checkpoints: Vec<Vec<u8>>) -> PyResult<PyObject> {
+fn _merge(py: Python<'_>, checkpoints: Vec<Bound<'_, PyBytes>>) -> PyResult<PyObject> {
+    use fvk_sce::analysis::sampling::SampleResult;
     use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::{merge, Checkpoint};
+    use fvk_sce::langevin::merge;
     let parts = checkpoints
         .iter()
         .enumerate()
-        .map(|(i, b)| {
-            serde_json::from_slice::<Checkpoint>(b).map_err(|e| {
-                invalid(
-                    "checkpoints",
-                    format!("[{i}]"),
-                    &format!("is not a valid checkpoint: {e}"),
-                )
-            })
-        })
+        .map(|(i, b)| parse_checkpoint("checkpoints", &format!("[{i}]"), b.as_bytes()))
         .collect::<PyResult<Vec<_>>>()?;
-    let result = py.allow_threads(|| {
-        let ck = merge(parts)?;
-        Ok((
-            SimResult::from_checkpoint(&ck, f64::NAN)?,
-            checkpoint_bytes(&ck),
-        ))
-    });
-    let (r, bytes) = result.map_err(|e| to_pyerr_as(e, "inputs", "checkpoints"))?;
-    with_checkpoint(py, to_py(py, &r)?, Some(bytes))
+    let (r, ck) = interruptible_with(
+        py,
+        Duration::ZERO,
+        move |_stop| {
+            let ck = merge(parts)?;
+            if ck.config.integrator.sampler() {
+                // As `fvk-sce merge` reads a sampler's checkpoint (no timing: the jobs ran
+                // elsewhere).
+                let sce = fvk_sce::lattice::sce_gamma(&ck.config.model()?)?;
+                let start = fvk_sce::theory::Theory::new()?.fit_start(ck.config.g);
+                let r = SampleResult::from_parts(&ck, &sce, start, 0, f64::NAN)?;
+                return Ok((Merged::Sample(Box::new(r)), ck));
+            }
+            let r = SimResult::from_checkpoint(&ck, f64::NAN)?;
+            Ok((Merged::Sim(Box::new(r)), ck))
+        },
+        |e| to_pyerr_as(e, "inputs", "checkpoints"),
+    )?;
+    let result = match &r {
+        Merged::Sim(r) => to_py(py, r)?,
+        Merged::Sample(r) => to_py(py, r)?,
+    };
+    with_checkpoint(py, result, &ck)
+}
+
+/// The statistics of a merged checkpoint: a simulation's or a sampler's.
+enum Merged {
+    Sim(Box<fvk_sce::analysis::simulation::SimResult>),
+    Sample(Box<fvk_sce::analysis::sampling::SampleResult>),
 }
 
 /// Add this family's functions to the module.

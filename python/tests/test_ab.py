@@ -72,7 +72,8 @@ def test_ab_bad_g(g):
 
 
 def test_ab_bad_type():
-    with pytest.raises(ValueError, match="g"):
+    # A string is not parsed as a number: a TypeError naming the argument.
+    with pytest.raises(TypeError, match="^g must be a real number"):
         fvk_sce.ab("zero")
 
 
@@ -90,9 +91,15 @@ def test_series_matches_cli():
     assert np.allclose(b[:3], [-0.265, 0.360, -0.395], atol=1e-3)
 
 
-@pytest.mark.parametrize("order", [0, -1, 1001, 2.5, "four"])
+@pytest.mark.parametrize("order", [0, -1, 1001, 2.5])
 def test_series_bad_order(order):
     with pytest.raises(ValueError, match=r"^invalid order = "):
+        fvk_sce.series(order)
+
+
+@pytest.mark.parametrize("order", ["four", "4", True])
+def test_series_order_of_another_type(order):
+    with pytest.raises(TypeError, match=r"^order must be an integer"):
         fvk_sce.series(order)
 
 

@@ -37,12 +37,21 @@ def test_gamma_exact_matches_cli():
 
 @pytest.mark.parametrize("kw,args", [
     ("q", dict(q=-1e-3, g=0.1)), ("q", dict(q=1.5, g=0.1)), ("q", dict(q=math.nan, g=0.1)),
-    ("q", dict(q=np.array([0.5, 2.0]), g=0.1)), ("q", dict(q="x", g=0.1)),
+    ("q", dict(q=np.array([0.5, 2.0]), g=0.1)),
     ("g", dict(q=0.5, g=-0.1)), ("g", dict(q=0.5, g=math.inf)),
     ("cutoff", dict(q=0.5, g=0.1, cutoff=0.0)), ("cutoff", dict(q=0.5, g=0.1, cutoff=-1.0)),
 ])
 def test_gamma_exact_bad_input(kw, args):
     with pytest.raises(ValueError, match=rf"^invalid {kw} = "):
+        fvk_sce.gamma_exact(**args)
+
+
+@pytest.mark.parametrize("kw,args", [
+    ("q", dict(q="0.5", g=0.1)), ("q", dict(q=np.array(["0.5"]), g=0.1)),
+    ("q", dict(q=np.array([0.5 + 1j]), g=0.1)), ("g", dict(q=0.5, g="0.5")),
+])
+def test_gamma_exact_refuses_strings_and_complex_by_type(kw, args):
+    with pytest.raises(TypeError, match=rf"^{kw} must be "):
         fvk_sce.gamma_exact(**args)
 
 

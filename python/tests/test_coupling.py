@@ -50,5 +50,5 @@ def test_coupling_friction_forms():
         fvk_sce.coupling(**STEEL, density=8e3)
     with pytest.raises(ValueError, match=r"^invalid density = "):
         fvk_sce.coupling(**STEEL, damping_rate=5.0)
-    with pytest.raises(ValueError, match=r"^invalid thickness = "):
+    with pytest.raises(TypeError, match=r"^thickness must be a real number"):
         fvk_sce.coupling(thickness="thin", young=2e11, noise=5e-3, friction=20.0)

@@ -94,5 +94,5 @@ def test_merge_refuses_what_does_not_combine(tmp_path):
         with pytest.raises(fvk_sce.InvalidArgument, match=text) as e:
             fvk_sce.merge(items)
         assert e.value.param == "checkpoints", items
-    with pytest.raises(TypeError, match="checkpoints\\[1\\] is a int"):
+    with pytest.raises(TypeError, match="^checkpoints\\[1\\] must be checkpoint bytes.*not int$"):
         fvk_sce.merge([a, 3])

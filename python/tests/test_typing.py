@@ -121,8 +121,10 @@ GOOD = """
     g: float = fvk_sce.fold()["g_fold"]
     gamma, info = fvk_sce.lattice(0.1, 8, modes="disk")
     assert_type(gamma, NDArray[np.float64])
-    r = fvk_sce.simulate(0.1, 8, 1e-4, 1e6, runs=4, precision="f64")
-    v = fvk_sce.validity(g=[0.1], n=[8], out="cache")
+    r = fvk_sce.simulate(0.1, 8, 1e-4, 1_000_000, runs=4, precision="f64", out="ck.json")
+    t = fvk_sce.sample(0.1, 4, 1000, proposal="euler", resume=r)
+    v = fvk_sce.validity(g=[0.1], n=8, out="cache", shard="0/2")
+    c = fvk_sce.continuum(0.1, closure="screened", components=2.0)
     try:
         fvk_sce.series(0)
     except fvk_sce.InvalidArgument as e:

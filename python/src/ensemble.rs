@@ -3,7 +3,6 @@
 //! asked, its checkpoint rewritten to a file every so many steps (and when Ctrl-C stops it, so
 //! no finished step is lost), a progress line, and the checkpoint as the bytes the CLI writes.
 
-use crate::errors::invalid;
 use crate::progress::{Progress, Stop, StopObserver};
 use fvk_sce::langevin::{Checkpoint, LangevinSim};
 use pyo3::prelude::*;
@@ -97,12 +96,6 @@ pub fn run(plan: &LangevinSim, opts: RunOptions, stop: Stop) -> fvk_sce::Result<
 /// A checkpoint as the JSON `fvk-sce simulate --out` and `merge --out` write.
 pub fn checkpoint_json(ck: &Checkpoint) -> String {
     serde_json::to_string(ck).expect("checkpoints serialise")
-}
-
-/// A checkpoint from its JSON bytes, for the argument `name` (`[i]` the item of a list).
-pub fn parse_checkpoint(name: &str, item: &str, bytes: &[u8]) -> PyResult<Checkpoint> {
-    serde_json::from_slice::<Checkpoint>(bytes)
-        .map_err(|e| invalid(name, item, &format!("is not a valid checkpoint: {e}")))
 }
 
 /// `result` (a dict) with `"checkpoint"` set to the bytes of `ck`.

@@ -8,7 +8,6 @@ use crate::progress::{interruptible_with, StopObserver};
 use fvk_sce::modes::ModeKind;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use std::time::Duration;
 use std::time::Instant;
 
 /// The discrete self-consistency equation on the integer lattice (`eq:disc integ equ`),
@@ -103,9 +102,11 @@ fn lattice(
         iteration,
         ..LatticeParams::default()
     };
+    // The iteration stops at its next sweep once asked (a sweep takes well under a second up to
+    // N ≈ 1000).
     let mut r = interruptible_with(
         py,
-        Duration::ZERO,
+        crate::simulate::GRACE,
         move |stop| {
             let m = fvk_sce::modes::ModeSet::new(kind, n)
                 .and_then(|ms| fvk_sce::model::Model::with_noise(g, ms, noise))?;

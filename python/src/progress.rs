@@ -41,7 +41,11 @@ impl Stop {
 /// Ctrl-C was pressed.
 pub struct StopObserver(pub Stop);
 
-impl fvk_sce::observe::Observe for StopObserver {}
+impl fvk_sce::observe::Observe for StopObserver {
+    fn interrupted(&self) -> bool {
+        self.0.requested()
+    }
+}
 
 /// Run `work` on a thread of its own and wait for it, looking for Ctrl-C every 50 ms (the GIL
 /// is released meanwhile). On Ctrl-C the work's [`Stop`] is set, and this waits up to `grace`

@@ -6,7 +6,7 @@
 
 use crate::convert::{choice, count, count_usize, flag, mode_kind, noise_kind, opt_count, path};
 use crate::convert::{real, to_py};
-use crate::ensemble::{parse_checkpoint, run, with_checkpoint, RunOptions};
+use crate::ensemble::{run, with_checkpoint, RunOptions};
 use crate::errors::{to_pyerr, to_pyerr_as, to_pyerr_in};
 use crate::progress::interruptible_with;
 use pyo3::prelude::*;
@@ -51,7 +51,13 @@ pub fn resume_of(x: &Bound<'_, PyAny>) -> PyResult<Option<fvk_sce::langevin::Che
     let bytes = x.downcast::<PyBytes>().map_err(|_| {
         crate::convert::wrong_type("resume", x, "checkpoint bytes, a dict or a path")
     })?;
-    parse_checkpoint("resume", "(checkpoint)", bytes.as_bytes()).map(Some)
+    fvk_sce::langevin::Checkpoint::from_json(
+        bytes.as_bytes(),
+        fvk_sce::error::Param::Resume,
+        "(checkpoint)",
+    )
+    .map(Some)
+    .map_err(to_pyerr)
 }
 
 /// Raw form of `fvk_sce.simulate` (nested lists); the package turns it into arrays. Every
@@ -221,17 +227,24 @@ fn _simulate(
 fn _merge(py: Python<'_>, checkpoints: Vec<Bound<'_, PyBytes>>) -> PyResult<PyObject> {
     use fvk_sce::analysis::sampling::SampleResult;
     use fvk_sce::analysis::simulation::SimResult;
-    use fvk_sce::langevin::merge;
+    use fvk_sce::langevin::checkpoint::merge_named;
+    use fvk_sce::langevin::Checkpoint;
+    // Parsed and every field checked by the library, as the CLI's readers do.
     let parts = checkpoints
         .iter()
         .enumerate()
-        .map(|(i, b)| parse_checkpoint("checkpoints", &format!("[{i}]"), b.as_bytes()))
-        .collect::<PyResult<Vec<_>>>()?;
+        .map(|(i, b)| {
+            let name = format!("[{i}]");
+            Checkpoint::from_json(b.as_bytes(), fvk_sce::error::Param::Inputs, &name)
+                .map(|c| (name, c))
+        })
+        .collect::<fvk_sce::Result<Vec<_>>>()
+        .map_err(|e| to_pyerr_as(e, "inputs", "checkpoints"))?;
     let (r, ck) = interruptible_with(
         py,
         Duration::ZERO,
         move |_stop| {
-            let ck = merge(parts)?;
+            let ck = merge_named(parts)?;
             if ck.config.integrator.sampler() {
                 // As `fvk-sce merge` reads a sampler's checkpoint (no timing: the jobs ran
                 // elsewhere).

@@ -130,7 +130,8 @@ fn _validity(
     // A stopped sweep finishes its chunk (a tenth of a cell) into the cache first.
     let r = interruptible(py, crate::simulate::GRACE, move |stop| {
         let mut line = Progress::new(progress, Duration::ZERO);
-        let plan = Plan::with_noise(&p, noise)?.retry_failed(retry_failed);
+        let obs = StopObserver(stop.clone());
+        let plan = Plan::with_noise_observed(&p, noise, &obs)?.retry_failed(retry_failed);
         if status {
             return Ok(Swept::Status(plan.status(&out, shard)));
         }
@@ -147,9 +148,7 @@ fn _validity(
         };
         // Ctrl-C is seen between saved chunks: the run stops with every finished chunk in
         // the cache, so calling again resumes.
-        let hook_stop = stop.clone();
-        let mut hook = move || hook_stop.check();
-        let obs = StopObserver(stop);
+        let mut hook = move || stop.check();
         let r = match shard {
             // A shard writes only its cells' cache files: the map is the collecting call's.
             Some(s) => plan

@@ -543,7 +543,7 @@ def validity(
     runs, time_units, n_lo, n_hi, excess, excess_err, dof, phi, orbits, excess_screened,
     excess_screened_err, the rows of ``--csv``) and ``zero_d`` (``real`` and ``complex``: dicts
     of ndarrays a, b, phi, exact, closure, excess). With ``shard``: ``shard``, ``plan_cells`` and
-    ``cells`` (each ``index`` and ``cell``). With ``status``: the status's keys.
+    ``cells`` (each cell's dict with its ``index`` in the plan). With ``status``: the status's keys.
     """
     raw = _native._validity(
         g, n, modes, budget, runs, seed, out, progress, noise, retry_failed, step, shard,

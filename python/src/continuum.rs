@@ -119,7 +119,30 @@ fn _continuum(
         false,
         &[("first", false), ("screened", true)],
     )?;
-    // Options of the other closure are refused, as the CLI refuses their flags.
+    // Every argument's type first, then the options of the other closure (refused, as the CLI
+    // refuses their flags), then the values.
+    let methods = crate::convert::given(Some(method))
+        .map(|m| {
+            crate::convert::choice_of(
+                "method",
+                &crate::convert::text("method", m)?,
+                &[
+                    ("exact", (false, false)),
+                    ("shoot-q", (true, false)),
+                    ("shoot-log", (false, true)),
+                    ("all", (true, true)),
+                ],
+            )
+        })
+        .transpose()?;
+    let tol_v = opt_real("tol", Some(tol))?;
+    let series_order_v = opt_count("series_order", Some(series_order))?;
+    let noise_v = given(Some(noise)).map(|n| noise_kind(Some(n))).transpose()?;
+    let components_v = opt_real("components", Some(components))?;
+    let g = real("g", g)?;
+    let cutoff = opt_real("cutoff", Some(cutoff))?.unwrap_or(1.0);
+    let points = opt_count("points", Some(points))?.unwrap_or(200);
+    let q_min = opt_real("q_min", Some(q_min))?.unwrap_or(1e-6);
     let only = |name: &str, x: &Bound<'_, PyAny>, first: bool| -> PyResult<()> {
         let (which, value) = if first {
             ("the first order", "first")
@@ -143,39 +166,25 @@ fn _continuum(
         only("noise", noise, false)?;
         only("components", components, false)?;
     }
-    let g = real("g", g)?;
-    let cutoff = opt_real("cutoff", Some(cutoff))?.unwrap_or(1.0);
-    let points = opt_count("points", Some(points))?.unwrap_or(200);
-    let q_min = opt_real("q_min", Some(q_min))?.unwrap_or(1e-6);
     let p = ContinuumParams::new(g, cutoff).map_err(to_pyerr)?;
     if screened {
         use fvk_sce::continuum::screened_table::ScreenedComparison;
-        let noise = noise_kind(Some(noise))?;
-        let components = opt_real("components", Some(components))?.unwrap_or(1.0);
+        let noise = noise_v.unwrap_or(fvk_sce::model::Noise::Conserved);
+        let components = components_v.unwrap_or(1.0);
         let c = interruptible(py, Duration::ZERO, move |_stop| {
             ScreenedComparison::compute(p, noise, components, q_min, points)
         })?;
         return to_py(py, &c);
     }
-    let series_order = opt_count("series_order", Some(series_order))?.unwrap_or(4);
+    let series_order = series_order_v.unwrap_or(4);
     SeriesParams {
         order: series_order,
     }
     .validate()
     .map_err(|e| to_pyerr_as(e, "order", "series_order"))?;
-    let (shoot_q, shoot_log) = choice(
-        "method",
-        Some(method),
-        (true, true),
-        &[
-            ("exact", (false, false)),
-            ("shoot-q", (true, false)),
-            ("shoot-log", (false, true)),
-            ("all", (true, true)),
-        ],
-    )?;
+    let (shoot_q, shoot_log) = methods.unwrap_or((true, true));
     let shooting = ShootingParams {
-        tol: opt_real("tol", Some(tol))?.unwrap_or(ShootingParams::default().tol),
+        tol: tol_v.unwrap_or(ShootingParams::default().tol),
         ..ShootingParams::default()
     };
     shooting.validate().map_err(to_pyerr)?;

@@ -319,7 +319,12 @@ pub fn items<T>(
     if single(x)? {
         return Ok(vec![item(x)?]);
     }
-    if x.is_none() || x.is_instance_of::<PyString>() {
+    // A str or bytes is a sequence too, of characters or of byte values: never a list here.
+    if x.is_none()
+        || x.is_instance_of::<PyString>()
+        || x.is_instance_of::<pyo3::types::PyBytes>()
+        || x.is_instance_of::<pyo3::types::PyByteArray>()
+    {
         return Err(wrong_type(name, x, what));
     }
     let it = x.try_iter().map_err(|_| wrong_type(name, x, what))?;

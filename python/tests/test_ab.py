@@ -136,3 +136,11 @@ def test_screened_ab_refuses_what_it_lacks():
     with pytest.raises(fvk_sce.InvalidArgument) as e:
         fvk_sce.ab(0.1, closure="third")
     assert e.value.param == "closure"
+
+
+@pytest.mark.parametrize("g", [0.5, np.float64(0.5), np.float32(0.5), np.float16(0.5),
+                               np.int64(0), np.uint8(0), np.array(0.5), 0])
+def test_a_scalar_of_any_numeric_type_gives_floats(g):
+    a, b = fvk_sce.ab(g)
+    assert type(a) is float and type(b) is float
+    assert (a, b) == fvk_sce.ab(float(g))

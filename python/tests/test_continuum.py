@@ -124,3 +124,15 @@ def test_options_of_the_screened_closure_are_refused_with_the_first_order():
     with pytest.raises(fvk_sce.InvalidArgument) as e:
         fvk_sce.continuum(0.1, closure="third")
     assert e.value.param == "closure"
+
+
+@pytest.mark.parametrize("q", [0.5, np.float32(0.5), np.int64(0), np.array(0.5)])
+def test_gamma_exact_of_a_scalar_of_any_numeric_type_is_a_float(q):
+    x = fvk_sce.gamma_exact(q, 0.1)
+    assert type(x) is float and x == fvk_sce.gamma_exact(float(q), 0.1)
+
+
+def test_gamma_exact_at_a_huge_coupling_is_finite_where_g_q4_is():
+    # Γ ≈ g q⁴ (1 + O(1/g)) for g ≫ 1: finite although intermediate products overflow.
+    x = fvk_sce.gamma_exact(0.5, 1e308)
+    assert math.isfinite(x) and abs(x / (1e308 * 0.5**4) - 1) < 1e-6

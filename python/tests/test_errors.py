@@ -3,6 +3,8 @@
 three parts of its message, for checks made in Rust (structured fields of the library's error)
 and in the bindings alike."""
 
+import re
+
 import pytest
 
 import fvk_sce
@@ -63,3 +65,30 @@ def test_an_instance_made_in_python_has_the_attributes_as_none():
     assert (e.param, e.value, e.valid) == (None, None, None)
     c = fvk_sce.ConvergenceError("made by hand")
     assert (c.message, c.method, c.reached, c.exit_code) == (None, None, None, None)
+
+
+def test_a_numerical_failure_ends_with_the_clis_advice_in_keywords():
+    with pytest.raises(fvk_sce.ConvergenceError) as e:
+        fvk_sce.lattice(0.1, 8, tol=1e-300)
+    assert re.search(r"; tol = 1e-300 is below what rounding allows here; use tol >= [0-9.e-]+$",
+                     str(e.value)), str(e.value)
+    assert "--" not in str(e.value)
+    with pytest.raises(fvk_sce.ConvergenceError) as e:
+        fvk_sce.simulate(0.1, 8, 1e-2, 100, runs=1, integrator="euler", progress=False)
+    msg = str(e.value)
+    assert "blow-up" in msg and re.search(r"try dt=[0-9.e-]+", msg) and "--" not in msg, msg
+    suggested = float(re.search(r"try dt=([0-9.e-]+)", msg)[1])
+    # The advice holds: the suggested step runs.
+    fvk_sce.simulate(0.1, 8, suggested, 100, runs=1, integrator="euler", progress=False)
+
+
+def test_a_tolerance_below_the_documented_range_is_refused():
+    e = raised(fvk_sce.continuum, 0.1, tol=1e-15)
+    assert (e.param, e.valid) == ("tol", "must satisfy 1e-14 <= tol < 1")
+
+
+def test_a_negative_whole_number_is_an_invalid_argument_not_an_overflow():
+    for f, kw in [(fvk_sce.series, dict(order=-1)), (fvk_sce.zero_d, dict(points=-5)),
+                  (fvk_sce.simulate, dict(g=0.1, n=4, dt=1e-3, steps=10, seed=-1))]:
+        e = raised(f, **kw)
+        assert e.valid == "must be a non-negative integer", e

@@ -93,3 +93,40 @@ def test_progress_is_one_line_on_stderr_redrawn_and_cleared(tmp_path, capsys):
     assert err.endswith("\r\x1b[K") and "\n" not in err
     fvk_sce.validity(**GRID, out=tmp_path, progress=False)
     assert capsys.readouterr().err == ""
+
+
+def test_the_table_is_the_clis_csv_as_columns(tmp_path):
+    py = fvk_sce.validity(**GRID, out=tmp_path / "py", progress=False, csv=tmp_path / "py.csv")
+    cli_csv = tmp_path / "cli.csv"
+    cli_json(
+        "validity", "--g", "0,1", "--n", "2", "--modes", "square", "--budget", "0.5",
+        "--runs", "2", "--seed", "3", "--out", tmp_path / "cli", "--csv", cli_csv,
+    )
+    assert (tmp_path / "py.csv").read_text() == cli_csv.read_text()
+    t = py["table"]
+    lines = cli_csv.read_text().splitlines()
+    header, rows = lines[0].split(","), [ln.split(",") for ln in lines[1:]]
+    assert list(t) == header and all(len(t[k]) == len(rows) for k in t)
+    for j, k in enumerate(header):
+        col = [r[j] for r in rows]
+        if k == "modes":
+            assert list(t[k]) == col
+        else:
+            np.testing.assert_array_equal(t[k], [float(v) if v else np.nan for v in col], k)
+
+
+def test_shards_fill_the_cache_the_map_then_reads_and_status_counts(tmp_path):
+    out = tmp_path / "cache"
+    st = fvk_sce.validity(**GRID, out=out, status=True)
+    assert (st["cells_total"], st["cells_done"], st["cache_found"]) == (2, 0, False)
+    s0 = fvk_sce.validity(**GRID, out=out, progress=False, shard="0/2")
+    assert [c["index"] for c in s0["cells"]] == [0] and s0["plan_cells"] == 2
+    assert fvk_sce.validity(**GRID, out=out, status=True)["cells_done"] == 1
+    fvk_sce.validity(**GRID, out=out, progress=False, shard="1/2")
+    st = fvk_sce.validity(**GRID, out=out, status=True)
+    assert st["cells_done"] == 2 and st["steps_done"] == st["steps_total"]
+    whole = fvk_sce.validity(**GRID, out=tmp_path / "whole", progress=False)
+    merged = fvk_sce.validity(**GRID, out=out, progress=False)
+    assert merged["cells"] == whole["cells"]
+    cell = dict(s0["cells"][0])
+    assert cell.pop("index") == 0 and cell == whole["cells"][0]

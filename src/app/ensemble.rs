@@ -57,7 +57,7 @@ pub(crate) fn run_ensemble(
     let resumed: u64 = resume
         .as_ref()
         .map_or(0, |c| c.runs.iter().map(|r| r.step).sum());
-    let bar = indicatif::ProgressBar::new(cfg.steps * cfg.runs as u64);
+    let bar = indicatif::ProgressBar::new(cfg.steps.saturating_mul(cfg.runs as u64));
     bar.set_style(
         indicatif::ProgressStyle::with_template(&format!(
             "{{bar:40}} {{pos}}/{{len}} {unit}  {{per_sec}}  eta {{eta}}"

@@ -51,6 +51,8 @@ pub(crate) fn simulate(a: SimulateArgs) -> Result<()> {
         noise: noise_of(a.lattice.noise),
     };
     cfg.validate()?;
+    // Before the SCE's solve: a size that cannot fit is refused at once.
+    cfg.check_memory(None)?;
     if a.dt == StepArg::Auto {
         sim::advice::check_auto(&cfg)?;
     }

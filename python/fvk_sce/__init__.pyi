@@ -41,9 +41,10 @@ def lattice(
     modes: Literal["square", "disk"] = "square",
     tol: float | None = None,
     iteration: Literal["anderson", "baseline"] = "anderson",
-    closure: Literal["first", "screened"] = "first",
+    closure: Literal["first", "screened", "dynamic"] = "first",
     noise: Literal["conserved", "white"] = "conserved",
     components: float | None = None,
+    trace: tuple[int, int] | Sequence[tuple[int, int]] | None = None,
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
 def continuum(
     g: float,

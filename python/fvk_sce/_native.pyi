@@ -3,7 +3,7 @@ are re-exported by the package; the underscored ones are the raw forms the packa
 the benchmark's timers. Keep in step with the #[pyo3(signature)] of each function; the test
 python/tests/test_typing.py compares names, parameters and defaults with the module."""
 
-from typing import Any, Literal, overload
+from typing import Any, Literal, Sequence, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -77,9 +77,10 @@ def lattice(
     modes: Literal["square", "disk"] | None = "square",
     tol: float | None = None,
     iteration: Literal["anderson", "baseline"] | None = "anderson",
-    closure: Literal["first", "screened"] | None = "first",
+    closure: Literal["first", "screened", "dynamic"] | None = "first",
     noise: Literal["conserved", "white"] | None = "conserved",
     components: float | None = None,
+    trace: tuple[int, int] | Sequence[tuple[int, int]] | None = None,
 ) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
 
 # The raw forms take every argument as the caller gave it (None for a default); the package's

@@ -137,7 +137,9 @@ fn _continuum(
         .transpose()?;
     let tol_v = opt_real("tol", Some(tol))?;
     let series_order_v = opt_count("series_order", Some(series_order))?;
-    let noise_v = given(Some(noise)).map(|n| noise_kind(Some(n))).transpose()?;
+    let noise_v = given(Some(noise))
+        .map(|n| noise_kind(Some(n)))
+        .transpose()?;
     let components_v = opt_real("components", Some(components))?;
     let g = real("g", g)?;
     let cutoff = opt_real("cutoff", Some(cutoff))?.unwrap_or(1.0);

@@ -353,6 +353,42 @@ pub fn count_list(name: &str, x: &Bound<'_, PyAny>) -> PyResult<Vec<usize>> {
     )
 }
 
+/// A signed whole number: an int, a numpy integer, or a float without a fraction, within i64.
+pub fn integer(name: &str, x: &Bound<'_, PyAny>) -> PyResult<i64> {
+    let range = || invalid(name, shown(x), "must be an integer within ±2^63");
+    match number(x)? {
+        Some(Num::Int(Some(v))) => i64::try_from(v).map_err(|_| range()),
+        Some(Num::Int(None)) => Err(range()),
+        Some(Num::Float(v)) if v.is_finite() && v.fract() == 0.0 && v.abs() < 9.2e18 => {
+            Ok(v as i64)
+        }
+        Some(Num::Float(v)) => Err(invalid(name, Short(v), "must be a whole number")),
+        None => Err(wrong_type(name, x, "an integer")),
+    }
+}
+
+/// Whether `x` is one pair of numbers (not a sequence of pairs).
+fn is_pair(x: &Bound<'_, PyAny>) -> PyResult<bool> {
+    if x.is_instance_of::<PyString>() || x.len().ok() != Some(2) {
+        return Ok(false);
+    }
+    Ok(number(&x.get_item(0)?)?.is_some() && number(&x.get_item(1)?)?.is_some())
+}
+
+/// Lattice modes (nx, ny) for `name`: one pair of integers or a sequence of pairs.
+pub fn mode_list(name: &str, x: &Bound<'_, PyAny>) -> PyResult<Vec<(i64, i64)>> {
+    let what = "a pair (nx, ny) of integers or a sequence of such pairs";
+    items(name, x, what, is_pair, |v| {
+        if !is_pair(v)? {
+            return Err(wrong_type(name, v, what));
+        }
+        Ok((
+            integer(name, &v.get_item(0)?)?,
+            integer(name, &v.get_item(1)?)?,
+        ))
+    })
+}
+
 /// A list of names (or one name) for `name`.
 pub fn text_list(name: &str, x: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
     if x.is_instance_of::<PyString>() {

@@ -1,7 +1,8 @@
 //! The discrete self-consistency equation on the lattice (`eq:disc integ equ`): `lattice`.
 
 use crate::convert::{
-    choice, count_usize, grid_to_array, mode_kind, noise_kind, opt_real, real, to_py,
+    choice, count_usize, given, grid_to_array, mode_kind, mode_list, noise_kind, opt_real, real,
+    to_py,
 };
 use crate::errors::{invalid, to_pyerr, to_pyerr_in};
 use crate::progress::{interruptible_with, StopObserver};
@@ -28,29 +29,36 @@ use std::time::Instant;
 ///     info["target"] says where it stopped.
 /// iteration : {"anderson", "baseline"}
 ///     Anderson acceleration in ln Γ, or the plain map Γ <- √(Γ T(Γ)).
-/// closure : {"first", "screened"}
-///     The paper's first order, or the response-screened SCE (THEORY.md §9: the stress
-///     propagator 1/|m|⁴ screened to 1/(|m|⁴ + Π(m))), solved from the first order's solution;
+/// closure : {"first", "screened", "dynamic"}
+///     The paper's first order, the response-screened SCE (THEORY.md §9: the stress
+///     propagator 1/|m|⁴ screened to 1/(|m|⁴ + Π(m))), solved from the first order's solution,
+///     or the dynamic screened closure (THEORY.md §11: screening and noise with their full time
+///     dependence, solved from the screened one; gamma is then the initial rate D/(2S));
 ///     `fvk-sce lattice --closure`. info["closure"] says which.
 /// noise : {"conserved", "white"}
 ///     The forcing: variance |n|² per mode (the paper's) or 1 (the thermal sheet, S = 1/(2Γ),
 ///     against the white continuum, no fits of `eq:S_n`).
 /// components : float, optional
 ///     Out-of-plane components d_c >= 1 of the screened closure (its bubble Π carries the
-///     factor d_c; `fvk-sce lattice --components`); screened closure only, default 1.
+///     factor d_c; `fvk-sce lattice --components`); screened and dynamic closures, default 1.
+/// trace : (nx, ny) or a sequence of them, optional
+///     Modes whose C_n(t) and R_n(t) the dynamic closure returns in info["traces"] (one dict
+///     per mode: "n", "t", "C", "R"); dynamic closure only (`fvk-sce lattice --trace`).
 ///
 /// Returns
 /// -------
 /// (gamma, info) : gamma an ndarray of shape (2N+1, 2N+1) with gamma[N+nx, N+ny] = Γ_n
 ///     (0 off the mode set and at n = 0); info the rest of `fvk-sce lattice --json` (n_max,
-///     sweeps, residual, seconds, angles with the per-ray fits of `eq:S_n`, max_rel_dev, ...).
+///     sweeps, residual, seconds, "S" in gamma's layout, angles with the per-ray fits of `eq:S_n`,
+///     max_rel_dev, ...); with the dynamic closure also info["rates"] ("initial", "inv_tau",
+///     "half", "non_exponentiality", each in gamma's layout) and info["traces"].
 ///
 /// An N whose solve would not fit in memory raises InvalidArgument with the largest N that
 /// does; Ctrl-C raises KeyboardInterrupt.
 #[pyfunction]
 #[pyo3(
-    signature = (g, n, *, modes = None, tol = None, iteration = None, closure = None, noise = None, components = None),
-    text_signature = "(g, n, *, modes='square', tol=None, iteration='anderson', closure='first', noise='conserved', components=None)"
+    signature = (g, n, *, modes = None, tol = None, iteration = None, closure = None, noise = None, components = None, trace = None),
+    text_signature = "(g, n, *, modes='square', tol=None, iteration='anderson', closure='first', noise='conserved', components=None, trace=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 fn lattice(
@@ -63,6 +71,7 @@ fn lattice(
     closure: Option<&Bound<'_, PyAny>>,
     noise: Option<&Bound<'_, PyAny>>,
     components: Option<&Bound<'_, PyAny>>,
+    trace: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<(PyObject, PyObject)> {
     use fvk_sce::lattice::solve::{Iteration, LatticeParams};
     use fvk_sce::lattice::Closure;
@@ -72,7 +81,11 @@ fn lattice(
         "closure",
         closure,
         Closure::First,
-        &[("first", Closure::First), ("screened", Closure::Screened)],
+        &[
+            ("first", Closure::First),
+            ("screened", Closure::Screened),
+            ("dynamic", Closure::Dynamic),
+        ],
     )?;
     let kind = mode_kind(modes)?;
     let noise = noise_kind(noise)?;
@@ -92,7 +105,20 @@ fn lattice(
             return Err(invalid(
                 "components",
                 fvk_sce::error::Short(d),
-                "is defined only for the screened closure (closure = screened)",
+                "is defined only for the screened and dynamic closures (closure = screened or dynamic)",
+            ));
+        }
+    }
+    let trace = given(trace)
+        .map(|t| mode_list("trace", t))
+        .transpose()?
+        .unwrap_or_default();
+    if closure != Closure::Dynamic {
+        if let Some(&(x, y)) = trace.first() {
+            return Err(invalid(
+                "trace",
+                format!("({x}, {y})"),
+                "is defined only for the dynamic closure (closure = dynamic)",
             ));
         }
     }
@@ -119,6 +145,7 @@ fn lattice(
                 &theory,
                 &StopObserver(stop),
             )
+            .and_then(|r| r.with_traces(&trace))
         },
         |e| to_pyerr_in(e, &KEYWORDS),
     )?;
@@ -129,7 +156,7 @@ fn lattice(
 }
 
 /// The keywords of `lattice` (for the advice of its errors).
-const KEYWORDS: [&str; 8] = [
+const KEYWORDS: [&str; 9] = [
     "g",
     "n",
     "modes",
@@ -138,6 +165,7 @@ const KEYWORDS: [&str; 8] = [
     "closure",
     "noise",
     "components",
+    "trace",
 ];
 
 // Timing of the Rust side, for the overhead benchmark (python/examples/benchmark.py).

@@ -89,3 +89,36 @@ def test_the_default_tolerance_gives_way_to_rounding_and_an_asked_one_does_not()
     np.testing.assert_array_equal(gamma, np.array(doc["gamma"]))
     with pytest.raises(fvk_sce.ConvergenceError):
         fvk_sce.lattice(0.0, 32, noise="white", closure="screened", tol=1e-13)
+
+
+def test_lattice_dynamic_matches_cli_with_rates_and_traces():
+    # The dynamic closure (THEORY.md §11) through Python is the CLI's solve, bit for bit, with
+    # its rates and traces as arrays; the Itô identity C'(0+) = -D/2 and the rates' definition
+    # (non_exponentiality = initial/inv_tau - 1) hold on what comes back.
+    n = 3
+    gamma, info = fvk_sce.lattice(0.1, n, modes="disk", closure="dynamic",
+                                  trace=[(1, 0), (2, 1)])
+    doc = cli_json("lattice", "--g", 0.1, "--n", n, "--modes", "disk", "--closure", "dynamic",
+                   "--trace", "1,0", "--trace", "2,1")
+    np.testing.assert_array_equal(gamma, np.array(doc["gamma"]))
+    np.testing.assert_array_equal(info["S"], np.array(doc["S"]))
+    for k in ["initial", "inv_tau", "half", "non_exponentiality"]:
+        assert info["rates"][k].shape == gamma.shape
+        np.testing.assert_array_equal(info["rates"][k], np.array(doc["rates"][k]))
+    on = gamma > 0
+    ne = info["rates"]["initial"][on] / info["rates"]["inv_tau"][on] - 1
+    np.testing.assert_allclose(info["rates"]["non_exponentiality"][on], ne, rtol=1e-12,
+                               atol=1e-14)
+    # gamma is the initial rate D/(2S) with D = |n|^2 (conserved noise).
+    x = np.arange(-n, n + 1)
+    d = x[:, None] ** 2 + x[None, :] ** 2
+    np.testing.assert_allclose(gamma[on], d[on] / (2 * info["S"][on]), rtol=1e-12)
+    assert [tuple(t["n"]) for t in info["traces"]] == [(1, 0), (2, 1)]
+    for t, ct in zip(info["traces"], doc["traces"]):
+        np.testing.assert_array_equal(t["C"], np.array(ct["C"]))
+        np.testing.assert_array_equal(t["R"], np.array(ct["R"]))
+        nx, ny = t["n"]
+        assert t["C"][0] == pytest.approx(info["S"][n + nx, n + ny], rel=1e-12)
+        # The slope at t = 0 of the parabola through the first three nodes.
+        slope = np.polyfit(t["t"][:3] - t["t"][0], t["C"][:3], 2)[1]
+        assert slope == pytest.approx(-(nx**2 + ny**2) / 2, rel=5e-3)

@@ -208,7 +208,7 @@ def cases(tmp):
                        -1.0: ("invalid", "tol"), 1e300: ("invalid", "tol"),
                        1e-300: "converge"}, none="ok")
     out += choice_param("lattice", b, "iteration", ["anderson", "baseline"])
-    out += choice_param("lattice", b, "closure", ["first", "screened"])
+    out += choice_param("lattice", b, "closure", ["first", "screened", "dynamic"])
     out += choice_param("lattice", b, "noise", ["conserved", "white"])
     out += real_param("lattice", ("lattice", dict(g=F, n=2, closure="screened",
                                                   components=2.0)), "components",
@@ -216,6 +216,17 @@ def cases(tmp):
                       none="ok")
     out.append(case("lattice", b, "components", 2.0, ("invalid", "components"),
                     "screened closure only"))
+    bd = ("lattice", dict(g=F, n=2, closure="dynamic", trace=(1, 0)))
+    out += [case("lattice", bd, "trace", v, "type", repr(v))
+            for v in ["1,0", True, 1.5, ("1", 0), (True, 0), [(1, 0), 1], b"x"]]
+    out += [case("lattice", bd, "trace", v, "same", repr(v))
+            for v in [[(1, 0)], np.array([1, 0]), (np.int64(1), 0), (1.0, 0.0)]]
+    out += [case("lattice", bd, "trace", v, "ok", repr(v))
+            for v in [None, [], [(1, 0), (-2, 1)], np.array([[1, 0], [0, 2]])]]
+    out += [case("lattice", bd, "trace", v, ("invalid", "trace"), repr(v))
+            for v in [(3, 0), (0, 0), (2**70, 0), (1.5, 0)]]
+    out.append(case("lattice", b, "trace", (1, 0), ("invalid", "trace"),
+                    "dynamic closure only"))
 
     dt = 2.0**-10
     sim = dict(g=F, n=2, dt=dt, steps=20, runs=2, progress=False)

@@ -3,6 +3,11 @@
 (benches/peer/numpy_euler.py) and the JAX peer (benches/peer/jax_euler.py, f64 and f32), at the
 same N, g, dt and integrator (Euler), alternating, each pinned to one core with taskset.
 
+Two ways to run R trajectories are timed beside the single one: the JAX peer with its step
+`jax.vmap`ped over R trajectories (`--runs R`, default 10: the paper's ensemble), and ours as
+`simulate --runs R` runs them (rayon over runs, here on the one pinned core). Their rates are per
+trajectory (R·steps over the CPU seconds), so they compare directly with the single ones.
+
 Ours and numpy are timed as whole processes (start-up, planning and statistics included) in
 CPU seconds (user + system from os.wait4), so load from other work inflates them less than wall
 time would. JAX is timed in-process after a warm-up call (jit compiles on the first; the
@@ -14,7 +19,10 @@ Numbers go to docs/benchmarks.md; nothing here is asserted.
 Run it with a Python that has numpy and jax, e.g. the venv of docs/benchmarks.md:
   python3 -m venv target/peer-venv && target/peer-venv/bin/pip install numpy "jax[cpu]"
   target/peer-venv/bin/python benches/peer/compare.py [--n 20] [--rounds 3]
-       [--precision f64 f32] [--bin target/release/fvk-sce] [--no-jax] [--pair] [--json]
+       [--precision f64 f32] [--runs 10] [--bin target/release/fvk-sce] [--no-jax] [--pair]
+       [--json]
+Every figure goes with the CPU it was measured on: the table's first line names it (model, and
+whether it has AVX-512, which XLA uses and rustfft does not).
 """
 
 import argparse
@@ -42,6 +50,28 @@ def cpu(cmd, env):
     return ru.ru_utime + ru.ru_stime, out
 
 
+def cpu_model():
+    """The processor's model name (Linux), or the platform's word for it."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    import platform
+    return platform.processor() or platform.machine()
+
+
+def has_avx512():
+    """Whether the processor has AVX-512 (avx512f in /proc/cpuinfo); None where unknown."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            return any(line.startswith("flags") and " avx512f" in line for line in f)
+    except OSError:
+        return None
+
+
 def wall(cmd, env=None):
     t = time.perf_counter()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
@@ -58,6 +88,8 @@ def main():
     ap.add_argument("--precision", nargs="+", default=["f64", "f32"],
                     help="precisions to time ('default': pass no --precision, for old builds)")
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "fvk-sce"))
+    ap.add_argument("--runs", type=int, default=10,
+                    help="trajectories of the ensemble rows (JAX vmapped, ours --runs); 1: none")
     ap.add_argument("--cpu", default="0", help="the core to pin to")
     ap.add_argument("--no-jax", action="store_true", help="skip the JAX peer")
     ap.add_argument("--pair", action="store_true", help="also both cores, by wall time")
@@ -75,10 +107,10 @@ def main():
         return cpu_ + [sys.executable, os.path.join(HERE, "numpy_euler.py"), "--n", str(a.n),
                        "--g", str(a.g), "--dt", str(a.dt), "--steps", str(steps)]
 
-    def jax_peer(steps, precision):
+    def jax_peer(steps, precision, runs=1):
         return pin + [sys.executable, os.path.join(HERE, "jax_euler.py"), "--n", str(a.n),
                       "--g", str(a.g), "--dt", str(a.dt), "--steps", str(steps), "--precision",
-                      "f32" if precision == "f32" else "f64", "--json"]
+                      "f32" if precision == "f32" else "f64", "--runs", str(runs), "--json"]
 
     def ours(steps, precision, runs=1, cpu_=pin):
         return cpu_ + [a.bin, "simulate", "--g", str(a.g), "--n", str(a.n), "--dt", str(a.dt),
@@ -100,18 +132,29 @@ def main():
     peer_steps = max(200, int(200 * a.seconds / t))
     t, _ = cpu(ours(2000, a.precision[0]), env1)
     our_steps = max(2000, int(2000 * a.seconds / t))
-    jax_steps = {}
+    R = a.runs
+    # R runs of ours share the single run's total work: R·steps_R ≈ steps.
+    our_steps_r = max(200, our_steps // R)
+    jax_steps, jax_steps_r = {}, {}
     if use_jax:
         for p in a.precision:
             _, out = cpu(jax_peer(500, p), env1)
             rate = json.loads(out)["steps_per_cpu_s"]
             jax_steps[p] = max(500, int(rate * a.seconds))
+            if R > 1:
+                _, out = cpu(jax_peer(100, p, R), env1)
+                rate = json.loads(out)["steps_per_cpu_s"]  # per trajectory
+                jax_steps_r[p] = max(100, int(rate * a.seconds / R))
 
     rows = {"numpy": []}
     for p in a.precision:
         rows[p] = []
+        if R > 1:
+            rows[f"{p} x{R}"] = []
         if use_jax:
             rows[f"jax {p}"] = []
+            if R > 1:
+                rows[f"jax {p} x{R}"] = []
     jax_whole = {p: [] for p in jax_steps}
     for r in range(a.rounds):
         c, _ = cpu(peer(peer_steps), env1)
@@ -119,10 +162,16 @@ def main():
         for p in a.precision:
             c, _ = cpu(ours(our_steps, p), env1)
             rows[p].append(our_steps / c)
+            if R > 1:
+                c, _ = cpu(ours(our_steps_r, p, runs=R), env1)
+                rows[f"{p} x{R}"].append(R * our_steps_r / c)
             if use_jax:
                 c, out = cpu(jax_peer(jax_steps[p], p), env1)
                 rows[f"jax {p}"].append(json.loads(out)["steps_per_cpu_s"])
                 jax_whole[p].append(jax_steps[p] / c)
+                if R > 1:
+                    _, out = cpu(jax_peer(jax_steps_r[p], p, R), env1)
+                    rows[f"jax {p} x{R}"].append(json.loads(out)["steps_per_cpu_s"])
         print(f"round {r + 1}/{a.rounds}: " + ", ".join(f"{k} {v[-1]:.0f}" for k, v in rows.items()),
               file=sys.stderr)
     pair = {}
@@ -149,14 +198,19 @@ def main():
 
     base = mean(rows["numpy"])
     out = {
-        "n": a.n, "g": a.g, "dt": a.dt, "integrator": "euler", "rounds": a.rounds,
-        "peer_steps": peer_steps, "our_steps": our_steps, "jax_steps": jax_steps,
+        "cpu": cpu_model(), "avx512": has_avx512(),
+        "n": a.n, "g": a.g, "dt": a.dt, "integrator": "euler", "rounds": a.rounds, "runs": R,
+        "peer_steps": peer_steps, "our_steps": our_steps, "our_steps_runs": our_steps_r,
+        "jax_steps": jax_steps, "jax_steps_runs": jax_steps_r,
         "one_core_cpu": {k: {"steps_per_cpu_s": v, "mean": mean(v), "vs_numpy": mean(v) / base}
                          for k, v in rows.items()},
         "jax_whole_process": {p: mean(v) for p, v in jax_whole.items()},
     }
     if use_jax:
         out["ours_vs_jax"] = {p: mean(rows[p]) / mean(rows[f"jax {p}"]) for p in a.precision}
+        if R > 1:
+            out["ours_vs_jax_runs"] = {p: mean(rows[f"{p} x{R}"]) / mean(rows[f"jax {p} x{R}"])
+                                       for p in a.precision}
     if pair:
         b2 = mean(pair["numpy"])
         out["two_cores_wall"] = {k: {"steps_per_s": v, "mean": mean(v), "vs_numpy": mean(v) / b2}
@@ -164,14 +218,18 @@ def main():
     if a.json:
         print(json.dumps(out))
         return
+    print(f"{out['cpu']}, AVX-512 {'yes' if out['avx512'] else 'no'}")
     print(f"N = {a.n}, g = {a.g}, Euler dt = {a.dt}, {a.rounds} alternating rounds, one core "
-          f"(steps per CPU second; ours and numpy whole process, JAX in-process after warm-up)")
+          f"(steps per CPU second; ours and numpy whole process, JAX in-process after warm-up; "
+          f"x{R}: {R} trajectories, per trajectory)")
     for k, v in out["one_core_cpu"].items():
         runs = " / ".join(f"{x:,.0f}" for x in v["steps_per_cpu_s"])
-        print(f"  {k:>8}: {v['mean']:8,.0f}  ({runs})  {v['vs_numpy']:.2f}x numpy")
+        print(f"  {k:>12}: {v['mean']:8,.0f}  ({runs})  {v['vs_numpy']:.2f}x numpy")
     for p, r in out.get("ours_vs_jax", {}).items():
         print(f"  ours {p} / jax {p}: {r:.2f}x (JAX whole process: "
               f"{out['jax_whole_process'][p]:,.0f} steps per CPU second)")
+    for p, r in out.get("ours_vs_jax_runs", {}).items():
+        print(f"  ours {p} x{R} / jax {p} x{R} (vmap): {r:.2f}x")
     if "two_cores_wall" in out:
         print("  two cores, wall:")
         for k, v in out["two_cores_wall"].items():

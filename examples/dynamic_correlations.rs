@@ -101,6 +101,7 @@ fn main() {
     ]);
     let mut tau_series = Vec::new();
     let mut shape_series = Vec::new();
+    let mut bars_shape = Vec::new();
     let mut bars_tau = Vec::new();
     let mut color = 1;
     for noise in [Noise::Conserved, Noise::White] {
@@ -155,8 +156,8 @@ fn main() {
                         let r = d.inv_tau_pred / x - 1.0;
                         tau_pts.push((d.abs_n / nmax, r, e * d.inv_tau_pred / (x * x)));
                     }
-                    if let Some((x, _)) = d.nonexp_sim {
-                        shape_pts.push((x, d.nonexp_pred));
+                    if let Some((x, e)) = d.nonexp_sim {
+                        shape_pts.push((d.nonexp_pred, x, e));
                     }
                 }
                 for b in &c.bands {
@@ -191,7 +192,7 @@ fn main() {
                 bars_tau.push((color, tau_pts));
                 shape_series.push(Series {
                     label,
-                    points: shape_pts,
+                    points: shape_pts.iter().map(|p| (p.0, p.1)).collect(),
                     style: if noise.is_conserved() {
                         Style::Circles
                     } else {
@@ -199,6 +200,7 @@ fn main() {
                     },
                     color,
                 });
+                bars_shape.push((color, shape_pts));
                 color = color % 6 + 1;
                 let m = |cl| {
                     c.miss_over_bands(cl).map_or("-".into(), |(a, b)| {
@@ -280,14 +282,14 @@ fn main() {
         color: 0,
     });
     let shape = LineChart {
-        title: "Non-exponentiality D_nτ_n/(2S_n) − 1: dynamic closure against simulation".into(),
-        x_label: "simulated".into(),
-        y_label: "dynamic closure".into(),
-        x_range: (-0.1, 0.6),
-        y_range: (-0.1, 0.4),
+        title: "Non-exponentiality D_nτ_n/(2S_n) − 1: simulation against dynamic closure".into(),
+        x_label: "dynamic closure".into(),
+        y_label: "simulated".into(),
+        x_range: (-0.1, 0.4),
+        y_range: (-0.1, 0.6),
         series: shape_series,
         vlines: vec![],
-        error_bars: vec![],
+        error_bars: bars_shape,
         legend: LegendPos::UpperRight,
         x_log: false,
         y_log: false,

@@ -13,6 +13,8 @@ pub struct MapBand {
     pub dof: usize,
     pub first: (f64, f64),
     pub screened: Option<(f64, f64)>,
+    /// Against the dynamic closure (absent from maps written before it existed).
+    pub dynamic: Option<(f64, f64)>,
 }
 
 /// x ± σ (an excess S_sim/S_pred − 1) as the miss S_pred/S_sim − 1 ± its error σ/(1 + x)².
@@ -44,6 +46,8 @@ pub fn read_map(path: &str) -> std::io::Result<Vec<MapBand>> {
         "excess_screened_err",
     ]
     .map(col);
+    let opt = |name: &str| head.iter().position(|h| *h == name);
+    let (cd, cde) = (opt("excess_dynamic"), opt("excess_dynamic_err"));
     let mut out = Vec::new();
     for l in lines {
         let f: Vec<&str> = l.split(',').collect();
@@ -60,6 +64,10 @@ pub fn read_map(path: &str) -> std::io::Result<Vec<MapBand>> {
             dof: f[c[5]].parse().unwrap(),
             first: (x, e),
             screened: num(8).zip(num(9)),
+            dynamic: cd.zip(cde).and_then(|(a, b)| {
+                let v = |k: usize| f.get(k).and_then(|x| x.parse::<f64>().ok());
+                v(a).zip(v(b))
+            }),
         });
     }
     Ok(out)

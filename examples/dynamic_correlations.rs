@@ -267,7 +267,7 @@ fn main() {
         x_label: "|n|/n_max".into(),
         y_label: "(1/τ)_dynamic / (1/τ)_sim − 1".into(),
         x_range: (0.0, 1.6),
-        y_range: (-0.15, 0.15),
+        y_range: (-0.1, 0.25),
         series: tau_series,
         vlines: vec![],
         error_bars: bars_tau,

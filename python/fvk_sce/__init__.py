@@ -464,7 +464,7 @@ def zero_d(field="real", points=101):
 # The columns of validity's "table", one row per band (fvk-sce validity --csv's).
 _TABLE_CELL = ("g", "n", "modes", "dt", "runs", "time_units")
 _TABLE_BAND = ("n_lo", "n_hi", "excess", "excess_err", "dof", "phi", "orbits",
-               "excess_screened", "excess_screened_err")
+               "excess_screened", "excess_screened_err", "excess_dynamic", "excess_dynamic_err")
 
 
 def _validity_table(cells):
@@ -541,7 +541,7 @@ def validity(
     dicts n_lo, n_hi, excess, excess_err, phi, orbits — excess_all, excess_all_err, retried,
     error), ``table`` (the same bands as columns, one row per band: ndarrays g, n, modes, dt,
     runs, time_units, n_lo, n_hi, excess, excess_err, dof, phi, orbits, excess_screened,
-    excess_screened_err, the rows of ``--csv``) and ``zero_d`` (``real`` and ``complex``: dicts
+    excess_screened_err, excess_dynamic, excess_dynamic_err, the rows of ``--csv``) and ``zero_d`` (``real`` and ``complex``: dicts
     of ndarrays a, b, phi, exact, closure, excess). With ``shard``: ``shard``, ``plan_cells`` and
     ``cells`` (each cell's dict with its ``index`` in the plan). With ``status``: the status's keys.
     """

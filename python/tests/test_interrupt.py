@@ -35,18 +35,21 @@ os._exit(0)
 
 
 def interrupt(call, tmp_path, wait_for=None):
-    """Run `call` in a child, SIGINT it once it runs (a second after it starts, or once the file
-    `wait_for` exists), and return what the child printed then and the seconds it took."""
+    """Run `call` in a child, SIGINT it once it runs (a second after it starts, or as soon as the
+    file `wait_for` exists), and return what the child printed then and the seconds it took."""
     p = subprocess.Popen([sys.executable, "-c", CHILD.format(call=call)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                          cwd=tmp_path)
     try:
         assert p.stdout.readline().strip() == "ready", p.stderr.read()
-        time.sleep(1.0)
+        if wait_for is None:
+            time.sleep(1.0)
+        # Signalled as soon as the first checkpoint is there: on a fast CPU a short run could
+        # otherwise finish before the signal.
         deadline = time.time() + 120
         while wait_for is not None and not os.path.exists(wait_for):
             assert time.time() < deadline and p.poll() is None, p.stderr.read()
-            time.sleep(0.05)
+            time.sleep(0.01)
         t = time.time()
         p.send_signal(signal.SIGINT)
         try:
@@ -81,7 +84,7 @@ def test_ctrl_c_raises_keyboard_interrupt(name, tmp_path):
 
 
 def test_a_stopped_simulation_keeps_its_steps_and_resumes_to_the_uninterrupted_result(tmp_path):
-    kw = dict(g=0.1, n=2, dt=2e-3, steps=200_000, runs=2, seed=5, progress=False)
+    kw = dict(g=0.1, n=2, dt=2e-3, steps=2_000_000, runs=2, seed=5, progress=False)
     ck = tmp_path / "run.json"
     call = f"fvk_sce.simulate(**{kw!r}, out={str(ck)!r}, checkpoint_every=1000)"
     out, err, _ = interrupt(call, tmp_path, wait_for=ck)

@@ -82,6 +82,7 @@ def test_the_estimate_bounds_the_memory_runs_take():
     sim = "fvk_sce.simulate(0.1, 32, 1e-5, 2, burn_in=1, runs={}, checkpoint=True, progress=False)"
     used = (peak_bytes(sim.format(64)) - peak_bytes(sim.format(1))) / 63
     # An upper bound. Resident memory counts only the pages a run has touched, which varies
-    # between runs of this test (0.5 to 1.8 MB of the 2.6 MB assumed), so the lower bound only
-    # catches an estimate off by an order of magnitude.
-    assert per_run / 10 <= used <= per_run, (used, per_run)
+    # between runs of this test (0.2 to 1.8 MB of the 2.6 MB assumed: pages allocated zeroed
+    # and never written are not resident), so the lower bound only catches an estimate off by
+    # more than a factor of 50.
+    assert per_run / 50 <= used <= per_run, (used, per_run)

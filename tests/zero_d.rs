@@ -22,7 +22,7 @@ fn at_a_zero_the_quadrature_gives_the_gamma_function_closed_forms() {
             "complex b = {b}: {got} vs {cx}"
         );
     }
-    // The ratios the issue and THEORY.md state: +17.1 % (real), 2/√π − 1 = +12.8 % (complex).
+    // The ratios THEORY.md states: +17.1 % (real), 2/√π − 1 = +12.8 % (complex).
     let r = point(Field::Real, 0.0, 1.0);
     assert!(
         (r.excess - (12f64.sqrt() * libm::tgamma(0.75) / libm::tgamma(0.25) - 1.0)).abs() < 1e-12

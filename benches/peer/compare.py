@@ -11,7 +11,7 @@ trajectory (R·steps over the CPU seconds), so they compare directly with the si
 Ours and numpy are timed as whole processes (start-up, planning and statistics included) in
 CPU seconds (user + system from os.wait4), so load from other work inflates them less than wall
 time would. JAX is timed in-process after a warm-up call (jit compiles on the first; the
-process's CPU seconds during the timed call), as the issue asks, which favours it. With --pair,
+process's CPU seconds during the timed call), which favours it. With --pair,
 also both cores by wall time (two runs of the simulator against two peer processes at once):
 meaningful only on a quiet machine. Prints one table and, with --json, one JSON document.
 Numbers go to docs/benchmarks.md; nothing here is asserted.

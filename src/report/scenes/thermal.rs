@@ -20,7 +20,7 @@ use serde_json::json;
 /// The `thermal` scene.
 pub struct Thermal;
 
-/// The couplings of the closure check (the issue's).
+/// The couplings of the closure check (g = 0.01, 0.1, 1: weak, crossover and strong).
 const GS: [f64; 3] = [0.01, 0.1, 1.0];
 
 /// The sample runs: MALA with the exponential proposal at N = 4 (square), ε from

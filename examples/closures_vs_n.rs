@@ -39,12 +39,15 @@ fn summary(v: &[(f64, f64)]) -> Option<[f64; 4]> {
     Some([max, max_err, rms, rms_err])
 }
 
+/// One closure's summary over a cell (max, its error, rms, its error) and its band 2–3 miss.
+type ClosureStats = Option<([f64; 4], Option<(f64, f64)>)>;
+
 struct Cell {
     modes: String,
     g: f64,
     n: usize,
     /// Per closure: the summary and the band 2–3's miss.
-    stats: [Option<([f64; 4], Option<(f64, f64)>)>; 3],
+    stats: [ClosureStats; 3],
 }
 
 fn pct(x: Option<f64>) -> String {

@@ -19,8 +19,12 @@ import fvk_sce
 # From SIGINT to KeyboardInterrupt, at most (it takes well under a second).
 BOUND = 30.0
 
+# The child restores Python's Ctrl-C handler first: a process started in the background by a
+# non-interactive shell (nohup, `&` in a CI script) inherits SIGINT ignored, and Python then
+# installs no handler of its own, so the signal would never arrive.
 CHILD = """
-import os, sys
+import os, signal, sys
+signal.signal(signal.SIGINT, signal.default_int_handler)
 import numpy as np
 import fvk_sce
 print("ready", flush=True)

@@ -189,7 +189,8 @@ fn main() {
             title: title.into(),
             x_label: "N".into(),
             y_label: "miss (%)".into(),
-            x_range: (0.0, 26.0),
+            // Room on the right for the legend, clear of the data (N ≤ 24).
+            x_range: (0.0, 42.0),
             y_range: if which == 0 {
                 (-35.0, 5.0)
             } else {

@@ -263,10 +263,11 @@ fn main() {
     std::fs::write("docs/data/dynamic_correlation_bands.csv", band_tab.csv()).unwrap();
     std::fs::write("docs/data/quasi_linear.csv", ql.csv()).unwrap();
     let tau = LineChart {
-        title: "1/τ of the dynamic closure over the simulation's, − 1, per ray mode".into(),
+        title: "(1/τ)_dynamic/(1/τ)_sim − 1, per ray mode".into(),
         x_label: "|n|/n_max".into(),
         y_label: "(1/τ)_dynamic / (1/τ)_sim − 1".into(),
-        x_range: (0.0, 1.6),
+        // Room on the right for the legend, clear of the data (|n|/n_max ≤ 1).
+        x_range: (0.0, 2.3),
         y_range: (-0.1, 0.25),
         series: tau_series,
         vlines: vec![],
@@ -282,10 +283,10 @@ fn main() {
         color: 0,
     });
     let shape = LineChart {
-        title: "Non-exponentiality D_nτ_n/(2S_n) − 1: simulation against dynamic closure".into(),
+        title: "non-exponentiality D_nτ_n/(2S_n) − 1".into(),
         x_label: "dynamic closure".into(),
         y_label: "simulated".into(),
-        x_range: (-0.1, 0.4),
+        x_range: (-0.1, 0.9),
         y_range: (-0.1, 0.6),
         series: shape_series,
         vlines: vec![],

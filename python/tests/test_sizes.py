@@ -81,8 +81,9 @@ def test_the_estimate_bounds_the_memory_runs_take():
     per_run = need / runs
     sim = "fvk_sce.simulate(0.1, 32, 1e-5, 2, burn_in=1, runs={}, checkpoint=True, progress=False)"
     used = (peak_bytes(sim.format(64)) - peak_bytes(sim.format(1))) / 63
-    # An upper bound. Resident memory counts only the pages a run has touched, which varies
-    # between runs of this test (0.2 to 1.8 MB of the 2.6 MB assumed: pages allocated zeroed
-    # and never written are not resident), so the lower bound only catches an estimate off by
-    # more than a factor of 50.
-    assert per_run / 50 <= used <= per_run, (used, per_run)
+    # An upper bound only. Resident memory counts just the pages a run has touched, and how many
+    # of them the kernel reports for a run this short varies between machines (0.2 to 1.9 MB of
+    # the 3.3 MB assumed here, nothing at all on one CI machine), so the estimate's tightness is
+    # checked where it can be counted exactly: the bytes runs allocate, in
+    # tests/memory_estimate.rs, within a factor 1.5.
+    assert used <= per_run, (used, per_run)

@@ -173,19 +173,18 @@ pub struct SimConfig {
 }
 
 /// Bytes one run of half-width `n` holds while it runs: its integrator (the cubic term's
-/// transform grids, [`super::cubic::grid_for`]) and its state with one serialised copy (the
-/// checkpoint's JSON). Measured as peak resident memory per run (`simulate --steps 2 --out`,
-/// many runs against one): 43 KiB at N = 4, 2.1 MiB at N = 32 (0.17 MiB of it the checkpoint),
-/// 27 MiB at N = 128; this bound is 1.2 to 1.5 times those.
+/// transform grids, [`super::cubic::grid_for`], about 118 bytes per grid point counted by a
+/// global allocator in `tests/memory_estimate.rs`) and its state with one serialised copy (the
+/// checkpoint's JSON). Counted per run (16 runs against one, two steps and the checkpoint
+/// serialised): 53 KB at N = 4, 3.0 MB at N = 32, 47.5 MB at N = 128; this bound is 1.1 to 1.4
+/// times those. It bounds bytes allocated, so also resident memory, which counts only the
+/// pages a run has touched.
 pub fn run_memory_bytes(n: usize) -> u128 {
     let m = super::cubic::grid_for(n) as u128;
     let side = 2 * n as u128 + 1;
-    100 * m * m + 128 * side * side + 16 * 1024
+    128 * m * m + 160 * side * side + 16 * 1024
 }
 
-/// Bytes a multiple-tau correlator of `p` lags per level over `signals` signals holds after
-/// `steps` samples (a level per halving of the sample rate, each with three p-lag rings and
-/// their JSON), [`super::correlator::MultiTau`].
 pub fn correlator_memory_bytes(p: usize, signals: usize, steps: u64) -> u128 {
     let levels = (64 - steps.max(1).leading_zeros() as u128 + 1).min(60);
     levels * 96 * p as u128 * signals as u128

@@ -185,6 +185,9 @@ pub fn run_memory_bytes(n: usize) -> u128 {
     128 * m * m + 160 * side * side + 16 * 1024
 }
 
+/// Bytes a multiple-tau correlator of `p` lags per level over `signals` signals holds after
+/// `steps` samples (a level per halving of the sample rate, each with three p-lag rings and
+/// their JSON), [`super::correlator::MultiTau`].
 pub fn correlator_memory_bytes(p: usize, signals: usize, steps: u64) -> u128 {
     let levels = (64 - steps.max(1).leading_zeros() as u128 + 1).min(60);
     levels * 96 * p as u128 * signals as u128

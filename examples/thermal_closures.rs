@@ -13,6 +13,10 @@
 //! Larger sheets: `-- --n 16,32 --out docs/data/thermal_closures_large.csv` (`--g LIST` too; the
 //! protocol per N in examples/common/thermal.rs). The default output is only written with the
 //! default N and g; any other grid needs `--out`. The CSV is rewritten after every cell.
+//!
+//! `--dynamic` adds the dynamic closure (THEORY.md §11, its initial rate D_n/(2S_n) as Γ_n) in
+//! two more columns, `dynamic_miss,dynamic_err`, and a column of its solve's CPU seconds to
+//! the cost table.
 
 use fvk_sce::analysis::thermal::ClosureCheck;
 use fvk_sce::langevin::{stats::units, Integrator, LangevinSim, Quiet, SimConfig};
@@ -47,6 +51,7 @@ fn list<T: std::str::FromStr + Clone>(args: &[String], flag: &str, default: &[T]
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let quick = args.iter().any(|a| a == "--quick");
+    let with_dynamic = args.iter().any(|a| a == "--dynamic");
     let scale: u64 = if quick { 10 } else { 1 };
     let ns: Vec<usize> = list(&args, "--n", &[4, 8, 12]);
     let gs: Vec<f64> = list(&args, "--g", &[0.01, 0.1, 1.0]);
@@ -69,12 +74,22 @@ fn main() {
         }
     };
     let mut csv = String::from(
-        "g,n,band_lo,band_hi,orbits,first_miss,first_err,screened_miss,screened_err,dof\n",
+        "g,n,band_lo,band_hi,orbits,first_miss,first_err,screened_miss,screened_err,dof",
     );
+    csv.push_str(if with_dynamic {
+        ",dynamic_miss,dynamic_err\n"
+    } else {
+        "\n"
+    });
+    let (extra_head, extra_rule) = if with_dynamic {
+        (" dynamic S/S_exact − 1 (%) |", "---|")
+    } else {
+        ("", "")
+    };
     println!(
-        "| g | N | band | orbits | exact S (band mean) | first order S/S_exact − 1 (%) | screened (SCSA) S/S_exact − 1 (%) |"
+        "| g | N | band | orbits | exact S (band mean) | first order S/S_exact − 1 (%) | screened (SCSA) S/S_exact − 1 (%) |{extra_head}"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|{extra_rule}");
     let mut costs = Vec::new();
     for &g in &gs {
         for &n in &ns {
@@ -84,6 +99,9 @@ fn main() {
             let t0 = cpu_seconds();
             let screened = sce_gamma_with(&model, Closure::Screened).unwrap();
             let cpu_screened = cpu_seconds() - t0;
+            let t0 = cpu_seconds();
+            let dynamic = with_dynamic.then(|| sce_gamma_with(&model, Closure::Dynamic).unwrap());
+            let cpu_dynamic = cpu_seconds() - t0;
             let (eps, steps) = sample_protocol(g, n, scale);
             let cfg = SimConfig {
                 g,
@@ -115,10 +133,14 @@ fn main() {
                 .fold((0u64, 0u64), |(p, a), c| (p + c.proposed, a + c.accepted));
             let acc = a as f64 / p.max(1) as f64;
             eprintln!("g = {g}, N = {n}: eps = {eps}, {steps} proposals x 6 runs, acceptance {acc:.3}, {cpu_sample:.1} CPU s");
-            costs.push((g, n, cpu_sample, cpu_screened, eps, steps, acc));
+            costs.push((g, n, cpu_sample, cpu_screened, cpu_dynamic, eps, steps, acc));
             let u = units(&ck).unwrap();
             let m = fvk_sce::langevin::stats::moments_of(&u);
             let check = ClosureCheck::new(&u, &ms, g, &first, Some(&screened));
+            // The dynamic closure's misses: the check's second closure slot, on the same units.
+            let dyn_check = dynamic
+                .as_ref()
+                .map(|d| ClosureCheck::new(&u, &ms, g, &first, Some(d)));
             let edges: Vec<(f64, f64)> = check.bands.iter().map(|b| (b.n_lo, b.n_hi)).collect();
             for b in &check.bands {
                 // The exact S's band mean, for scale.
@@ -134,8 +156,18 @@ fn main() {
                     .collect();
                 let s_mean = inside.iter().sum::<f64>() / inside.len().max(1) as f64;
                 let (sc, se) = (b.screened.unwrap(), b.screened_err.unwrap());
+                let d = dyn_check.as_ref().map(|c| {
+                    let db = c.bands.iter().find(|x| x.n_lo == b.n_lo).unwrap();
+                    (db.screened.unwrap(), db.screened_err.unwrap())
+                });
+                let (d_cell, d_csv) = d.map_or((String::new(), String::new()), |(m, e)| {
+                    (
+                        format!(" {} ± {} |", pct(m), pct(e).trim_start_matches('+')),
+                        format!(",{m},{e}"),
+                    )
+                });
                 println!(
-                    "| {g} | {n} | {:.2}–{:.2} | {} | {:.3e} | {} ± {} | {} ± {} |",
+                    "| {g} | {n} | {:.2}–{:.2} | {} | {:.3e} | {} ± {} | {} ± {} |{d_cell}",
                     b.n_lo,
                     b.n_hi,
                     b.orbits,
@@ -146,20 +178,27 @@ fn main() {
                     pct(se).trim_start_matches('+'),
                 );
                 csv.push_str(&format!(
-                    "{g},{n},{},{},{},{},{},{sc},{se},{}\n",
+                    "{g},{n},{},{},{},{},{},{sc},{se},{}{d_csv}\n",
                     b.n_lo, b.n_hi, b.orbits, b.first_order, b.first_order_err, b.dof
                 ));
             }
             if let (Some(f), Some(s)) = (check.first_order_all, check.screened_all) {
+                let d = dyn_check.as_ref().and_then(|c| c.screened_all);
+                let (d_cell, d_csv) = d.map_or((String::new(), String::new()), |(m, e)| {
+                    (
+                        format!(" **{} ± {}** |", pct(m), pct(e).trim_start_matches('+')),
+                        format!(",{m},{e}"),
+                    )
+                });
                 println!(
-                    "| {g} | {n} | **all \\|n\\| ≥ 2** | | | **{} ± {}** | **{} ± {}** |",
+                    "| {g} | {n} | **all \\|n\\| ≥ 2** | | | **{} ± {}** | **{} ± {}** |{d_cell}",
                     pct(f.0),
                     pct(f.1).trim_start_matches('+'),
                     pct(s.0),
                     pct(s.1).trim_start_matches('+'),
                 );
                 csv.push_str(&format!(
-                    "{g},{n},2,all,,{},{},{},{},{}\n",
+                    "{g},{n},2,all,,{},{},{},{},{}{d_csv}\n",
                     f.0, f.1, s.0, s.1, check.dof
                 ));
             }
@@ -167,10 +206,16 @@ fn main() {
             fvk_sce::output::write_file(std::path::Path::new(&path), &csv).unwrap();
         }
     }
-    println!("\n| g | N | ε | proposals per run | acceptance | sample CPU s (6 runs) | screened solve CPU s |");
-    println!("|---|---|---|---|---|---|---|");
-    for (g, n, a, b, eps, steps, acc) in &costs {
-        println!("| {g} | {n} | {eps} | {steps} | {acc:.3} | {a:.1} | {b:.3} |");
+    println!("\n| g | N | ε | proposals per run | acceptance | sample CPU s (6 runs) | screened solve CPU s |{}",
+        if with_dynamic { " dynamic solve CPU s |" } else { "" });
+    println!("|---|---|---|---|---|---|---|{extra_rule}");
+    for (g, n, a, b, d, eps, steps, acc) in &costs {
+        let d_cell = if with_dynamic {
+            format!(" {d:.1} |")
+        } else {
+            String::new()
+        };
+        println!("| {g} | {n} | {eps} | {steps} | {acc:.3} | {a:.1} | {b:.3} |{d_cell}");
     }
     fvk_sce::output::write_file(std::path::Path::new(&path), &csv).unwrap();
     eprintln!("wrote {path}");

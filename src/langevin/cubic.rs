@@ -20,10 +20,11 @@
 //! so no real-space field but ξ's three derivatives is ever stored.
 //!
 //! The transforms and products run in the precision `T` (f64, or f32 where rustfft's AVX code
-//! does twice the lanes per instruction); the field and the result are f64 either way. In f32
-//! the code around the transforms is compiled a second time for AVX2 and used where the
-//! processor has it, so that it too does twice the lanes of the baseline x86-64 build; the
-//! row-pair kernels are SSE2 in f32 (`pairs.rs`).
+//! does twice the lanes per instruction); the field and the result are f64 either way. The code
+//! around the transforms is compiled a second time for AVX2 and used where the processor has
+//! it, so that it too does twice the lanes of the baseline x86-64 build (same bits: Rust neither
+//! fuses nor reorders floating-point operations); the row-pair kernels are SSE2 in f32
+//! (`pairs.rs`).
 
 use super::pairs::avx2_for;
 pub use super::pairs::SpectralFloat;
@@ -93,9 +94,9 @@ pub struct Cubic<T: SpectralFloat = f64> {
     /// Three packed rows (Φ's derivatives in pass 2; the product in slot 0).
     rows: [Vec<Complex<T>>; 3],
     scratch_c: Vec<Complex<T>>,
-    /// Whether the evaluation runs compiled for AVX2: in f32, when the processor has it. The
-    /// build targets baseline x86-64, whose 128-bit registers hold half the f32 lanes that
-    /// rustfft's AVX code uses; f64 keeps the baseline code.
+    /// Whether the evaluation runs compiled for AVX2: when the processor has it. The build
+    /// targets baseline x86-64, whose 128-bit registers hold half the lanes that rustfft's AVX
+    /// code uses.
     avx2: bool,
 }
 
@@ -205,7 +206,7 @@ impl<T: SpectralFloat> Cubic<T> {
             ],
             rows: [vec![zero; m], vec![zero; m], vec![zero; m]],
             scratch_c: vec![zero; sc],
-            avx2: avx2_for::<T>(),
+            avx2: avx2_for(),
         }
     }
 
@@ -545,6 +546,52 @@ pub fn quartic_sum(modes: &ModeSet, xi: &dyn Fn(i64, i64) -> C) -> f64 {
         }
     }
     s.re / 8.0
+}
+
+#[cfg(test)]
+mod build_tests {
+    use super::*;
+    use crate::langevin::rng::Rng;
+
+    /// N(ξ) of a random ξ in the baseline build and in the AVX2 build (where the processor has
+    /// it): the same bits, in both precisions.
+    fn same_bits<T: SpectralFloat>() {
+        for (kind, n) in [
+            (crate::modes::ModeKind::Square, 5),
+            (crate::modes::ModeKind::Disk, 20),
+        ] {
+            let ms = ModeSet::new(kind, n).unwrap();
+            let mut cubic = Cubic::<T>::with_precision(&ms);
+            let mut rng = Rng::new(11);
+            let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+            for &(h, _, _) in cubic.half_modes() {
+                xi[h] = C::new(rng.normal(), rng.normal());
+            }
+            let (mut a, mut b) = (xi.clone(), xi.clone());
+            let ea = cubic.eval_with_energy(&xi, &mut a);
+            let was = cubic.avx2;
+            cubic.avx2 = false;
+            let eb = cubic.eval_with_energy(&xi, &mut b);
+            assert!(a.iter().any(|v| v.norm() > 0.0));
+            assert_eq!(
+                ea.to_bits(),
+                eb.to_bits(),
+                "{kind:?} N = {n}: energy (AVX2 {was})"
+            );
+            for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+                assert!(
+                    x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits(),
+                    "{kind:?} N = {n}, entry {i}: {x} against {y} (AVX2 {was})"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_avx2_build_gives_the_baseline_bits() {
+        same_bits::<f64>();
+        same_bits::<f32>();
+    }
 }
 
 #[cfg(test)]

@@ -66,12 +66,14 @@ impl SpectralFloat for f32 {
     }
 }
 
-/// Whether [`super::cubic::Cubic`] in precision `T` evaluates in its AVX2 build: f32 on a processor with AVX2.
-pub(crate) fn avx2_for<T: SpectralFloat>() -> bool {
+/// Whether [`super::cubic::Cubic`] evaluates in its AVX2 build: on a processor with AVX2, in
+/// either precision (f64 gains 5-8 % a step at N = 20, f32 about a third of its time around the
+/// transforms; the bits are the same, `cubic::build_tests`). An AVX-512 build gained nothing
+/// more on a Zen 5 (within 2 %), so there is none.
+pub(crate) fn avx2_for() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>()
-            && std::arch::is_x86_feature_detected!("avx2")
+        std::arch::is_x86_feature_detected!("avx2")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

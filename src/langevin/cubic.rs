@@ -275,12 +275,12 @@ impl<T: SpectralFloat> Cubic<T> {
     /// 0..kc of `self.cols`.
     #[inline]
     fn pair_to_real(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
-        self.pair_to_real_inline(d, p, kc, keep)
+        self.pair_to_real_inline::<false>(d, p, kc, keep)
     }
 
-    /// [`Self::pair_to_real`], inlined.
+    /// [`Self::pair_to_real`], inlined; `AVX2`: in the AVX2 build, with its row-pair kernels.
     #[inline(always)]
-    fn pair_to_real_inline(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
+    fn pair_to_real_inline<const AVX2: bool>(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
         let (m, len) = (self.m, self.fac[0].len());
         let x = 2 * p;
         let base = &self.cols[d * len..];
@@ -289,7 +289,12 @@ impl<T: SpectralFloat> Cubic<T> {
         } else {
             &mut self.rows[d][..]
         };
-        T::pack_pair(&base[x..kc * m], m, kc, dst);
+        if AVX2 {
+            // SAFETY: the AVX2 build runs only when the processor was found to have AVX2.
+            unsafe { T::pack_pair_avx2(&base[x..kc * m], m, kc, dst) };
+        } else {
+            T::pack_pair(&base[x..kc * m], m, kc, dst);
+        }
         self.ci.process_with_scratch(dst, &mut self.scratch_c);
     }
 
@@ -298,17 +303,22 @@ impl<T: SpectralFloat> Cubic<T> {
     /// Z_{M−k})/2i; the normalisations absorb the ½).
     #[inline]
     fn pair_to_spectrum(&mut self, p: usize, kc: usize) {
-        self.pair_to_spectrum_inline(p, kc)
+        self.pair_to_spectrum_inline::<false>(p, kc)
     }
 
-    /// [`Self::pair_to_spectrum`], inlined.
+    /// [`Self::pair_to_spectrum`], inlined; `AVX2` as for [`Self::pair_to_real_inline`].
     #[inline(always)]
-    fn pair_to_spectrum_inline(&mut self, p: usize, kc: usize) {
+    fn pair_to_spectrum_inline<const AVX2: bool>(&mut self, p: usize, kc: usize) {
         let m = self.m;
         let x = 2 * p;
         self.cf
             .process_with_scratch(&mut self.rows[0], &mut self.scratch_c);
-        T::unpack_pair(&self.rows[0], m, kc, &mut self.acc[x..]);
+        if AVX2 {
+            // SAFETY: the AVX2 build runs only when the processor was found to have AVX2.
+            unsafe { T::unpack_pair_avx2(&self.rows[0], m, kc, &mut self.acc[x..]) };
+        } else {
+            T::unpack_pair(&self.rows[0], m, kc, &mut self.acc[x..]);
+        }
     }
 
     /// The eight pruned transforms of one [`Self::eval`] and nothing else (no derivatives, no
@@ -396,7 +406,7 @@ impl<T: SpectralFloat> Cubic<T> {
         for p in 0..m / 2 {
             for d in 0..3 {
                 if INLINE {
-                    self.pair_to_real_inline(d, p, k1, true);
+                    self.pair_to_real_inline::<true>(d, p, k1, true);
                 } else {
                     self.pair_to_real(d, p, k1, true);
                 }
@@ -414,7 +424,7 @@ impl<T: SpectralFloat> Cubic<T> {
                 );
             }
             if INLINE {
-                self.pair_to_spectrum_inline(p, k2);
+                self.pair_to_spectrum_inline::<true>(p, k2);
             } else {
                 self.pair_to_spectrum(p, k2);
             }
@@ -453,7 +463,7 @@ impl<T: SpectralFloat> Cubic<T> {
         for p in 0..m / 2 {
             for d in 0..3 {
                 if INLINE {
-                    self.pair_to_real_inline(d, p, k2, false);
+                    self.pair_to_real_inline::<true>(d, p, k2, false);
                 } else {
                     self.pair_to_real(d, p, k2, false);
                 }
@@ -473,7 +483,7 @@ impl<T: SpectralFloat> Cubic<T> {
                 );
             }
             if INLINE {
-                self.pair_to_spectrum_inline(p, k1);
+                self.pair_to_spectrum_inline::<true>(p, k1);
             } else {
                 self.pair_to_spectrum(p, k1);
             }

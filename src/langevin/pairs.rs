@@ -22,15 +22,41 @@ pub trait SpectralFloat: FftNum {
     fn wide(self) -> f64;
     /// Two grid rows' half spectra (`src[k·M]`, `src[k·M + 1]`, k < kc) packed into one complex
     /// row `dst` of length M, as the row transforms along k_y take them.
-    #[inline]
+    #[inline(always)]
     fn pack_pair(src: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
         pack(src, m, kc, dst)
     }
     /// The transformed packed row `z` back to the two rows' values, each times 2, at
     /// `dst[k·M]`, `dst[k·M + 1]` for k < kc.
-    #[inline]
+    #[inline(always)]
     fn unpack_pair(z: &[Complex<Self>], m: usize, kc: usize, dst: &mut [Complex<Self>]) {
         unpack(z, m, kc, dst)
+    }
+    /// [`Self::pack_pair`] for the AVX2 build (the same bits).
+    ///
+    /// # Safety
+    /// The processor has AVX2.
+    #[inline(always)]
+    unsafe fn pack_pair_avx2(
+        src: &[Complex<Self>],
+        m: usize,
+        kc: usize,
+        dst: &mut [Complex<Self>],
+    ) {
+        Self::pack_pair(src, m, kc, dst)
+    }
+    /// [`Self::unpack_pair`] for the AVX2 build (the same bits).
+    ///
+    /// # Safety
+    /// The processor has AVX2.
+    #[inline(always)]
+    unsafe fn unpack_pair_avx2(
+        z: &[Complex<Self>],
+        m: usize,
+        kc: usize,
+        dst: &mut [Complex<Self>],
+    ) {
+        Self::unpack_pair(z, m, kc, dst)
     }
 }
 
@@ -42,6 +68,18 @@ impl SpectralFloat for f64 {
     #[inline]
     fn wide(self) -> f64 {
         self
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    unsafe fn pack_pair_avx2(src: &[Complex<f64>], m: usize, kc: usize, dst: &mut [Complex<f64>]) {
+        // SAFETY: the caller's processor has AVX2.
+        unsafe { pack_f64_avx2(src, m, kc, dst) }
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    unsafe fn unpack_pair_avx2(z: &[Complex<f64>], m: usize, kc: usize, dst: &mut [Complex<f64>]) {
+        // SAFETY: the caller's processor has AVX2.
+        unsafe { unpack_f64_avx2(z, m, kc, dst) }
     }
 }
 
@@ -102,7 +140,7 @@ fn check_unpack(z: usize, m: usize, kc: usize, dst: usize) {
 /// Packs columns 0..kc of rows x, x + 1 (`src` starts at row x of column 0) into the complex
 /// row `dst` (length M), zero between kc and M − kc. The imaginary part of z_0 is dropped: the
 /// k_y = 0 column is Hermitian in k_x, so it is rounding.
-#[inline]
+#[inline(always)]
 pub(crate) fn pack<T: FftNum>(src: &[Complex<T>], m: usize, kc: usize, dst: &mut [Complex<T>]) {
     check_pack(src.len(), m, kc, dst.len());
     let (lo, hi) = dst.split_at_mut(kc);
@@ -123,7 +161,7 @@ pub(crate) fn pack<T: FftNum>(src: &[Complex<T>], m: usize, kc: usize, dst: &mut
 
 /// Unpacks the transformed row `z` (length M) into columns 0..kc of rows x, x + 1 (`dst`
 /// starts at row x of column 0), each value twice the row's: 2A_k, 2B_k.
-#[inline]
+#[inline(always)]
 pub(crate) fn unpack<T: FftNum>(z: &[Complex<T>], m: usize, kc: usize, dst: &mut [Complex<T>]) {
     check_unpack(z.len(), m, kc, dst.len());
     // Z_{M−k} for k = 0, 1, …: Z_0, then z from its end.
@@ -192,6 +230,68 @@ pub(crate) fn unpack_f32(z: &[Complex<f32>], m: usize, kc: usize, dst: &mut [Com
             let l = _mm_shuffle_ps::<0b10_01_01_00>(v, v); // p q q r
             let r = _mm_shuffle_ps::<0b00_11_11_10>(v, v); // r t t p
             _mm_storeu_ps(d.add(2 * k * m), _mm_add_ps(l, _mm_xor_ps(r, sign)));
+        }
+    }
+}
+
+/// [`pack`] for f64 in AVX2: one load of A_k, B_k, two permutes, one sign flip and one add
+/// give z_k and z_{M−k} together (x − y is x + (−y) in IEEE arithmetic, so the same bits).
+///
+/// # Safety
+/// The processor has AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn pack_f64_avx2(src: &[Complex<f64>], m: usize, kc: usize, dst: &mut [Complex<f64>]) {
+    use std::arch::x86_64::*;
+    check_pack(src.len(), m, kc, dst.len());
+    dst[0] = Complex::new(src[0].re, src[1].re);
+    let s = src.as_ptr().cast::<f64>();
+    let d = dst.as_mut_ptr().cast::<f64>();
+    // The signs of (B.im, B.re, B.im, A.im) in z_k = (A.re − B.im, A.im + B.re) and
+    // z_{M−k} = (A.re + B.im, B.re − A.im).
+    let sign = _mm256_setr_pd(-0.0, 0.0, 0.0, -0.0);
+    for k in 1..kc {
+        // SAFETY: check_pack gives k·M + 1 < src.len() and k < M − k < M = dst.len(); the
+        // loads and stores are unaligned ones.
+        unsafe {
+            let v = _mm256_loadu_pd(s.add(2 * k * m)); // A.re A.im B.re B.im
+            let l = _mm256_permute4x64_pd::<0b10_00_01_00>(v); // A.re A.im A.re B.re
+            let r = _mm256_permute4x64_pd::<0b01_11_10_11>(v); // B.im B.re B.im A.im
+            let o = _mm256_add_pd(l, _mm256_xor_pd(r, sign));
+            _mm_storeu_pd(d.add(2 * k), _mm256_castpd256_pd128(o));
+            _mm_storeu_pd(d.add(2 * (m - k)), _mm256_extractf128_pd::<1>(o));
+        }
+    }
+    dst[kc..=m - kc].fill(Complex::new(0.0, 0.0));
+}
+
+/// [`unpack`] for f64 in AVX2: Z_k and Z_{M−k} in one register, two permutes, two sign flips
+/// and one add give 2A_k, 2B_k as [`unpack`] forms them (2B_k's real part −(p − r), not r − p,
+/// so that a zero keeps its sign), stored together (they are adjacent).
+///
+/// # Safety
+/// The processor has AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn unpack_f64_avx2(z: &[Complex<f64>], m: usize, kc: usize, dst: &mut [Complex<f64>]) {
+    use std::arch::x86_64::*;
+    check_unpack(z.len(), m, kc, dst.len());
+    let zp = z.as_ptr().cast::<f64>();
+    let d = dst.as_mut_ptr().cast::<f64>();
+    // With Z_k = (p, q), Z_{M−k} = (r, t): 2A_k = (p + r, q + (−t)), 2B_k = (q − (−t), −(p − r)).
+    let flip_b = _mm256_setr_pd(0.0, -0.0, 0.0, -0.0);
+    let flip_out = _mm256_setr_pd(0.0, 0.0, 0.0, -0.0);
+    for k in 0..kc {
+        // SAFETY: check_unpack gives k, (M − k) mod M < M = z.len() and k·M + 1 < dst.len();
+        // the loads and the store are unaligned ones.
+        unsafe {
+            let v = _mm256_loadu2_m128d(zp.add(2 * ((m - k) % m)), zp.add(2 * k)); // p q r t
+            let a = _mm256_permute4x64_pd::<0b00_01_01_00>(v); // p q q p
+            let b = _mm256_permute4x64_pd::<0b10_11_11_10>(v); // r t t r
+            let o = _mm256_add_pd(a, _mm256_xor_pd(b, flip_b)); // p+r q−t q+t p−r
+            _mm256_storeu_pd(d.add(2 * k * m), _mm256_xor_pd(o, flip_out));
         }
     }
 }

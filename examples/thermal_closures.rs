@@ -100,7 +100,16 @@ fn main() {
             let screened = sce_gamma_with(&model, Closure::Screened).unwrap();
             let cpu_screened = cpu_seconds() - t0;
             let t0 = cpu_seconds();
-            let dynamic = with_dynamic.then(|| sce_gamma_with(&model, Closure::Dynamic).unwrap());
+            // A closure that does not converge leaves its columns empty; the cell goes on.
+            let dynamic = with_dynamic
+                .then(|| match sce_gamma_with(&model, Closure::Dynamic) {
+                    Ok(d) => Some(d),
+                    Err(e) => {
+                        eprintln!("g = {g}, N = {n}: dynamic closure: {e}");
+                        None
+                    }
+                })
+                .flatten();
             let cpu_dynamic = cpu_seconds() - t0;
             let (eps, steps) = sample_protocol(g, n, scale);
             let cfg = SimConfig {
@@ -160,7 +169,12 @@ fn main() {
                     let db = c.bands.iter().find(|x| x.n_lo == b.n_lo).unwrap();
                     (db.screened.unwrap(), db.screened_err.unwrap())
                 });
-                let (d_cell, d_csv) = d.map_or((String::new(), String::new()), |(m, e)| {
+                let none = if with_dynamic {
+                    (" — |".to_string(), ",,".to_string())
+                } else {
+                    (String::new(), String::new())
+                };
+                let (d_cell, d_csv) = d.map_or(none, |(m, e)| {
                     (
                         format!(" {} ± {} |", pct(m), pct(e).trim_start_matches('+')),
                         format!(",{m},{e}"),
@@ -184,7 +198,12 @@ fn main() {
             }
             if let (Some(f), Some(s)) = (check.first_order_all, check.screened_all) {
                 let d = dyn_check.as_ref().and_then(|c| c.screened_all);
-                let (d_cell, d_csv) = d.map_or((String::new(), String::new()), |(m, e)| {
+                let none = if with_dynamic {
+                    (" — |".to_string(), ",,".to_string())
+                } else {
+                    (String::new(), String::new())
+                };
+                let (d_cell, d_csv) = d.map_or(none, |(m, e)| {
                     (
                         format!(" **{} ± {}** |", pct(m), pct(e).trim_start_matches('+')),
                         format!(",{m},{e}"),

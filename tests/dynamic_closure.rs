@@ -249,3 +249,53 @@ fn the_multiscale_route_agrees_with_the_dense_one_at_n_3_and_4() {
         }
     }
 }
+
+/// Where rounding keeps the sweep's change above `tol` (here a tolerance of 1e-15 nothing
+/// reaches), the iteration stops after [`dynamic::STALL_SWEEPS`] sweeps without a new
+/// smallest change and returns that best iterate, whose S agrees with the default tolerance's
+/// solution to that tolerance, instead of sweeping to the cap.
+#[test]
+fn a_change_stalled_by_rounding_returns_the_best_iterate() {
+    let m = model(0.1, ModeKind::Square, 6, Noise::White);
+    let loose = dynamic::solve(&m, 1.0, &DynamicParams::default(), &Quiet).unwrap();
+    let p = DynamicParams {
+        tol: 1e-15,
+        ..Default::default()
+    };
+    let tight = dynamic::solve(&m, 1.0, &p, &Quiet).unwrap();
+    assert!(
+        tight.residual > p.tol && tight.residual <= dynamic::ROUNDING_FLOOR,
+        "residual {}",
+        tight.residual
+    );
+    assert!(
+        tight.sweeps >= dynamic::STALL_SWEEPS && tight.sweeps < p.max_sweeps,
+        "{} sweeps",
+        tight.sweeps
+    );
+    let err = max_rel(&tight.s, &loose.s);
+    assert!(err < 1e-8, "S moved by {err:.2e}");
+}
+
+/// A run that hits the cap names the smallest change it reached, a finite number (it used
+/// to say NaN).
+#[test]
+fn hitting_the_sweep_cap_names_the_change_reached() {
+    let m = model(0.1, ModeKind::Square, 4, Noise::Conserved);
+    let p = DynamicParams {
+        max_sweeps: 3,
+        depth: 0,
+        mixing: 0.05,
+        ..Default::default()
+    };
+    let e = dynamic::solve(&m, 1.0, &p, &Quiet).unwrap_err().to_string();
+    assert!(e.contains("after 3 sweeps"), "{e}");
+    assert!(!e.contains("NaN"), "{e}");
+    let value: f64 = e
+        .split("residual ")
+        .nth(1)
+        .and_then(|t| t.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no residual in: {e}"));
+    assert!(value.is_finite() && value > p.tol, "{e}");
+}

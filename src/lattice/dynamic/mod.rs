@@ -125,7 +125,9 @@ pub struct DynamicSolution {
     pub sweeps: usize,
     /// Sweeps of the screened solve it started from.
     pub start_sweeps: usize,
-    /// The last sweep's change (the stopping measure of [`DynamicParams::tol`]).
+    /// The returned iterate's change (the stopping measure of [`DynamicParams::tol`]): the last
+    /// sweep's, or the smallest reached where rounding stalled the iteration above `tol`
+    /// ([`ROUNDING_FLOOR`]).
     pub residual: f64,
     /// Wall-clock seconds, the start's screened solve included.
     pub seconds: f64,
@@ -179,7 +181,9 @@ fn coefficients(
 /// mode): R = e^{−Γt}, C = D/(2Γ) e^{−Γt}.
 ///
 /// # Errors
-/// [`Error::NotConverged`] naming [`METHOD`] when a sweep is not finite or the cap is hit.
+/// [`Error::NotConverged`] naming [`METHOD`] when a sweep is not finite, the cap is hit, or
+/// the change stalls for [`STALL_SWEEPS`] sweeps above [`ROUNDING_FLOOR`] (each with the
+/// smallest change reached). A stall at or below the floor returns the best iterate.
 #[allow(clippy::too_many_arguments)]
 pub fn solve_on(
     model: &Model,
@@ -212,6 +216,11 @@ pub fn solve_on(
     // Anderson on x = (R, C/S⁰) with S⁰ the start's S per mode, so every entry is O(1).
     let scale: Vec<f64> = (0..m).map(|i| c[i * nt]).collect();
     let mut anderson = crate::numeric::Anderson::new(params.depth);
+    // The smallest change so far and the sweep's output that gave it: where rounding keeps the
+    // change above `tol` (it wanders between 2e-9 and 3e-8 from sweep ~10 on for white noise at
+    // g = 0.01, N = 48), that iterate is the answer.
+    let (mut best, mut best_k) = (f64::INFINITY, 0);
+    let (mut best_r, mut best_c) = (Vec::new(), Vec::new());
     for k in 1..=params.max_sweeps {
         if obs.interrupted() {
             return Err(Error::Interrupted);
@@ -236,6 +245,22 @@ pub fn solve_on(
         }
         if change <= params.tol {
             return Ok(finish(geo, &coef, grid, t, r1, c1, k, change, clock));
+        }
+        if change < best {
+            (best, best_k) = (change, k);
+            best_r.clone_from(&r1);
+            best_c.clone_from(&c1);
+        } else if k - best_k >= STALL_SWEEPS {
+            if best <= ROUNDING_FLOOR {
+                return Ok(finish(geo, &coef, grid, t, best_r, best_c, k, best, clock));
+            }
+            return Err(Error::not_converged(
+                METHOD,
+                Reached::Residual {
+                    value: best,
+                    sweeps: k,
+                },
+            ));
         }
         if params.depth > 0 {
             let len = m * nt;
@@ -269,11 +294,20 @@ pub fn solve_on(
     Err(Error::not_converged(
         METHOD,
         Reached::Residual {
-            value: f64::NAN,
+            value: best,
             sweeps: params.max_sweeps,
         },
     ))
 }
+
+/// Sweeps without a new smallest change after which the iteration stops: at its best iterate
+/// if that change is at most [`ROUNDING_FLOOR`], else with [`Error::NotConverged`] naming it.
+pub const STALL_SWEEPS: usize = 20;
+
+/// The largest smallest change accepted when rounding keeps the iteration from `tol`: a tenth
+/// of the log grids' own error (~1e-6 in S_n), so accepting it moves no digit the grids can
+/// vouch for.
+pub const ROUNDING_FLOOR: f64 = 1e-7;
 
 #[allow(clippy::too_many_arguments)]
 fn finish(

@@ -8,7 +8,8 @@
 /// N = 12, ε = 0.06 (N ≤ 16) and 0.04 at g < 1 keep the acceptance near one half (0.53 and 0.52
 /// at g = 0.01 in short runs); τ_int of S_1 stays a few tens of proposals there, so the same
 /// 100,000 proposals still give errors of a few tenths of a per cent. At N = 64 (four times the
-/// coordinates of N = 32) ε is 0.025 at g < 1 and 0.25 at g ≥ 1, by the MALA rule ε ∝ d^(−1/3).
+/// coordinates of N = 32) ε = 0.025 at g < 1 (acceptance 0.62 at g = 0.01 in a short run; 0.035
+/// gave 0.44); ε = 0.4 at g ≥ 1 still gives 0.80.
 pub fn sample_protocol(g: f64, n: usize, scale: u64) -> (f64, u64) {
     let eps = match (n, g >= 1.0) {
         (4, false) => 0.25,
@@ -19,8 +20,7 @@ pub fn sample_protocol(g: f64, n: usize, scale: u64) -> (f64, u64) {
         (_, false) => 0.025,
         (4, true) => 1.0,
         (8, true) => 0.6,
-        (..=32, true) => 0.4,
-        _ => 0.25,
+        _ => 0.4,
     };
     let steps = match n {
         4 => 400_000,

@@ -33,6 +33,24 @@ fn pct(x: f64) -> String {
     format!("{:+.2}", 100.0 * x)
 }
 
+/// The dynamic closure's table cell and CSV fields for a miss and its error `d`: empty without
+/// `--dynamic`, a dash and two empty fields where the closure failed; in bold for `bold`.
+fn dynamic_cells(with_dynamic: bool, d: Option<(f64, f64)>, bold: bool) -> (String, String) {
+    let star = if bold { "**" } else { "" };
+    match (with_dynamic, d) {
+        (false, _) => (String::new(), String::new()),
+        (true, None) => (" — |".into(), ",,".into()),
+        (true, Some((m, e))) => (
+            format!(
+                " {star}{} ± {}{star} |",
+                pct(m),
+                pct(e).trim_start_matches('+')
+            ),
+            format!(",{m},{e}"),
+        ),
+    }
+}
+
 /// The value after `flag`, parsed as a comma-separated list (exit 2 on a bad one).
 fn list<T: std::str::FromStr + Clone>(args: &[String], flag: &str, default: &[T]) -> Vec<T> {
     let Some(i) = args.iter().position(|a| a == flag) else {
@@ -169,17 +187,7 @@ fn main() {
                     let db = c.bands.iter().find(|x| x.n_lo == b.n_lo).unwrap();
                     (db.screened.unwrap(), db.screened_err.unwrap())
                 });
-                let none = if with_dynamic {
-                    (" — |".to_string(), ",,".to_string())
-                } else {
-                    (String::new(), String::new())
-                };
-                let (d_cell, d_csv) = d.map_or(none, |(m, e)| {
-                    (
-                        format!(" {} ± {} |", pct(m), pct(e).trim_start_matches('+')),
-                        format!(",{m},{e}"),
-                    )
-                });
+                let (d_cell, d_csv) = dynamic_cells(with_dynamic, d, false);
                 println!(
                     "| {g} | {n} | {:.2}–{:.2} | {} | {:.3e} | {} ± {} | {} ± {} |{d_cell}",
                     b.n_lo,
@@ -198,17 +206,7 @@ fn main() {
             }
             if let (Some(f), Some(s)) = (check.first_order_all, check.screened_all) {
                 let d = dyn_check.as_ref().and_then(|c| c.screened_all);
-                let none = if with_dynamic {
-                    (" — |".to_string(), ",,".to_string())
-                } else {
-                    (String::new(), String::new())
-                };
-                let (d_cell, d_csv) = d.map_or(none, |(m, e)| {
-                    (
-                        format!(" **{} ± {}** |", pct(m), pct(e).trim_start_matches('+')),
-                        format!(",{m},{e}"),
-                    )
-                });
+                let (d_cell, d_csv) = dynamic_cells(with_dynamic, d, true);
                 println!(
                     "| {g} | {n} | **all \\|n\\| ≥ 2** | | | **{} ± {}** | **{} ± {}** |{d_cell}",
                     pct(f.0),

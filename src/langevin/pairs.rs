@@ -6,10 +6,11 @@
 //! 2B_k = −i(Z_k − conj Z_{M−k}) at the same two places.
 //!
 //! Each value read is one add or subtract away from where it is written, so these loops cost
-//! what their loads and stores cost. The scalar versions (f64, and f32 off x86_64) move one
-//! number an instruction; for f32 on x86_64 one pair A_k, B_k is a single 128-bit register, so
-//! the SSE2 versions (part of every x86_64 processor) move four, with the same adds and
-//! subtracts and therefore the same bits.
+//! what their loads and stores cost. The scalar versions (the baseline build, and f32 off
+//! x86_64) move one number an instruction; on x86_64 one pair A_k, B_k is a single 128-bit
+//! register in f32, so the SSE2 versions (part of every x86_64 processor) move four, and a
+//! single 256-bit register in f64, so the AVX2 versions (the AVX2 build only) move four, with
+//! the same adds and subtracts and therefore the same bits.
 
 use rustfft::num_complex::Complex;
 use rustfft::FftNum;
@@ -105,9 +106,9 @@ impl SpectralFloat for f32 {
 }
 
 /// Whether [`super::cubic::Cubic`] evaluates in its AVX2 build: on a processor with AVX2, in
-/// either precision (f64 gains 5-8 % a step at N = 20, f32 about a third of its time around the
-/// transforms; the bits are the same, `cubic::build_tests`). An AVX-512 build gained nothing
-/// more on a Zen 5 (within 2 %), so there is none.
+/// either precision (an f64 step at N = 20 takes ~9 % less time, f32 about a third less around
+/// the transforms; the bits are the same, `cubic::tests::build_tests`). An AVX-512 build gained
+/// nothing more on a Zen 5 (within 2 %), so there is none.
 pub(crate) fn avx2_for() -> bool {
     #[cfg(target_arch = "x86_64")]
     {

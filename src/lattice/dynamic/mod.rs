@@ -393,7 +393,8 @@ fn rate_range(start: &[f64]) -> (f64, f64) {
 
 /// Bytes a dynamic solve of half-width N needs at the default grid density: the FFT sums, the
 /// sweep's workspace, the grid's matrices for a grid of [`estimated_nodes`] and the Anderson
-/// history at the default depth (two vectors of (R, C) per stored step).
+/// history at the default depth (two vectors of (R, C) per stored step), beside four (R, C)
+/// of the iteration and the best iterate kept for a stall at rounding.
 pub fn memory_bytes(n: usize) -> u128 {
     let side = (2 * n + 1) as u128;
     let (m, mm) = (side * side, (4 * n as u128 + 1).pow(2));
@@ -402,7 +403,7 @@ pub fn memory_bytes(n: usize) -> u128 {
     sums::fft_sums_bytes(n)
         + sweep::workspace_bytes(m as usize, mm as usize, k as usize, k as usize)
         + 24 * k * k
-        + 8 * 2 * m * k * (2 * depth + 4)
+        + 8 * 2 * m * k * (2 * depth + 5)
 }
 
 /// An upper estimate of the nodes per grid at half-width N: rates spanning at most

@@ -11,23 +11,27 @@
 //! (`[k_y][k_x]`, only the columns that can be nonzero), so the complex transforms along k_x run
 //! on contiguous memory with no transposes between passes, and the three derivatives of a pass
 //! are transformed in one rustfft call. Along k_y two real grid rows travel as one complex row
-//! (row x in the real part, row x + 1 in the imaginary part; their half spectra A, B enter as
-//! z_k = A_k + iB_k and z_{M−k} = conj A_k + i conj B_k), so every transform is a complex one
-//! that rustfft's AVX code does, with no real-to-complex pre- and post-processing: realfft's
-//! scalar twiddle passes were a third of the f32 time. The real-space work is fused into that
-//! row pass: for each pair of rows the three derivatives are brought to real space, the product
-//! (P, or the bracket [ξ, Φ]) is formed while the rows are in L1 and transformed back at once,
-//! so no real-space field but ξ's three derivatives is ever stored.
+//! (row x in the real part, row x + M/2 in the imaginary part), so every transform is a complex
+//! one with no real-to-complex pre- and post-processing, and L such row pairs are transformed at
+//! once, one per SIMD lane, by our own transform (`lanes.rs`; `cubic_rows.rs` packs, multiplies
+//! and unpacks them): rustfft spent a third of its instructions at M = 84 moving one
+//! sequence's values between lanes. The real-space work is fused into that row pass: for each
+//! group of row pairs the three derivatives are brought to real space, the product (P, or the
+//! bracket [ξ, Φ]) is formed while the rows are in L1 and transformed back at once, so no
+//! real-space field but ξ's three derivatives is ever stored.
 //!
-//! The transforms and products run in the precision `T` (f64, or f32 where rustfft's AVX code
-//! does twice the lanes per instruction); the field and the result are f64 either way. The code
-//! around the transforms is compiled a second time for AVX2 and used where the processor has
-//! it, so that it too does twice the lanes of the baseline x86-64 build (same bits: Rust neither
-//! fuses nor reorders floating-point operations); the row-pair kernels are SSE2 in f32
-//! (`pairs.rs`).
+//! The transforms and products run in the precision `T` (f64, or f32 with twice the lanes per
+//! instruction); the field and the result are f64 either way. The code around the transforms
+//! along k_x is compiled three times, for baseline x86-64, AVX2 and AVX-512, and the widest the
+//! processor has is used (`float.rs`); all three give the same bits (Rust neither fuses nor
+//! reorders floating-point operations, and the row transforms' lanes are independent), so a
+//! seeded run's rows do not depend on the processor. The transforms along k_x are rustfft's,
+//! which picks its own kernels.
 
-use super::pairs::avx2_for;
-pub use super::pairs::SpectralFloat;
+pub use super::float::SpectralFloat;
+use super::float::{build_for, Build};
+use super::lanes::{self, blocks, lanes_of, Block, LanePlan};
+use super::vector::Vector;
 use crate::modes::{cross, ModeSet};
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
@@ -88,16 +92,20 @@ pub struct Cubic<T: SpectralFloat = f64> {
     cols: Vec<Complex<T>>,
     /// The product's spectrum being assembled column by column.
     acc: Vec<Complex<T>>,
-    /// ξ_xx, ξ_yy, ξ_xy on the real grid, rows paired (row 2p + 1 in the imaginary parts of
-    /// complex row p).
-    real: [Vec<Complex<T>>; 3],
-    /// Three packed rows (Φ's derivatives in pass 2; the product in slot 0).
-    rows: [Vec<Complex<T>>; 3],
+    /// The transform along k_y, L row pairs at a time (`cubic_rows`).
+    plan_rows: LanePlan<T>,
+    /// ξ_xx, ξ_yy, ξ_xy on the real grid, group by group of row pairs (M values of L lanes per
+    /// group; lane l of group g is the complex row x + i·(x + M/2), x = gL + l).
+    real: [Vec<Block>; 3],
+    /// One group's Φ_xx, Φ_yy, Φ_xy on the real grid (pass 2).
+    phi_rows: [Vec<Block>; 3],
+    /// One group's product, and the scratch of the row transforms.
+    work_rows: Vec<Block>,
+    scratch_rows: Vec<Block>,
     scratch_c: Vec<Complex<T>>,
-    /// Whether the evaluation runs compiled for AVX2: when the processor has it. The build
-    /// targets baseline x86-64, whose 128-bit registers hold half the lanes that rustfft's AVX
-    /// code uses.
-    avx2: bool,
+    /// The instruction set the evaluation is compiled for: the widest the processor has
+    /// (`float::build_for`). Every build gives the same bits.
+    build: Build,
 }
 
 impl<T: SpectralFloat> std::fmt::Debug for Cubic<T> {
@@ -184,6 +192,9 @@ impl<T: SpectralFloat> Cubic<T> {
         let sc = cf
             .get_inplace_scratch_len()
             .max(ci.get_inplace_scratch_len());
+        let groups = (m / 2).div_ceil(lanes_of::<T>());
+        // The last group's spare lanes read up to 2L values past the last column.
+        let pad = 2 * lanes_of::<T>();
         Cubic {
             n,
             m,
@@ -197,16 +208,15 @@ impl<T: SpectralFloat> Cubic<T> {
             inv_k4,
             xs: vec![zero; (n as usize + 1) * m],
             phi: vec![zero; len],
-            cols: vec![zero; 3 * len],
+            cols: vec![zero; 3 * len + pad],
             acc: vec![zero; len],
-            real: [
-                vec![zero; m / 2 * m],
-                vec![zero; m / 2 * m],
-                vec![zero; m / 2 * m],
-            ],
-            rows: [vec![zero; m], vec![zero; m], vec![zero; m]],
+            plan_rows: LanePlan::new(m),
+            real: [blocks(groups * m), blocks(groups * m), blocks(groups * m)],
+            phi_rows: [blocks(m), blocks(m), blocks(m)],
+            work_rows: blocks(m),
+            scratch_rows: blocks(m),
             scratch_c: vec![zero; sc],
-            avx2: avx2_for(),
+            build: build_for(),
         }
     }
 
@@ -236,11 +246,6 @@ impl<T: SpectralFloat> Cubic<T> {
     /// calls the `_inline` bodies of the steps of a pass, so that they are compiled for AVX2;
     /// the baseline build leaves inlining to the compiler (forcing it there made the f64
     /// evaluation 3 % longer by instruction count).
-    fn derivatives_along_x(&mut self, from_phi: bool, kc: usize) {
-        self.derivatives_inline(from_phi, kc)
-    }
-
-    /// [`Self::derivatives_along_x`], inlined.
     #[inline(always)]
     fn derivatives_inline(&mut self, from_phi: bool, kc: usize) {
         let len = self.fac[0].len();
@@ -270,61 +275,42 @@ impl<T: SpectralFloat> Cubic<T> {
         }
     }
 
-    /// Rows 2p and 2p + 1 of derivative `d` to real space, as one complex row (into row p of
-    /// `self.real[d]` if `keep`, else into `self.rows[d]`), from the k_x-transformed columns
-    /// 0..kc of `self.cols`.
-    #[inline]
-    fn pair_to_real(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
-        self.pair_to_real_inline::<false>(d, p, kc, keep)
-    }
-
-    /// [`Self::pair_to_real`], inlined; `AVX2`: in the AVX2 build, with its row-pair kernels.
-    #[inline(always)]
-    fn pair_to_real_inline<const AVX2: bool>(&mut self, d: usize, p: usize, kc: usize, keep: bool) {
-        let (m, len) = (self.m, self.fac[0].len());
-        let x = 2 * p;
-        let base = &self.cols[d * len..];
-        let dst = if keep {
-            &mut self.real[d][p * m..(p + 1) * m]
-        } else {
-            &mut self.rows[d][..]
-        };
-        if AVX2 {
-            // SAFETY: the AVX2 build runs only when the processor was found to have AVX2.
-            unsafe { T::pack_pair_avx2(&base[x..kc * m], m, kc, dst) };
-        } else {
-            T::pack_pair(&base[x..kc * m], m, kc, dst);
-        }
-        self.ci.process_with_scratch(dst, &mut self.scratch_c);
-    }
-
-    /// Real rows 2p, 2p + 1 packed in `self.rows[0]` to their spectra along k_y, columns 0..kc,
-    /// into `self.acc` (each times 2: A_k = (Z_k + conj Z_{M−k})/2, B_k = (Z_k − conj
-    /// Z_{M−k})/2i; the normalisations absorb the ½).
-    #[inline]
-    fn pair_to_spectrum(&mut self, p: usize, kc: usize) {
-        self.pair_to_spectrum_inline::<false>(p, kc)
-    }
-
-    /// [`Self::pair_to_spectrum`], inlined; `AVX2` as for [`Self::pair_to_real_inline`].
-    #[inline(always)]
-    fn pair_to_spectrum_inline<const AVX2: bool>(&mut self, p: usize, kc: usize) {
-        let m = self.m;
-        let x = 2 * p;
-        self.cf
-            .process_with_scratch(&mut self.rows[0], &mut self.scratch_c);
-        if AVX2 {
-            // SAFETY: the AVX2 build runs only when the processor was found to have AVX2.
-            unsafe { T::unpack_pair_avx2(&self.rows[0], m, kc, &mut self.acc[x..]) };
-        } else {
-            T::unpack_pair(&self.rows[0], m, kc, &mut self.acc[x..]);
-        }
-    }
-
     /// The eight pruned transforms of one [`Self::eval`] and nothing else (no derivatives, no
     /// products, no conversions) on whatever the buffers hold: the floor the cubic term and a
     /// step are measured against in benches/langevin.rs.
     pub fn transforms_only(&mut self) {
+        match lanes_of::<T>() {
+            16 => self.transforms_only_build::<16>(),
+            _ => self.transforms_only_build::<8>(),
+        }
+    }
+
+    fn transforms_only_build<const L: usize>(&mut self) {
+        #[cfg(target_arch = "x86_64")]
+        match self.build {
+            // SAFETY: `build` names an instruction set the processor was found to have.
+            Build::Avx512 => return unsafe { self.transforms_only_avx512::<L>() },
+            // SAFETY: as above.
+            Build::Avx2 => return unsafe { self.transforms_only_avx2::<L>() },
+            Build::Baseline => {}
+        }
+        self.transforms_only_in::<T::Base, L>()
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn transforms_only_avx2<const L: usize>(&mut self) {
+        self.transforms_only_in::<T::Avx2, L>()
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    fn transforms_only_avx512<const L: usize>(&mut self) {
+        self.transforms_only_in::<T::Avx512, L>()
+    }
+
+    #[inline(always)]
+    fn transforms_only_in<V: Vector<T = T>, const L: usize>(&mut self) {
         let n = self.n as usize;
         let m = self.m;
         let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
@@ -336,13 +322,19 @@ impl<T: SpectralFloat> Cubic<T> {
                     &mut self.scratch_c,
                 );
             }
-            for _ in 0..m / 2 {
-                for d in 0..3 {
-                    self.ci
-                        .process_with_scratch(&mut self.rows[d], &mut self.scratch_c);
+            for _ in 0..self.groups() {
+                for _ in 0..3 {
+                    let mut bufs = [
+                        &mut lanes::view_mut::<T, L>(&mut self.work_rows)[..m],
+                        &mut lanes::view_mut::<T, L>(&mut self.scratch_rows)[..m],
+                    ];
+                    self.plan_rows.process::<V, L, true>(&mut bufs);
                 }
-                self.cf
-                    .process_with_scratch(&mut self.rows[0], &mut self.scratch_c);
+                let mut bufs = [
+                    &mut lanes::view_mut::<T, L>(&mut self.work_rows)[..m],
+                    &mut lanes::view_mut::<T, L>(&mut self.scratch_rows)[..m],
+                ];
+                self.plan_rows.process::<V, L, false>(&mut bufs);
             }
             self.cf
                 .process_with_scratch(&mut self.acc[..kout * m], &mut self.scratch_c);
@@ -365,70 +357,62 @@ impl<T: SpectralFloat> Cubic<T> {
         self.dispatch(xi, out, true)
     }
 
-    /// [`Self::evaluate`] in the AVX2 build when [`Self::avx2`] says so. Only the width of the
-    /// compiled loops differs: Rust neither fuses a multiply and an add nor reorders sums, so
-    /// both builds give the same bits.
+    /// [`Self::evaluate`] with the lanes of the precision, in the build [`Self::build`] names.
+    /// Only the width of the compiled loops differs: Rust neither fuses a multiply and an add
+    /// nor reorders sums, so every build gives the same bits.
     fn dispatch(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            // SAFETY: `avx2` is set only when the processor was found to have AVX2.
-            return unsafe { self.evaluate_avx2(xi, out, energy) };
+        match lanes_of::<T>() {
+            16 => self.dispatch_in::<16>(xi, out, energy),
+            _ => self.dispatch_in::<8>(xi, out, energy),
         }
-        self.evaluate::<false>(xi, out, energy)
+    }
+
+    fn dispatch_in<const L: usize>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        match self.build {
+            // SAFETY: `build` names an instruction set the processor was found to have.
+            Build::Avx512 => return unsafe { self.evaluate_avx512::<L>(xi, out, energy) },
+            // SAFETY: as above.
+            Build::Avx2 => return unsafe { self.evaluate_avx2::<L>(xi, out, energy) },
+            Build::Baseline => {}
+        }
+        self.evaluate::<T::Base, L>(xi, out, energy)
     }
 
     /// [`Self::evaluate`] compiled for AVX2 (everything it inlines, i.e. all but the
-    /// transforms, which rustfft dispatches itself).
+    /// transforms along k_x, which rustfft dispatches itself).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn evaluate_avx2(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
-        self.evaluate::<true>(xi, out, energy)
+    fn evaluate_avx2<const L: usize>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+        self.evaluate::<T::Avx2, L>(xi, out, energy)
+    }
+
+    /// [`Self::evaluate`] compiled for AVX-512: a value of L lanes is one register.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    fn evaluate_avx512<const L: usize>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+        self.evaluate::<T::Avx512, L>(xi, out, energy)
     }
 
     /// The body of [`Cubic::eval`]; with `energy`, E₄ is summed while Φ is formed (else 0).
-    /// `INLINE`: the steps of each pass inlined (the AVX2 build) or called.
+    /// V, L: the registers and lanes of the row transforms, L = [`lanes_of`]`::<T>()`.
     #[inline(always)]
-    fn evaluate<const INLINE: bool>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+    fn evaluate<V: Vector<T = T>, const L: usize>(
+        &mut self,
+        xi: &[C],
+        out: &mut [C],
+        energy: bool,
+    ) -> f64 {
         let n = self.n as usize;
         let m = self.m;
         let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
         for &(h, c) in &self.inputs {
             self.xs[c] = Complex::new(T::of(xi[h].re), T::of(xi[h].im));
         }
-        let two = T::of(2.0);
-        // Pass 1: ξ_xx, ξ_yy, ξ_xy to real space two rows at a time, kept; P = 2(ξ_xx ξ_yy −
-        // ξ_xy²) of the rows formed and transformed along k_y at once.
-        if INLINE {
-            self.derivatives_inline(false, k1);
-        } else {
-            self.derivatives_along_x(false, k1);
-        }
-        for p in 0..m / 2 {
-            for d in 0..3 {
-                if INLINE {
-                    self.pair_to_real_inline::<true>(d, p, k1, true);
-                } else {
-                    self.pair_to_real(d, p, k1, true);
-                }
-            }
-            let row = p * m..(p + 1) * m;
-            let (a, b, c) = (
-                &self.real[0][row.clone()],
-                &self.real[1][row.clone()],
-                &self.real[2][row],
-            );
-            for (((o, a), b), c) in self.rows[0].iter_mut().zip(a).zip(b).zip(c) {
-                *o = Complex::new(
-                    two * (a.re * b.re - c.re * c.re),
-                    two * (a.im * b.im - c.im * c.im),
-                );
-            }
-            if INLINE {
-                self.pair_to_spectrum_inline::<true>(p, k2);
-            } else {
-                self.pair_to_spectrum(p, k2);
-            }
-        }
+        // Pass 1: ξ_xx, ξ_yy, ξ_xy to real space, kept; P = 2(ξ_xx ξ_yy − ξ_xy²) formed and
+        // transformed along k_y group by group of row pairs, then along k_x.
+        self.derivatives_inline(false, k1);
+        self.rows_pass1::<V, L>(k1, k2);
         // Φ = P̂/(M²|k|⁴) on |k_x|, k_y ≤ 2N.
         self.cf
             .process_with_scratch(&mut self.acc[..k2 * m], &mut self.scratch_c);
@@ -453,41 +437,10 @@ impl<T: SpectralFloat> Cubic<T> {
                 *p = a * *w;
             }
         }
-        // Pass 2: Φ's derivatives two rows at a time, the bracket [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx
-        // − 2 ξ_xy Φ_xy of the rows, transformed along k_y at once.
-        if INLINE {
-            self.derivatives_inline(true, k2);
-        } else {
-            self.derivatives_along_x(true, k2);
-        }
-        for p in 0..m / 2 {
-            for d in 0..3 {
-                if INLINE {
-                    self.pair_to_real_inline::<true>(d, p, k2, false);
-                } else {
-                    self.pair_to_real(d, p, k2, false);
-                }
-            }
-            let row = p * m..(p + 1) * m;
-            let (xx, yy, xy) = (
-                &self.real[0][row.clone()],
-                &self.real[1][row.clone()],
-                &self.real[2][row],
-            );
-            let [pxx, pyy, pxy] = &mut self.rows;
-            for i in 0..m {
-                let (a, b, c) = (pxx[i], pyy[i], pxy[i]);
-                pxx[i] = Complex::new(
-                    xx[i].re * b.re + yy[i].re * a.re - two * xy[i].re * c.re,
-                    xx[i].im * b.im + yy[i].im * a.im - two * xy[i].im * c.im,
-                );
-            }
-            if INLINE {
-                self.pair_to_spectrum_inline::<true>(p, k1);
-            } else {
-                self.pair_to_spectrum(p, k1);
-            }
-        }
+        // Pass 2: Φ's derivatives to real space, the bracket [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx −
+        // 2 ξ_xy Φ_xy with pass 1's rows, transformed back along k_y, then along k_x.
+        self.derivatives_inline(true, k2);
+        self.rows_pass2::<V, L>(k2, k1);
         self.cf
             .process_with_scratch(&mut self.acc[..k1 * m], &mut self.scratch_c);
         // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
@@ -558,6 +511,8 @@ pub fn quartic_sum(modes: &ModeSet, xi: &dyn Fn(i64, i64) -> C) -> f64 {
     s.re / 8.0
 }
 
+#[path = "cubic_rows.rs"]
+mod rows;
 #[cfg(test)]
 #[path = "cubic_tests.rs"]
 mod tests;

@@ -4,8 +4,10 @@ mod build_tests {
     use super::super::*;
     use crate::langevin::rng::Rng;
 
-    /// N(ξ) of a random ξ in the baseline build and in the AVX2 build (where the processor has
-    /// it): the same bits, in both precisions.
+    use crate::langevin::float::Build;
+
+    /// N(ξ) of a random ξ in the baseline build and in every wider build the processor has
+    /// (AVX2, AVX-512): the same bits, in both precisions.
     fn same_bits<T: SpectralFloat>() {
         for (kind, n) in [
             (crate::modes::ModeKind::Square, 5),
@@ -18,28 +20,31 @@ mod build_tests {
             for &(h, _, _) in cubic.half_modes() {
                 xi[h] = C::new(rng.normal(), rng.normal());
             }
-            let (mut a, mut b) = (xi.clone(), xi.clone());
-            let ea = cubic.eval_with_energy(&xi, &mut a);
-            let was = cubic.avx2;
-            cubic.avx2 = false;
-            let eb = cubic.eval_with_energy(&xi, &mut b);
-            assert!(a.iter().any(|v| v.norm() > 0.0));
-            assert_eq!(
-                ea.to_bits(),
-                eb.to_bits(),
-                "{kind:?} N = {n}: energy (AVX2 {was})"
-            );
-            for (i, (x, y)) in a.iter().zip(&b).enumerate() {
-                assert!(
-                    x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits(),
-                    "{kind:?} N = {n}, entry {i}: {x} against {y} (AVX2 {was})"
+            let mut base = xi.clone();
+            cubic.build = Build::Baseline;
+            let e_base = cubic.eval_with_energy(&xi, &mut base);
+            assert!(base.iter().any(|v| v.norm() > 0.0));
+            for build in Build::available() {
+                cubic.build = build;
+                let mut a = xi.clone();
+                let ea = cubic.eval_with_energy(&xi, &mut a);
+                assert_eq!(
+                    ea.to_bits(),
+                    e_base.to_bits(),
+                    "{kind:?} N = {n}: energy ({build:?})"
                 );
+                for (i, (x, y)) in a.iter().zip(&base).enumerate() {
+                    assert!(
+                        x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits(),
+                        "{kind:?} N = {n}, entry {i}: {x} against {y} ({build:?})"
+                    );
+                }
             }
         }
     }
 
     #[test]
-    fn the_avx2_build_gives_the_baseline_bits() {
+    fn every_build_gives_the_baseline_bits() {
         same_bits::<f64>();
         same_bits::<f32>();
     }

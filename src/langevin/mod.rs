@@ -32,13 +32,16 @@ pub mod config;
 pub mod correlator;
 pub mod cubic;
 pub mod ensemble;
+mod float;
+mod lanes;
 pub mod mala;
-mod pairs;
 pub mod rng;
 pub mod rock;
 pub mod stats;
 pub mod stepper;
 pub mod validate;
+#[doc(hidden)]
+pub mod vector;
 
 pub use checkpoint::{merge, Checkpoint, RunState};
 pub use config::{Integrator, Precision, SimConfig};

@@ -187,6 +187,10 @@ pub struct MultiTau {
     carry_a: Vec<C>,
     #[serde(skip)]
     carry_b: Vec<C>,
+    #[serde(skip)]
+    next_a: Vec<C>,
+    #[serde(skip)]
+    next_b: Vec<C>,
 }
 
 impl MultiTau {
@@ -202,6 +206,8 @@ impl MultiTau {
             levels: vec![Level::new(p, modes)],
             carry_a: Vec::new(),
             carry_b: Vec::new(),
+            next_a: Vec::new(),
+            next_b: Vec::new(),
         }
     }
 
@@ -299,31 +305,48 @@ impl MultiTau {
     /// autocorrelation pass the same slice twice.
     pub fn push(&mut self, a: &[C], b: &[C]) {
         debug_assert!(a.len() == self.modes && b.len() == self.modes);
-        self.carry_a.clear();
-        self.carry_a.extend_from_slice(a);
-        self.carry_b.clear();
-        self.carry_b.extend_from_slice(b);
+        // Level 0 reads the sample where it is; a pair mean passed down is written to the
+        // carry, and each level reads the carry its upper neighbour wrote and writes the other.
+        let mut passed = add_to_level(
+            &mut self.levels[0],
+            self.p,
+            0,
+            a,
+            b,
+            &mut self.carry_a,
+            &mut self.carry_b,
+        );
         let mut l = 0;
-        loop {
-            let lo = if l == 0 { 0 } else { self.p / 2 };
-            let passed = add_to_level(
-                &mut self.levels[l],
-                self.p,
-                lo,
-                &mut self.carry_a,
-                &mut self.carry_b,
-            );
-            if !passed || l + 1 >= MAX_LEVELS {
-                // Scratch, not state: a resumed correlator must compare equal.
-                self.carry_a.clear();
-                self.carry_b.clear();
-                break;
-            }
+        let (mut from_a, mut from_b) = (
+            std::mem::take(&mut self.carry_a),
+            std::mem::take(&mut self.carry_b),
+        );
+        let (mut to_a, mut to_b) = (
+            std::mem::take(&mut self.next_a),
+            std::mem::take(&mut self.next_b),
+        );
+        while passed && l + 1 < MAX_LEVELS {
             l += 1;
             if l == self.levels.len() {
                 self.levels.push(Level::new(self.p, self.modes));
             }
+            passed = add_to_level(
+                &mut self.levels[l],
+                self.p,
+                self.p / 2,
+                &from_a,
+                &from_b,
+                &mut to_a,
+                &mut to_b,
+            );
+            std::mem::swap(&mut from_a, &mut to_a);
+            std::mem::swap(&mut from_b, &mut to_b);
         }
+        // Scratch, not state: a resumed correlator must compare equal.
+        for v in [&mut from_a, &mut from_b, &mut to_a, &mut to_b] {
+            v.clear();
+        }
+        (self.carry_a, self.carry_b, self.next_a, self.next_b) = (from_a, from_b, to_a, to_b);
     }
 
     /// Add every pending value's lag products now (the sums are then complete; what is read
@@ -385,8 +408,16 @@ impl MultiTau {
 }
 
 /// Push (a, b) into one level (its lag products wait for the block, [`BLOCK`]); if a pair mean
-/// is completed, leave it in (a, b) and return true.
-fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) -> bool {
+/// is completed, write it to (next_a, next_b) and return true.
+fn add_to_level(
+    lev: &mut Level,
+    p: usize,
+    lo: usize,
+    a: &[C],
+    b: &[C],
+    next_a: &mut Vec<C>,
+    next_b: &mut Vec<C>,
+) -> bool {
     let modes = a.len();
     lev.pend_are.extend(a.iter().map(|v| v.re));
     lev.pend_aim.extend(a.iter().map(|v| v.im));
@@ -402,10 +433,12 @@ fn add_to_level(lev: &mut Level, p: usize, lo: usize, a: &mut [C], b: &mut [C]) 
         lev.acc_n = 1;
         false
     } else {
-        for (m, (u, v)) in a.iter_mut().zip(b.iter_mut()).enumerate() {
+        next_a.clear();
+        next_b.clear();
+        for (m, (u, v)) in a.iter().zip(b.iter()).enumerate() {
             let w = &lev.acc[4 * m..4 * m + 4];
-            *u = C::new((w[0] + u.re) * 0.5, (w[1] + u.im) * 0.5);
-            *v = C::new((w[2] + v.re) * 0.5, (w[3] + v.im) * 0.5);
+            next_a.push(C::new((w[0] + u.re) * 0.5, (w[1] + u.im) * 0.5));
+            next_b.push(C::new((w[2] + v.re) * 0.5, (w[3] + v.im) * 0.5));
         }
         lev.acc_n = 0;
         true

@@ -242,10 +242,8 @@ impl<T: SpectralFloat> Cubic<T> {
     }
 
     /// The three derivatives −k_a k_b·`src` of a column-layout spectrum with `kc` columns into
-    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call. The AVX2 build
-    /// calls the `_inline` bodies of the steps of a pass, so that they are compiled for AVX2;
-    /// the baseline build leaves inlining to the compiler (forcing it there made the f64
-    /// evaluation 3 % longer by instruction count).
+    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call; inlined into each
+    /// build of the evaluation, so that it is compiled for that build's instruction set.
     #[inline(always)]
     fn derivatives_inline(&mut self, from_phi: bool, kc: usize) {
         let len = self.fac[0].len();

@@ -2,7 +2,7 @@
 //! (16 f32 or 8 f64 lanes) as one AVX-512 register, two AVX2 ones or four SSE2 ones, with the
 //! same lane-wise add, subtract and multiply in each, so every build gives the same bits.
 //! Written with the intrinsics rather than left to the compiler's vectoriser, which split the
-//! butterflies' temporaries into scalars and shuffled them back (a transform ran 3–5× slower).
+//! butterflies' temporaries into scalars and shuffled them back (a transform ran 3.6–6× slower).
 
 use super::float::SpectralFloat;
 

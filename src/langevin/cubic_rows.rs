@@ -6,37 +6,10 @@
 //! be partly empty: its spare lanes read whatever follows (the column buffer is padded for it),
 //! are transformed and multiplied like the others, and are never written back.
 
-use super::lanes::{view, view_mut, Z};
+use super::lanes::{view, view_mut, Cx, LanePlan, Z};
 use super::{Cubic, SpectralFloat};
 use crate::langevin::vector::Vector;
 use rustfft::num_complex::Complex;
-
-/// Real and imaginary parts of L lanes in registers.
-#[derive(Clone, Copy)]
-struct Cx<V> {
-    re: V,
-    im: V,
-}
-
-#[inline(always)]
-fn load<V: Vector, const L: usize>(z: &Z<V::T, L>) -> Cx<V> {
-    // SAFETY: a Z is 2 × 64 bytes; the build that runs this has V's instruction set.
-    unsafe {
-        Cx {
-            re: V::load(z.re.as_ptr()),
-            im: V::load(z.im.as_ptr()),
-        }
-    }
-}
-
-#[inline(always)]
-fn store<V: Vector, const L: usize>(c: Cx<V>, z: &mut Z<V::T, L>) {
-    // SAFETY: as for load.
-    unsafe {
-        c.re.store(z.re.as_mut_ptr());
-        c.im.store(z.im.as_mut_ptr());
-    }
-}
 
 /// L complex numbers from `src[at..at + L]` as real and imaginary parts.
 #[inline(always)]
@@ -63,7 +36,7 @@ fn pack<V: Vector, const L: usize>(
         let a = load_run::<V>(src, k * m + x0, L);
         let b = load_run::<V>(src, k * m + m / 2 + x0, L);
         if k == 0 {
-            store(Cx { re: a.re, im: b.re }, &mut dst[0]);
+            Cx { re: a.re, im: b.re }.store(&mut dst[0]);
         } else {
             let up = Cx {
                 re: a.re.sub(b.im),
@@ -73,13 +46,13 @@ fn pack<V: Vector, const L: usize>(
                 re: a.re.add(b.im),
                 im: b.re.sub(a.im),
             };
-            store(up, &mut dst[k]);
-            store(down, &mut dst[m - k]);
+            up.store(&mut dst[k]);
+            down.store(&mut dst[m - k]);
         }
     }
     let zero = V::splat(V::T::of(0.0));
     for v in &mut dst[kc..=m - kc] {
-        store(Cx { re: zero, im: zero }, v);
+        Cx { re: zero, im: zero }.store(v);
     }
 }
 
@@ -119,7 +92,7 @@ fn unpack<V: Vector, const L: usize>(
     let x0 = g * L;
     let zero = V::splat(V::T::of(0.0));
     for k in 0..kc {
-        let (zk, zm) = (load::<V, L>(&z[k]), load::<V, L>(&z[(m - k) % m]));
+        let (zk, zm) = (Cx::<V>::load(&z[k]), Cx::<V>::load(&z[(m - k) % m]));
         let a = Cx {
             re: zk.re.add(zm.re),
             im: zk.im.sub(zm.im),
@@ -131,6 +104,47 @@ fn unpack<V: Vector, const L: usize>(
         store_run::<V, L>(a, dst, k * m + x0, pairs);
         store_run::<V, L>(b, dst, k * m + m / 2 + x0, pairs);
     }
+}
+
+/// Derivative spectrum `src` (column layout) of row pair group `g` to real space in `dst`: packed
+/// into the buffer the plan reads first, transformed back along k_y (the result in `dst`).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn to_real<V: Vector, const L: usize>(
+    plan: &LanePlan<V::T>,
+    src: &[Complex<V::T>],
+    m: usize,
+    kc: usize,
+    g: usize,
+    dst: &mut [Z<V::T, L>],
+    scratch: &mut [Z<V::T, L>],
+) {
+    let mut bufs = [&mut dst[..m], &mut scratch[..m]];
+    pack::<V, L>(src, m, kc, g, bufs[plan.input_slot()]);
+    plan.process::<V, L, true>(&mut bufs);
+}
+
+/// The product `at(i)` of group `g`'s real rows, i < M, transformed along k_y and unpacked into
+/// columns 0..kout of `acc` (the group's `pairs` real pairs).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn to_spectrum<V: Vector, const L: usize>(
+    plan: &LanePlan<V::T>,
+    work: &mut [Z<V::T, L>],
+    scratch: &mut [Z<V::T, L>],
+    m: usize,
+    kout: usize,
+    g: usize,
+    pairs: usize,
+    acc: &mut [Complex<V::T>],
+    at: impl Fn(usize) -> Cx<V>,
+) {
+    let mut bufs = [&mut work[..m], &mut scratch[..m]];
+    for (i, o) in bufs[plan.input_slot()].iter_mut().enumerate() {
+        at(i).store(o);
+    }
+    plan.process::<V, L, false>(&mut bufs);
+    unpack::<V, L>(bufs[0], m, kout, g, pairs, acc);
 }
 
 impl<T: SpectralFloat> Cubic<T> {
@@ -145,37 +159,42 @@ impl<T: SpectralFloat> Cubic<T> {
     #[inline(always)]
     pub(super) fn rows_pass1<V: Vector<T = T>, const L: usize>(&mut self, kc: usize, kout: usize) {
         let (m, len) = (self.m, self.fac[0].len());
-        let slot = self.plan_rows.input_slot();
         let two = V::splat(T::of(2.0));
         for g in 0..self.groups() {
             let pairs = (m / 2 - g * L).min(L);
             for d in 0..3 {
-                let real = &mut view_mut::<T, L>(&mut self.real[d])[g * m..(g + 1) * m];
-                let scratch = &mut view_mut::<T, L>(&mut self.scratch_rows)[..m];
-                let mut bufs = [real, scratch];
-                pack::<V, L>(&self.cols[d * len..], m, kc, g, bufs[slot]);
-                self.plan_rows.process::<V, L, true>(&mut bufs);
+                to_real::<V, L>(
+                    &self.plan_rows,
+                    &self.cols[d * len..],
+                    m,
+                    kc,
+                    g,
+                    &mut view_mut::<T, L>(&mut self.real[d])[g * m..(g + 1) * m],
+                    view_mut::<T, L>(&mut self.scratch_rows),
+                );
             }
             let [a, b, c] = [0, 1, 2].map(|d| &view::<T, L>(&self.real[d])[g * m..(g + 1) * m]);
-            let mut bufs = [
-                &mut view_mut::<T, L>(&mut self.work_rows)[..m],
-                &mut view_mut::<T, L>(&mut self.scratch_rows)[..m],
-            ];
-            let p = &mut *bufs[slot];
-            for i in 0..m {
-                let (a, b, c) = (
-                    load::<V, L>(&a[i]),
-                    load::<V, L>(&b[i]),
-                    load::<V, L>(&c[i]),
-                );
-                let v = Cx {
-                    re: two.mul(a.re.mul(b.re).sub(c.re.mul(c.re))),
-                    im: two.mul(a.im.mul(b.im).sub(c.im.mul(c.im))),
-                };
-                store(v, &mut p[i]);
-            }
-            self.plan_rows.process::<V, L, false>(&mut bufs);
-            unpack::<V, L>(bufs[0], m, kout, g, pairs, &mut self.acc);
+            to_spectrum::<V, L>(
+                &self.plan_rows,
+                view_mut::<T, L>(&mut self.work_rows),
+                view_mut::<T, L>(&mut self.scratch_rows),
+                m,
+                kout,
+                g,
+                pairs,
+                &mut self.acc,
+                |i| {
+                    let (a, b, c) = (
+                        Cx::<V>::load(&a[i]),
+                        Cx::<V>::load(&b[i]),
+                        Cx::<V>::load(&c[i]),
+                    );
+                    Cx {
+                        re: two.mul(a.re.mul(b.re).sub(c.re.mul(c.re))),
+                        im: two.mul(a.im.mul(b.im).sub(c.im.mul(c.im))),
+                    }
+                },
+            );
         }
     }
 
@@ -185,52 +204,56 @@ impl<T: SpectralFloat> Cubic<T> {
     #[inline(always)]
     pub(super) fn rows_pass2<V: Vector<T = T>, const L: usize>(&mut self, kc: usize, kout: usize) {
         let (m, len) = (self.m, self.fac[0].len());
-        let slot = self.plan_rows.input_slot();
         let two = V::splat(T::of(2.0));
         for g in 0..self.groups() {
             let pairs = (m / 2 - g * L).min(L);
             for d in 0..3 {
-                let mut bufs = [
-                    &mut view_mut::<T, L>(&mut self.phi_rows[d])[..m],
-                    &mut view_mut::<T, L>(&mut self.scratch_rows)[..m],
-                ];
-                pack::<V, L>(&self.cols[d * len..], m, kc, g, bufs[slot]);
-                self.plan_rows.process::<V, L, true>(&mut bufs);
+                to_real::<V, L>(
+                    &self.plan_rows,
+                    &self.cols[d * len..],
+                    m,
+                    kc,
+                    g,
+                    view_mut::<T, L>(&mut self.phi_rows[d]),
+                    view_mut::<T, L>(&mut self.scratch_rows),
+                );
             }
             let [xx, yy, xy] = [0, 1, 2].map(|d| &view::<T, L>(&self.real[d])[g * m..(g + 1) * m]);
             let [fxx, fyy, fxy] = [0, 1, 2].map(|d| &view::<T, L>(&self.phi_rows[d])[..m]);
-            let mut bufs = [
-                &mut view_mut::<T, L>(&mut self.work_rows)[..m],
-                &mut view_mut::<T, L>(&mut self.scratch_rows)[..m],
-            ];
-            let out = &mut *bufs[slot];
-            for i in 0..m {
-                let (a, b, c) = (
-                    load::<V, L>(&fxx[i]),
-                    load::<V, L>(&fyy[i]),
-                    load::<V, L>(&fxy[i]),
-                );
-                let (p, q, r) = (
-                    load::<V, L>(&xx[i]),
-                    load::<V, L>(&yy[i]),
-                    load::<V, L>(&xy[i]),
-                );
-                let v = Cx {
-                    re: p
-                        .re
-                        .mul(b.re)
-                        .add(q.re.mul(a.re))
-                        .sub(two.mul(r.re).mul(c.re)),
-                    im: p
-                        .im
-                        .mul(b.im)
-                        .add(q.im.mul(a.im))
-                        .sub(two.mul(r.im).mul(c.im)),
-                };
-                store(v, &mut out[i]);
-            }
-            self.plan_rows.process::<V, L, false>(&mut bufs);
-            unpack::<V, L>(bufs[0], m, kout, g, pairs, &mut self.acc);
+            to_spectrum::<V, L>(
+                &self.plan_rows,
+                view_mut::<T, L>(&mut self.work_rows),
+                view_mut::<T, L>(&mut self.scratch_rows),
+                m,
+                kout,
+                g,
+                pairs,
+                &mut self.acc,
+                |i| {
+                    let (a, b, c) = (
+                        Cx::<V>::load(&fxx[i]),
+                        Cx::<V>::load(&fyy[i]),
+                        Cx::<V>::load(&fxy[i]),
+                    );
+                    let (p, q, r) = (
+                        Cx::<V>::load(&xx[i]),
+                        Cx::<V>::load(&yy[i]),
+                        Cx::<V>::load(&xy[i]),
+                    );
+                    Cx {
+                        re: p
+                            .re
+                            .mul(b.re)
+                            .add(q.re.mul(a.re))
+                            .sub(two.mul(r.re).mul(c.re)),
+                        im: p
+                            .im
+                            .mul(b.im)
+                            .add(q.im.mul(a.im))
+                            .sub(two.mul(r.im).mul(c.im)),
+                    }
+                },
+            );
         }
     }
 }

@@ -159,16 +159,17 @@ impl<T: SpectralFloat> LanePlan<T> {
     }
 }
 
-/// A complex value of lanes in registers.
+/// A complex value of lanes in registers (also the row passes' unit, `cubic_rows.rs`).
 #[derive(Clone, Copy)]
-struct Cx<V> {
-    re: V,
-    im: V,
+pub(crate) struct Cx<V> {
+    pub re: V,
+    pub im: V,
 }
 
 impl<V: Vector> Cx<V> {
+    /// Loads a value of L lanes.
     #[inline(always)]
-    fn load<const L: usize>(z: &Z<V::T, L>) -> Self {
+    pub fn load<const L: usize>(z: &Z<V::T, L>) -> Self {
         // SAFETY: a Z is 2 × 64 bytes; the build that runs this has V's instruction set.
         unsafe {
             Cx {
@@ -177,8 +178,9 @@ impl<V: Vector> Cx<V> {
             }
         }
     }
+    /// Stores a value of L lanes.
     #[inline(always)]
-    fn store<const L: usize>(self, z: &mut Z<V::T, L>) {
+    pub fn store<const L: usize>(self, z: &mut Z<V::T, L>) {
         // SAFETY: as for load.
         unsafe {
             self.re.store(z.re.as_mut_ptr());

@@ -91,8 +91,8 @@ pub enum Precision {
     /// Double precision throughout.
     #[default]
     F64,
-    /// The cubic term in single precision (rustfft's f32 transforms do twice the lanes per
-    /// AVX instruction).
+    /// The cubic term in single precision (its transforms do twice the lanes per
+    /// instruction).
     F32,
 }
 
@@ -173,17 +173,18 @@ pub struct SimConfig {
 }
 
 /// Bytes one run of half-width `n` holds while it runs: its integrator (the cubic term's
-/// transform grids, [`super::cubic::grid_for`], about 118 bytes per grid point counted by a
-/// global allocator in `tests/memory_estimate.rs`, and the row transforms' buffers, rounded up
-/// to whole groups of lanes, at most 1 KiB per grid row more) and its state with one serialised
-/// copy (the checkpoint's JSON). Counted per run (16 runs against one, two steps and the checkpoint
-/// serialised): 72 KB at N = 4, 3.1 MB at N = 32, 47.9 MB at N = 128; this bound is 1.1 to 1.25
-/// times those. It bounds bytes allocated, so also resident memory, which counts only the
-/// pages a run has touched.
+/// transform grids, [`super::cubic::grid_for`], about 118 bytes per grid point, and its column
+/// blocks, 128 bytes per lane value of which there are about 10 per grid row for every 8
+/// columns k_y ≤ 2N, counted by a global allocator in `tests/memory_estimate.rs`) and its
+/// state with one serialised copy (the checkpoint's JSON). Counted per run in f64, the larger
+/// precision (16 runs against one, two steps and the checkpoint serialised): 116 KB at N = 4,
+/// 3.7 MB at N = 32, 54.6 MB at N = 128; this bound is 1.06 to 1.21 times those. It bounds
+/// bytes allocated, so also resident memory, which counts only the pages a run has touched.
 pub fn run_memory_bytes(n: usize) -> u128 {
     let m = super::cubic::grid_for(n) as u128;
     let side = 2 * n as u128 + 1;
-    128 * m * m + 1024 * m + 160 * side * side + 16 * 1024
+    let blocks = side.div_ceil(8) * (m + 8);
+    128 * m * m + 1024 * m + 160 * side * side + 640 * blocks + 16 * 1024
 }
 
 /// Bytes a multiple-tau correlator of `p` lags per level over `signals` signals holds after

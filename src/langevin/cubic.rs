@@ -7,35 +7,34 @@
 //! triple sum to rounding. Eight real 2-D transforms a call, each pruned to the spectral
 //! columns that can be nonzero (|k_y| ≤ N for ξ and N, ≤ 2N for P and Φ).
 //!
-//! How the work is laid out, because it sets the speed: spectra live column-major
-//! (`[k_y][k_x]`, only the columns that can be nonzero), so the complex transforms along k_x run
-//! on contiguous memory with no transposes between passes, and the three derivatives of a pass
-//! are transformed in one rustfft call. Along k_y two real grid rows travel as one complex row
-//! (row x in the real part, row x + M/2 in the imaginary part), so every transform is a complex
-//! one with no real-to-complex pre- and post-processing, and L such row pairs are transformed at
-//! once, one per SIMD lane, by our own transform (`lanes.rs`; `cubic_rows.rs` packs, multiplies
-//! and unpacks them): rustfft spent a third of its instructions at M = 84 moving one
-//! sequence's values between lanes. The real-space work is fused into that row pass: for each
-//! group of row pairs the three derivatives are brought to real space, the product (P, or the
-//! bracket [ξ, Φ]) is formed while the rows are in L1 and transformed back at once, so no
-//! real-space field but ξ's three derivatives is ever stored.
+//! How the work is laid out, because it sets the speed: every transform, along either axis,
+//! is our own, L sequences at a time, one per SIMD lane (`lanes.rs`), so every butterfly is
+//! vertical arithmetic with no shuffles. Spectra live in column blocks: L columns k_y side by
+//! side in the lanes, M values along k_x, so the transforms along k_x take a block as it is.
+//! Along k_y two real grid rows travel as one complex row (row x in the real part, row x + M/2
+//! in the imaginary part), so every transform is a complex one with no real-to-complex pre- and
+//! post-processing, and L such row pairs are transformed at once (`cubic_rows.rs` packs,
+//! multiplies and unpacks them); between the two axes an L × L tile of each block is
+//! transposed in registers. The real-space work is fused into the row pass: for each group of
+//! row pairs the three derivatives are brought to real space, the product (P, or the bracket
+//! [ξ, Φ]) is formed while the rows are in L1 and transformed back at once, so no real-space
+//! field but ξ's three derivatives is ever stored. Where an input is zero on the middle half of
+//! a transform (ξ's |k_x|, k_y > N on grids M ≥ 4N + 4) its first radix-4 stage reads only the
+//! other half, and that half is not written.
 //!
 //! The transforms and products run in the precision `T` (f64, or f32 with twice the lanes per
-//! instruction); the field and the result are f64 either way. The code around the transforms
-//! along k_x is compiled three times, for baseline x86-64, AVX2 and AVX-512, and the widest the
-//! processor has is used (`float.rs`); all three give the same bits (Rust neither fuses nor
-//! reorders floating-point operations, and the row transforms' lanes are independent), so a
-//! seeded run's rows do not depend on the processor. The transforms along k_x are rustfft's,
-//! which picks its own kernels.
+//! instruction); the field and the result are f64 either way. The evaluation is compiled three
+//! times, for baseline x86-64, AVX2 and AVX-512, and the widest the processor has is used
+//! (`float.rs`); all three give the same bits (Rust neither fuses nor reorders floating-point
+//! operations, the lanes are independent and the transposes only move values), so a seeded
+//! run does not depend on the processor.
 
 pub use super::float::SpectralFloat;
 use super::float::{build_for, Build};
-use super::lanes::{self, blocks, lanes_of, Block, LanePlan};
+use super::lanes::{self, blocks, lanes_of, view, view_mut, Block, Cx, LanePlan};
 use super::vector::Vector;
 use crate::modes::{cross, ModeSet};
 use rustfft::num_complex::Complex;
-use rustfft::{Fft, FftPlanner};
-use std::sync::Arc;
 
 type C = Complex<f64>;
 
@@ -44,7 +43,7 @@ pub type Spectrum = Vec<C>;
 
 /// The grid of the cubic term at half-width `n`: the smallest even M ≥ 4N + 2 whose factors are
 /// 2s and 3s and at most one 7. Any M ≥ 4N + 1 gives the same N(ξ) to rounding; the rule is
-/// speed, measured here (rustfft 6.4, AVX2; docs/benchmarks.md): the smallest 2·3·5·7-smooth
+/// speed, measured with rustfft's transforms (6.4, AVX2; docs/benchmarks.md): the smallest 2·3·5·7-smooth
 /// size, which the lattice solver uses, made the cubic term 26 % slower at N = 12 (M = 50
 /// against 54) and 25 % at N = 32 (140 against 144), in f64 and f32 alike; at N = 20, 84 beat 90
 /// and 96 in both.
@@ -72,28 +71,32 @@ pub struct Cubic<T: SpectralFloat = f64> {
     /// Half-spectrum indices and wave vectors of the mode set's modes with ky > 0 or
     /// (ky = 0, kx > 0): the independent half.
     pub(crate) half_modes: Vec<(usize, i64, i64)>,
-    /// (half-spectrum index, column-layout index) of every mode of the set on the half spectrum
-    /// (both k_y = 0 halves): where the result is written.
-    in_set: Vec<(usize, usize)>,
-    /// (half-spectrum index, column-layout index) of the box |k_x|, k_y ≤ N: what is read of ξ.
-    inputs: Vec<(usize, usize)>,
-    cf: Arc<dyn Fft<T>>,
-    ci: Arc<dyn Fft<T>>,
-    /// −k_x², −k_y², −k_x k_y in column layout ([k_y][k_x mod M], k_y ≤ 2N).
-    fac: [Vec<T>; 3],
-    /// 1/(2M²|k|⁴) on |k_x|, k_y ≤ 2N (0 at k = 0 and outside), column layout; the 2 undoes
-    /// the factor 2 that unpacking a row pair leaves.
-    inv_k4: Vec<T>,
-    /// ξ in column layout (k_y ≤ N; zero off the box).
-    xs: Vec<Complex<T>>,
-    /// Φ in column layout (k_y ≤ 2N).
-    phi: Vec<Complex<T>>,
-    /// Three derivative spectra side by side, each `cols_len` long.
-    cols: Vec<Complex<T>>,
-    /// The product's spectrum being assembled column by column.
-    acc: Vec<Complex<T>>,
-    /// The transform along k_y, L row pairs at a time (`cubic_rows`).
-    plan_rows: LanePlan<T>,
+    /// (half-spectrum index, lane value, lane) of every mode of the set on the half spectrum
+    /// (both k_y = 0 halves): where the result is read and written.
+    in_set: Vec<(usize, usize, usize)>,
+    /// (half-spectrum index, lane value, lane) of the box |k_x|, k_y ≤ N: what is read of ξ.
+    inputs: Vec<(usize, usize, usize)>,
+    /// Lane values per column block: M, and L of padding that the last row group's spare
+    /// lanes read.
+    stride: usize,
+    /// Column blocks of L columns k_y: `nb1` cover k_y ≤ N, `nb2` cover k_y ≤ 2N.
+    nb1: usize,
+    nb2: usize,
+    /// Per column block, −k_y² (real parts) and k_y (imaginary parts) of its lanes.
+    kyv: Vec<Block>,
+    /// 1/(2M²|k|⁴) in both parts on |k_x|, k_y ≤ 2N (0 at k = 0 and outside), column
+    /// blocks; the 2 undoes the factor 2 that unpacking a row pair leaves.
+    inv_k4: Vec<Block>,
+    /// ξ in column blocks (k_y ≤ N; zero off the box).
+    xs: Vec<Block>,
+    /// The three derivatives' column blocks (derivative d's block b at (d·nb2 + b)·stride),
+    /// and a second set that the transforms along k_x alternate with (`LanePlan::process`).
+    dcols: [Vec<Block>; 2],
+    /// The product's column blocks being assembled row group by row group (then Φ), and the
+    /// second set.
+    acc: [Vec<Block>; 2],
+    /// The transform of length M, L sequences at a time, along both axes.
+    plan: LanePlan<T>,
     /// ξ_xx, ξ_yy, ξ_xy on the real grid, group by group of row pairs (M values of L lanes per
     /// group; lane l of group g is the complex row x + i·(x + M/2), x = gL + l).
     real: [Vec<Block>; 3],
@@ -102,7 +105,6 @@ pub struct Cubic<T: SpectralFloat = f64> {
     /// One group's product, and the scratch of the row transforms.
     work_rows: Vec<Block>,
     scratch_rows: Vec<Block>,
-    scratch_c: Vec<Complex<T>>,
     /// The instruction set the evaluation is compiled for: the widest the processor has
     /// (`float::build_for`). Every build gives the same bits.
     build: Build,
@@ -139,62 +141,36 @@ impl<T: SpectralFloat> Cubic<T> {
         let n = modes.n as i64;
         let m = m.max(4 * modes.n + 2).next_multiple_of(2);
         let half = m / 2 + 1;
-        let col = |kx: i64, ky: i64| ky as usize * m + kx.rem_euclid(m as i64) as usize;
+        let l = lanes_of::<T>();
+        let stride = m + l;
+        // Lane value and lane of (kx, ky) in column blocks.
+        let at = |kx: i64, ky: i64| {
+            let (b, lane) = (ky as usize / l, ky as usize % l);
+            (b * stride + kx.rem_euclid(m as i64) as usize, lane)
+        };
         let hidx = |kx: i64, ky: i64| kx.rem_euclid(m as i64) as usize * half + ky as usize;
         let mut in_set = Vec::new();
         let mut inputs = Vec::new();
         let mut half_modes = Vec::new();
         for kx in -n..=n {
             for ky in 0..=n {
-                inputs.push((hidx(kx, ky), col(kx, ky)));
+                let (z, lane) = at(kx, ky);
+                inputs.push((hidx(kx, ky), z, lane));
                 if modes.contains(kx, ky) {
-                    in_set.push((hidx(kx, ky), col(kx, ky)));
+                    in_set.push((hidx(kx, ky), z, lane));
                     if ky > 0 || kx > 0 {
                         half_modes.push((hidx(kx, ky), kx, ky));
                     }
                 }
             }
         }
-        let mut cp = FftPlanner::<T>::new();
-        let cf = cp.plan_fft_forward(m);
-        let ci = cp.plan_fft_inverse(m);
         // Columns k_y ≤ 2N hold everything that can be nonzero (2N < M/2).
         let kc = (2 * n as usize + 1).min(half);
-        let len = kc * m;
-        let wave = |e: usize| {
-            let (ky, ix) = (e / m, e % m);
-            let kx = if ix > m / 2 {
-                ix as i64 - m as i64
-            } else {
-                ix as i64
-            };
-            (kx, ky as i64)
-        };
-        let mut fac = [
-            vec![T::zero(); len],
-            vec![T::zero(); len],
-            vec![T::zero(); len],
-        ];
-        let mut inv_k4 = vec![T::zero(); len];
-        let norm = 0.5 / (m * m) as f64;
-        for e in 0..len {
-            let (kx, ky) = wave(e);
-            let (x, y) = (kx as f64, ky as f64);
-            fac[0][e] = T::of(-x * x);
-            fac[1][e] = T::of(-y * y);
-            fac[2][e] = T::of(-x * y);
-            let k2 = x * x + y * y;
-            if k2 > 0.0 && kx.abs() <= 2 * n && ky <= 2 * n {
-                inv_k4[e] = T::of(norm / (k2 * k2));
-            }
-        }
-        let zero = Complex::new(T::zero(), T::zero());
-        let sc = cf
-            .get_inplace_scratch_len()
-            .max(ci.get_inplace_scratch_len());
-        let groups = (m / 2).div_ceil(lanes_of::<T>());
-        // The last group's spare lanes read up to 2L values past the last column.
-        let pad = 2 * lanes_of::<T>();
+        let (nb1, nb2) = ((n as usize + 1).div_ceil(l), kc.div_ceil(l));
+        let mut kyv = blocks(nb2);
+        let mut inv_k4 = blocks(nb2 * stride);
+        fill_tables::<T>(&mut kyv, &mut inv_k4, m, n, kc, stride);
+        let groups = (m / 2).div_ceil(l);
         Cubic {
             n,
             m,
@@ -202,20 +178,19 @@ impl<T: SpectralFloat> Cubic<T> {
             half_modes,
             in_set,
             inputs,
-            cf,
-            ci,
-            fac,
+            stride,
+            nb1,
+            nb2,
+            kyv,
             inv_k4,
-            xs: vec![zero; (n as usize + 1) * m],
-            phi: vec![zero; len],
-            cols: vec![zero; 3 * len + pad],
-            acc: vec![zero; len],
-            plan_rows: LanePlan::new(m),
+            xs: blocks(nb1 * stride),
+            dcols: [blocks(3 * nb2 * stride), blocks(3 * nb2 * stride)],
+            acc: [blocks(nb2 * stride), blocks(nb2 * stride)],
+            plan: LanePlan::new(m),
             real: [blocks(groups * m), blocks(groups * m), blocks(groups * m)],
             phi_rows: [blocks(m), blocks(m), blocks(m)],
             work_rows: blocks(m),
             scratch_rows: blocks(m),
-            scratch_c: vec![zero; sc],
             build: build_for(),
         }
     }
@@ -241,41 +216,76 @@ impl<T: SpectralFloat> Cubic<T> {
         (kx.rem_euclid(self.m as i64) as usize) * self.half + ky as usize
     }
 
-    /// The three derivatives −k_a k_b·`src` of a column-layout spectrum with `kc` columns into
-    /// `self.cols`, transformed along k_x (unnormalised inverse) in one call; inlined into each
-    /// build of the evaluation, so that it is compiled for that build's instruction set.
+    /// The three derivatives −k_a k_b·`src` of the first `nb` column blocks of `src` (ξ, zero
+    /// for |k_x| > N, or Φ in `acc[0]`) transformed along k_x (unnormalised inverse) into
+    /// `dcols[0]`.
     #[inline(always)]
-    fn derivatives_inline(&mut self, from_phi: bool, kc: usize) {
-        let len = self.fac[0].len();
-        let k = kc * self.m;
-        for d in 0..3 {
-            let src = if from_phi {
-                &self.phi[..k]
-            } else {
-                &self.xs[..k]
-            };
-            let dst = &mut self.cols[d * len..d * len + k];
-            for ((o, s), f) in dst.iter_mut().zip(src).zip(&self.fac[d][..k]) {
-                *o = s * *f;
+    fn derivatives<V: Vector<T = T>, const L: usize>(&mut self, from_phi: bool, nb: usize) {
+        let (m, st, nb2) = (self.m, self.stride, self.nb2);
+        let slot = self.plan.input_slot();
+        // ξ's band |k_x| > N is zero: where the transform does not read it, it is not written.
+        let kc = if from_phi { m } else { self.n as usize + 1 };
+        let unread = self.plan.unread(kc);
+        let [d0, d1] = &mut self.dcols;
+        let src = if from_phi {
+            view::<T, L>(&self.acc[0])
+        } else {
+            view::<T, L>(&self.xs)
+        };
+        let kyv = view::<T, L>(&self.kyv);
+        {
+            let dst = view_mut::<T, L>(if slot == 0 { &mut *d0 } else { &mut *d1 });
+            for b in 0..nb {
+                let k = Cx::<V>::load(&kyv[b]);
+                for p in 0..m {
+                    if unread.contains(&p) {
+                        continue;
+                    }
+                    let kx = if p > m / 2 {
+                        p as f64 - m as f64
+                    } else {
+                        p as f64
+                    };
+                    let (fxx, mkx) = (V::splat(T::of(-kx * kx)), V::splat(T::of(-kx)));
+                    let fxy = mkx.mul(k.im);
+                    let v = Cx::<V>::load(&src[b * st + p]);
+                    for (d, f) in [fxx, k.re, fxy].into_iter().enumerate() {
+                        Cx {
+                            re: v.re.mul(f),
+                            im: v.im.mul(f),
+                        }
+                        .store(&mut dst[(d * nb2 + b) * st + p]);
+                    }
+                }
             }
         }
-        // rustfft transforms each length-M chunk: one call when the three parts are contiguous.
-        if k == len {
-            self.ci
-                .process_with_scratch(&mut self.cols[..3 * len], &mut self.scratch_c);
-        } else {
-            for d in 0..3 {
-                self.ci.process_with_scratch(
-                    &mut self.cols[d * len..d * len + k],
-                    &mut self.scratch_c,
-                );
+        let (a, c) = (view_mut::<T, L>(d0), view_mut::<T, L>(d1));
+        for d in 0..3 {
+            for b in 0..nb {
+                let o = (d * nb2 + b) * st;
+                let mut bufs = [&mut a[o..o + m], &mut c[o..o + m]];
+                self.plan.process_band::<V, L, true>(&mut bufs, kc);
             }
         }
     }
 
-    /// The eight pruned transforms of one [`Self::eval`] and nothing else (no derivatives, no
-    /// products, no conversions) on whatever the buffers hold: the floor the cubic term and a
-    /// step are measured against in benches/langevin.rs.
+    /// The first `nb` column blocks of the product (in `acc[input slot]`) transformed along
+    /// k_x (forward) into `acc[0]`.
+    #[inline(always)]
+    fn product_to_spectrum<V: Vector<T = T>, const L: usize>(&mut self, nb: usize) {
+        let (m, st) = (self.m, self.stride);
+        let [a0, a1] = &mut self.acc;
+        let (a, c) = (view_mut::<T, L>(a0), view_mut::<T, L>(a1));
+        for b in 0..nb {
+            let o = b * st;
+            let mut bufs = [&mut a[o..o + m], &mut c[o..o + m]];
+            self.plan.process::<V, L, false>(&mut bufs);
+        }
+    }
+
+    /// The transforms of one [`Self::eval`] and nothing else (no derivatives, no products, no
+    /// packing) on whatever the buffers hold: the floor the cubic term and a step are measured
+    /// against in benches/langevin.rs.
     pub fn transforms_only(&mut self) {
         match lanes_of::<T>() {
             16 => self.transforms_only_build::<16>(),
@@ -309,16 +319,16 @@ impl<T: SpectralFloat> Cubic<T> {
 
     #[inline(always)]
     fn transforms_only_in<V: Vector<T = T>, const L: usize>(&mut self) {
-        let n = self.n as usize;
-        let m = self.m;
-        let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
-        let len = self.fac[0].len();
-        for (kc, kout) in [(k1, k2), (k2, k1)] {
-            for d in 0..3 {
-                self.ci.process_with_scratch(
-                    &mut self.cols[d * len..d * len + kc * m],
-                    &mut self.scratch_c,
-                );
+        let (m, st) = (self.m, self.stride);
+        for (nin, nout) in [(self.nb1, self.nb2), (self.nb2, self.nb1)] {
+            {
+                let [d0, d1] = &mut self.dcols;
+                let (a, c) = (view_mut::<T, L>(d0), view_mut::<T, L>(d1));
+                for blk in 0..3 * nin {
+                    let o = blk * st;
+                    let mut bufs = [&mut a[o..o + m], &mut c[o..o + m]];
+                    self.plan.process::<V, L, true>(&mut bufs);
+                }
             }
             for _ in 0..self.groups() {
                 for _ in 0..3 {
@@ -326,23 +336,29 @@ impl<T: SpectralFloat> Cubic<T> {
                         &mut lanes::view_mut::<T, L>(&mut self.work_rows)[..m],
                         &mut lanes::view_mut::<T, L>(&mut self.scratch_rows)[..m],
                     ];
-                    self.plan_rows.process::<V, L, true>(&mut bufs);
+                    self.plan.process::<V, L, true>(&mut bufs);
                 }
                 let mut bufs = [
                     &mut lanes::view_mut::<T, L>(&mut self.work_rows)[..m],
                     &mut lanes::view_mut::<T, L>(&mut self.scratch_rows)[..m],
                 ];
-                self.plan_rows.process::<V, L, false>(&mut bufs);
+                self.plan.process::<V, L, false>(&mut bufs);
             }
-            self.cf
-                .process_with_scratch(&mut self.acc[..kout * m], &mut self.scratch_c);
+            self.product_to_spectrum::<V, L>(nout);
         }
     }
 
     /// N(ξ) of `eq:fvk fourier dmnless` into `out` (both half spectra; `out` is zero off the
     /// mode set).
     pub fn eval(&mut self, xi: &[C], out: &mut [C]) {
-        self.dispatch(xi, out, false);
+        self.dispatch(xi, out, (false, true));
+    }
+
+    /// N(ξ) on the mode set into `out`, as [`Cubic::eval`], leaving `out` untouched off the
+    /// set: for a caller that reads only the set (the time steppers), which saves clearing
+    /// the whole spectrum every call.
+    pub fn eval_set(&mut self, xi: &[C], out: &mut [C]) {
+        self.dispatch(xi, out, (false, false));
     }
 
     /// N(ξ) into `out` as [`Cubic::eval`], and the quartic energy it is the gradient of,
@@ -352,103 +368,177 @@ impl<T: SpectralFloat> Cubic<T> {
     /// E₂ = Σ_{n in one half} g|n|⁴|ξ_n|², white noise (variance 1 per mode) has the stationary
     /// law exp(−2(E₂ + E₄)). Costs one pass over Φ's columns more than `eval`.
     pub fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
-        self.dispatch(xi, out, true)
+        self.dispatch(xi, out, (true, true))
     }
 
     /// [`Self::evaluate`] with the lanes of the precision, in the build [`Self::build`] names.
     /// Only the width of the compiled loops differs: Rust neither fuses a multiply and an add
     /// nor reorders sums, so every build gives the same bits.
-    fn dispatch(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+    fn dispatch(&mut self, xi: &[C], out: &mut [C], (energy, clear): (bool, bool)) -> f64 {
         match lanes_of::<T>() {
-            16 => self.dispatch_in::<16>(xi, out, energy),
-            _ => self.dispatch_in::<8>(xi, out, energy),
+            16 => self.dispatch_in::<16>(xi, out, (energy, clear)),
+            _ => self.dispatch_in::<8>(xi, out, (energy, clear)),
         }
     }
 
-    fn dispatch_in<const L: usize>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
+    fn dispatch_in<const L: usize>(
+        &mut self,
+        xi: &[C],
+        out: &mut [C],
+        (energy, clear): (bool, bool),
+    ) -> f64 {
         #[cfg(target_arch = "x86_64")]
         match self.build {
             // SAFETY: `build` names an instruction set the processor was found to have.
-            Build::Avx512 => return unsafe { self.evaluate_avx512::<L>(xi, out, energy) },
+            Build::Avx512 => return unsafe { self.evaluate_avx512::<L>(xi, out, (energy, clear)) },
             // SAFETY: as above.
-            Build::Avx2 => return unsafe { self.evaluate_avx2::<L>(xi, out, energy) },
+            Build::Avx2 => return unsafe { self.evaluate_avx2::<L>(xi, out, (energy, clear)) },
             Build::Baseline => {}
         }
-        self.evaluate::<T::Base, L>(xi, out, energy)
+        self.evaluate::<T::Base, L>(xi, out, (energy, clear))
     }
 
-    /// [`Self::evaluate`] compiled for AVX2 (everything it inlines, i.e. all but the
-    /// transforms along k_x, which rustfft dispatches itself).
+    /// [`Self::evaluate`] compiled for AVX2, with everything it inlines (the transforms
+    /// along both axes too).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn evaluate_avx2<const L: usize>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
-        self.evaluate::<T::Avx2, L>(xi, out, energy)
+    fn evaluate_avx2<const L: usize>(
+        &mut self,
+        xi: &[C],
+        out: &mut [C],
+        (energy, clear): (bool, bool),
+    ) -> f64 {
+        self.evaluate::<T::Avx2, L>(xi, out, (energy, clear))
     }
 
     /// [`Self::evaluate`] compiled for AVX-512: a value of L lanes is one register.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
-    fn evaluate_avx512<const L: usize>(&mut self, xi: &[C], out: &mut [C], energy: bool) -> f64 {
-        self.evaluate::<T::Avx512, L>(xi, out, energy)
+    fn evaluate_avx512<const L: usize>(
+        &mut self,
+        xi: &[C],
+        out: &mut [C],
+        (energy, clear): (bool, bool),
+    ) -> f64 {
+        self.evaluate::<T::Avx512, L>(xi, out, (energy, clear))
     }
 
     /// The body of [`Cubic::eval`]; with `energy`, E₄ is summed while Φ is formed (else 0).
-    /// V, L: the registers and lanes of the row transforms, L = [`lanes_of`]`::<T>()`.
+    /// V, L: the registers and lanes of the transforms, L = [`lanes_of`]`::<T>()`.
     #[inline(always)]
     fn evaluate<V: Vector<T = T>, const L: usize>(
         &mut self,
         xi: &[C],
         out: &mut [C],
-        energy: bool,
+        (energy, clear): (bool, bool),
     ) -> f64 {
         let n = self.n as usize;
-        let m = self.m;
+        let (m, st) = (self.m, self.stride);
         let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
-        for &(h, c) in &self.inputs {
-            self.xs[c] = Complex::new(T::of(xi[h].re), T::of(xi[h].im));
+        {
+            let xs = view_mut::<T, L>(&mut self.xs);
+            for &(h, z, lane) in &self.inputs {
+                xs[z].re[lane] = T::of(xi[h].re);
+                xs[z].im[lane] = T::of(xi[h].im);
+            }
         }
-        // Pass 1: ξ_xx, ξ_yy, ξ_xy to real space, kept; P = 2(ξ_xx ξ_yy − ξ_xy²) formed and
-        // transformed along k_y group by group of row pairs, then along k_x.
-        self.derivatives_inline(false, k1);
+        // Pass 1: ξ_xx, ξ_yy, ξ_xy along k_x, then to real space group by group of row pairs,
+        // kept; P = 2(ξ_xx ξ_yy − ξ_xy²) formed and transformed along k_y, then along k_x.
+        self.derivatives::<V, L>(false, self.nb1);
         self.rows_pass1::<V, L>(k1, k2);
-        // Φ = P̂/(M²|k|⁴) on |k_x|, k_y ≤ 2N.
-        self.cf
-            .process_with_scratch(&mut self.acc[..k2 * m], &mut self.scratch_c);
+        self.product_to_spectrum::<V, L>(self.nb2);
+        // Φ = P̂/(M²|k|⁴) on |k_x|, k_y ≤ 2N, in place of P̂.
         let mut e4 = 0.0;
+        let acc = view_mut::<T, L>(&mut self.acc[0]);
         if energy {
             // acc = 2M²·P_m and inv_k4 = 1/(2M²|m|⁴), so |P_m|²/|m|⁴ = |acc|²·inv_k4/(2M²);
-            // the columns k_y > 0 stand for ±m (weight 2), k_y = 0 holds each m once.
-            for (e, ((p, a), w)) in self
-                .phi
-                .iter_mut()
-                .zip(&self.acc)
-                .zip(&self.inv_k4)
-                .enumerate()
-            {
-                *p = a * *w;
-                let weight = if e < m { 1.0 } else { 2.0 };
-                e4 += weight * (a.re.wide().powi(2) + a.im.wide().powi(2)) * w.wide();
+            // the columns k_y > 0 stand for ±m (weight 2), k_y = 0 holds each m once. Summed
+            // column by column, k_x fastest.
+            let w = view::<T, L>(&self.inv_k4);
+            for ky in 0..k2 {
+                let (b, lane) = (ky / L, ky % L);
+                let weight = if ky == 0 { 1.0 } else { 2.0 };
+                for p in 0..m {
+                    let (a, w) = (&acc[b * st + p], w[b * st + p].re[lane].wide());
+                    e4 += weight * (a.re[lane].wide().powi(2) + a.im[lane].wide().powi(2)) * w;
+                }
             }
             e4 /= 16.0 * (m * m) as f64;
-        } else {
-            for ((p, a), w) in self.phi.iter_mut().zip(&self.acc).zip(&self.inv_k4) {
-                *p = a * *w;
-            }
         }
-        // Pass 2: Φ's derivatives to real space, the bracket [ξ, Φ] = ξ_xx Φ_yy + ξ_yy Φ_xx −
-        // 2 ξ_xy Φ_xy with pass 1's rows, transformed back along k_y, then along k_x.
-        self.derivatives_inline(true, k2);
+        for (a, w) in acc[..self.nb2 * st]
+            .iter_mut()
+            .zip(view::<T, L>(&self.inv_k4))
+        {
+            let (v, w) = (Cx::<V>::load(a), Cx::<V>::load(w));
+            Cx {
+                re: v.re.mul(w.re),
+                im: v.im.mul(w.im),
+            }
+            .store(a);
+        }
+        // Pass 2: Φ's derivatives along k_x, then to real space, the bracket [ξ, Φ] = ξ_xx Φ_yy
+        // + ξ_yy Φ_xx − 2 ξ_xy Φ_xy with pass 1's rows, transformed back along k_y, then k_x.
+        self.derivatives::<V, L>(true, self.nb2);
         self.rows_pass2::<V, L>(k2, k1);
-        self.cf
-            .process_with_scratch(&mut self.acc[..k1 * m], &mut self.scratch_c);
+        self.product_to_spectrum::<V, L>(self.nb1);
         // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
         let norm = 0.25 / (m * m) as f64;
-        out.iter_mut().for_each(|o| *o = C::new(0.0, 0.0));
-        for &(h, c) in &self.in_set {
-            let v = self.acc[c];
-            out[h] = C::new(v.re.wide(), v.im.wide()) * norm;
+        if clear {
+            out.iter_mut().for_each(|o| *o = C::new(0.0, 0.0));
+        }
+        let acc = view::<T, L>(&self.acc[0]);
+        for &(h, z, lane) in &self.in_set {
+            out[h] = C::new(acc[z].re[lane].wide(), acc[z].im[lane].wide()) * norm;
         }
         e4
+    }
+}
+
+/// The per-block constants of [`Cubic`]: −k_y² and k_y of each lane (`kyv`), and
+/// 1/(2M²|k|⁴) on |k_x|, k_y ≤ 2N (`inv_k4`), in column blocks of L = [`lanes_of`] lanes.
+fn fill_tables<T: SpectralFloat>(
+    kyv: &mut [Block],
+    inv_k4: &mut [Block],
+    m: usize,
+    n: i64,
+    kc: usize,
+    stride: usize,
+) {
+    match lanes_of::<T>() {
+        16 => fill_tables_in::<T, 16>(kyv, inv_k4, m, n, kc, stride),
+        _ => fill_tables_in::<T, 8>(kyv, inv_k4, m, n, kc, stride),
+    }
+}
+
+fn fill_tables_in<T: SpectralFloat, const L: usize>(
+    kyv: &mut [Block],
+    inv_k4: &mut [Block],
+    m: usize,
+    n: i64,
+    kc: usize,
+    stride: usize,
+) {
+    let (kyv, inv) = (view_mut::<T, L>(kyv), view_mut::<T, L>(inv_k4));
+    let norm = 0.5 / (m * m) as f64;
+    for ky in 0..kc {
+        let (b, lane) = (ky / L, ky % L);
+        let y = ky as f64;
+        kyv[b].re[lane] = T::of(-y * y);
+        kyv[b].im[lane] = T::of(y);
+        for p in 0..m {
+            let kx = if p > m / 2 {
+                p as i64 - m as i64
+            } else {
+                p as i64
+            };
+            let x = kx as f64;
+            let k2 = x * x + y * y;
+            if k2 > 0.0 && kx.abs() <= 2 * n && ky as i64 <= 2 * n {
+                let w = T::of(norm / (k2 * k2));
+                inv[b * stride + p].re[lane] = w;
+                inv[b * stride + p].im[lane] = w;
+            }
+        }
     }
 }
 

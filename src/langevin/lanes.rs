@@ -1,5 +1,6 @@
-//! Complex Fourier transforms of L sequences at once, one sequence per SIMD lane: the row
-//! transforms of the cubic term ([`super::cubic`]), where the rows of a grid are independent.
+//! Complex Fourier transforms of L sequences at once, one sequence per SIMD lane: the cubic
+//! term's transforms along both axes ([`super::cubic`]), whose rows and columns are
+//! independent sequences.
 //!
 //! Why our own transform: rustfft transforms one sequence at a time and spends much of its
 //! work shuffling a sequence's values between lanes (a third of its instructions at M = 84 are
@@ -131,6 +132,31 @@ impl<T: SpectralFloat> LanePlan<T> {
         &self,
         bufs: &mut [&mut [Z<T, L>]; 2],
     ) {
+        self.process_band::<V, L, INV>(bufs, self.n);
+    }
+
+    /// The inputs [`Self::process_band`] does not read when those on k ∈ [kc, n − kc] are
+    /// zero: the second and third quarters n/4 ≤ k < 3n/4 if the first stage is radix 4 and
+    /// the band holds them (its butterflies then have two inputs, not four), else none. The
+    /// band's other values are read and must be written (zeros).
+    pub fn unread(&self, kc: usize) -> std::ops::Range<usize> {
+        let st = &self.stages[0];
+        if st.p == 4 && kc <= st.m {
+            st.m..3 * st.m
+        } else {
+            0..0
+        }
+    }
+
+    /// [`Self::process`] of inputs that are zero on k ∈ [kc, n − kc], leaving the inputs
+    /// [`Self::unread`] names unread (the caller need not write them).
+    #[inline(always)]
+    pub fn process_band<V: Vector<T = T>, const L: usize, const INV: bool>(
+        &self,
+        bufs: &mut [&mut [Z<T, L>]; 2],
+        kc: usize,
+    ) {
+        let band = !self.unread(kc).is_empty();
         debug_assert_eq!(
             std::mem::size_of::<V>(),
             64,
@@ -139,7 +165,7 @@ impl<T: SpectralFloat> LanePlan<T> {
         let n = self.n;
         assert!(bufs[0].len() >= n && bufs[1].len() >= n, "lane buffers");
         let mut from = self.input_slot();
-        for st in &self.stages {
+        for (i, st) in self.stages.iter().enumerate() {
             let [a, b] = bufs;
             let (x, y): (&[Z<T, L>], &mut [Z<T, L>]) = if from == 0 {
                 (&a[..n], &mut b[..n])
@@ -147,6 +173,7 @@ impl<T: SpectralFloat> LanePlan<T> {
                 (&b[..n], &mut a[..n])
             };
             match st.p {
+                4 if i == 0 && band => stage4_band::<V, L, INV>(st, x, y),
                 2 => stage2::<V, L, INV>(st, x, y),
                 4 => stage4::<V, L, INV>(st, x, y),
                 3 => stage_odd::<V, L, 3, INV>(st, x, y),
@@ -230,6 +257,12 @@ impl<V: Vector> Cx<V> {
 }
 
 impl<T: SpectralFloat> Stage<T> {
+    /// The odd radix's (cos, sin) of 2π jr/P in every lane, h = (P − 1)/2.
+    #[inline(always)]
+    fn c_at<V: Vector<T = T>>(&self, j: usize, r: usize, h: usize) -> (V, V) {
+        let (cs, sn) = self.c[(j - 1) * h + r - 1];
+        (V::splat(cs), V::splat(sn))
+    }
     /// Output r's twiddle at butterfly q, in the direction asked (None: it is 1).
     #[inline(always)]
     fn w<V: Vector<T = T>, const INV: bool>(&self, q: usize, r: usize) -> Option<(V, V)> {
@@ -292,6 +325,32 @@ fn stage4<V: Vector, const L: usize, const INV: bool>(
     }
 }
 
+/// The first radix-4 stage (stride 1) of inputs zero in its second and third quarters: each
+/// butterfly reads a₀ and a₃ only (b₀ = a₀ + a₃, b₂ = a₀ − a₃, b₁, b₃ = a₀ ± i a₃, + forward).
+#[inline(always)]
+fn stage4_band<V: Vector, const L: usize, const INV: bool>(
+    st: &Stage<V::T>,
+    x: &[Z<V::T, L>],
+    y: &mut [Z<V::T, L>],
+) {
+    let m = st.m;
+    debug_assert_eq!(st.s, 1, "the first stage");
+    for q in 0..m {
+        let (w1, w2, w3) = (
+            st.w::<V, INV>(q, 1),
+            st.w::<V, INV>(q, 2),
+            st.w::<V, INV>(q, 3),
+        );
+        let a0 = Cx::<V>::load(&x[q]);
+        let a3 = Cx::<V>::load(&x[q + 3 * m]);
+        let o = 4 * q;
+        a0.add(a3).store(&mut y[o]);
+        a0.add_i(a3, !INV).twiddled(w1).store(&mut y[o + 1]);
+        a0.sub(a3).twiddled(w2).store(&mut y[o + 2]);
+        a0.add_i(a3, INV).twiddled(w3).store(&mut y[o + 3]);
+    }
+}
+
 /// An odd radix P by its symmetric form: t_j = a_j + a_{P−j}, u_j = a_j − a_{P−j};
 /// b_r, b_{P−r} = a_0 + Σ t_j cos θ_jr ∓ i Σ u_j sin θ_jr (− forward).
 #[inline(always)]
@@ -300,18 +359,26 @@ fn stage_odd<V: Vector, const L: usize, const P: usize, const INV: bool>(
     x: &[Z<V::T, L>],
     y: &mut [Z<V::T, L>],
 ) {
+    // Loops rather than closures throughout: a closure is compiled without the build's
+    // instruction set unless it is inlined, and these are too many to count on that.
     let (m, s) = (st.m, st.s);
     let h = (P - 1) / 2;
-    let c = |j: usize, r: usize| {
-        let (cs, sn) = st.c[(j - 1) * h + r - 1];
-        (V::splat(cs), V::splat(sn))
-    };
+    let zero = V::splat(V::T::of(0.0));
+    let nil = Cx { re: zero, im: zero };
     for q in 0..m {
-        let w: [Option<(V, V)>; P] = std::array::from_fn(|r| st.w::<V, INV>(q, r));
+        let mut w: [Option<(V, V)>; P] = [None; P];
+        for (r, v) in w.iter_mut().enumerate() {
+            *v = st.w::<V, INV>(q, r);
+        }
         for k in 0..s {
-            let a: [Cx<V>; P] = std::array::from_fn(|j| Cx::load(&x[k + s * (q + j * m)]));
-            let t: [Cx<V>; P] = std::array::from_fn(|j| a[j].add(a[(P - j) % P]));
-            let u: [Cx<V>; P] = std::array::from_fn(|j| a[j].sub(a[(P - j) % P]));
+            let (mut a, mut t, mut u) = ([nil; P], [nil; P], [nil; P]);
+            for (j, v) in a.iter_mut().enumerate() {
+                *v = Cx::load(&x[k + s * (q + j * m)]);
+            }
+            for j in 0..P {
+                t[j] = a[j].add(a[(P - j) % P]);
+                u[j] = a[j].sub(a[(P - j) % P]);
+            }
             let o = k + s * P * q;
             let mut b0 = a[0];
             for tj in &t[1..=h] {
@@ -320,7 +387,7 @@ fn stage_odd<V: Vector, const L: usize, const P: usize, const INV: bool>(
             b0.store(&mut y[o]);
             for r in 1..=h {
                 let mut cr = a[0];
-                let (cs, sn) = c(1, r);
+                let (cs, sn) = st.c_at::<V>(1, r, h);
                 let mut sr = Cx {
                     re: u[1].re.mul(sn),
                     im: u[1].im.mul(sn),
@@ -330,7 +397,7 @@ fn stage_odd<V: Vector, const L: usize, const P: usize, const INV: bool>(
                     im: t[1].im.mul(cs),
                 });
                 for j in 2..=h {
-                    let (cs, sn) = c(j, r);
+                    let (cs, sn) = st.c_at::<V>(j, r, h);
                     cr = cr.add(Cx {
                         re: t[j].re.mul(cs),
                         im: t[j].im.mul(cs),
@@ -481,7 +548,7 @@ mod tests {
     #[test]
     fn lanes_transform_as_the_direct_sum() {
         // The grids of the cubic term (2s, 3s, one 7), and 5 and 11 of other grids.
-        for n in [2, 4, 6, 18, 30, 54, 84, 88, 144, 162, 168] {
+        for n in [2, 4, 6, 12, 18, 24, 30, 36, 54, 60, 84, 88, 144, 162, 168] {
             check::<f64, 8>(n, 1e-14);
             check::<f32, 16>(n, 3e-6);
         }

@@ -58,6 +58,14 @@ impl CubicTerm {
         }
     }
 
+    /// N(ξ) on the mode set only ([`Cubic::eval_set`]): `out` is read on the set alone.
+    pub(super) fn eval_set(&mut self, xi: &[C], out: &mut [C]) {
+        match self {
+            CubicTerm::F64(c) => c.eval_set(xi, out),
+            CubicTerm::F32(c) => c.eval_set(xi, out),
+        }
+    }
+
     /// N(ξ) into `out` and E₄(ξ) ([`Cubic::eval_with_energy`]).
     pub(super) fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
         match self {
@@ -307,7 +315,7 @@ impl Stepper {
     /// (S_n − C_n(dt))/dt = |n|²/2 + (dt/2)⟨|D_n|²⟩ (THEORY.md §7). Costs one cubic evaluation.
     pub fn drift_sq(&mut self) -> Vec<f64> {
         if !self.linear {
-            self.cubic.eval(&self.xi, &mut self.nl);
+            self.cubic.eval_set(&self.xi, &mut self.nl);
         }
         let gamma = self.lin_g();
         (0..self.idx.len())
@@ -346,7 +354,7 @@ impl Stepper {
             }
         }
         if !self.linear {
-            self.cubic.eval(&self.point, &mut self.nl);
+            self.cubic.eval_set(&self.point, &mut self.nl);
         }
         let mut ok = true;
         for j in 0..self.idx.len() {
@@ -384,7 +392,7 @@ impl Stepper {
             return self.step_lm(rng);
         }
         if !self.linear {
-            self.cubic.eval(&self.xi, &mut self.nl);
+            self.cubic.eval_set(&self.xi, &mut self.nl);
         }
         let mut ok = true;
         for j in 0..self.idx.len() {

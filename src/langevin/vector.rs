@@ -1,6 +1,7 @@
 //! The register types the lane transforms ([`super::lanes`]) compute in: one value of 64 bytes
 //! (16 f32 or 8 f64 lanes) as one AVX-512 register, two AVX2 ones or four SSE2 ones, with the
-//! same lane-wise add, subtract and multiply in each, so every build gives the same bits.
+//! same lane-wise add, subtract and multiply in each, so every build gives the same bits, and
+//! the square transposes between the cubic term's two axes (moves only).
 //! Written with the intrinsics rather than left to the compiler's vectoriser, which split the
 //! butterflies' temporaries into scalars and shuffled them back (a transform ran 3.6–6× slower).
 
@@ -39,6 +40,38 @@ pub trait Vector: Copy {
     /// # Safety
     /// `p` points at 128 writable bytes, and the processor has the vector's instruction set.
     unsafe fn store_complex(re: Self, im: Self, p: *mut Self::T);
+    /// Transposes the square tile `rows` (as many rows as a vector has lanes): lane j of row i
+    /// becomes lane i of row j. Moves only, so every build gives the same bits.
+    ///
+    /// # Safety
+    /// `rows.len()` is the vector's lane count, and the processor has its instruction set.
+    unsafe fn transpose(rows: &mut [Self]);
+}
+
+/// [`Vector::transpose`] through memory, for any vector type: the fallback of the narrow
+/// builds, and the reference the wide ones are tested against (they must give its bits).
+///
+/// # Safety
+/// As for [`Vector::transpose`].
+#[inline(always)]
+pub unsafe fn transpose_in_memory<V: Vector>(rows: &mut [V]) {
+    let l = rows.len();
+    debug_assert_eq!(l * std::mem::size_of::<V::T>(), 64, "a row per lane");
+    let zero = V::T::of(0.0);
+    let (mut a, mut b) = ([zero; 256], [zero; 256]);
+    for (i, r) in rows.iter().enumerate() {
+        // SAFETY: row i's 64 bytes fit at i·l in the 256 values of `a` (l ≤ 16).
+        unsafe { r.store(a.as_mut_ptr().add(i * l)) };
+    }
+    for i in 0..l {
+        for j in 0..l {
+            b[j * l + i] = a[i * l + j];
+        }
+    }
+    for (i, r) in rows.iter_mut().enumerate() {
+        // SAFETY: as above, for `b`.
+        *r = unsafe { V::load(b.as_ptr().add(i * l)) };
+    }
 }
 
 /// Lanes in a plain array, for targets without the x86-64 registers (the compiler vectorises
@@ -96,10 +129,19 @@ impl<T: SpectralFloat, const L: usize> Vector for Plain<T, L> {
             }
         }
     }
+    #[inline(always)]
+    unsafe fn transpose(rows: &mut [Self]) {
+        // SAFETY: the caller's contract.
+        unsafe { transpose_in_memory(rows) }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
 pub use x86::*;
+
+#[cfg(target_arch = "x86_64")]
+#[path = "vector_transpose.rs"]
+mod transpose;
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
@@ -110,16 +152,22 @@ mod x86 {
     /// called from code compiled for their instruction set (the cubic term's builds).
     macro_rules! vector {
         ($name:ident, $t:ty, $reg:ty, $n:literal, $w:literal, $load:ident, $store:ident,
-         $set1:ident, $add:ident, $sub:ident, $mul:ident, $split:ident, $merge:ident) => {
+         $set1:ident, $add:ident, $sub:ident, $mul:ident, $split:ident, $merge:ident,
+         $transpose:ident) => {
             #[derive(Clone, Copy)]
-            pub struct $name([$reg; $n]);
+            pub struct $name(pub(super) [$reg; $n]);
 
             impl Vector for $name {
                 type T = $t;
                 #[inline(always)]
                 unsafe fn load(p: *const $t) -> Self {
                     // SAFETY: the caller's p holds 64 bytes and the processor has the set.
-                    $name(std::array::from_fn(|i| unsafe { $load(p.add(i * $w)) }))
+                    let mut r = [unsafe { $set1(0.0) }; $n];
+                    for (i, v) in r.iter_mut().enumerate() {
+                        // SAFETY: as above.
+                        *v = unsafe { $load(p.add(i * $w)) };
+                    }
+                    $name(r)
                 }
                 #[inline(always)]
                 unsafe fn store(self, p: *mut $t) {
@@ -136,17 +184,32 @@ mod x86 {
                 #[inline(always)]
                 fn add(self, b: Self) -> Self {
                     // SAFETY: as for splat.
-                    $name(std::array::from_fn(|i| unsafe { $add(self.0[i], b.0[i]) }))
+                    let mut r = self.0;
+                    for (v, w) in r.iter_mut().zip(b.0) {
+                        // SAFETY: as above.
+                        *v = unsafe { $add(*v, w) };
+                    }
+                    $name(r)
                 }
                 #[inline(always)]
                 fn sub(self, b: Self) -> Self {
                     // SAFETY: as for splat.
-                    $name(std::array::from_fn(|i| unsafe { $sub(self.0[i], b.0[i]) }))
+                    let mut r = self.0;
+                    for (v, w) in r.iter_mut().zip(b.0) {
+                        // SAFETY: as above.
+                        *v = unsafe { $sub(*v, w) };
+                    }
+                    $name(r)
                 }
                 #[inline(always)]
                 fn mul(self, b: Self) -> Self {
                     // SAFETY: as for splat.
-                    $name(std::array::from_fn(|i| unsafe { $mul(self.0[i], b.0[i]) }))
+                    let mut r = self.0;
+                    for (v, w) in r.iter_mut().zip(b.0) {
+                        // SAFETY: as above.
+                        *v = unsafe { $mul(*v, w) };
+                    }
+                    $name(r)
                 }
                 #[inline(always)]
                 unsafe fn load_complex(p: *const $t) -> (Self, Self) {
@@ -173,9 +236,18 @@ mod x86 {
                         }
                     }
                 }
+                #[inline(always)]
+                unsafe fn transpose(rows: &mut [Self]) {
+                    // SAFETY: the caller's contract.
+                    unsafe { $transpose(rows) }
+                }
             }
         };
     }
+
+    use super::transpose_in_memory as in_memory;
+
+    use super::transpose::{transpose_512x32, transpose_512x64, transpose_avx32, transpose_avx64};
 
     // Two registers of interleaved complex numbers to their real and imaginary parts and
     // back: shuffles only, which move values without changing them.
@@ -285,7 +357,8 @@ mod x86 {
         _mm_sub_ps,
         _mm_mul_ps,
         split_sse32,
-        merge_sse32
+        merge_sse32,
+        in_memory
     );
     vector!(
         Sse64,
@@ -300,7 +373,8 @@ mod x86 {
         _mm_sub_pd,
         _mm_mul_pd,
         split_sse64,
-        merge_sse64
+        merge_sse64,
+        in_memory
     );
     vector!(
         Avx32,
@@ -315,7 +389,8 @@ mod x86 {
         _mm256_sub_ps,
         _mm256_mul_ps,
         split_avx32,
-        merge_avx32
+        merge_avx32,
+        transpose_avx32
     );
     vector!(
         Avx64,
@@ -330,7 +405,8 @@ mod x86 {
         _mm256_sub_pd,
         _mm256_mul_pd,
         split_avx64,
-        merge_avx64
+        merge_avx64,
+        transpose_avx64
     );
     vector!(
         Avx512x32,
@@ -345,7 +421,8 @@ mod x86 {
         _mm512_sub_ps,
         _mm512_mul_ps,
         split_512x32,
-        merge_512x32
+        merge_512x32,
+        transpose_512x32
     );
     vector!(
         Avx512x64,
@@ -360,6 +437,7 @@ mod x86 {
         _mm512_sub_pd,
         _mm512_mul_pd,
         split_512x64,
-        merge_512x64
+        merge_512x64,
+        transpose_512x64
     );
 }

@@ -147,21 +147,51 @@ impl Rng {
     /// Standard normal (ziggurat).
     #[inline]
     pub fn normal(&mut self) -> f64 {
+        self.normal_in(ziggurat())
+    }
+
+    /// Standard normals into `out`: the values of `out.len()` calls of [`Self::normal`], in
+    /// order. One loop, so the state stays in registers and the table is looked up once (the
+    /// steppers draw all of a step's normals this way).
+    pub fn fill_normals(&mut self, out: &mut [f64]) {
         let z = ziggurat();
+        for o in out {
+            *o = self.normal_in(z);
+        }
+    }
+
+    /// The rectangle test inline (98.5 % of the calls end there); the rest out of line.
+    #[inline(always)]
+    fn normal_in(&mut self, z: &Ziggurat) -> f64 {
+        let bits = self.next_u64();
+        let i = (bits & 0xff) as usize;
+        // The 52 high bits, independent of the layer's 8 low ones: u uniform in [−1, 1).
+        let u = (bits >> 12) as f64 * (2.0 / (1u64 << 52) as f64) - 1.0;
+        let x = u * z.x[i];
+        if x.abs() < z.x[i + 1] {
+            return x;
+        }
+        self.normal_rest(z, i, u, x)
+    }
+
+    /// The draw that missed the rectangle: the base layer's tail or the wedge test, then
+    /// new draws as in [`Self::normal_in`] until one is accepted.
+    #[cold]
+    #[inline(never)]
+    fn normal_rest(&mut self, z: &Ziggurat, mut i: usize, mut u: f64, mut x: f64) -> f64 {
         loop {
-            let bits = self.next_u64();
-            let i = (bits & 0xff) as usize;
-            // The 52 high bits, independent of the layer's 8 low ones: u uniform in [−1, 1).
-            let u = (bits >> 12) as f64 * (2.0 / (1u64 << 52) as f64) - 1.0;
-            let x = u * z.x[i];
-            if x.abs() < z.x[i + 1] {
-                return x;
-            }
             if i == 0 {
                 return self.tail(u < 0.0);
             }
             // The wedge between the rectangle and the curve.
             if z.f[i + 1] + (z.f[i] - z.f[i + 1]) * self.uniform() < libm::exp(-0.5 * x * x) {
+                return x;
+            }
+            let bits = self.next_u64();
+            i = (bits & 0xff) as usize;
+            u = (bits >> 12) as f64 * (2.0 / (1u64 << 52) as f64) - 1.0;
+            x = u * z.x[i];
+            if x.abs() < z.x[i + 1] {
                 return x;
             }
         }
@@ -344,6 +374,18 @@ mod tests {
         b.jump_by(3);
         assert_eq!(a, b);
         assert_ne!(a.next_u64(), Rng::stream(5, 1usize << 32).next_u64());
+    }
+
+    #[test]
+    fn fill_normals_gives_the_calls_values_in_order() {
+        let (mut a, mut b) = (Rng::new(3), Rng::new(3));
+        // Long enough to pass through the tail and the wedge many times.
+        let mut out = vec![0.0; 100_000];
+        a.fill_normals(&mut out);
+        for (k, x) in out.iter().enumerate() {
+            assert_eq!(x.to_bits(), b.normal().to_bits(), "normal {k}");
+        }
+        assert_eq!(a.state(), b.state());
     }
 
     #[test]

@@ -122,6 +122,8 @@ pub struct Stepper {
     /// the drift is evaluated (`xi` holds y_k = x_k − noise_k/2).
     noise: Vec<C>,
     point: Vec<C>,
+    /// A step's standard normals, two per independent mode (re, im), drawn at once.
+    gauss: Vec<f64>,
     linear: bool,
     dt: f64,
     g: f64,
@@ -167,6 +169,7 @@ impl Stepper {
             xi: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
             nl: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
             noise: vec![C::new(0.0, 0.0); modes.len()],
+            gauss: vec![0.0; 2 * modes.len()],
             point: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
             linear: cfg.linear,
             dt,
@@ -345,8 +348,9 @@ impl Stepper {
     /// x_k = y_k + noise_k/2, y_{k+1} = x_k + dt f(x_k) + noise_k/2 (Lm), or with the linear
     /// part Γ exact, y_{k+1} = e^{−Γdt}x_k + φ₁·((Γ − g|n|⁴)x_k − N(x_k)) + noise_k/2 (ExpLm).
     fn step_lm(&mut self, rng: &mut Rng) -> bool {
+        rng.fill_normals(&mut self.gauss);
         for j in 0..self.idx.len() {
-            self.noise[j] = C::new(rng.normal(), rng.normal()) * self.amp[j];
+            self.noise[j] = C::new(self.gauss[2 * j], self.gauss[2 * j + 1]) * self.amp[j];
             let i = self.idx[j];
             self.point[i] = self.xi[i] + self.noise[j] * 0.5;
             if self.partner[j] != usize::MAX {
@@ -394,6 +398,7 @@ impl Stepper {
         if !self.linear {
             self.cubic.eval_set(&self.xi, &mut self.nl);
         }
+        rng.fill_normals(&mut self.gauss);
         let mut ok = true;
         for j in 0..self.idx.len() {
             let i = self.idx[j];
@@ -403,7 +408,7 @@ impl Stepper {
             } else {
                 self.nl[i]
             };
-            let noise = C::new(rng.normal(), rng.normal()) * self.amp[j];
+            let noise = C::new(self.gauss[2 * j], self.gauss[2 * j + 1]) * self.amp[j];
             let new = match self.integrator {
                 // −g|n|⁴ξ − N
                 Integrator::Euler | Integrator::Mala | Integrator::MalaExp => {

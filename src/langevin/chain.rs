@@ -25,6 +25,12 @@ pub trait Chain: Send {
     fn observed(&self, j: usize) -> C;
     /// The pair the time correlator takes after a step (sample, partner).
     fn observed_pair(&self, j: usize) -> (C, C);
+    /// Adds |sample|² of every independent mode to `sums` (one per mode).
+    fn add_norms(&self, sums: &mut [f64]) {
+        for (j, s) in sums.iter_mut().enumerate() {
+            *s += self.observed(j).norm_sqr();
+        }
+    }
     /// Called after each step past the burn-in (the sampler counts its acceptances here).
     fn sampled(&mut self) {}
 }
@@ -51,5 +57,11 @@ impl Chain for Stepper {
     #[inline]
     fn observed_pair(&self, j: usize) -> (C, C) {
         Stepper::observed_pair(self, j)
+    }
+    #[inline]
+    fn add_norms(&self, sums: &mut [f64]) {
+        for (s, x) in sums.iter_mut().zip(self.samples()) {
+            *s += x.norm_sqr();
+        }
     }
 }

@@ -76,6 +76,15 @@ pub struct Cubic<T: SpectralFloat = f64> {
     in_set: Vec<(usize, usize, usize)>,
     /// (half-spectrum index, lane value, lane) of the box |k_x|, k_y ≤ N: what is read of ξ.
     inputs: Vec<(usize, usize, usize)>,
+    /// Where [`Cubic::eval_modes`] writes and reads, as offsets of the real part in the
+    /// column blocks viewed flat (`lanes::flat`; the imaginary part is L further): each
+    /// independent mode's (`half_modes`' order), and (mode, offset) of the conjugate partner
+    /// (−k_x, 0) of each k_y = 0 mode.
+    mode_at: Vec<usize>,
+    mirror_at: Vec<(usize, usize)>,
+    /// Whether `xs` may hold values off the mode set (a whole box was read): then
+    /// [`Cubic::eval_modes`], which writes the set only, clears it first.
+    box_read: bool,
     /// Lane values per column block: M, and L of padding that the last row group's spare
     /// lanes read.
     stride: usize,
@@ -152,6 +161,7 @@ impl<T: SpectralFloat> Cubic<T> {
         let mut in_set = Vec::new();
         let mut inputs = Vec::new();
         let mut half_modes = Vec::new();
+        let (mut mode_at, mut mirror_at) = (Vec::new(), Vec::new());
         for kx in -n..=n {
             for ky in 0..=n {
                 let (z, lane) = at(kx, ky);
@@ -159,7 +169,12 @@ impl<T: SpectralFloat> Cubic<T> {
                 if modes.contains(kx, ky) {
                     in_set.push((hidx(kx, ky), z, lane));
                     if ky > 0 || kx > 0 {
+                        if ky == 0 {
+                            let (z, lane) = at(-kx, 0);
+                            mirror_at.push((half_modes.len(), 2 * l * z + lane));
+                        }
                         half_modes.push((hidx(kx, ky), kx, ky));
+                        mode_at.push(2 * l * z + lane);
                     }
                 }
             }
@@ -178,6 +193,9 @@ impl<T: SpectralFloat> Cubic<T> {
             half_modes,
             in_set,
             inputs,
+            mode_at,
+            mirror_at,
+            box_read: false,
             stride,
             nb1,
             nb2,
@@ -351,14 +369,41 @@ impl<T: SpectralFloat> Cubic<T> {
     /// N(ξ) of `eq:fvk fourier dmnless` into `out` (both half spectra; `out` is zero off the
     /// mode set).
     pub fn eval(&mut self, xi: &[C], out: &mut [C]) {
-        self.dispatch(xi, out, (false, true));
+        self.read_box(xi);
+        self.dispatch(false);
+        self.write_set(out, true);
     }
 
     /// N(ξ) on the mode set into `out`, as [`Cubic::eval`], leaving `out` untouched off the
-    /// set: for a caller that reads only the set (the time steppers), which saves clearing
-    /// the whole spectrum every call.
+    /// set.
     pub fn eval_set(&mut self, xi: &[C], out: &mut [C]) {
-        self.dispatch(xi, out, (false, false));
+        self.read_box(xi);
+        self.dispatch(false);
+        self.write_set(out, false);
+    }
+
+    /// N(ξ) of a field given on the independent modes alone (`x[j]` is ξ of
+    /// `half_modes()[j]`; the k_y = 0 partners are its conjugates, the rest of the box zero)
+    /// into `out[j]`, the same order: what the time steppers keep, so neither side gathers
+    /// from a whole spectrum. The same bits as [`Cubic::eval`] on the spectrum these stand for.
+    pub fn eval_modes(&mut self, x: &[C], out: &mut [C]) {
+        let l = lanes_of::<T>();
+        let xs = lanes::flat_mut::<T>(&mut self.xs);
+        if std::mem::take(&mut self.box_read) {
+            xs.fill(T::of(0.0));
+        }
+        for (v, &f) in x.iter().zip(&self.mode_at) {
+            (xs[f], xs[f + l]) = (T::of(v.re), T::of(v.im));
+        }
+        for &(j, f) in &self.mirror_at {
+            (xs[f], xs[f + l]) = (T::of(x[j].re), T::of(-x[j].im));
+        }
+        self.dispatch(false);
+        let norm = 0.25 / (self.m * self.m) as f64;
+        let acc = lanes::flat::<T>(&self.acc[0]);
+        for (o, &f) in out.iter_mut().zip(&self.mode_at) {
+            *o = C::new(acc[f].wide(), acc[f + l].wide()) * norm;
+        }
     }
 
     /// N(ξ) into `out` as [`Cubic::eval`], and the quartic energy it is the gradient of,
@@ -368,80 +413,81 @@ impl<T: SpectralFloat> Cubic<T> {
     /// E₂ = Σ_{n in one half} g|n|⁴|ξ_n|², white noise (variance 1 per mode) has the stationary
     /// law exp(−2(E₂ + E₄)). Costs one pass over Φ's columns more than `eval`.
     pub fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
-        self.dispatch(xi, out, (true, true))
+        self.read_box(xi);
+        let e4 = self.dispatch(true);
+        self.write_set(out, true);
+        e4
+    }
+
+    /// ξ on the box |k_x|, k_y ≤ N of the half spectrum `xi` into the column blocks.
+    fn read_box(&mut self, xi: &[C]) {
+        let (xs, l) = (lanes::flat_mut::<T>(&mut self.xs), lanes_of::<T>());
+        for &(h, z, lane) in &self.inputs {
+            (xs[2 * l * z + lane], xs[2 * l * z + l + lane]) = (T::of(xi[h].re), T::of(xi[h].im));
+        }
+        self.box_read = true;
+    }
+
+    /// The result on the mode set into the half spectrum `out` (zero elsewhere with `clear`).
+    fn write_set(&self, out: &mut [C], clear: bool) {
+        // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
+        let norm = 0.25 / (self.m * self.m) as f64;
+        if clear {
+            out.fill(C::new(0.0, 0.0));
+        }
+        let (acc, l) = (lanes::flat::<T>(&self.acc[0]), lanes_of::<T>());
+        for &(h, z, lane) in &self.in_set {
+            out[h] = C::new(
+                acc[2 * l * z + lane].wide(),
+                acc[2 * l * z + l + lane].wide(),
+            ) * norm;
+        }
     }
 
     /// [`Self::evaluate`] with the lanes of the precision, in the build [`Self::build`] names.
     /// Only the width of the compiled loops differs: Rust neither fuses a multiply and an add
     /// nor reorders sums, so every build gives the same bits.
-    fn dispatch(&mut self, xi: &[C], out: &mut [C], (energy, clear): (bool, bool)) -> f64 {
+    fn dispatch(&mut self, energy: bool) -> f64 {
         match lanes_of::<T>() {
-            16 => self.dispatch_in::<16>(xi, out, (energy, clear)),
-            _ => self.dispatch_in::<8>(xi, out, (energy, clear)),
+            16 => self.dispatch_in::<16>(energy),
+            _ => self.dispatch_in::<8>(energy),
         }
     }
 
-    fn dispatch_in<const L: usize>(
-        &mut self,
-        xi: &[C],
-        out: &mut [C],
-        (energy, clear): (bool, bool),
-    ) -> f64 {
+    fn dispatch_in<const L: usize>(&mut self, energy: bool) -> f64 {
         #[cfg(target_arch = "x86_64")]
         match self.build {
             // SAFETY: `build` names an instruction set the processor was found to have.
-            Build::Avx512 => return unsafe { self.evaluate_avx512::<L>(xi, out, (energy, clear)) },
+            Build::Avx512 => return unsafe { self.evaluate_avx512::<L>(energy) },
             // SAFETY: as above.
-            Build::Avx2 => return unsafe { self.evaluate_avx2::<L>(xi, out, (energy, clear)) },
+            Build::Avx2 => return unsafe { self.evaluate_avx2::<L>(energy) },
             Build::Baseline => {}
         }
-        self.evaluate::<T::Base, L>(xi, out, (energy, clear))
+        self.evaluate::<T::Base, L>(energy)
     }
 
     /// [`Self::evaluate`] compiled for AVX2, with everything it inlines (the transforms
     /// along both axes too).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn evaluate_avx2<const L: usize>(
-        &mut self,
-        xi: &[C],
-        out: &mut [C],
-        (energy, clear): (bool, bool),
-    ) -> f64 {
-        self.evaluate::<T::Avx2, L>(xi, out, (energy, clear))
+    fn evaluate_avx2<const L: usize>(&mut self, energy: bool) -> f64 {
+        self.evaluate::<T::Avx2, L>(energy)
     }
 
     /// [`Self::evaluate`] compiled for AVX-512: a value of L lanes is one register.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
-    fn evaluate_avx512<const L: usize>(
-        &mut self,
-        xi: &[C],
-        out: &mut [C],
-        (energy, clear): (bool, bool),
-    ) -> f64 {
-        self.evaluate::<T::Avx512, L>(xi, out, (energy, clear))
+    fn evaluate_avx512<const L: usize>(&mut self, energy: bool) -> f64 {
+        self.evaluate::<T::Avx512, L>(energy)
     }
 
-    /// The body of [`Cubic::eval`]; with `energy`, E₄ is summed while Φ is formed (else 0).
+    /// The body of [`Cubic::eval`] from ξ in `xs` to the result in `acc[0]`; with `energy`, E₄ is summed while Φ is formed (else 0).
     /// V, L: the registers and lanes of the transforms, L = [`lanes_of`]`::<T>()`.
     #[inline(always)]
-    fn evaluate<V: Vector<T = T>, const L: usize>(
-        &mut self,
-        xi: &[C],
-        out: &mut [C],
-        (energy, clear): (bool, bool),
-    ) -> f64 {
+    fn evaluate<V: Vector<T = T>, const L: usize>(&mut self, energy: bool) -> f64 {
         let n = self.n as usize;
         let (m, st) = (self.m, self.stride);
         let (k1, k2) = (n + 1, (2 * n + 1).min(self.half));
-        {
-            let xs = view_mut::<T, L>(&mut self.xs);
-            for &(h, z, lane) in &self.inputs {
-                xs[z].re[lane] = T::of(xi[h].re);
-                xs[z].im[lane] = T::of(xi[h].im);
-            }
-        }
         // Pass 1: ξ_xx, ξ_yy, ξ_xy along k_x, then to real space group by group of row pairs,
         // kept; P = 2(ξ_xx ξ_yy − ξ_xy²) formed and transformed along k_y, then along k_x.
         self.derivatives::<V, L>(false, self.nb1);
@@ -481,15 +527,6 @@ impl<T: SpectralFloat> Cubic<T> {
         self.derivatives::<V, L>(true, self.nb2);
         self.rows_pass2::<V, L>(k2, k1);
         self.product_to_spectrum::<V, L>(self.nb1);
-        // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
-        let norm = 0.25 / (m * m) as f64;
-        if clear {
-            out.iter_mut().for_each(|o| *o = C::new(0.0, 0.0));
-        }
-        let acc = view::<T, L>(&self.acc[0]);
-        for &(h, z, lane) in &self.in_set {
-            out[h] = C::new(acc[z].re[lane].wide(), acc[z].im[lane].wide()) * norm;
-        }
         e4
     }
 }

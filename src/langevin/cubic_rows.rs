@@ -86,23 +86,29 @@ fn pack<V: Vector, const L: usize>(
 /// The transformed packed rows `z` of group `g` back to columns 0..kc of `dst` (column blocks
 /// at stride `st`), each value twice the row's: 2A_k = Z_k + conj Z_{M−k}, 2B_k = −i(Z_k −
 /// conj Z_{M−k}); only the group's `pairs` real pairs are written, and the lanes of columns
-/// ≥ kc get zeros.
+/// ≥ kc get zeros. `t` is the four tiles' scratch (the caller's, so that it is not cleared,
+/// 4 KB in f32, for every block).
 #[inline(always)]
 fn unpack<V: Vector, const L: usize>(
     z: &[Z<V::T, L>],
     (m, st): (usize, usize),
     kc: usize,
-    g: usize,
-    pairs: usize,
+    (g, pairs): (usize, usize),
     dst: &mut [Z<V::T, L>],
+    t: &mut [[V; L]; 4],
 ) {
     let x0 = g * L;
     let zero = V::splat(V::T::of(0.0));
     for b in 0..kc.div_ceil(L) {
-        let mut t = [[zero; L]; 4];
+        let filled = L.min(kc - b * L);
+        if filled < L {
+            for part in t.iter_mut() {
+                part[filled..].fill(zero);
+            }
+        }
         // Four tiles filled at the same lane: an index reads plainer than a four-way zip.
         #[allow(clippy::needless_range_loop)]
-        for l in 0..L.min(kc - b * L) {
+        for l in 0..filled {
             let k = b * L + l;
             let (zk, zm) = (Cx::<V>::load(&z[k]), Cx::<V>::load(&z[(m - k) % m]));
             t[0][l] = zk.re.add(zm.re);
@@ -110,7 +116,7 @@ fn unpack<V: Vector, const L: usize>(
             t[2][l] = zk.im.add(zm.im);
             t[3][l] = zero.sub(zk.re.sub(zm.re));
         }
-        for part in &mut t {
+        for part in t.iter_mut() {
             // SAFETY: L rows of L lanes; the build that runs this has V's instruction set.
             unsafe { V::transpose(part) };
         }
@@ -156,7 +162,7 @@ fn to_real<V: Vector, const L: usize>(
 /// The product of group `g`'s real rows, written by the caller into `bufs[plan.input_slot()]`
 /// (a loop there, not a closure here: a closure would be compiled without the build's
 /// instruction set unless inlined), transformed along k_y and unpacked into columns 0..kout of
-/// the column blocks `acc` (the group's `pairs` real pairs).
+/// the column blocks `acc` (the group's `pairs` real pairs); `t` is [`unpack`]'s scratch.
 #[inline(always)]
 fn to_spectrum<V: Vector, const L: usize>(
     plan: &LanePlan<V::T>,
@@ -164,10 +170,10 @@ fn to_spectrum<V: Vector, const L: usize>(
     (m, st): (usize, usize),
     kout: usize,
     (g, pairs): (usize, usize),
-    acc: &mut [Z<V::T, L>],
+    (acc, t): (&mut [Z<V::T, L>], &mut [[V; L]; 4]),
 ) {
     plan.process::<V, L, false>(bufs);
-    unpack::<V, L>(bufs[0], (m, st), kout, g, pairs, acc);
+    unpack::<V, L>(bufs[0], (m, st), kout, (g, pairs), acc, t);
 }
 
 impl<T: SpectralFloat> Cubic<T> {
@@ -184,6 +190,7 @@ impl<T: SpectralFloat> Cubic<T> {
         let (m, st, per) = (self.m, self.stride, self.nb2 * self.stride);
         let slot = self.plan.input_slot();
         let two = V::splat(T::of(2.0));
+        let mut tiles = [[V::splat(T::of(0.0)); L]; 4];
         for g in 0..self.groups() {
             let pairs = (m / 2 - g * L).min(L);
             for d in 0..3 {
@@ -220,7 +227,7 @@ impl<T: SpectralFloat> Cubic<T> {
                 (m, st),
                 kout,
                 (g, pairs),
-                view_mut::<T, L>(&mut self.acc[slot]),
+                (view_mut::<T, L>(&mut self.acc[slot]), &mut tiles),
             );
         }
     }
@@ -233,6 +240,7 @@ impl<T: SpectralFloat> Cubic<T> {
         let (m, st, per) = (self.m, self.stride, self.nb2 * self.stride);
         let slot = self.plan.input_slot();
         let two = V::splat(T::of(2.0));
+        let mut tiles = [[V::splat(T::of(0.0)); L]; 4];
         for g in 0..self.groups() {
             let pairs = (m / 2 - g * L).min(L);
             for d in 0..3 {
@@ -283,7 +291,7 @@ impl<T: SpectralFloat> Cubic<T> {
                 (m, st),
                 kout,
                 (g, pairs),
-                view_mut::<T, L>(&mut self.acc[slot]),
+                (view_mut::<T, L>(&mut self.acc[slot]), &mut tiles),
             );
         }
     }

@@ -1,4 +1,5 @@
-//! The cubic term's own tests: its AVX2 build against the baseline build, its grid rule.
+//! The cubic term's own tests: its wider builds against the baseline build, its grid rule, the
+//! evaluation on the independent modes against the one on the half spectrum.
 
 mod build_tests {
     use super::super::*;
@@ -64,5 +65,58 @@ mod grid_tests {
             let m = grid_for(n);
             assert!(m > 4 * n && m.is_multiple_of(2), "N = {n}: {m}");
         }
+    }
+}
+
+mod mode_tests {
+    use super::super::*;
+    use crate::langevin::rng::Rng;
+    use crate::modes::ModeKind;
+
+    /// `eval_modes` on the independent modes against `eval` on the half spectrum they stand
+    /// for (the k_y = 0 partners conjugated, zero elsewhere): the same bits, also after an
+    /// `eval` of a spectrum that is nonzero off the set (which `eval_modes` must not see).
+    fn modes_as_spectrum<T: SpectralFloat>() {
+        for (kind, n) in [(ModeKind::Square, 5), (ModeKind::Disk, 12)] {
+            let ms = ModeSet::new(kind, n).unwrap();
+            let mut cubic = Cubic::<T>::with_precision(&ms);
+            let mut rng = Rng::new(5);
+            let modes = cubic.half_modes().to_vec();
+            let x: Vec<C> = modes
+                .iter()
+                .map(|_| C::new(rng.normal(), rng.normal()))
+                .collect();
+            let mut xi = vec![C::new(0.0, 0.0); cubic.spectrum_len()];
+            for (&(h, kx, ky), v) in modes.iter().zip(&x) {
+                xi[h] = *v;
+                if ky == 0 {
+                    xi[cubic.index(-kx, 0)] = v.conj();
+                }
+            }
+            let mut full = vec![C::new(0.0, 0.0); xi.len()];
+            cubic.eval(&xi, &mut full);
+            // A spectrum with values on the whole box, off the set too.
+            let junk: Vec<C> = (0..xi.len())
+                .map(|_| C::new(rng.normal(), rng.normal()))
+                .collect();
+            let mut scratch = vec![C::new(0.0, 0.0); xi.len()];
+            cubic.eval(&junk, &mut scratch);
+            let mut out = vec![C::new(0.0, 0.0); modes.len()];
+            cubic.eval_modes(&x, &mut out);
+            assert!(out.iter().any(|v| v.norm() > 0.0));
+            for (j, (&(h, kx, ky), o)) in modes.iter().zip(&out).enumerate() {
+                let r = full[h];
+                assert!(
+                    o.re.to_bits() == r.re.to_bits() && o.im.to_bits() == r.im.to_bits(),
+                    "{kind:?} N = {n}, mode {j} ({kx}, {ky}): {o} against {r}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn eval_modes_gives_the_bits_of_eval() {
+        modes_as_spectrum::<f64>();
+        modes_as_spectrum::<f32>();
     }
 }

@@ -411,10 +411,8 @@ impl LangevinSim {
             st.step += 1;
             if st.step > cfg.burn_in {
                 let b = batch_of(cfg, st.step);
+                sp.add_norms(&mut sums[b]);
                 if let Some(c) = st.corr.as_mut() {
-                    for (s, j) in sums[b].iter_mut().zip(0..modes) {
-                        *s += sp.observed(j).norm_sqr();
-                    }
                     // A checkpoint written before the correlator kept to the ray orbits
                     // correlates every mode: it goes on doing so.
                     let pos = if c.modes() == modes {
@@ -428,10 +426,6 @@ impl LangevinSim {
                         partner[k] = y;
                     }
                     c.push(&sample[..pos.len()], &partner[..pos.len()]);
-                } else {
-                    for (j, s) in sums[b].iter_mut().enumerate() {
-                        *s += sp.observed(j).norm_sqr();
-                    }
                 }
                 st.counts[b] += 1;
                 if let (Some(w), Some(a)) = (&self.watch, st.acf.as_mut()) {

@@ -468,6 +468,22 @@ pub(crate) fn view<T: SpectralFloat, const L: usize>(v: &[Block]) -> &[Z<T, L>] 
     unsafe { std::slice::from_raw_parts(v.as_ptr().cast(), v.len()) }
 }
 
+/// Views 128-byte blocks as a flat slice of T: block z's lane l is at 2Lz + l (real part) and
+/// 2Lz + L + l (imaginary part), L = [`lanes_of`]`::<T>()`, the layout of [`Z`].
+pub(crate) fn flat_mut<T: SpectralFloat>(v: &mut [Block]) -> &mut [T] {
+    let per = 128 / std::mem::size_of::<T>();
+    // SAFETY: a Block is 128 bytes of plain data, 64-byte aligned, so it holds `per` T's
+    // exactly; every bit pattern is a valid f32 or f64.
+    unsafe { std::slice::from_raw_parts_mut(v.as_mut_ptr().cast(), v.len() * per) }
+}
+
+/// [`flat_mut`], shared.
+pub(crate) fn flat<T: SpectralFloat>(v: &[Block]) -> &[T] {
+    let per = 128 / std::mem::size_of::<T>();
+    // SAFETY: as for flat_mut.
+    unsafe { std::slice::from_raw_parts(v.as_ptr().cast(), v.len() * per) }
+}
+
 /// The storage of one lane value, whatever the precision: 128 bytes, 64-byte aligned.
 #[derive(Clone, Copy, Debug)]
 #[repr(C, align(64))]

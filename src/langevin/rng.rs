@@ -150,13 +150,17 @@ impl Rng {
         self.normal_in(ziggurat())
     }
 
-    /// Standard normals into `out`: the values of `out.len()` calls of [`Self::normal`], in
-    /// order. One loop, so the state stays in registers and the table is looked up once (the
-    /// steppers draw all of a step's normals this way).
-    pub fn fill_normals(&mut self, out: &mut [f64]) {
+    /// `f(j, a, b)` for j = 0, 1, …, n − 1 with a, b the values of successive calls of
+    /// [`Self::normal`] (a first): for a loop that uses its normals as they are drawn, so that
+    /// the generator's chain of dependent integer operations overlaps the loop's floating-point
+    /// work instead of running alone before it.
+    #[inline(always)]
+    pub fn normal_pairs(&mut self, n: usize, mut f: impl FnMut(usize, f64, f64)) {
         let z = ziggurat();
-        for o in out {
-            *o = self.normal_in(z);
+        for j in 0..n {
+            let a = self.normal_in(z);
+            let b = self.normal_in(z);
+            f(j, a, b);
         }
     }
 
@@ -377,13 +381,14 @@ mod tests {
     }
 
     #[test]
-    fn fill_normals_gives_the_calls_values_in_order() {
-        let (mut a, mut b) = (Rng::new(3), Rng::new(3));
-        // Long enough to pass through the tail and the wedge many times.
-        let mut out = vec![0.0; 100_000];
-        a.fill_normals(&mut out);
-        for (k, x) in out.iter().enumerate() {
-            assert_eq!(x.to_bits(), b.normal().to_bits(), "normal {k}");
+    fn normal_pairs_gives_the_calls_values_in_order() {
+        let (mut a, mut b) = (Rng::new(7), Rng::new(7));
+        let mut seen = Vec::new();
+        a.normal_pairs(50_000, |j, x, y| seen.push((j, x, y)));
+        for (k, &(j, x, y)) in seen.iter().enumerate() {
+            assert_eq!(j, k);
+            assert_eq!(x.to_bits(), b.normal().to_bits(), "pair {k}, first");
+            assert_eq!(y.to_bits(), b.normal().to_bits(), "pair {k}, second");
         }
         assert_eq!(a.state(), b.state());
     }

@@ -21,9 +21,11 @@
 //! * `rock`, `exp-rock`: s Chebyshev stages per step with the Leimkuhler–Matthews sample, s
 //!   from a measured spectral radius ([`super::rock`], where the step is).
 //!
-//! The field is stored on the half spectrum; the independent modes are those with k_y > 0 or
-//! (k_y = 0, k_x > 0), and the k_y = 0 column's k_x < 0 half is set to the conjugates after every
-//! step (copied, never averaged: averaging halves the noise variance there, THEORY.md §1).
+//! The field is stored on the independent modes alone, those with k_y > 0 or (k_y = 0, k_x > 0),
+//! in the order of [`Cubic::half_modes`], so that a step's loops run over contiguous arrays; the
+//! cubic term takes the k_y = 0 column's k_x < 0 half as their conjugates (copied, never
+//! averaged: averaging halves the noise variance there, THEORY.md §1). The stabilised steps keep
+//! a half spectrum too, mirrored after every step.
 
 use super::checkpoint::RunState;
 use super::config::{Integrator, Precision, SimConfig};
@@ -58,11 +60,11 @@ impl CubicTerm {
         }
     }
 
-    /// N(ξ) on the mode set only ([`Cubic::eval_set`]): `out` is read on the set alone.
-    pub(super) fn eval_set(&mut self, xi: &[C], out: &mut [C]) {
+    /// N(ξ) of a field on the independent modes, in their order ([`Cubic::eval_modes`]).
+    pub(super) fn eval_modes(&mut self, x: &[C], out: &mut [C]) {
         match self {
-            CubicTerm::F64(c) => c.eval_set(xi, out),
-            CubicTerm::F32(c) => c.eval_set(xi, out),
+            CubicTerm::F64(c) => c.eval_modes(x, out),
+            CubicTerm::F32(c) => c.eval_modes(x, out),
         }
     }
 
@@ -116,14 +118,19 @@ pub struct Stepper {
     decay: Vec<f64>,
     phi1: Vec<f64>,
     amp: Vec<f64>,
-    xi: Vec<C>,
+    /// The state per independent mode (for Lm y_k = x_k − noise_k/2), the sample (for Lm the
+    /// point x_k = y_k + noise/2 at which the drift is evaluated) and N there: kept on the
+    /// independent modes alone, so that a step reads and writes them in order.
+    state: Vec<C>,
+    sample: Vec<C>,
     nl: Vec<C>,
-    /// Lm: this step's noise per independent mode, and the point x_k = y_k + noise/2 at which
-    /// the drift is evaluated (`xi` holds y_k = x_k − noise_k/2).
+    /// Lm: this step's noise per independent mode.
     noise: Vec<C>,
+    /// The stabilised steps' field, sample and scratch on the half spectrum (empty for the
+    /// other integrators).
+    xi: Vec<C>,
     point: Vec<C>,
-    /// A step's standard normals, two per independent mode (re, im), drawn at once.
-    gauss: Vec<f64>,
+    nl_full: Vec<C>,
     linear: bool,
     dt: f64,
     g: f64,
@@ -166,11 +173,13 @@ impl Stepper {
             decay: Vec::new(),
             phi1: Vec::new(),
             amp: Vec::new(),
-            xi: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
-            nl: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            state: vec![C::new(0.0, 0.0); modes.len()],
+            sample: vec![C::new(0.0, 0.0); modes.len()],
+            nl: vec![C::new(0.0, 0.0); modes.len()],
             noise: vec![C::new(0.0, 0.0); modes.len()],
-            gauss: vec![0.0; 2 * modes.len()],
-            point: vec![C::new(0.0, 0.0); cubic.spectrum_len()],
+            xi: Vec::new(),
+            point: Vec::new(),
+            nl_full: Vec::new(),
             linear: cfg.linear,
             dt,
             g: cfg.g,
@@ -210,6 +219,10 @@ impl Stepper {
             }
         }
         if cfg.integrator.stabilised() {
+            let len = s.cubic.spectrum_len();
+            s.xi = vec![C::new(0.0, 0.0); len];
+            s.point = vec![C::new(0.0, 0.0); len];
+            s.nl_full = vec![C::new(0.0, 0.0); len];
             let n2_w: Vec<(f64, f64)> = modes
                 .iter()
                 .map(|&(_, x, y)| {
@@ -245,10 +258,15 @@ impl Stepper {
 
     /// Take the field of a run's state.
     pub fn load(&mut self, st: &RunState) {
-        for (j, &(re, im)) in st.xi.iter().enumerate() {
-            self.xi[self.idx[j]] = C::new(f64::from_bits(re), f64::from_bits(im));
+        for (x, &(re, im)) in self.state.iter_mut().zip(&st.xi) {
+            *x = C::new(f64::from_bits(re), f64::from_bits(im));
         }
-        self.mirror();
+        if self.rock.is_some() {
+            for (j, &i) in self.idx.iter().enumerate() {
+                self.xi[i] = self.state[j];
+            }
+            self.mirror();
+        }
         if let Some(r) = self.rock.as_mut() {
             r.load(st.step, st.rock);
         }
@@ -257,9 +275,9 @@ impl Stepper {
     /// Put the field into a run's state.
     pub fn store(&self, st: &mut RunState) {
         st.xi = self
-            .idx
+            .state
             .iter()
-            .map(|&i| (self.xi[i].re.to_bits(), self.xi[i].im.to_bits()))
+            .map(|x| (x.re.to_bits(), x.im.to_bits()))
             .collect();
         st.rock = self.rock.as_ref().map(|r| r.state());
     }
@@ -270,7 +288,8 @@ impl Stepper {
         self.rock.as_ref().map(|r| (r.stages(), r.rho()))
     }
 
-    /// ξ(−k_x, 0) = conj ξ(k_x, 0): copied, not averaged.
+    /// ξ(−k_x, 0) = conj ξ(k_x, 0) on the stabilised steps' half spectrum: copied, not
+    /// averaged.
     fn mirror(&mut self) {
         for j in 0..self.idx.len() {
             let p = self.partner[j];
@@ -284,11 +303,16 @@ impl Stepper {
     /// the step just taken (its y_k is not a sample of the process).
     #[inline]
     pub fn observed(&self, j: usize) -> C {
-        let i = self.idx[j];
+        self.samples()[j]
+    }
+
+    /// The samples of all independent modes after a step ([`Self::observed`]).
+    #[inline]
+    pub fn samples(&self) -> &[C] {
         if self.integrator.split_noise() {
-            self.point[i]
+            &self.sample
         } else {
-            self.xi[i]
+            &self.state
         }
     }
 
@@ -299,38 +323,30 @@ impl Stepper {
     /// (1 − ρ)/(2ρ) ≈ Γdt/2 that the cross-correlation, normalised at lag 0, does not have.
     #[inline]
     pub fn observed_pair(&self, j: usize) -> (C, C) {
-        let i = self.idx[j];
         if self.integrator.split_noise() {
-            let x = self.point[i];
+            let x = self.sample[j];
             (x, x - self.noise[j] * 0.5)
         } else {
-            (self.xi[i], self.xi[i])
+            (self.state[j], self.state[j])
         }
     }
 
     /// The state ξ_n of independent mode `j` (for Lm the stored y_k, not a sample).
     pub fn state(&self, j: usize) -> C {
-        self.xi[self.idx[j]]
+        self.state[j]
     }
 
     /// |D_n|² per independent mode at the current state, D_n = −g|n|⁴ξ_n − N_n(ξ) the drift of
     /// `eq:fvk fourier dmnless` (for Lm at the stored y_k). For the Euler chain's exact identity
     /// (S_n − C_n(dt))/dt = |n|²/2 + (dt/2)⟨|D_n|²⟩ (THEORY.md §7). Costs one cubic evaluation.
     pub fn drift_sq(&mut self) -> Vec<f64> {
+        let mut nl = vec![C::new(0.0, 0.0); self.state.len()];
         if !self.linear {
-            self.cubic.eval_set(&self.xi, &mut self.nl);
+            self.cubic.eval_modes(&self.state, &mut nl);
         }
         let gamma = self.lin_g();
-        (0..self.idx.len())
-            .map(|j| {
-                let i = self.idx[j];
-                let nl = if self.linear {
-                    C::new(0.0, 0.0)
-                } else {
-                    self.nl[i]
-                };
-                (self.xi[i] * (-gamma[j]) - nl).norm_sqr()
-            })
+        (self.state.iter().zip(&nl).zip(&gamma))
+            .map(|((&x, &nl), &g)| (x * (-g) - nl).norm_sqr())
             .collect()
     }
 
@@ -348,33 +364,26 @@ impl Stepper {
     /// x_k = y_k + noise_k/2, y_{k+1} = x_k + dt f(x_k) + noise_k/2 (Lm), or with the linear
     /// part Γ exact, y_{k+1} = e^{−Γdt}x_k + φ₁·((Γ − g|n|⁴)x_k − N(x_k)) + noise_k/2 (ExpLm).
     fn step_lm(&mut self, rng: &mut Rng) -> bool {
-        rng.fill_normals(&mut self.gauss);
-        for j in 0..self.idx.len() {
-            self.noise[j] = C::new(self.gauss[2 * j], self.gauss[2 * j + 1]) * self.amp[j];
-            let i = self.idx[j];
-            self.point[i] = self.xi[i] + self.noise[j] * 0.5;
-            if self.partner[j] != usize::MAX {
-                self.point[self.partner[j]] = self.point[i].conj();
-            }
-        }
+        let (noise, sample, state, amp) =
+            (&mut self.noise, &mut self.sample, &self.state, &self.amp);
+        rng.normal_pairs(state.len(), |j, a, b| {
+            noise[j] = C::new(a, b) * amp[j];
+            sample[j] = state[j] + noise[j] * 0.5;
+        });
         if !self.linear {
-            self.cubic.eval_set(&self.point, &mut self.nl);
+            // In the linear model `nl` stays zero.
+            self.cubic.eval_modes(&self.sample, &mut self.nl);
         }
         let mut ok = true;
-        for j in 0..self.idx.len() {
-            let i = self.idx[j];
-            let x = self.point[i];
-            let nl = if self.linear {
-                C::new(0.0, 0.0)
-            } else {
-                self.nl[i]
-            };
-            let new =
-                x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + self.noise[j] * 0.5;
+        for (((y, &x), (&nl, &noise)), ((&decay, &lin), &phi1)) in
+            (self.state.iter_mut().zip(&self.sample))
+                .zip(self.nl.iter().zip(&self.noise))
+                .zip(self.decay.iter().zip(&self.lin).zip(&self.phi1))
+        {
+            let new = x * decay + (x * (-lin) - nl) * phi1 + noise * 0.5;
             ok &= new.re.is_finite() && new.im.is_finite() && new.norm_sqr() < 1e12;
-            self.xi[i] = new;
+            *y = new;
         }
-        self.mirror();
         ok
     }
 
@@ -382,49 +391,52 @@ impl Stepper {
     pub fn step(&mut self, rng: &mut Rng) -> bool {
         if let Some(r) = self.rock.as_mut() {
             let cubic = &mut self.cubic;
-            return r.step(
+            let ok = r.step(
                 &mut |a, b| cubic.eval(a, b),
                 &mut self.xi,
                 &mut self.point,
                 &mut self.noise,
-                &mut self.nl,
+                &mut self.nl_full,
                 rng,
                 self.linear,
             );
+            for (j, &i) in self.idx.iter().enumerate() {
+                (self.state[j], self.sample[j]) = (self.xi[i], self.point[i]);
+            }
+            return ok;
         }
         if self.integrator.split_noise() {
             return self.step_lm(rng);
         }
         if !self.linear {
-            self.cubic.eval_set(&self.xi, &mut self.nl);
+            self.cubic.eval_modes(&self.state, &mut self.nl);
         }
-        rng.fill_normals(&mut self.gauss);
         let mut ok = true;
-        for j in 0..self.idx.len() {
-            let i = self.idx[j];
-            let x = self.xi[i];
-            let nl = if self.linear {
-                C::new(0.0, 0.0)
-            } else {
-                self.nl[i]
-            };
-            let noise = C::new(self.gauss[2 * j], self.gauss[2 * j + 1]) * self.amp[j];
-            let new = match self.integrator {
+        let (state, nl, lin, decay, phi1, amp) = (
+            &mut self.state,
+            &self.nl,
+            &self.lin,
+            &self.decay,
+            &self.phi1,
+            &self.amp,
+        );
+        let (integrator, dt) = (self.integrator, self.dt);
+        rng.normal_pairs(state.len(), |j, a, b| {
+            let (x, nl) = (state[j], nl[j]);
+            let noise = C::new(a, b) * amp[j];
+            let new = match integrator {
                 // −g|n|⁴ξ − N
                 Integrator::Euler | Integrator::Mala | Integrator::MalaExp => {
-                    x + (x * (-self.lin[j]) - nl) * self.dt + noise
+                    x + (x * (-lin[j]) - nl) * dt + noise
                 }
                 // e^{−Γdt}ξ + φ₁((Γ − g|n|⁴)ξ − N) + noise; lin holds g|n|⁴ − Γ.
-                Integrator::Exp => {
-                    x * self.decay[j] + (x * (-self.lin[j]) - nl) * self.phi1[j] + noise
-                }
+                Integrator::Exp => x * decay[j] + (x * (-lin[j]) - nl) * phi1[j] + noise,
                 Integrator::Lm | Integrator::ExpLm => unreachable!("split-noise steps in step_lm"),
                 Integrator::Rock | Integrator::ExpRock => unreachable!("stabilised steps in rock"),
             };
             ok &= new.re.is_finite() && new.im.is_finite() && new.norm_sqr() < 1e12;
-            self.xi[i] = new;
-        }
-        self.mirror();
+            state[j] = new;
+        });
         ok
     }
 }

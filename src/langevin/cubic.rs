@@ -371,15 +371,7 @@ impl<T: SpectralFloat> Cubic<T> {
     pub fn eval(&mut self, xi: &[C], out: &mut [C]) {
         self.read_box(xi);
         self.dispatch(false);
-        self.write_set(out, true);
-    }
-
-    /// N(ξ) on the mode set into `out`, as [`Cubic::eval`], leaving `out` untouched off the
-    /// set.
-    pub fn eval_set(&mut self, xi: &[C], out: &mut [C]) {
-        self.read_box(xi);
-        self.dispatch(false);
-        self.write_set(out, false);
+        self.write_set(out);
     }
 
     /// N(ξ) of a field given on the independent modes alone (`x[j]` is ξ of
@@ -415,7 +407,7 @@ impl<T: SpectralFloat> Cubic<T> {
     pub fn eval_with_energy(&mut self, xi: &[C], out: &mut [C]) -> f64 {
         self.read_box(xi);
         let e4 = self.dispatch(true);
-        self.write_set(out, true);
+        self.write_set(out);
         e4
     }
 
@@ -428,13 +420,11 @@ impl<T: SpectralFloat> Cubic<T> {
         self.box_read = true;
     }
 
-    /// The result on the mode set into the half spectrum `out` (zero elsewhere with `clear`).
-    fn write_set(&self, out: &mut [C], clear: bool) {
+    /// The result on the mode set into the half spectrum `out`, zero elsewhere.
+    fn write_set(&self, out: &mut [C]) {
         // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
         let norm = 0.25 / (self.m * self.m) as f64;
-        if clear {
-            out.fill(C::new(0.0, 0.0));
-        }
+        out.fill(C::new(0.0, 0.0));
         let (acc, l) = (lanes::flat::<T>(&self.acc[0]), lanes_of::<T>());
         for &(h, z, lane) in &self.in_set {
             out[h] = C::new(

@@ -71,15 +71,15 @@ pub struct Cubic<T: SpectralFloat = f64> {
     /// Half-spectrum indices and wave vectors of the mode set's modes with ky > 0 or
     /// (ky = 0, kx > 0): the independent half.
     pub(crate) half_modes: Vec<(usize, i64, i64)>,
-    /// (half-spectrum index, lane value, lane) of every mode of the set on the half spectrum
-    /// (both k_y = 0 halves): where the result is read and written.
-    in_set: Vec<(usize, usize, usize)>,
-    /// (half-spectrum index, lane value, lane) of the box |k_x|, k_y ≤ N: what is read of ξ.
-    inputs: Vec<(usize, usize, usize)>,
-    /// Where [`Cubic::eval_modes`] writes and reads, as offsets of the real part in the
-    /// column blocks viewed flat (`lanes::flat`; the imaginary part is L further): each
-    /// independent mode's (`half_modes`' order), and (mode, offset) of the conjugate partner
-    /// (−k_x, 0) of each k_y = 0 mode.
+    /// Positions in the column blocks are offsets of the real part in the blocks viewed flat
+    /// (`lanes::flat`; the imaginary part is L further). (half-spectrum index, offset) of every
+    /// mode of the set on the half spectrum (both k_y = 0 halves): where the result is read.
+    in_set: Vec<(usize, usize)>,
+    /// (half-spectrum index, offset) of the box |k_x|, k_y ≤ N: what is read of ξ.
+    inputs: Vec<(usize, usize)>,
+    /// Where [`Cubic::eval_modes`] writes and reads: each independent mode's offset
+    /// (`half_modes`' order), and (mode, offset) of the conjugate partner (−k_x, 0) of each
+    /// k_y = 0 mode.
     mode_at: Vec<usize>,
     mirror_at: Vec<(usize, usize)>,
     /// Whether `xs` may hold values off the mode set (a whole box was read): then
@@ -152,10 +152,11 @@ impl<T: SpectralFloat> Cubic<T> {
         let half = m / 2 + 1;
         let l = lanes_of::<T>();
         let stride = m + l;
-        // Lane value and lane of (kx, ky) in column blocks.
+        // Offset of (kx, ky) in the column blocks viewed flat: lane ky % L of lane value
+        // (ky / L)·stride + kx mod M.
         let at = |kx: i64, ky: i64| {
             let (b, lane) = (ky as usize / l, ky as usize % l);
-            (b * stride + kx.rem_euclid(m as i64) as usize, lane)
+            2 * l * (b * stride + kx.rem_euclid(m as i64) as usize) + lane
         };
         let hidx = |kx: i64, ky: i64| kx.rem_euclid(m as i64) as usize * half + ky as usize;
         let mut in_set = Vec::new();
@@ -164,17 +165,16 @@ impl<T: SpectralFloat> Cubic<T> {
         let (mut mode_at, mut mirror_at) = (Vec::new(), Vec::new());
         for kx in -n..=n {
             for ky in 0..=n {
-                let (z, lane) = at(kx, ky);
-                inputs.push((hidx(kx, ky), z, lane));
+                let f = at(kx, ky);
+                inputs.push((hidx(kx, ky), f));
                 if modes.contains(kx, ky) {
-                    in_set.push((hidx(kx, ky), z, lane));
+                    in_set.push((hidx(kx, ky), f));
                     if ky > 0 || kx > 0 {
                         if ky == 0 {
-                            let (z, lane) = at(-kx, 0);
-                            mirror_at.push((half_modes.len(), 2 * l * z + lane));
+                            mirror_at.push((half_modes.len(), at(-kx, 0)));
                         }
                         half_modes.push((hidx(kx, ky), kx, ky));
-                        mode_at.push(2 * l * z + lane);
+                        mode_at.push(f);
                     }
                 }
             }
@@ -391,8 +391,7 @@ impl<T: SpectralFloat> Cubic<T> {
             (xs[f], xs[f + l]) = (T::of(x[j].re), T::of(-x[j].im));
         }
         self.dispatch(false);
-        let norm = 0.25 / (self.m * self.m) as f64;
-        let acc = lanes::flat::<T>(&self.acc[0]);
+        let (acc, norm) = (lanes::flat::<T>(&self.acc[0]), self.norm());
         for (o, &f) in out.iter_mut().zip(&self.mode_at) {
             *o = C::new(acc[f].wide(), acc[f + l].wide()) * norm;
         }
@@ -414,24 +413,25 @@ impl<T: SpectralFloat> Cubic<T> {
     /// ξ on the box |k_x|, k_y ≤ N of the half spectrum `xi` into the column blocks.
     fn read_box(&mut self, xi: &[C]) {
         let (xs, l) = (lanes::flat_mut::<T>(&mut self.xs), lanes_of::<T>());
-        for &(h, z, lane) in &self.inputs {
-            (xs[2 * l * z + lane], xs[2 * l * z + l + lane]) = (T::of(xi[h].re), T::of(xi[h].im));
+        for &(h, f) in &self.inputs {
+            (xs[f], xs[f + l]) = (T::of(xi[h].re), T::of(xi[h].im));
         }
         self.box_read = true;
     }
 
     /// The result on the mode set into the half spectrum `out`, zero elsewhere.
     fn write_set(&self, out: &mut [C]) {
-        // ½ of the term, 1/M² of the forward transform, ½ of the row-pair unpacking.
-        let norm = 0.25 / (self.m * self.m) as f64;
         out.fill(C::new(0.0, 0.0));
-        let (acc, l) = (lanes::flat::<T>(&self.acc[0]), lanes_of::<T>());
-        for &(h, z, lane) in &self.in_set {
-            out[h] = C::new(
-                acc[2 * l * z + lane].wide(),
-                acc[2 * l * z + l + lane].wide(),
-            ) * norm;
+        let (acc, l, norm) = (lanes::flat::<T>(&self.acc[0]), lanes_of::<T>(), self.norm());
+        for &(h, f) in &self.in_set {
+            out[h] = C::new(acc[f].wide(), acc[f + l].wide()) * norm;
         }
+    }
+
+    /// What the transformed bracket is multiplied by: ½ of the term, 1/M² of the forward
+    /// transform, ½ of the row-pair unpacking.
+    fn norm(&self) -> f64 {
+        0.25 / (self.m * self.m) as f64
     }
 
     /// [`Self::evaluate`] with the lanes of the precision, in the build [`Self::build`] names.
@@ -471,7 +471,8 @@ impl<T: SpectralFloat> Cubic<T> {
         self.evaluate::<T::Avx512, L>(energy)
     }
 
-    /// The body of [`Cubic::eval`] from ξ in `xs` to the result in `acc[0]`; with `energy`, E₄ is summed while Φ is formed (else 0).
+    /// The body of [`Cubic::eval`], from ξ in `xs` to the result in `acc[0]`; with `energy`,
+    /// E₄ is summed while Φ is formed (else 0).
     /// V, L: the registers and lanes of the transforms, L = [`lanes_of`]`::<T>()`.
     #[inline(always)]
     fn evaluate<V: Vector<T = T>, const L: usize>(&mut self, energy: bool) -> f64 {

@@ -1,8 +1,16 @@
 //! The cubic term's own tests: its wider builds against the baseline build, its grid rule, the
 //! evaluation on the independent modes against the one on the half spectrum.
 
+use super::C;
+
+/// Whether two complex values are the same bits in both parts.
+fn same(a: C, b: C) -> bool {
+    a.re.to_bits() == b.re.to_bits() && a.im.to_bits() == b.im.to_bits()
+}
+
 mod build_tests {
     use super::super::*;
+    use super::same;
     use crate::langevin::rng::Rng;
 
     use crate::langevin::float::Build;
@@ -36,7 +44,7 @@ mod build_tests {
                 );
                 for (i, (x, y)) in a.iter().zip(&base).enumerate() {
                     assert!(
-                        x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits(),
+                        same(*x, *y),
                         "{kind:?} N = {n}, entry {i}: {x} against {y} ({build:?})"
                     );
                 }
@@ -70,6 +78,7 @@ mod grid_tests {
 
 mod mode_tests {
     use super::super::*;
+    use super::same;
     use crate::langevin::rng::Rng;
     use crate::modes::ModeKind;
 
@@ -105,10 +114,10 @@ mod mode_tests {
             cubic.eval_modes(&x, &mut out);
             assert!(out.iter().any(|v| v.norm() > 0.0));
             for (j, (&(h, kx, ky), o)) in modes.iter().zip(&out).enumerate() {
-                let r = full[h];
                 assert!(
-                    o.re.to_bits() == r.re.to_bits() && o.im.to_bits() == r.im.to_bits(),
-                    "{kind:?} N = {n}, mode {j} ({kx}, {ky}): {o} against {r}"
+                    same(*o, full[h]),
+                    "{kind:?} N = {n}, mode {j} ({kx}, {ky}): {o} against {}",
+                    full[h]
                 );
             }
         }

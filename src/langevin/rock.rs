@@ -203,6 +203,22 @@ impl Rock {
         !self.known || k.is_multiple_of(PERIOD) || (k < PERIOD && k.is_power_of_two())
     }
 
+    /// The independent modes' values `x` into the half spectrum `v`, the k_y = 0 partners
+    /// their conjugates.
+    pub(crate) fn spread(&self, x: &[C], v: &mut [C]) {
+        for (&i, &x) in self.idx.iter().zip(x) {
+            v[i] = x;
+        }
+        self.mirror(v);
+    }
+
+    /// The independent modes' values of the half spectrum `v` into `x`.
+    pub(crate) fn gather(&self, v: &[C], x: &mut [C]) {
+        for (&i, x) in self.idx.iter().zip(x) {
+            *x = v[i];
+        }
+    }
+
     fn mirror(&self, v: &mut [C]) {
         for (j, &p) in self.partner.iter().enumerate() {
             if p != usize::MAX {

@@ -110,10 +110,6 @@ impl std::fmt::Debug for CubicTerm {
 /// An integrator for one run of a [`super::LangevinSim`], with its FFT plans and scratch.
 pub struct Stepper {
     cubic: CubicTerm,
-    /// Half-spectrum index of each independent mode.
-    idx: Vec<usize>,
-    /// Index of the conjugate partner for k_y = 0, k_x > 0 modes (else usize::MAX).
-    partner: Vec<usize>,
     lin: Vec<f64>,
     decay: Vec<f64>,
     phi1: Vec<f64>,
@@ -155,17 +151,6 @@ impl Stepper {
         let modes = cubic.half_modes().to_vec();
         let dt = cfg.dt;
         let mut s = Stepper {
-            idx: modes.iter().map(|m| m.0).collect(),
-            partner: modes
-                .iter()
-                .map(|&(_, x, y)| {
-                    if y == 0 {
-                        cubic.index(-x, 0)
-                    } else {
-                        usize::MAX
-                    }
-                })
-                .collect(),
             lin: modes
                 .iter()
                 .map(|&(_, x, y)| cfg.g * ((x * x + y * y) as f64).powi(2))
@@ -231,9 +216,21 @@ impl Stepper {
                 })
                 .collect();
             let exp = cfg.integrator.exponential().then_some(gamma);
+            // Half-spectrum index of each independent mode, and of the conjugate partner of
+            // the k_y = 0 ones (else usize::MAX).
+            let partner = modes
+                .iter()
+                .map(|&(_, x, y)| {
+                    if y == 0 {
+                        s.cubic.index(-x, 0)
+                    } else {
+                        usize::MAX
+                    }
+                })
+                .collect();
             s.rock = Some(Rock::new(
-                s.idx.clone(),
-                s.partner.clone(),
+                modes.iter().map(|m| m.0).collect(),
+                partner,
                 &n2_w,
                 cfg.g,
                 dt,
@@ -253,7 +250,7 @@ impl Stepper {
 
     /// Number of independent modes.
     pub fn modes(&self) -> usize {
-        self.idx.len()
+        self.state.len()
     }
 
     /// Take the field of a run's state.
@@ -261,13 +258,8 @@ impl Stepper {
         for (x, &(re, im)) in self.state.iter_mut().zip(&st.xi) {
             *x = C::new(f64::from_bits(re), f64::from_bits(im));
         }
-        if self.rock.is_some() {
-            for (j, &i) in self.idx.iter().enumerate() {
-                self.xi[i] = self.state[j];
-            }
-            self.mirror();
-        }
         if let Some(r) = self.rock.as_mut() {
+            r.spread(&self.state, &mut self.xi);
             r.load(st.step, st.rock);
         }
     }
@@ -286,17 +278,6 @@ impl Stepper {
     /// ([`super::rock`]); `None` for the other integrators.
     pub fn stages(&self) -> Option<(usize, f64)> {
         self.rock.as_ref().map(|r| (r.stages(), r.rho()))
-    }
-
-    /// ξ(−k_x, 0) = conj ξ(k_x, 0) on the stabilised steps' half spectrum: copied, not
-    /// averaged.
-    fn mirror(&mut self) {
-        for j in 0..self.idx.len() {
-            let p = self.partner[j];
-            if p != usize::MAX {
-                self.xi[p] = self.xi[self.idx[j]].conj();
-            }
-        }
     }
 
     /// The sample of independent mode `j` after a step: the state, or for Lm the point x_k of
@@ -400,9 +381,8 @@ impl Stepper {
                 rng,
                 self.linear,
             );
-            for (j, &i) in self.idx.iter().enumerate() {
-                (self.state[j], self.sample[j]) = (self.xi[i], self.point[i]);
-            }
+            r.gather(&self.xi, &mut self.state);
+            r.gather(&self.point, &mut self.sample);
             return ok;
         }
         if self.integrator.split_noise() {
